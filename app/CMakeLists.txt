@@ -1,0 +1,1 @@
+# The periskin executable (GUI, CLI sub-commands, headless runner) is added here.

@@ -1,0 +1,28 @@
+// An offscreen render target (multisampled colour + depth, resolved on read).
+#pragma once
+
+#include "render/image.h"
+
+namespace periskin {
+
+class Framebuffer {
+ public:
+  // Needs a current GL context.
+  Framebuffer(int width, int height, int msaa_samples = 4);
+  ~Framebuffer();
+  Framebuffer(const Framebuffer&) = delete;
+  Framebuffer& operator=(const Framebuffer&) = delete;
+
+  void bind();  // subsequent drawing goes here; viewport set to the full size
+  int width() const { return width_; }
+  int height() const { return height_; }
+  // Resolves the samples and reads the pixels back (top row first).
+  Image read() const;
+
+ private:
+  int width_ = 0, height_ = 0, samples_ = 0;
+  unsigned msaa_fbo_ = 0, msaa_color_ = 0, msaa_depth_ = 0;
+  unsigned resolve_fbo_ = 0, resolve_color_ = 0;
+};
+
+}  // namespace periskin

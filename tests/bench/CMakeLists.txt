@@ -1,0 +1,1 @@
+# Google Benchmark programs are added by each layer's bench file.

@@ -1,0 +1,36 @@
+#include "support/test_support.h"
+
+#include <atomic>
+#include <unistd.h>
+
+#include "core/resources.h"
+
+namespace periskin::testing {
+namespace fs = std::filesystem;
+
+TempDir::TempDir() {
+  static std::atomic<int> counter{0};
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  std::string name = info ? std::string(info->test_suite_name()) + "." + info->name() : "tmp";
+  for (char& c : name)
+    if (c == '/') c = '_';
+  path_ = fs::current_path() / "tmp" /
+          (name + "." + std::to_string(::getpid()) + "." + std::to_string(counter++));
+  fs::remove_all(path_);
+  fs::create_directories(path_);
+}
+
+TempDir::~TempDir() {
+  std::error_code ec;
+  fs::remove_all(path_, ec);
+}
+
+fs::path shared_data(const std::string& relative) {
+  const fs::path shared = periskin::shared_dir();
+  if (shared.empty()) return {};
+  const fs::path p = shared / "data" / relative;
+  std::error_code ec;
+  return fs::exists(p, ec) ? p : fs::path();
+}
+
+}  // namespace periskin::testing
