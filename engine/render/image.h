@@ -1,24 +1,9 @@
-// RGBA8 images, PNG files (stb) and golden-image comparison.
+// Golden-image comparison for the screenshot tests (Image and PNG I/O are in core/image.h).
 #pragma once
 
-#include <cstdint>
-#include <filesystem>
-#include <vector>
+#include "core/image.h"
 
 namespace periskin {
-
-struct Image {
-  int width = 0;
-  int height = 0;
-  std::vector<std::uint8_t> rgba;  // row 0 is the TOP row
-  std::uint8_t* pixel(int x, int y) { return &rgba[(static_cast<size_t>(y) * width + x) * 4]; }
-  const std::uint8_t* pixel(int x, int y) const {
-    return &rgba[(static_cast<size_t>(y) * width + x) * 4];
-  }
-};
-
-void write_png(const std::filesystem::path& path, const Image& image);  // atomic; throws Error
-Image read_png(const std::filesystem::path& path);                     // throws Error
 
 // Comparison against a golden image with the two tolerances of the screenshot tests.
 struct ImageTolerance {
