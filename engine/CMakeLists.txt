@@ -22,7 +22,7 @@ function(periskin_add_layer name)
 endfunction()
 
 # Order matters: a layer's dependencies are added before it.
-foreach(layer core robot skin pps physics perception control net sim render)
+foreach(layer core plot robot skin pps physics perception control net sim render)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()

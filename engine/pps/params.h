@@ -1,0 +1,101 @@
+// PpsParams: the model of the peripersonal-space representation (a Model in
+// the MuJoCo sense: it does not change while the simulation runs).
+//
+// Defaults follow the paper (Roncone et al. 2015) and ../shared/reference/pps-algorithm.md:
+// a 40-degree cone along the taxel normal, 20 cm long, the distance D binned over
+// [-0.10, 0.20] m in 20 bins, Gaussian smoothing with sigma = one bin width, event
+// buffers of 3 s sampled every 50 ms, and a consumer threshold of 0.4.
+// `PpsParams::two_dimensional()` gives the D x TTC variant of the follow-up work
+// (8 x 4 bins over [-0.1, 0.2] m x [0, 1.2] s).
+//
+// validate() rejects absurd values with an Error whose field names the member
+// ("pps.d_bins"), so a scene or file that sets it can point at the culprit.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "core/error.h"
+#include "core/math.h"
+
+namespace periskin {
+
+enum class Modality { D1, D2 };                // 1D: D only; 2D: D x time to contact
+enum class RfShape { Cone, SphericalSector };  // receptive-field volume above the skin
+// The receptive field below the skin (objects seemingly inside the body because of
+// model errors): the taxel's footprint extended inwards (Cylinder, default), or the
+// volume above mirrored (Mirrored, like the later code), which widens with depth
+// and at a few cm already spans the neighbouring modules and the far side of a limb.
+enum class BelowSkin { Cylinder, Mirrored };
+// How the smoothed curve is normalised:
+//  Probability: kernel-weighted average of the bin frequencies f (a Nadaraya-Watson
+//               estimate), so the activation stays a probability of contact in [0, 1];
+//  PeakOne:     the original code's choice: kernel sum divided by its maximum, so the
+//               curve always peaks at 1 whatever the data say (kept for comparison).
+enum class Normalisation { Probability, PeakOne };
+
+std::string_view to_string(Modality m);       // "1D", "2D"
+std::string_view to_string(RfShape s);        // "cone", "spherical_sector"
+std::string_view to_string(Normalisation n);  // "probability", "peak_one"
+std::string_view to_string(BelowSkin b);      // "cylinder", "mirrored"
+std::optional<Modality> modality_from_string(std::string_view s);
+std::optional<RfShape> rf_shape_from_string(std::string_view s);
+std::optional<Normalisation> normalisation_from_string(std::string_view s);
+std::optional<BelowSkin> below_skin_from_string(std::string_view s);
+
+// The receptive field of one taxel, in its own frame (z = outward normal).
+// The volume's apex sits `apex_offset` below the taxel on the -z axis, so the RF is
+// already 2 * apex_offset * tan(half_angle) wide at the skin (default: about one
+// triangle module, 3 cm). Above the skin it reaches `extent` along z (cone) or
+// `apex_offset + extent` from the apex (spherical sector). Below the skin it goes
+// down to `depth` (see BelowSkin), so that objects seemingly "inside" the body
+// because of model errors still get (negative) distances.
+struct ReceptiveFieldParams {
+  RfShape shape = RfShape::Cone;
+  double half_angle = deg2rad(40.0);  // rad, measured from the normal
+  double apex_offset = 0.018;         // m
+  double extent = 0.20;               // m above the skin
+  double depth = 0.10;                // m below the skin
+  BelowSkin below_skin = BelowSkin::Cylinder;
+};
+
+struct PpsParams {
+  Modality modality = Modality::D1;
+  ReceptiveFieldParams rf;
+
+  // Range and bins of the signed distance D (m).
+  double d_min = -0.10;
+  double d_max = 0.20;
+  int d_bins = 20;
+  // Range and bins of the time to contact (s); used by the 2D modality only.
+  double ttc_min = 0.0;
+  double ttc_max = 1.2;
+  int ttc_bins = 4;
+
+  double sigma_bins = 1.0;  // Gaussian kernel sigma, in bin widths (per axis)
+  Normalisation normalisation = Normalisation::Probability;
+  int min_bin_samples = 0;  // bins with fewer samples count as f = 0 (the journal used 10-60)
+
+  double buffer_length = 3.0;  // s of history kept per object
+  double sample_step = 0.05;   // s between two buffered samples
+  double idle_clear = 2.0;  // s without the object in any RF of a part before its buffer is cleared
+  double threshold = 0.4;   // activation at which consumers (controllers) react
+
+  bool use_object_radius = true;  // when an object's radius is known, measure D to its surface
+
+  // The D x TTC variant: 8 x 4 bins over [-0.1, 0.2] m x [0, 1.2] s.
+  static PpsParams two_dimensional();
+
+  int ttc_bins_used() const { return modality == Modality::D2 ? ttc_bins : 1; }
+  int bin_count() const { return d_bins * ttc_bins_used(); }
+  double d_bin_width() const { return (d_max - d_min) / d_bins; }
+  double ttc_bin_width() const { return (ttc_max - ttc_min) / ttc_bins; }
+
+  // Throws Error (field "pps.<member>", e.g. "pps.rf.half_angle") for absurd values.
+  // `where` gives the file/line of the Error when the parameters came from a file
+  // (its field is replaced by the offending member).
+  void validate(const SourceLocation& where = {}) const;
+};
+
+}  // namespace periskin

@@ -1,0 +1,277 @@
+#include "pps/representation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/error.h"
+
+namespace periskin {
+
+int BinAxis::index_of(double x) const {
+  if (!(x >= min && x <= max)) return -1;  // also rejects NaN
+  int i = static_cast<int>((x - min) / width());
+  return std::clamp(i, 0, bins - 1);
+}
+
+namespace detail {
+
+// Gaussian weights w[p][b] = exp(-(x_p - c_b)^2 / (2 s^2) - log_scale[p]) from the
+// table points x_p to the bin centres c_b. Each row is scaled by its largest raw
+// weight (log_scale) so that a tiny sigma cannot underflow a whole row to zero;
+// the Probability normalisation cancels the scale, PeakOne multiplies it back.
+struct AxisKernels {
+  int points = 1;
+  int bins = 1;
+  std::vector<double> w;          // points x bins
+  std::vector<double> row_sum;    // sum_b w[p][b]
+  std::vector<double> log_scale;  // per point
+
+  AxisKernels(const BinAxis& axis, int table_points, double sigma)
+      : points(table_points), bins(axis.bins) {
+    w.resize(static_cast<std::size_t>(points) * bins);
+    row_sum.resize(points);
+    log_scale.resize(points);
+    const double step = points > 1 ? (axis.max - axis.min) / (points - 1) : 0.0;
+    for (int p = 0; p < points; ++p) {
+      const double x = points > 1 ? axis.min + p * step : axis.centre(0);
+      double best = -std::numeric_limits<double>::infinity();
+      for (int b = 0; b < bins; ++b) {
+        const double u = (x - axis.centre(b)) / sigma;
+        best = std::max(best, -0.5 * u * u);
+      }
+      double s = 0;
+      for (int b = 0; b < bins; ++b) {
+        const double u = (x - axis.centre(b)) / sigma;
+        const double v = std::exp(-0.5 * u * u - best);
+        w[static_cast<std::size_t>(p) * bins + b] = v;
+        s += v;
+      }
+      row_sum[p] = s;
+      log_scale[p] = best;
+    }
+  }
+};
+
+}  // namespace detail
+
+namespace {
+
+// Table points per axis: `per_sigma` points per kernel sigma, at least 2 per bin,
+// and not more than `max_points` in all.
+int table_points(int bins, double sigma_bins, int per_sigma, int max_points) {
+  int per_bin = static_cast<int>(std::ceil(per_sigma / sigma_bins));
+  per_bin = std::clamp(per_bin, 2, 64);
+  while (per_bin > 1 && static_cast<long>(bins) * per_bin + 1 > max_points) --per_bin;
+  return bins * per_bin + 1;
+}
+
+}  // namespace
+
+Representation::Representation(const PpsParams& params) : params_(params) {
+  params_.validate();
+  d_axis_ = {params_.d_min, params_.d_max, params_.d_bins};
+  if (params_.modality == Modality::D2)
+    ttc_axis_ = {params_.ttc_min, params_.ttc_max, params_.ttc_bins};
+  else
+    ttc_axis_ = {params_.ttc_min, params_.ttc_max, 1};
+  const int n = params_.bin_count();
+  positive_.assign(n, 0);
+  negative_.assign(n, 0);
+
+  const bool two_d = params_.modality == Modality::D2;
+  const int dp =
+      table_points(d_axis_.bins, params_.sigma_bins, two_d ? 4 : 8, two_d ? 2048 : 1 << 16);
+  const int tp = two_d ? table_points(ttc_axis_.bins, params_.sigma_bins, 4, 512) : 1;
+  d_kernels_ =
+      std::make_shared<detail::AxisKernels>(d_axis_, dp, params_.sigma_bins * d_axis_.width());
+  ttc_kernels_ =
+      std::make_shared<detail::AxisKernels>(ttc_axis_, tp, params_.sigma_bins * ttc_axis_.width());
+
+  table_.d_min = d_axis_.min;
+  table_.d_max = d_axis_.max;
+  table_.d_points = dp;
+  table_.d_scale = (dp - 1) / (d_axis_.max - d_axis_.min);
+  table_.t_min = ttc_axis_.min;
+  table_.t_max = ttc_axis_.max;
+  table_.t_points = tp;
+  table_.t_scale = tp > 1 ? (tp - 1) / (ttc_axis_.max - ttc_axis_.min) : 0.0;
+  table_.values.assign(static_cast<std::size_t>(dp) * tp, 0.0f);
+  rebuild();
+}
+
+int Representation::bin_index(double d, double ttc) const {
+  const int i = d_axis_.index_of(d);
+  if (i < 0) return -1;
+  if (params_.modality == Modality::D1) return i;
+  const int j = ttc_axis_.index_of(ttc);
+  if (j < 0) return -1;
+  return i * ttc_axis_.bins + j;
+}
+
+std::uint64_t Representation::total_samples() const {
+  std::uint64_t s = 0;
+  for (std::size_t i = 0; i < positive_.size(); ++i)
+    s += std::uint64_t{positive_[i]} + negative_[i];
+  return s;
+}
+
+double Representation::frequency(int bin) const {
+  const double p = positive_[bin], n = negative_[bin];
+  const double total = p + n;
+  if (total < std::max(1, params_.min_bin_samples)) return 0.0;
+  return p / total;
+}
+
+std::vector<double> Representation::frequencies() const {
+  std::vector<double> f(positive_.size());
+  for (int b = 0; b < bin_count(); ++b) f[b] = frequency(b);
+  return f;
+}
+
+bool Representation::add_sample(double d, double ttc, bool positive) {
+  const int b = bin_index(d, ttc);
+  if (b < 0) return false;
+  auto& c = positive ? positive_[b] : negative_[b];
+  if (c == std::numeric_limits<std::uint32_t>::max()) return false;
+  ++c;
+  rebuild();
+  return true;
+}
+
+int Representation::add_samples(std::span<const LearningSample> samples) {
+  int counted = 0;
+  for (const auto& s : samples) {
+    const int b = bin_index(s.distance, s.ttc);
+    if (b < 0) continue;
+    auto& c = s.positive ? positive_[b] : negative_[b];
+    if (c == std::numeric_limits<std::uint32_t>::max()) continue;
+    ++c;
+    ++counted;
+  }
+  if (counted > 0) rebuild();
+  return counted;
+}
+
+void Representation::set_counts(std::vector<std::uint32_t> positive,
+                                std::vector<std::uint32_t> negative) {
+  const auto n = static_cast<std::size_t>(bin_count());
+  if (positive.size() != n || negative.size() != n)
+    throw Error("expected " + std::to_string(n) + " positive and negative counts, got " +
+                std::to_string(positive.size()) + " and " + std::to_string(negative.size()));
+  positive_ = std::move(positive);
+  negative_ = std::move(negative);
+  rebuild();
+}
+
+void Representation::clear() {
+  std::fill(positive_.begin(), positive_.end(), 0u);
+  std::fill(negative_.begin(), negative_.end(), 0u);
+  rebuild();
+}
+
+void Representation::rebuild() {
+  f_ = frequencies();
+  const auto& kd = *d_kernels_;
+  const auto& kt = *ttc_kernels_;
+  const int nd = d_axis_.bins, nt = ttc_axis_.bins;
+  const int pd = kd.points, pt = kt.points;
+
+  // tmp[i][q] = sum_j f[i][j] kt.w[q][j]  (the TTC axis first, then D: separable kernels)
+  std::vector<double> tmp(static_cast<std::size_t>(nd) * pt);
+  for (int i = 0; i < nd; ++i)
+    for (int q = 0; q < pt; ++q) {
+      double s = 0;
+      for (int j = 0; j < nt; ++j) s += f_[i * nt + j] * kt.w[static_cast<std::size_t>(q) * nt + j];
+      tmp[static_cast<std::size_t>(i) * pt + q] = s;
+    }
+  std::vector<double> num(static_cast<std::size_t>(pd) * pt);
+  for (int p = 0; p < pd; ++p)
+    for (int q = 0; q < pt; ++q) {
+      double s = 0;
+      for (int i = 0; i < nd; ++i)
+        s += kd.w[static_cast<std::size_t>(p) * nd + i] * tmp[static_cast<std::size_t>(i) * pt + q];
+      num[static_cast<std::size_t>(p) * pt + q] = s;
+    }
+
+  if (params_.normalisation == Normalisation::Probability) {
+    for (int p = 0; p < pd; ++p)
+      for (int q = 0; q < pt; ++q) {
+        const double v =
+            num[static_cast<std::size_t>(p) * pt + q] / (kd.row_sum[p] * kt.row_sum[q]);
+        table_.values[static_cast<std::size_t>(p) * pt + q] =
+            static_cast<float>(std::clamp(v, 0.0, 1.0));
+      }
+    peak_ = 1.0;
+    return;
+  }
+  // PeakOne: the raw kernel sum (undo the row scaling), divided by its maximum over the grid.
+  double peak = 0;
+  for (int p = 0; p < pd; ++p)
+    for (int q = 0; q < pt; ++q) {
+      double& v = num[static_cast<std::size_t>(p) * pt + q];
+      v *= std::exp(kd.log_scale[p] + kt.log_scale[q]);
+      peak = std::max(peak, v);
+    }
+  peak_ = peak;
+  for (std::size_t k = 0; k < num.size(); ++k)
+    table_.values[k] = peak > 0 ? static_cast<float>(std::clamp(num[k] / peak, 0.0, 1.0)) : 0.0f;
+}
+
+double Representation::activation(double d, double ttc) const {
+  if (!(d >= table_.d_min && d <= table_.d_max)) return 0.0;
+  if (params_.modality == Modality::D1) return table_.lookup_1d(d);
+  if (!(ttc >= table_.t_min && ttc <= table_.t_max)) return 0.0;
+  return table_.lookup_2d(d, ttc);
+}
+
+double Representation::numerator_exact(double d, double ttc, double* weight_sum,
+                                       double* log_scale) const {
+  const int nd = d_axis_.bins, nt = ttc_axis_.bins;
+  const double sd = params_.sigma_bins * d_axis_.width();
+  const double st = params_.sigma_bins * ttc_axis_.width();
+  const bool two_d = params_.modality == Modality::D2;
+  const auto exponent = [&](int i, int j) {
+    const double u = (d - d_axis_.centre(i)) / sd;
+    const double w = two_d ? (ttc - ttc_axis_.centre(j)) / st : 0.0;
+    return -0.5 * (u * u + w * w);
+  };
+  double best = -std::numeric_limits<double>::infinity();
+  for (int i = 0; i < nd; ++i)
+    for (int j = 0; j < nt; ++j) best = std::max(best, exponent(i, j));
+  double num = 0, den = 0;
+  for (int i = 0; i < nd; ++i)
+    for (int j = 0; j < nt; ++j) {
+      const double k = std::exp(exponent(i, j) - best);
+      num += f_[i * nt + j] * k;
+      den += k;
+    }
+  *weight_sum = den;
+  *log_scale = best;
+  return num;
+}
+
+double Representation::smoothed(double d, double ttc) const {
+  if (!(d >= d_axis_.min && d <= d_axis_.max)) return 0.0;
+  if (params_.modality == Modality::D2 && !(ttc >= ttc_axis_.min && ttc <= ttc_axis_.max))
+    return 0.0;
+  double den = 0, log_scale = 0;
+  const double num = numerator_exact(d, ttc, &den, &log_scale);
+  if (params_.normalisation == Normalisation::Probability) return den > 0 ? num / den : 0.0;
+  return peak_ > 0 ? std::min(1.0, num * std::exp(log_scale) / peak_) : 0.0;
+}
+
+namespace {
+PpsParams with_modality(PpsParams p, Modality m) {
+  p.modality = m;
+  return p;
+}
+}  // namespace
+
+Representation1D::Representation1D(PpsParams params)
+    : Representation(with_modality(std::move(params), Modality::D1)) {}
+
+Representation2D::Representation2D(PpsParams params)
+    : Representation(with_modality(std::move(params), Modality::D2)) {}
+
+}  // namespace periskin
