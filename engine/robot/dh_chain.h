@@ -23,6 +23,9 @@ Iso3 dh_transform(const DhLink& link, double q);
 
 class DhChain {
  public:
+  // Longest chain whose hot-loop calls never allocate (the iCub arm has 10 links).
+  static constexpr int kMaxLinks = 16;
+
   DhChain() = default;
   DhChain(Iso3 base, std::vector<DhLink> links);
 
@@ -39,6 +42,11 @@ class DhChain {
   // point `p` (root frame) rigidly attached to frame `upto`, w.r.t. q_0..q_upto.
   // Joint i turns about the z axis of the frame before it (base for i = 0).
   Eigen::Matrix<double, 6, Eigen::Dynamic> jacobian(const VecX& q, int upto, const Vec3& p) const;
+  // Same from frames already computed by frames() (so a controller computes the
+  // frames once per tick and the Jacobians of many points from them), written into
+  // `out` (6 x (upto+1)); no allocation.
+  void jacobian(const Iso3* frames, int upto, const Vec3& p,
+                Eigen::Ref<Eigen::Matrix<double, 6, Eigen::Dynamic>> out) const;
 
  private:
   Iso3 base_ = Iso3::Identity();
