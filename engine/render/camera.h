@@ -25,7 +25,7 @@ struct Camera {
   double near_clip = 0.01, far_clip = 50;
 
   Vec3 eye() const;
-  Mat4 view() const;               // world -> camera
+  Mat4 view() const;  // world -> camera
   Mat4 projection(double aspect) const;
   // Ray through pixel (px, py) of a width x height image (py = 0 at the top).
   Ray ray(double px, double py, int width, int height) const;
@@ -33,7 +33,7 @@ struct Camera {
   // Mouse interaction (dx, dy in pixels of a viewport of height `h`).
   void rotate(double dx, double dy);
   void pan(double dx, double dy, int h);
-  void zoom(double steps);         // > 0 moves closer
+  void zoom(double steps);  // > 0 moves closer
 };
 
 // Presets: "front", "left", "right", "back", "top", "three_quarter", "left_arm",

@@ -18,8 +18,11 @@ class Framebuffer {
   int height() const { return height_; }
   // Resolves the samples and reads the pixels back (top row first).
   Image read() const;
+  int samples() const { return samples_; }  // after clamping to GL_MAX_SAMPLES; 0 = single-sampled
 
  private:
+  void allocate();
+  void release();
   int width_ = 0, height_ = 0, samples_ = 0;
   unsigned msaa_fbo_ = 0, msaa_color_ = 0, msaa_depth_ = 0;
   unsigned resolve_fbo_ = 0, resolve_color_ = 0;

@@ -14,10 +14,10 @@ struct ImageTolerance {
 
 struct ImageDiff {
   bool same_size = false;
-  int worst_channel_diff = 0;    // over all pixels and RGB channels
-  double differing_share = 0;    // share of pixels with a diff above noise_floor
-  double mean_abs_diff = 0;      // mean over all channels
-  Image diff;                    // where they differ (red intensity), for humans
+  int worst_channel_diff = 0;  // over all pixels and RGB channels
+  double differing_share = 0;  // share of pixels with a diff above noise_floor
+  double mean_abs_diff = 0;    // mean over all channels
+  Image diff;                  // where they differ (red intensity), for humans
   bool passes(const ImageTolerance& tol) const;
 };
 

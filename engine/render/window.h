@@ -30,6 +30,7 @@ class Window : public GlContext {
 
  private:
   GLFWwindow* window_ = nullptr;
+  std::string description_;  // read once at creation (no context switch later)
 };
 
 }  // namespace periskin

@@ -1,0 +1,74 @@
+// Shared by the lit fragment shaders: colour spaces, the scene's lights, the
+// key light's shadow map, and the background gradient the floor fades into.
+//
+// Lighting is computed in linear light; colours in a SceneView are sRGB and
+// the framebuffer stores sRGB (encoded here, so window and offscreen agree).
+
+vec3 srgb_to_linear(vec3 c) {
+  return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), step(0.04045, c));
+}
+
+vec3 linear_to_srgb(vec3 c) {
+  c = clamp(c, 0.0, 1.0);
+  return mix(c * 12.92, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(0.0031308, c));
+}
+
+// Linear up to 0.7, then a soft shoulder to 1: highlights on the white covers
+// roll off instead of clipping, mid tones keep their colour.
+vec3 tone_map(vec3 c) {
+  vec3 over = max(c - 0.7, 0.0);
+  return min(c, 0.7) + 0.3 * (1.0 - exp(-over / 0.3));
+}
+
+uniform vec3 u_eye;            // camera position, world
+uniform vec3 u_key_dir;        // unit vector towards the key light
+uniform vec3 u_key_color;
+uniform vec3 u_fill_dir;       // unit vector towards the fill light (follows the camera)
+uniform vec3 u_fill_color;
+uniform vec3 u_sky_color;      // hemisphere ambient from above...
+uniform vec3 u_ground_color;   // ...and from below
+uniform sampler2DShadow u_shadow_map;
+uniform mat4 u_shadow_matrix;  // world -> shadow map [0,1]^3
+uniform float u_shadow_texel;  // one shadow-map texel in texture units
+uniform float u_shadow_offset; // one shadow-map texel in metres (normal offset)
+uniform int u_shadows;         // 0: no shadow map this frame
+
+// 1 = fully lit by the key light, 0 = in its shadow (3x3 filtered taps).
+float key_visibility(vec3 world_pos, vec3 n) {
+  if (u_shadows == 0) return 1.0;
+  float slope = 1.0 - clamp(dot(n, u_key_dir), 0.0, 1.0);
+  vec4 s = u_shadow_matrix * vec4(world_pos + n * u_shadow_offset * (1.0 + 2.0 * slope), 1.0);
+  vec3 c = s.xyz / s.w;
+  if (c.x <= 0.0 || c.x >= 1.0 || c.y <= 0.0 || c.y >= 1.0 || c.z >= 1.0) return 1.0;
+  float sum = 0.0;
+  for (int i = -1; i <= 1; ++i)
+    for (int j = -1; j <= 1; ++j)
+      sum += texture(u_shadow_map, vec3(c.xy + vec2(i, j) * u_shadow_texel * 1.25, c.z));
+  return sum / 9.0;
+}
+
+// Linear radiance of a surface of linear `albedo` with unit normal `n`.
+vec3 shade(vec3 albedo, vec3 n, vec3 world_pos, float specular, float shininess) {
+  vec3 v = normalize(u_eye - world_pos);
+  vec3 ambient = mix(u_ground_color, u_sky_color, 0.5 + 0.5 * n.z);
+  float key = max(dot(n, u_key_dir), 0.0);
+  float lit = key > 0.0 ? key_visibility(world_pos, n) : 0.0;
+  float fill = max(dot(n, u_fill_dir), 0.0);
+  vec3 h_key = normalize(u_key_dir + v);
+  vec3 h_fill = normalize(u_fill_dir + v);
+  float norm = (shininess + 8.0) / (8.0 * 3.14159265);  // keeps highlights mild at any shininess
+  float spec_key = specular * norm * pow(max(dot(n, h_key), 0.0), shininess) * key;
+  float spec_fill = specular * norm * pow(max(dot(n, h_fill), 0.0), shininess) * fill;
+  return albedo * (ambient + u_key_color * key * lit + u_fill_color * fill) +
+         u_key_color * spec_key * lit + u_fill_color * spec_fill * 0.5;
+}
+
+// The background gradient at a pixel row (sRGB), shared with the floor's fade.
+uniform vec3 u_background_top;
+uniform vec3 u_background_bottom;
+uniform vec2 u_viewport;       // width, height in pixels
+
+vec3 background_at(vec2 frag) {
+  float t = clamp(frag.y / max(u_viewport.y, 1.0), 0.0, 1.0);
+  return mix(u_background_bottom, u_background_top, smoothstep(0.0, 1.0, t));
+}

@@ -1,0 +1,6 @@
+#version 330 core
+// Depth from the key light (the shadow map).
+layout(location = 0) in vec3 a_position;
+uniform mat4 u_model;
+uniform mat4 u_light_view_projection;
+void main() { gl_Position = u_light_view_projection * u_model * vec4(a_position, 1.0); }
