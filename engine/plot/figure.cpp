@@ -32,7 +32,12 @@ struct Extent {
 Range shown(const std::optional<Range>& fixed, const Extent& e) {
   if (fixed) return *fixed;
   if (e.empty()) return {0.0, 1.0};
-  return snapped_range(padded_range(e.min, e.max, 0.03));
+  // Snap to nice ticks when that costs little room; otherwise keep a small margin.
+  const Range padded = padded_range(e.min, e.max, 0.03);
+  const Range snapped = snapped_range(padded_range(e.min, e.max, 0.0));
+  const double span = padded_range(e.min, e.max, 0.0).span();
+  const bool cheap = snapped.min >= e.min - 0.08 * span && snapped.max <= e.max + 0.08 * span;
+  return cheap ? snapped : padded;
 }
 
 struct FontSizes {

@@ -178,8 +178,10 @@ SingleTaxelResult run_single_taxel(const SingleTaxelConfig& config,
   const BinAxis axis{params.d_min, params.d_max, params.d_bins};
   for (int b = 0; b < params.d_bins; ++b) r.bin_centres.push_back(axis.centre(b));
   const int grid_points = static_cast<int>(std::lround((params.d_max - params.d_min) / 0.001)) + 1;
-  for (int g = 0; g < grid_points; ++g)
-    r.grid.push_back(params.d_min + (params.d_max - params.d_min) * g / (grid_points - 1));
+  for (int g = 0; g < grid_points; ++g)  // the last point is exactly d_max (inside the range)
+    r.grid.push_back(g + 1 == grid_points
+                         ? params.d_max
+                         : params.d_min + (params.d_max - params.d_min) * g / (grid_points - 1));
 
   for (int trial = 0; trial < config.trials; ++trial) {
     r.trials.push_back(run_trial(config, model, params, r.grid, static_cast<std::uint64_t>(trial)));
