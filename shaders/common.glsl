@@ -13,11 +13,11 @@ vec3 linear_to_srgb(vec3 c) {
   return mix(c * 12.92, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(0.0031308, c));
 }
 
-// Linear up to 0.7, then a soft shoulder to 1: highlights on the white covers
+// Linear up to 0.6, then a soft shoulder to 1: highlights on the white covers
 // roll off instead of clipping, mid tones keep their colour.
 vec3 tone_map(vec3 c) {
-  vec3 over = max(c - 0.7, 0.0);
-  return min(c, 0.7) + 0.3 * (1.0 - exp(-over / 0.3));
+  vec3 over = max(c - 0.6, 0.0);
+  return min(c, 0.6) + 0.4 * (1.0 - exp(-over / 0.4));
 }
 
 uniform vec3 u_eye;            // camera position, world

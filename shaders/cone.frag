@@ -16,7 +16,7 @@ void main() {
   float facing = abs(dot(n, v));
   float rim = pow(1.0 - facing, 2.0);
   float cap_edge = v_cap * smoothstep(0.86, 0.99, v_rho);
-  float alpha = u_color.a * (0.55 + 1.3 * rim + 1.6 * cap_edge);
+  float alpha = u_color.a * (0.3 + 1.5 * rim + 1.5 * cap_edge);
   alpha *= mix(0.6, 1.0, smoothstep(0.0, 0.35, v_t + v_cap));  // softer where it leaves the skin
   vec3 albedo = srgb_to_linear(u_color.rgb);
   vec3 ambient = mix(u_ground_color, u_sky_color, 0.5 + 0.5 * n.z);

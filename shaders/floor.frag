@@ -23,7 +23,7 @@ void main() {
   vec3 albedo = srgb_to_linear(u_floor_color);
   float minor = grid_line(v_world.xy, 0.1, 1.0);
   float major = grid_line(v_world.xy, 0.5, 1.6);
-  albedo = mix(albedo, albedo * 1.55, max(minor * 0.55, major));
+  albedo = mix(albedo, albedo * 1.5, max(minor * 0.45, major * 0.9));
   vec3 c = shade(albedo, n, v_world, 0.08, 16.0);
   vec3 floor_srgb = linear_to_srgb(tone_map(c));
   float d = length(v_world.xy);

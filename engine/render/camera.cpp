@@ -123,20 +123,20 @@ std::optional<Camera> camera_preset(std::string_view name) {
     c.azimuth = 0;
     c.elevation = 1.45;
   } else if (name == "three_quarter") {  // front-left, from above: the default look at the skin
-    c.target = Vec3(-0.08, 0, 0.13);
-    c.distance = 1.45;
+    c.target = Vec3(-0.08, 0, 0.15);
+    c.distance = 1.4;
     c.azimuth = 0.65;
     c.elevation = 0.38;
-  } else if (name == "left_arm") {  // the left forearm and hand at home
-    c.target = Vec3(-0.2, -0.19, 0.06);
-    c.distance = 0.62;
-    c.azimuth = 0.95;
-    c.elevation = 0.5;
+  } else if (name == "left_arm") {  // the left forearm and hand at home, from outside
+    c.target = Vec3(-0.19, -0.19, 0.05);
+    c.distance = 0.5;
+    c.azimuth = 1.1;
+    c.elevation = 0.45;
   } else if (name == "right_arm") {
-    c.target = Vec3(-0.2, 0.19, 0.06);
-    c.distance = 0.62;
-    c.azimuth = -0.95;
-    c.elevation = 0.5;
+    c.target = Vec3(-0.19, 0.19, 0.05);
+    c.distance = 0.5;
+    c.azimuth = -1.1;
+    c.elevation = 0.45;
   } else if (name == "torso") {  // the chest skin
     c.target = Vec3(-0.04, 0, 0.13);
     c.distance = 0.7;

@@ -378,11 +378,11 @@ void Renderer::Impl::arrow_solids(const ViewArrow& a, std::vector<SolidDraw>& ou
 void Renderer::Impl::set_lighting(const ShaderProgram& p) const {
   set(p, "u_eye", eye);
   set(p, "u_key_dir", key_dir);
-  set(p, "u_key_color", Vec3f(Vec3f(1.0f, 0.95f, 0.88f) * 1.9f));
+  set(p, "u_key_color", Vec3f(Vec3f(1.0f, 0.95f, 0.88f) * 1.6f));
   set(p, "u_fill_dir", fill_dir);
-  set(p, "u_fill_color", Vec3f(Vec3f(0.78f, 0.85f, 1.0f) * 0.42f));
-  set(p, "u_sky_color", Vec3f(0.30f, 0.33f, 0.38f));
-  set(p, "u_ground_color", Vec3f(0.13f, 0.12f, 0.11f));
+  set(p, "u_fill_color", Vec3f(Vec3f(0.78f, 0.85f, 1.0f) * 0.32f));
+  set(p, "u_sky_color", Vec3f(0.25f, 0.27f, 0.31f));
+  set(p, "u_ground_color", Vec3f(0.10f, 0.095f, 0.09f));
   set(p, "u_shadow_matrix", shadow_matrix);
   set(p, "u_shadow_texel", 1.0f / kShadowMapSize);
   set(p, "u_shadow_offset", shadow_offset);
@@ -496,7 +496,7 @@ void Renderer::Impl::draw_floor(const SceneView& scene) {
   set_lighting(*floor);
   set(*floor, "u_floor_centre", Vec3f(0, 0, float(scene.floor_z)));
   set(*floor, "u_floor_half_size", 12.0f);
-  set(*floor, "u_floor_color", Vec3f(0.40f, 0.42f, 0.46f));
+  set(*floor, "u_floor_color", Vec3f(0.31f, 0.33f, 0.37f));
   glUniform2f(floor->uniform("u_floor_fade"), 2.2f, 7.0f);
   glDisable(GL_CULL_FACE);
   glBindVertexArray(empty_vao);

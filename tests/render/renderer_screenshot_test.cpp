@@ -48,6 +48,11 @@ TEST(ScreenshotGLTest, SkinPatchWithConesArrowAndTrajectory) {
 }
 
 TEST(ScreenshotGLTest, MannequinThreeQuarter) {
+  // The scene is what it claims (the bench times the same one).
+  const SceneView scene = testing::mannequin_scene();
+  EXPECT_EQ(scene.shapes.size(), 41u);
+  EXPECT_GT(scene.taxels.size(), 2500u);
+  EXPECT_GE(scene.cones.size(), 3u);
   const Image img = testing::render_offscreen(testing::mannequin_scene(),
                                               *camera_preset("three_quarter"), 560, 420);
   EXPECT_TRUE(
@@ -63,6 +68,21 @@ TEST(ScreenshotGLTest, MannequinLeftArm) {
 
 // ---- The check itself (no GL) ----
 
+// These tests set PERISKIN_UPDATE_GOLDENS themselves: a goldens refresh run must not change them.
+class ScreenshotCheck : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (const char* v = std::getenv("PERISKIN_UPDATE_GOLDENS")) saved_ = v;
+    unsetenv("PERISKIN_UPDATE_GOLDENS");
+  }
+  void TearDown() override {
+    if (!saved_.empty()) setenv("PERISKIN_UPDATE_GOLDENS", saved_.c_str(), 1);
+  }
+
+ private:
+  std::string saved_;
+};
+
 Image checker(int w, int h, int shift) {
   Image img(w, h);
   for (int y = 0; y < h; ++y)
@@ -71,7 +91,7 @@ Image checker(int w, int h, int shift) {
   return img;
 }
 
-TEST(ScreenshotCheck, MatchingImagePassesAndReportsFigures) {
+TEST_F(ScreenshotCheck, MatchingImagePassesAndReportsFigures) {
   testing::TempDir dir;
   const Image golden = checker(32, 16, 0);
   write_png(dir / "g.png", golden);
@@ -81,7 +101,7 @@ TEST(ScreenshotCheck, MatchingImagePassesAndReportsFigures) {
       << r.message();
 }
 
-TEST(ScreenshotCheck, MismatchWritesActualAndDiffNextToTheBuild) {
+TEST_F(ScreenshotCheck, MismatchWritesActualAndDiffNextToTheBuild) {
   testing::TempDir dir;
   write_png(dir / "shifted.png", checker(32, 16, 0));
   const Image actual = checker(32, 16, 2);
@@ -94,7 +114,7 @@ TEST(ScreenshotCheck, MismatchWritesActualAndDiffNextToTheBuild) {
   EXPECT_NE(std::string(r.message()).find("PERISKIN_UPDATE_GOLDENS"), std::string::npos);
 }
 
-TEST(ScreenshotCheck, MissingGoldenFailsAndSizeMismatchIsNamed) {
+TEST_F(ScreenshotCheck, MissingGoldenFailsAndSizeMismatchIsNamed) {
   testing::TempDir dir;
   EXPECT_FALSE(testing::matches_golden_file(checker(8, 8, 0), dir / "absent.png", {}));
   write_png(dir / "small.png", checker(8, 8, 0));
@@ -103,7 +123,7 @@ TEST(ScreenshotCheck, MissingGoldenFailsAndSizeMismatchIsNamed) {
   EXPECT_NE(std::string(r.message()).find("9x8"), std::string::npos) << r.message();
 }
 
-TEST(ScreenshotCheck, UpdateGoldensRewritesDeliberately) {
+TEST_F(ScreenshotCheck, UpdateGoldensRewritesDeliberately) {
   testing::TempDir dir;
   write_png(dir / "old.png", checker(8, 8, 0));
   setenv("PERISKIN_UPDATE_GOLDENS", "1", 1);

@@ -140,18 +140,23 @@ SceneView skin_patch_scene() {
                            Vec3(0.065, 0.024, 0), kWhiteCover));
   add_skin_on_cylinder(s, elbow, wrist, 0.038, 0.030, 1.0, 0.0);
   // Activation rises towards the wrist on the side facing the ball; two touched taxels.
-  const Vec3 ball(-0.30, -0.30, 0.16);
+  const Vec3 ball(-0.15, -0.17, 0.16);
   for (std::size_t i = 0; i < s.taxels.size(); ++i) {
     ViewTaxel& t = s.taxels[i];
     const Vec3 p = t.position.cast<double>();
     const double facing = t.normal.cast<double>().dot((ball - p).normalized());
     const double a = std::clamp((facing - 0.3) * 1.6, 0.0, 1.0) *
-                     std::clamp((0.2 - (ball - p).norm()) * 8, 0.0, 1.0);
+                     std::clamp((0.2 - (ball - p).norm()) * 9, 0.0, 1.0);
     t.color = activation_color(float(a));
     if (i % 97 == 5) t.highlighted = true;
   }
-  for (std::size_t i : {std::size_t(40), std::size_t(41), std::size_t(44)})
-    if (i < s.taxels.size()) s.taxels[i].color = kTouchTaxel;
+  // A touch near the elbow, on the side the screenshot camera sees.
+  const Vec3 axis = (wrist - elbow).normalized();
+  Vec3 outward(-0.5, -0.7, 0.5);
+  outward = (outward - outward.dot(axis) * axis).normalized();
+  const Vec3 contact = elbow + (wrist - elbow) * 0.3 + outward * 0.036;
+  for (ViewTaxel& t : s.taxels)
+    if ((t.position.cast<double>() - contact).norm() < 0.012) t.color = kTouchTaxel;
   // Receptive fields of two activated taxels.
   int cones = 0;
   for (const ViewTaxel& t : s.taxels) {
@@ -172,7 +177,7 @@ SceneView skin_patch_scene() {
     const double t0 = i / 12.0, t1 = (i + 1) / 12.0;
     // From far out in front of the arm to the ball.
     auto at = [&](double t) -> Vec3f {
-      return Vec3f((ball + Vec3(-0.25, -0.1, 0.15) * (1 - t)).cast<float>());
+      return Vec3f((ball + Vec3(-0.2, -0.25, 0.12) * (1 - t)).cast<float>());
     };
     l.from = at(t0);
     l.to = at(t1);
@@ -253,7 +258,7 @@ SceneView mannequin_scene() {
   add_skin_on_plane(s, Vec3(-0.0548, 0, 0.15), -Vec3::UnitX(), Vec3::UnitY(), 0.132, 0.116);
 
   // An object approaching the left hand: activation, a touch, cones, arrow.
-  const Vec3 ball(-0.36, -0.26, 0.17);
+  const Vec3 ball(-0.2, -0.23, 0.16);
   int cones = 0;
   for (std::size_t i = 0; i < s.taxels.size(); ++i) {
     ViewTaxel& t = s.taxels[i];
@@ -263,11 +268,11 @@ SceneView mannequin_scene() {
     const double a =
         std::clamp((facing - 0.2) * 1.5, 0.0, 1.0) * std::clamp((0.24 - d) * 7, 0.0, 1.0);
     t.color = activation_color(float(a));
-    if (a > 0.85 && cones < 4 && i % 5 == 0) {
+    if (a > 0.7 && cones < 4 && i % 5 == 0) {
       ViewCone c;
       c.apex = t.position;
       c.axis = t.normal;
-      c.length = 0.18f;
+      c.length = 0.15f;
       c.half_angle = 0.4f;
       c.color = Vec4f(0.2f, 0.85f, 0.35f, 0.14f);
       s.cones.push_back(c);
