@@ -33,18 +33,21 @@ uniform float u_shadow_texel;  // one shadow-map texel in texture units
 uniform float u_shadow_offset; // one shadow-map texel in metres (normal offset)
 uniform int u_shadows;         // 0: no shadow map this frame
 
-// 1 = fully lit by the key light, 0 = in its shadow (3x3 filtered taps).
+// 1 = fully lit by the key light, 0 = in its shadow. Four taps, each a
+// hardware-filtered 2x2 comparison: a soft 4x4-texel penumbra for the price
+// of four lookups (shadow taps dominate the frame time on llvmpipe).
 float key_visibility(vec3 world_pos, vec3 n) {
   if (u_shadows == 0) return 1.0;
   float slope = 1.0 - clamp(dot(n, u_key_dir), 0.0, 1.0);
   vec4 s = u_shadow_matrix * vec4(world_pos + n * u_shadow_offset * (1.0 + 2.0 * slope), 1.0);
   vec3 c = s.xyz / s.w;
   if (c.x <= 0.0 || c.x >= 1.0 || c.y <= 0.0 || c.y >= 1.0 || c.z >= 1.0) return 1.0;
-  float sum = 0.0;
-  for (int i = -1; i <= 1; ++i)
-    for (int j = -1; j <= 1; ++j)
-      sum += texture(u_shadow_map, vec3(c.xy + vec2(i, j) * u_shadow_texel * 1.25, c.z));
-  return sum / 9.0;
+  float d = u_shadow_texel * 1.5;
+  float sum = texture(u_shadow_map, vec3(c.xy + vec2(-d, -d), c.z)) +
+              texture(u_shadow_map, vec3(c.xy + vec2(d, -d), c.z)) +
+              texture(u_shadow_map, vec3(c.xy + vec2(-d, d), c.z)) +
+              texture(u_shadow_map, vec3(c.xy + vec2(d, d), c.z));
+  return sum * 0.25;
 }
 
 // Linear radiance of a surface of linear `albedo` with unit normal `n`.

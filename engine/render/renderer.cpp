@@ -169,6 +169,10 @@ struct Renderer::Impl {
   Mat4f view_projection, shadow_matrix, light_view_projection;
   float shadow_offset = 0;
   bool shadows = false;
+  // The casters of the shadow map now in shadow_depth: when a frame has the
+  // same ones (an orbiting camera, a paused robot), the map is reused.
+  std::vector<std::pair<const GpuMesh*, Mat4f>> shadow_casters;
+  double shadow_floor_z = 0;
   Vec3f background_top, background_bottom;
   int width = 1, height = 1;
 
@@ -307,10 +311,6 @@ const GpuMesh& Renderer::Impl::mesh_for(const ViewShape& s) {
   const auto key = std::make_tuple(int(s.kind), float(a.x()), float(a.y()), float(a.z()));
   auto it = sized_meshes.find(key);
   if (it != sized_meshes.end()) return it->second;
-  if (sized_meshes.size() >= kMaxCachedMeshes) {  // e.g. animated sizes: start over, stay bounded
-    for (auto& [k, m] : sized_meshes) destroy(m);
-    sized_meshes.clear();
-  }
   const MeshData data = s.kind == ViewShape::Kind::Capsule
                             ? make_capsule_mesh(a.x(), a.z(), 40, 10)
                             : make_tapered_cylinder_mesh(a.x(), a.y(), a.z(), 40);
@@ -418,7 +418,23 @@ void Renderer::Impl::setup_frame(const SceneView& scene, const Camera& camera) {
 
 void Renderer::Impl::shadow_pass(const std::vector<SolidDraw>& casters, double floor_z) {
   shadows = false;
-  if (casters.empty()) return;
+  if (casters.empty()) {
+    shadow_casters.clear();
+    return;
+  }
+  const bool same_floor =
+      (std::isnan(floor_z) && std::isnan(shadow_floor_z)) || floor_z == shadow_floor_z;
+  if (same_floor && casters.size() == shadow_casters.size() &&
+      std::equal(casters.begin(), casters.end(), shadow_casters.begin(),
+                 [](const SolidDraw& a, const auto& b) {
+                   return a.mesh == b.first && a.model == b.second;
+                 })) {
+    shadows = true;  // the map and its matrices are those of the last frame
+    return;
+  }
+  shadow_casters.clear();
+  for (const SolidDraw& c : casters) shadow_casters.emplace_back(c.mesh, c.model);
+  shadow_floor_z = floor_z;
   // A sphere around the casters frames the light's orthographic view.
   Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
   for (const SolidDraw& c : casters) {
@@ -611,6 +627,11 @@ void Renderer::render(const SceneView& scene, const Camera& camera, int width, i
         "camera is invalid (non-finite, non-positive distance, fovy outside (0, pi) or bad clip "
         "planes)");
   Impl& r = *impl_;
+  if (r.sized_meshes.size() > kMaxCachedMeshes) {  // e.g. animated sizes: start over, stay bounded
+    for (auto& [key, m] : r.sized_meshes) destroy(m);
+    r.sized_meshes.clear();
+    r.shadow_casters.clear();  // it points at the meshes just freed
+  }
   r.width = width;
   r.height = height;
   r.setup_frame(scene, camera);

@@ -21,6 +21,19 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   // Clears and draws the scene into the bound framebuffer of size width x height.
+  // Non-finite or degenerate items of the scene are skipped; a bad size or
+  // camera throws Error, as does any GL error raised while drawing.
+  //
+  // GL state on return, so that Dear ImGui (or anything) can draw on top: the
+  // framebuffer bound on entry is bound again (GL_FRAMEBUFFER, both targets),
+  // viewport (0, 0, width, height); no program, vertex array or array buffer
+  // bound; texture units 0 and 1 with no 2D texture, unit 0 active; depth
+  // test, blending, face culling, polygon offset, scissor and stencil test
+  // disabled; depth writes and all colour channels enabled; blend function
+  // (SRC_ALPHA, ONE_MINUS_SRC_ALPHA) for colour, (ONE, ONE_MINUS_SRC_ALPHA)
+  // for alpha; clear colour the background's bottom colour. The framebuffer's
+  // alpha is 1 everywhere, its colours are sRGB-encoded by the shaders (no
+  // GL_FRAMEBUFFER_SRGB needed or set).
   void render(const SceneView& scene, const Camera& camera, int width, int height);
 
  private:

@@ -358,6 +358,25 @@ TEST(RendererGLTest, SameSceneAndCameraGiveTheSamePixels) {
   EXPECT_EQ(fb.read().rgba, a.rgba);
 }
 
+TEST(RendererGLTest, AReusedShadowMapFollowsTheScene) {
+  // The shadow map is kept while the casters do not move: moving one, then
+  // moving it back, must give exactly the pictures of fresh renders.
+  SceneView s = testing::primitives_scene();
+  const Camera cam = *camera_preset("three_quarter");
+  const Image first = render_offscreen(s, cam, 200, 150);
+  EXPECT_EQ(render_offscreen(s, cam, 200, 150).rgba, first.rgba);
+  SceneView moved = s;
+  moved.shapes[2].pose.translation() += Vec3(0, 0, 0.1);
+  const Image after_move = render_offscreen(moved, cam, 200, 150);
+  EXPECT_NE(after_move.rgba, first.rgba);
+  Renderer fresh;
+  Framebuffer fb(200, 150);
+  fb.bind();
+  fresh.render(moved, cam, 200, 150);
+  EXPECT_EQ(fb.read().rgba, after_move.rgba);
+  EXPECT_EQ(render_offscreen(s, cam, 200, 150).rgba, first.rgba);
+}
+
 TEST(RendererGLTest, LeavesAStateImGuiCanDrawOn) {
   testing::headless_context();
   Framebuffer fb(64, 48);

@@ -1,0 +1,140 @@
+// One headless frame of the renderer (EGL, offscreen MSAA framebuffer):
+//   BM_Frame/<w>/<h>            render + glFinish (what a GUI frame costs before ImGui)
+//   BM_FrameAndReadback/<w>/<h> render + resolve + read the pixels (a screenshot)
+// on the mannequin scene of tests/render (41 body shapes, ~3,000 taxels, 4
+// receptive-field cones, an object, an arrow, a trajectory), and, when the robot
+// and skin layers are built, on the procedural iCub (BM_IcubFrame).
+//
+// Run: build-*/tests/bench/render_bench [--benchmark_filter=...]
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <memory>
+
+#include "render/framebuffer.h"
+#include "render/gl.h"
+#include "render/gl_context.h"
+#include "render/renderer.h"
+#include "test_scenes.h"
+
+#ifdef PERISKIN_BENCH_ICUB
+#include "robot/robot_model.h"
+#include "skin/procedural_skin.h"
+#endif
+
+namespace periskin {
+namespace {
+
+struct Gl {
+  std::unique_ptr<GlContext> context = create_headless_context();
+  Renderer renderer;
+  Gl() { std::fprintf(stderr, "render_bench: %s\n", context->description().c_str()); }
+};
+
+Gl& gl_state() {
+  static Gl g;
+  g.context->make_current();
+  return g;
+}
+
+// The mannequin with the back of the chest covered too: about 3,000 taxels.
+const SceneView& bench_scene() {
+  static const SceneView scene = [] {
+    SceneView s = testing::mannequin_scene();
+    testing::add_skin_on_plane(s, Vec3(0.0548, 0, 0.15), Vec3::UnitX(), -Vec3::UnitY(), 0.132,
+                               0.116);
+    return s;
+  }();
+  return scene;
+}
+
+void count(benchmark::State& state, const SceneView& s) {
+  state.counters["shapes"] = double(s.shapes.size());
+  state.counters["taxels"] = double(s.taxels.size());
+  state.counters["cones"] = double(s.cones.size());
+}
+
+void frame(benchmark::State& state, const SceneView& scene, bool readback) {
+  Gl& g = gl_state();
+  const int w = int(state.range(0)), h = int(state.range(1));
+  Framebuffer fb(w, h);
+  const Camera cam = *camera_preset("three_quarter");
+  fb.bind();
+  g.renderer.render(scene, cam, w, h);  // warm: meshes cached, buffers sized
+  glFinish();
+  for (auto _ : state) {
+    fb.bind();
+    g.renderer.render(scene, cam, w, h);
+    if (readback) {
+      Image img = fb.read();
+      benchmark::DoNotOptimize(img.rgba.data());
+    } else {
+      glFinish();
+    }
+  }
+  count(state, scene);
+}
+
+void BM_Frame(benchmark::State& state) {
+  frame(state, bench_scene(), false);
+}
+void BM_FrameAndReadback(benchmark::State& state) {
+  frame(state, bench_scene(), true);
+}
+
+BENCHMARK(BM_Frame)
+    ->Args({1280, 720})
+    ->Args({640, 480})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_FrameAndReadback)
+    ->Args({1280, 720})
+    ->Args({640, 480})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+#ifdef PERISKIN_BENCH_ICUB
+// The procedural iCub at home with all its skin parts (the default scene's content).
+const SceneView& icub_scene() {
+  static const SceneView scene = [] {
+    SceneView s;
+    const RobotModel robot = RobotModel::icub_v2();
+    const auto poses = robot.link_poses(robot.home());
+    for (const BodyShape& b : robot.shapes()) {
+      ViewShape v;
+      v.kind = ViewShape::Kind(int(b.kind));
+      v.pose = poses[std::size_t(b.link)] * b.local;
+      v.size = b.size;
+      v.color = b.color;
+      s.shapes.push_back(v);
+    }
+    const SkinModel skin = make_procedural_skin(robot);
+    for (const SkinPart& part : skin.parts()) {
+      const auto link = robot.link_index(part.link);
+      if (!link) continue;
+      const Iso3& pose = poses[std::size_t(*link)];
+      for (const Taxel& t : part.taxels) {
+        ViewTaxel v;
+        v.position = (pose * t.position).cast<float>();
+        v.normal = (pose.linear() * t.normal).cast<float>();
+        s.taxels.push_back(v);
+      }
+    }
+    return s;
+  }();
+  return scene;
+}
+void BM_IcubFrame(benchmark::State& state) {
+  frame(state, icub_scene(), false);
+}
+BENCHMARK(BM_IcubFrame)
+    ->Args({1280, 720})
+    ->Args({640, 480})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+#endif
+
+}  // namespace
+}  // namespace periskin
+
+BENCHMARK_MAIN();
