@@ -113,6 +113,9 @@ class Parser {
         part->name = line.tokens[1].text;
         continue;
       }
+      if (key.is_word("end"))
+        throw Error("'end' inside part '" + part->name + "' (missing 'end_part')",
+                    sc_.location(key));
       if (key.is_word("end_part")) {
         expect_tokens(line, 1, "end_part");
         body.add(finish(*part));

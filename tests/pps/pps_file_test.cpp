@@ -1,0 +1,194 @@
+#include "pps/pps_file.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "core/file_io.h"
+#include "core/resources.h"
+#include "core/rng.h"
+#include "support/test_support.h"
+
+namespace periskin {
+namespace {
+
+BodyRepresentation sample_body() {
+  Rng rng(9);
+  BodyRepresentation body;
+  PpsParams p1;
+  p1.rf.half_angle = deg2rad(37.5);
+  p1.rf.below_skin = BelowSkin::Mirrored;
+  p1.sigma_bins = 0.75;
+  p1.normalisation = Normalisation::PeakOne;
+  p1.use_object_radius = false;
+  p1.min_bin_samples = 3;
+  PartRepresentation a("l_forearm", p1, {3, 3, -1, 15, -2}, {3, 15});
+  PpsParams p2 = PpsParams::two_dimensional();
+  p2.ttc_max = 3.0;
+  p2.rf.shape = RfShape::SphericalSector;
+  PartRepresentation b("r_hand", p2, {101, 101}, {101});
+  for (PartRepresentation* part : {&a, &b})
+    for (int k = 0; k < part->size(); ++k) {
+      const int n = part->params().bin_count();
+      std::vector<std::uint32_t> pos(n), neg(n);
+      for (auto& c : pos) c = static_cast<std::uint32_t>(rng.uniform_int(0, 1000));
+      for (auto& c : neg) c = static_cast<std::uint32_t>(rng.uniform_int(0, 1000));
+      part->representation(k).set_counts(pos, neg);
+    }
+  body.add(a);
+  body.add(b);
+  return body;
+}
+
+void expect_same(const BodyRepresentation& x, const BodyRepresentation& y) {
+  ASSERT_EQ(x.parts().size(), y.parts().size());
+  for (std::size_t i = 0; i < x.parts().size(); ++i) {
+    const PartRepresentation& a = x.parts()[i];
+    const PartRepresentation& b = y.parts()[i];
+    EXPECT_EQ(a.name(), b.name());
+    EXPECT_EQ(a.mapping(), b.mapping());
+    EXPECT_EQ(a.ids(), b.ids());
+    const PpsParams &p = a.params(), &q = b.params();
+    EXPECT_EQ(p.modality, q.modality);
+    EXPECT_EQ(p.rf.shape, q.rf.shape);
+    EXPECT_EQ(p.rf.below_skin, q.rf.below_skin);
+    EXPECT_NEAR(p.rf.half_angle, q.rf.half_angle, 1e-15);
+    EXPECT_EQ(p.rf.apex_offset, q.rf.apex_offset);
+    EXPECT_EQ(p.rf.extent, q.rf.extent);
+    EXPECT_EQ(p.rf.depth, q.rf.depth);
+    EXPECT_EQ(p.d_min, q.d_min);
+    EXPECT_EQ(p.d_max, q.d_max);
+    EXPECT_EQ(p.d_bins, q.d_bins);
+    EXPECT_EQ(p.ttc_min, q.ttc_min);
+    EXPECT_EQ(p.ttc_max, q.ttc_max);
+    EXPECT_EQ(p.ttc_bins, q.ttc_bins);
+    EXPECT_EQ(p.sigma_bins, q.sigma_bins);
+    EXPECT_EQ(p.normalisation, q.normalisation);
+    EXPECT_EQ(p.min_bin_samples, q.min_bin_samples);
+    EXPECT_EQ(p.buffer_length, q.buffer_length);
+    EXPECT_EQ(p.sample_step, q.sample_step);
+    EXPECT_EQ(p.idle_clear, q.idle_clear);
+    EXPECT_EQ(p.threshold, q.threshold);
+    EXPECT_EQ(p.use_object_radius, q.use_object_radius);
+    for (int k = 0; k < a.size(); ++k) {
+      EXPECT_EQ(a.representation(k).positive_counts(), b.representation(k).positive_counts());
+      EXPECT_EQ(a.representation(k).negative_counts(), b.representation(k).negative_counts());
+    }
+  }
+}
+
+TEST(PpsFile, RoundTripKeepsParametersAndCounts) {
+  const BodyRepresentation body = sample_body();
+  const std::string text = format_representation(body);
+  const BodyRepresentation back = parse_representation(text, "mem.pps");
+  expect_same(body, back);
+  EXPECT_EQ(format_representation(back), text);
+}
+
+TEST(PpsFile, SaveAndLoadThroughAFileAtomically) {
+  testing::TempDir dir;
+  const BodyRepresentation body = sample_body();
+  save_representation(dir / "learned.pps", body);
+  expect_same(body, load_representation(dir / "learned.pps"));
+  int files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir.path())) {
+    (void)e;
+    ++files;
+  }
+  EXPECT_EQ(files, 1);  // no temporary left behind
+}
+
+TEST(PpsFile, FailedLoadLeavesTheTargetUntouched) {
+  testing::TempDir dir;
+  BodyRepresentation target = sample_body();
+  const std::string before = format_representation(target);
+  std::string text = before;
+  text.resize(text.size() / 2);  // truncated
+  write_file_atomic(dir / "bad.pps", text);
+  EXPECT_THROW(load_representation_into(dir / "bad.pps", target), Error);
+  EXPECT_EQ(format_representation(target), before);
+  EXPECT_THROW(load_representation_into(dir / "missing.pps", target), Error);
+  EXPECT_EQ(format_representation(target), before);
+  save_representation(dir / "good.pps", BodyRepresentation{});
+  load_representation_into(dir / "good.pps", target);
+  EXPECT_TRUE(target.parts().empty());
+}
+
+TEST(PpsFile, HandWrittenFixtureLoads) {
+  const auto path = source_dir() / "tests/fixtures/pps/representation_v1.pps";
+  const BodyRepresentation body = load_representation(path);
+  ASSERT_EQ(body.parts().size(), 2u);
+  const PartRepresentation& hand = body.parts()[0];
+  EXPECT_EQ(hand.name(), "l_hand");
+  EXPECT_EQ(hand.params().rf.shape, RfShape::SphericalSector);
+  EXPECT_EQ(hand.params().rf.below_skin, BelowSkin::Mirrored);
+  EXPECT_NEAR(rad2deg(hand.params().rf.half_angle), 50.0, 1e-12);
+  EXPECT_EQ(hand.params().normalisation, Normalisation::PeakOne);
+  EXPECT_EQ(hand.params().d_bins, 5);
+  EXPECT_EQ(hand.params().sample_step, PpsParams{}.sample_step);  // not given: default
+  EXPECT_EQ(hand.mapping(), (std::vector<int>{99, 99, 101, -1}));
+  EXPECT_EQ(hand.by_id(99).positive_counts(), (std::vector<std::uint32_t>{1, 2, 3, 4, 5}));
+  EXPECT_EQ(hand.by_id(101).negative_counts(), (std::vector<std::uint32_t>{0, 0, 0, 0, 0}));
+  const PartRepresentation& torso = body.parts()[1];
+  EXPECT_EQ(torso.modality(), Modality::D2);
+  EXPECT_EQ(torso.params().bin_count(), 6);
+  EXPECT_EQ(torso.by_id(3).positive_counts()[5], 2u);
+}
+
+struct BadFile {
+  const char* what;
+  std::string text;
+  int line;             // expected line of the error (0: do not check)
+  const char* message;  // a piece of the expected message
+};
+
+TEST(PpsFile, MalformedFilesNameTheLine) {
+  const std::string head = "periskin_pps 1\npart p\nd_bins 2\n";
+  const std::vector<BadFile> cases = {
+      {"empty", "", 0, "empty file"},
+      {"not ours", "[l_hand]\nmodality 1D\n", 1, "not a Periskin"},
+      {"version", "periskin_pps 2\nend\n", 1, "unsupported version"},
+      {"no end", head + "taxel 3 (1 2) (3 4)\nend_part\n", 0, "truncated"},
+      {"no end_part", head + "taxel 3 (1 2) (3 4)\nend\n", 5, "'end_part'"},
+      {"cut in a part", head + "taxel 3 (1 2) (3 4)\n", 2, "never closed"},
+      {"garbled count", head + "taxel 3 (1 x) (3 4)\nend_part\nend\n", 4, "whole number"},
+      {"negative count", head + "taxel 3 (1 -1) (3 4)\nend_part\nend\n", 4, "out of"},
+      {"fractional count", head + "taxel 3 (1 0.5) (3 4)\nend_part\nend\n", 4, "whole number"},
+      {"unclosed list", head + "taxel 3 (1 2 (3 4)\nend_part\nend\n", 4, ""},
+      {"wrong length", head + "taxel 3 (1 2 3) (3 4 5)\nend_part\nend\n", 4, "expected 2 counts"},
+      {"unknown key", head + "colour red\nend_part\nend\n", 4, "unknown key"},
+      {"duplicate key", head + "d_bins 3\nend_part\nend\n", 4, "twice"},
+      {"duplicate taxel", head + "taxel 3 (1 2) (3 4)\ntaxel 3 (1 2) (3 4)\nend_part\nend\n", 5,
+       "twice"},
+      {"bad params", "periskin_pps 1\npart p\nd_bins 0\nend_part\nend\n", 2, ""},
+      {"bad modality", head + "modality 3D\nend_part\nend\n", 4, "1D or 2D"},
+      {"text after end", head + "end_part\nend\npart q\n", 6, "after 'end'"},
+      {"duplicate part", head + "end_part\npart p\nend_part\nend\n", 5, "twice"},
+  };
+  for (const auto& c : cases) {
+    try {
+      parse_representation(c.text, "bad.pps");
+      ADD_FAILURE() << c.what << ": accepted";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.where().file, "bad.pps") << c.what;
+      if (c.line) {
+        EXPECT_EQ(e.where().line, c.line) << c.what << ": " << e.what();
+      }
+      EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos)
+          << c.what << ": " << e.what();
+    }
+  }
+}
+
+TEST(PpsFile, BadParametersNameTheField) {
+  try {
+    parse_representation("periskin_pps 1\npart p\nsigma_bins -2\nend_part\nend\n", "x.pps");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.where().field, "pps.sigma_bins");
+    EXPECT_EQ(e.where().line, 2);
+  }
+}
+
+}  // namespace
+}  // namespace periskin
