@@ -233,7 +233,7 @@ void add_arms(BodyBuilder& b, const RobotModel& robot) {
   b.sides_local("upper_arm_bone", "upper_arm", Kind::Cylinder, segment(e5, c5),
                 Vec3(0.026, 0.026, (c5 - e5).norm()), kDarkGrey);
   b.sides_local("upper_arm_cover", "upper_arm", Kind::Cylinder,
-                segment(e5 + 0.006 * up, e5 + 0.118 * up), Vec3(0.037, 0.040, 0.112), kWhite, true);
+                segment(e5 - 0.004 * up, e5 + 0.118 * up), Vec3(0.037, 0.040, 0.122), kWhite, true);
   b.sides_local("elbow_joint", "upper_arm", Kind::Cylinder, Iso3::Identity(),
                 Vec3(0.024, 0.024, 0.072), kDarkGrey);
 
