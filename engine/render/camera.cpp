@@ -98,23 +98,23 @@ std::optional<Camera> camera_preset(std::string_view name) {
   Camera c;
   c.fovy = 0.7;
   if (name == "front") {
-    c.target = Vec3(-0.08, 0, 0.16);
-    c.distance = 1.35;
+    c.target = Vec3(-0.08, 0, 0.15);
+    c.distance = 1.2;
     c.azimuth = 0;
     c.elevation = 0.22;
   } else if (name == "left") {  // looking at the robot's left side (from -y)
-    c.target = Vec3(-0.08, 0, 0.16);
-    c.distance = 1.35;
+    c.target = Vec3(-0.08, 0, 0.15);
+    c.distance = 1.2;
     c.azimuth = kPi / 2;
     c.elevation = 0.18;
   } else if (name == "right") {  // the robot's right side (from +y)
-    c.target = Vec3(-0.08, 0, 0.16);
-    c.distance = 1.35;
+    c.target = Vec3(-0.08, 0, 0.15);
+    c.distance = 1.2;
     c.azimuth = -kPi / 2;
     c.elevation = 0.18;
   } else if (name == "back") {
-    c.target = Vec3(-0.05, 0, 0.16);
-    c.distance = 1.35;
+    c.target = Vec3(-0.05, 0, 0.15);
+    c.distance = 1.25;
     c.azimuth = kPi;
     c.elevation = 0.25;
   } else if (name == "top") {
@@ -138,8 +138,8 @@ std::optional<Camera> camera_preset(std::string_view name) {
     c.azimuth = -1.1;
     c.elevation = 0.45;
   } else if (name == "torso") {  // the chest skin
-    c.target = Vec3(-0.04, 0, 0.13);
-    c.distance = 0.7;
+    c.target = Vec3(-0.04, 0, 0.14);
+    c.distance = 0.8;
     c.azimuth = 0.2;
     c.elevation = 0.15;
   } else {

@@ -1,5 +1,6 @@
 // One headless frame of the renderer (EGL, offscreen MSAA framebuffer):
 //   BM_Frame/<w>/<h>            render + glFinish (what a GUI frame costs before ImGui)
+//   BM_FrameMovingBody/<w>/<h>  the same with the shadow map redrawn every frame
 //   BM_FrameAndReadback/<w>/<h> render + resolve + read the pixels (a screenshot)
 // on the mannequin scene of tests/render (41 body shapes, ~3,000 taxels, 4
 // receptive-field cones, an object, an arrow, a trajectory), and, when the robot
@@ -82,7 +83,31 @@ void BM_FrameAndReadback(benchmark::State& state) {
   frame(state, bench_scene(), true);
 }
 
+// As BM_Frame, but the body moves every frame, so the shadow map is redrawn
+// each time (an animated robot; BM_Frame reuses it, like an orbiting camera).
+void BM_FrameMovingBody(benchmark::State& state) {
+  Gl& g = gl_state();
+  const int w = int(state.range(0)), h = int(state.range(1));
+  SceneView scene = bench_scene();
+  Framebuffer fb(w, h);
+  const Camera cam = *camera_preset("three_quarter");
+  double nudge = 1e-4;
+  for (auto _ : state) {
+    scene.shapes[0].pose.translation().z() += nudge;
+    nudge = -nudge;
+    fb.bind();
+    g.renderer.render(scene, cam, w, h);
+    glFinish();
+  }
+  count(state, scene);
+}
+
 BENCHMARK(BM_Frame)
+    ->Args({1280, 720})
+    ->Args({640, 480})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_FrameMovingBody)
     ->Args({1280, 720})
     ->Args({640, 480})
     ->Unit(benchmark::kMillisecond)
