@@ -21,6 +21,10 @@ add_library(periskin_warnings INTERFACE)
 target_compile_options(periskin_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
                                                    -Wnon-virtual-dtor -Wcast-align
                                                    -Woverloaded-virtual)
+# GCC 12's -Wrestrict misfires on std::string concatenation at -O2 (GCC bug 105329).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(periskin_warnings INTERFACE -Wno-restrict)
+endif()
 if(PERISKIN_WERROR)
   target_compile_options(periskin_warnings INTERFACE -Werror)
 endif()

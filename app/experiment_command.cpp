@@ -62,7 +62,8 @@ std::map<std::string, std::string> parse_flags(const std::vector<std::string>& a
     if (is_switch) {
       if (has_value) throw BadFlag{"--" + name + " takes no value"};
     } else if (!has_value) {
-      if (i + 1 >= args.size()) throw BadFlag{"--" + name + " needs a value"};
+      if (i + 1 >= args.size() || args[i + 1].rfind("--", 0) == 0)
+        throw BadFlag{"--" + name + " needs a value"};
       value = args[++i];
     }
     if (out.count(name)) throw BadFlag{"--" + name + " is given twice"};

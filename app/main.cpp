@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "app/cli/args.h"
 #include "app/command.h"
 #include "core/error.h"
 
@@ -69,6 +70,10 @@ int main(int argc, char** argv) {
   }
   try {
     return cmd->run(args);
+  } catch (const periskin::app::UsageError& e) {
+    std::fprintf(stderr, "periskin %s: %s (see 'periskin %s --help')\n", name.c_str(), e.what(),
+                 name == "gui" ? "" : name.c_str());
+    return periskin::app::kExitBadInput;
   } catch (const periskin::Error& e) {
     std::fprintf(stderr, "periskin %s: %s\n", name.c_str(), e.what());
     return periskin::app::kExitBadInput;

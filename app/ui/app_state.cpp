@@ -1,0 +1,64 @@
+#include "app/ui/app_state.h"
+
+#include "core/error.h"
+
+namespace periskin::app {
+
+AppState AppState::load(const std::filesystem::path& scene_file) {
+  const RobotModel robot = RobotModel::icub_v2();
+  return from_scene(load_scene(scene_file, robot));
+}
+
+AppState AppState::from_scene(SceneDescription scene) {
+  AppState s;
+  if (!periskin::camera_preset(scene.camera.preset)) {
+    std::string names;
+    for (const auto& n : camera_preset_names()) names += (names.empty() ? "" : ", ") + n;
+    SourceLocation where = scene.camera.preset_location;
+    if (where.file.empty()) where.file = scene.file.string();
+    throw Error("unknown camera preset '" + scene.camera.preset + "' (known: " + names + ")", where);
+  }
+  s.scene = std::move(scene);
+  s.world = std::make_unique<World>(s.scene);
+  s.view = ViewOptions::from_scene(s.scene);
+  s.camera_preset = s.scene.camera.preset;
+  s.camera = s.scene_camera();
+  const auto& panels = s.scene.view.panels;
+  auto has = [&](const char* p) { return std::find(panels.begin(), panels.end(), p) != panels.end(); };
+  s.ui.robot_panel = has("robot");
+  s.ui.skin_panel = has("skin");
+  s.ui.view_panel = has("view");
+  s.ui.help = has("help");
+  s.ui.panels_visible = s.scene.view.ui;
+  return s;
+}
+
+Camera AppState::scene_camera() const {
+  Camera c = *periskin::camera_preset(scene.camera.preset);
+  const auto& spec = scene.camera;
+  if (spec.azimuth) c.azimuth = *spec.azimuth;
+  if (spec.elevation) c.elevation = *spec.elevation;
+  if (spec.distance) c.distance = *spec.distance;
+  if (spec.fovy) c.fovy = *spec.fovy;
+  if (spec.target) c.target = *spec.target;
+  return c;
+}
+
+void AppState::reset_camera() {
+  camera = scene_camera();
+  camera_preset = scene.camera.preset;
+}
+
+void AppState::set_camera_preset(const std::string& name) {
+  if (auto c = periskin::camera_preset(name)) {
+    camera = *c;
+    camera_preset = name;
+  }
+}
+
+void AppState::message(const std::string& text, double now, double seconds) {
+  ui.status = text;
+  ui.status_until = now + seconds;
+}
+
+}  // namespace periskin::app

@@ -1,0 +1,24 @@
+// One frame of the app, identical in the window and in headless renders:
+// UI logic, then the 3D scene, then the ImGui draw data on top.
+#pragma once
+
+#include "app/ui/app_state.h"
+#include "app/ui/interaction.h"
+#include "render/renderer.h"
+
+namespace periskin::app {
+
+struct FrameSettings {
+  int width = 1280;        // framebuffer size in pixels
+  int height = 720;
+  double now = 0;          // wall time, s (status messages)
+  bool ui = true;          // draw the ImGui panels
+  bool interactive = true; // handle mouse and keyboard
+};
+
+// Needs a current GL context, the ImGui context (when ui) with its OpenGL3
+// backend initialised, and the platform half's NewFrame already called (or
+// io.DisplaySize / DeltaTime set by hand, headless). Draws into the bound framebuffer.
+InteractionResult draw_frame(AppState& state, Renderer& renderer, const FrameSettings& settings);
+
+}  // namespace periskin::app

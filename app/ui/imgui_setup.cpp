@@ -1,0 +1,58 @@
+#include "app/ui/imgui_setup.h"
+
+#include <imgui.h>
+
+#include <filesystem>
+
+namespace periskin::app {
+
+namespace {
+bool g_dejavu = false;
+// Debian's fonts-dejavu-core (installed by scripts/install-deps).
+constexpr const char* kFontPath = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+constexpr float kFontSize = 15.0f;
+}  // namespace
+
+bool using_dejavu_font() { return g_dejavu; }
+
+ImGuiContext* create_imgui_context() {
+  IMGUI_CHECKVERSION();
+  ImGuiContext* ctx = ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;  // the layout is the app's, identical in window and headless runs
+  io.LogFilename = nullptr;
+
+  std::error_code ec;
+  g_dejavu = std::filesystem::exists(kFontPath, ec);
+  if (g_dejavu) {
+    ImFontConfig cfg;
+    cfg.OversampleH = 2;
+    cfg.OversampleV = 1;
+    io.Fonts->AddFontFromFileTTF(kFontPath, kFontSize, &cfg);
+  } else {
+    io.Fonts->AddFontDefault();
+  }
+
+  ImGui::StyleColorsDark();
+  ImGuiStyle& s = ImGui::GetStyle();
+  s.WindowRounding = 6.0f;
+  s.FrameRounding = 4.0f;
+  s.GrabRounding = 4.0f;
+  s.ScrollbarRounding = 6.0f;
+  s.WindowPadding = ImVec2(10, 8);
+  s.FramePadding = ImVec2(6, 3);
+  s.ItemSpacing = ImVec2(8, 5);
+  s.WindowBorderSize = 0.0f;
+  ImVec4* c = s.Colors;
+  c[ImGuiCol_WindowBg] = ImVec4(0.10f, 0.11f, 0.13f, 0.90f);
+  c[ImGuiCol_TitleBg] = ImVec4(0.13f, 0.15f, 0.19f, 0.95f);
+  c[ImGuiCol_TitleBgActive] = ImVec4(0.16f, 0.24f, 0.34f, 0.98f);
+  c[ImGuiCol_Header] = ImVec4(0.20f, 0.32f, 0.45f, 0.70f);
+  c[ImGuiCol_HeaderHovered] = ImVec4(0.26f, 0.42f, 0.58f, 0.85f);
+  c[ImGuiCol_FrameBg] = ImVec4(0.18f, 0.20f, 0.24f, 0.90f);
+  c[ImGuiCol_SliderGrab] = ImVec4(0.40f, 0.65f, 0.90f, 1.00f);
+  c[ImGuiCol_CheckMark] = ImVec4(0.45f, 0.85f, 0.50f, 1.00f);
+  return ctx;
+}
+
+}  // namespace periskin::app

@@ -1,0 +1,330 @@
+// [SECTION] Layout
+// [SECTION] Robot panel     joint sliders and posture presets
+// [SECTION] Skin panel      parts, receptive fields, selected taxel, position files
+// [SECTION] View panel      camera and what is drawn
+// [SECTION] Status bar and help
+#include "app/ui/panels.h"
+
+#include <imgui.h>
+
+#include <cstdio>
+
+#include "app/ui/interaction.h"
+#include "core/error.h"
+#include "skin/position_file.h"
+
+namespace periskin::app {
+
+// ---- [SECTION] Layout --------------------------------------------------------------------------
+namespace {
+constexpr float kMargin = 10.0f;
+constexpr float kLeftWidth = 340.0f;
+constexpr float kRightWidth = 330.0f;
+constexpr ImGuiWindowFlags kPanelFlags = ImGuiWindowFlags_NoSavedSettings;
+// Panels keep where the user put them, until the display size changes.
+ImGuiCond g_layout_cond = ImGuiCond_FirstUseEver;
+
+void place_left(float y, float h) {
+  ImGui::SetNextWindowPos(ImVec2(kMargin, y), g_layout_cond);
+  ImGui::SetNextWindowSize(ImVec2(kLeftWidth, h), g_layout_cond);
+}
+
+void place_right(float y, float h) {
+  const ImVec2 d = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowPos(ImVec2(d.x - kRightWidth - kMargin, y), g_layout_cond);
+  ImGui::SetNextWindowSize(ImVec2(kRightWidth, h), g_layout_cond);
+}
+
+std::string fmt_vec(const Vec3& v, const char* unit_fmt = "%+.3f") {
+  char buf[96];
+  std::string f = std::string("(") + unit_fmt + ", " + unit_fmt + ", " + unit_fmt + ")";
+  std::snprintf(buf, sizeof buf, f.c_str(), v.x(), v.y(), v.z());
+  return buf;
+}
+}  // namespace
+
+float status_bar_height() { return ImGui::GetFrameHeight() + 8.0f; }
+
+void draw_panels(AppState& state, double now) {
+  const ImVec2 d = ImGui::GetIO().DisplaySize;
+  const bool relayout = d.x != state.ui.layout_width || d.y != state.ui.layout_height;
+  g_layout_cond = relayout ? ImGuiCond_Always : ImGuiCond_FirstUseEver;
+  state.ui.layout_width = d.x;
+  state.ui.layout_height = d.y;
+  if (state.ui.panels_visible) {
+    if (state.ui.robot_panel) draw_robot_panel(state, now);
+    if (state.ui.skin_panel) draw_skin_panel(state, now);
+    if (state.ui.view_panel) draw_view_panel(state, now);
+  }
+  draw_status_bar(state, now);
+  if (state.ui.help) draw_help(state);
+}
+
+// ---- [SECTION] Robot panel ---------------------------------------------------------------------
+namespace {
+struct JointGroup {
+  const char* title;
+  int first, count;
+};
+constexpr JointGroup kGroups[] = {
+    {"Torso", kTorsoPitch, 3},
+    {"Left arm", kLeftShoulderPitch, 7},
+    {"Right arm", kRightShoulderPitch, 7},
+    {"Head and eyes", kNeckPitch, 6},
+};
+}  // namespace
+
+void draw_robot_panel(AppState& state, double now) {
+  const float avail = ImGui::GetIO().DisplaySize.y - status_bar_height() - 2 * kMargin;
+  place_left(kMargin, avail);
+  if (!ImGui::Begin("Robot", &state.ui.robot_panel, kPanelFlags)) {
+    ImGui::End();
+    return;
+  }
+  World& world = *state.world;
+  const RobotModel& robot = world.robot();
+
+  ImGui::TextDisabled("Postures");
+  int n = 0;
+  for (const auto& [name, q] : robot.postures()) {
+    if (n++ % 3 != 0) ImGui::SameLine();
+    if (ImGui::Button(name.c_str(), ImVec2((kLeftWidth - 40) / 3, 0))) {
+      world.set_posture(name);
+      state.message("posture " + name, now);
+    }
+  }
+  ImGui::Separator();
+
+  JointVector q = world.joints();
+  bool changed = false;
+  for (const JointGroup& g : kGroups) {
+    if (!ImGui::CollapsingHeader(g.title, ImGuiTreeNodeFlags_DefaultOpen)) continue;
+    ImGui::PushID(g.title);
+    for (int j = g.first; j < g.first + g.count; ++j) {
+      const JointInfo& info = robot.joints()[static_cast<std::size_t>(j)];
+      float deg = static_cast<float>(rad2deg(q[j]));
+      ImGui::SetNextItemWidth(kLeftWidth * 0.55f);
+      if (ImGui::SliderFloat(info.name.c_str(), &deg, static_cast<float>(rad2deg(info.min)),
+                             static_cast<float>(rad2deg(info.max)), "%.1f deg")) {
+        q[j] = deg2rad(deg);
+        changed = true;
+      }
+    }
+    ImGui::PopID();
+  }
+  if (changed) world.set_joints(q);
+  ImGui::End();
+}
+
+// ---- [SECTION] Skin panel ----------------------------------------------------------------------
+namespace {
+void selected_taxel_details(const AppState& state, const TaxelRef& ref) {
+  const World& world = *state.world;
+  const SkinPart* part = world.skin().find(ref.part);
+  const Taxel* t = world.find_taxel(ref);
+  if (!part || !t) return;
+  const Vec3 p = world.taxel_position(*part, *t);
+  const Vec3 nrm = world.taxel_normal(*part, *t);
+  if (ImGui::BeginTable(("taxel" + to_string(ref)).c_str(), 2, ImGuiTableFlags_SizingFixedFit)) {
+    auto row = [](const char* k, const std::string& v) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::TextDisabled("%s", k);
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(v.c_str());
+    };
+    row("part", part->name + "  (skinPart " + std::to_string(static_cast<int>(part->id)) + ")");
+    row("slot id", std::to_string(t->slot));
+    row("triangle", std::to_string(SkinPart::triangle_of(t->slot)) + "  (slot " +
+                        std::to_string(t->slot % 12) + " of 12)");
+    row("virtual taxel", t->representative >= 0 ? std::to_string(t->representative) : "none");
+    row("position (link)", fmt_vec(t->position));
+    row("position (root)", fmt_vec(p));
+    row("normal (root)", fmt_vec(nrm, "%+.2f"));
+    row("link", part->link);
+    ImGui::EndTable();
+  }
+}
+}  // namespace
+
+void draw_skin_panel(AppState& state, double now) {
+  const float avail = ImGui::GetIO().DisplaySize.y - status_bar_height() - 2 * kMargin;
+  place_right(kMargin, avail * 0.62f);
+  if (!ImGui::Begin("Skin", &state.ui.skin_panel, kPanelFlags)) {
+    ImGui::End();
+    return;
+  }
+  World& world = *state.world;
+  ViewOptions& view = state.view;
+
+  if (ImGui::SmallButton("all")) view.visible_parts.insert(std::begin(kAllSkinParts), std::end(kAllSkinParts));
+  ImGui::SameLine();
+  if (ImGui::SmallButton("none")) view.visible_parts.clear();
+  ImGui::SameLine();
+  ImGui::TextDisabled("%d taxels in %zu parts", world.skin().total_taxels(), world.skin().parts().size());
+  if (ImGui::BeginTable("parts", 3, ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_RowBg)) {
+    for (const SkinPart& part : world.skin().parts()) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      bool on = view.visible_parts.count(part.id) > 0;
+      if (ImGui::Checkbox(part.name.c_str(), &on)) {
+        if (on)
+          view.visible_parts.insert(part.id);
+        else
+          view.visible_parts.erase(part.id);
+      }
+      ImGui::TableNextColumn();
+      ImGui::Text("%zu taxels, %zu virtual", part.taxels.size(), part.virtual_taxels.size());
+      ImGui::TableNextColumn();
+      ImGui::TextDisabled("%s", part.source == "procedural" ? "procedural" : "file");
+      if (part.source != "procedural" && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", part.source.c_str());
+    }
+    ImGui::EndTable();
+  }
+  ImGui::Checkbox("Receptive fields of the selection (F)", &view.show_receptive_fields);
+
+  ImGui::Separator();
+  if (view.selected.empty()) {
+    ImGui::TextDisabled("Click a taxel to select it.");
+  } else {
+    ImGui::Text("Selected: %zu taxel%s", view.selected.size(), view.selected.size() > 1 ? "s" : "");
+    ImGui::SameLine();
+    if (ImGui::SmallButton("clear")) view.selected.clear();
+    if (!view.selected.empty()) selected_taxel_details(state, view.selected.back());
+  }
+
+  ImGui::Separator();
+  if (ImGui::CollapsingHeader("Calibration (skinGui position files)")) {
+    const auto& ids = kAllSkinParts;
+    ImGui::SetNextItemWidth(120);
+    ImGui::Combo("part", &state.ui.position_file_part,
+                 [](void*, int i, const char** out) {
+                   *out = skin_part_name(kAllSkinParts[i]).data();
+                   return true;
+                 },
+                 nullptr, static_cast<int>(std::size(ids)));
+    ImGui::SetNextItemWidth(-1);
+    ImGui::InputTextWithHint("##file", "positions/left_forearm_V2.txt", state.ui.position_file,
+                             sizeof state.ui.position_file);
+    const SkinPartId id = ids[static_cast<std::size_t>(state.ui.position_file_part)];
+    if (ImGui::Button("Import")) {
+      try {
+        world.replace_skin_part(read_skin_position_file(state.ui.position_file, id));
+        state.message("imported " + std::string(state.ui.position_file), now);
+      } catch (const Error& e) {
+        state.message(e.what(), now, 10.0);
+      }
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Export")) {
+      try {
+        if (const SkinPart* part = world.skin().find(id)) write_skin_position_file(state.ui.position_file, *part);
+        state.message("exported " + std::string(state.ui.position_file), now);
+      } catch (const Error& e) {
+        state.message(e.what(), now, 10.0);
+      }
+    }
+  }
+  ImGui::End();
+}
+
+// ---- [SECTION] View panel ----------------------------------------------------------------------
+void draw_view_panel(AppState& state, double now) {
+  const float avail = ImGui::GetIO().DisplaySize.y - status_bar_height() - 2 * kMargin;
+  place_right(kMargin + avail * 0.62f + kMargin, avail * 0.38f - kMargin);
+  if (!ImGui::Begin("View", &state.ui.view_panel, kPanelFlags)) {
+    ImGui::End();
+    return;
+  }
+  ImGui::SetNextItemWidth(150);
+  if (ImGui::BeginCombo("camera", state.camera_preset.c_str())) {
+    for (const auto& name : camera_preset_names())
+      if (ImGui::Selectable(name.c_str(), name == state.camera_preset)) state.set_camera_preset(name);
+    ImGui::EndCombo();
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("reset")) {
+    state.reset_camera();
+    state.message("camera reset", now);
+  }
+  float fov = static_cast<float>(rad2deg(state.camera.fovy));
+  ImGui::SetNextItemWidth(150);
+  if (ImGui::SliderFloat("field of view", &fov, 15, 100, "%.0f deg")) state.camera.fovy = deg2rad(fov);
+  ImGui::Checkbox("body", &state.view.show_body);
+  ImGui::SameLine();
+  ImGui::Checkbox("taxels", &state.view.show_taxels);
+  ImGui::SameLine();
+  ImGui::Checkbox("floor", &state.view.show_floor);
+  float r_mm = state.view.taxel_radius * 1000.0f;
+  ImGui::SetNextItemWidth(150);
+  if (ImGui::SliderFloat("taxel size", &r_mm, 1.0f, 5.0f, "%.1f mm")) state.view.taxel_radius = r_mm / 1000.0f;
+  if (ImGui::Button("Screenshot (Ctrl+P)")) state.screenshot_request = "periskin-screenshot.png";
+  ImGui::End();
+}
+
+// ---- [SECTION] Status bar and help -------------------------------------------------------------
+void draw_status_bar(AppState& state, double now) {
+  const ImVec2 d = ImGui::GetIO().DisplaySize;
+  const float h = status_bar_height();
+  ImGui::SetNextWindowPos(ImVec2(0, d.y - h));
+  ImGui::SetNextWindowSize(ImVec2(d.x, h));
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowRounding, 0.0f);
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(10, 4));
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
+                                 ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
+                                 ImGuiWindowFlags_NoBringToFrontOnFocus;
+  if (ImGui::Begin("##status", nullptr, flags)) {
+    ImGui::TextUnformatted(state.scene.name.c_str());
+    ImGui::SameLine();
+    ImGui::TextDisabled("|");
+    ImGui::SameLine();
+    if (state.ui.headless)
+      ImGui::TextUnformatted("headless");
+    else
+      ImGui::Text("%.0f fps", state.ui.fps);
+    ImGui::SameLine();
+    ImGui::TextDisabled("|");
+    ImGui::SameLine();
+    ImGui::Text("t = %.3f s", state.world->time());
+    if (!state.view.selected.empty()) {
+      ImGui::SameLine();
+      ImGui::TextDisabled("|");
+      ImGui::SameLine();
+      ImGui::Text("taxel %s", to_string(state.view.selected.back()).c_str());
+    }
+    if (!state.ui.status.empty() && now < state.ui.status_until) {
+      ImGui::SameLine();
+      ImGui::TextDisabled("|");
+      ImGui::SameLine();
+      ImGui::TextColored(ImVec4(0.95f, 0.85f, 0.45f, 1), "%s", state.ui.status.c_str());
+    }
+    const char* hint = "F1 help";
+    const float w = ImGui::CalcTextSize(hint).x + ImGui::CalcTextSize(state.ui.renderer.c_str()).x + 40;
+    ImGui::SameLine(std::max(ImGui::GetCursorPosX() + 20, d.x - w));
+    ImGui::TextDisabled("%s   %s", state.ui.renderer.c_str(), hint);
+  }
+  ImGui::End();
+  ImGui::PopStyleVar(2);
+}
+
+void draw_help(AppState& state) {
+  const ImVec2 d = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowPos(ImVec2(d.x * 0.5f, d.y * 0.5f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+  const ImGuiWindowFlags flags =
+      ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoCollapse;
+  if (ImGui::Begin("Help (F1)", &state.ui.help, flags)) {
+    if (ImGui::BeginTable("shortcuts", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) {
+      for (const Shortcut& s : shortcuts()) {
+        ImGui::TableNextRow();
+        ImGui::TableNextColumn();
+        ImGui::TextColored(ImVec4(0.55f, 0.80f, 1.0f, 1), "%s", s.keys);
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(s.action);
+      }
+      ImGui::EndTable();
+    }
+  }
+  ImGui::End();
+}
+
+}  // namespace periskin::app

@@ -1,0 +1,87 @@
+// Scene files (TOML): what a run starts from. Everything here is read by the
+// engine or the app; unknown keys and bad values are errors that name
+// file:line:col and the field. The README documents every key.
+//
+// [SECTION] Sections   one struct per TOML table
+// [SECTION] Loading    parse_scene / load_scene
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+#include "core/math.h"
+#include "robot/robot_model.h"
+#include "skin/skin_model.h"
+
+namespace periskin {
+
+// A taxel named by its skin part and port-vector slot ("l_forearm:3").
+struct TaxelRef {
+  SkinPartId part = SkinPartId::LeftForearm;
+  int slot = 0;
+  bool operator==(const TaxelRef&) const = default;
+  auto operator<=>(const TaxelRef&) const = default;
+};
+std::string to_string(const TaxelRef& t);
+std::optional<TaxelRef> parse_taxel_ref(const std::string& s);
+
+// ---- [SECTION] Sections ------------------------------------------------------------------------
+
+struct RobotSpec {                                // [robot]
+  std::string posture = "home";                   // posture = "home"
+  std::map<int, double> joints;                   // [robot.joints] name = degrees (joint index -> rad)
+};
+
+struct SkinSpec {                                 // [skin]
+  std::vector<SkinPartId> visible;                // parts = [...]   (default: all)
+  bool show_receptive_fields = false;             // receptive_fields = false
+  std::vector<TaxelRef> selected;                 // selected = ["l_forearm:3"]
+  std::map<SkinPartId, std::filesystem::path> calibration;  // [skin.calibration] part = "file.txt"
+};
+
+struct CameraSpec {                               // [camera]
+  std::string preset = "front";                   // preset = "front"
+  std::optional<double> azimuth, elevation;       // degrees in the file, rad here
+  std::optional<double> distance;                 // m
+  std::optional<double> fovy;                     // fov = degrees
+  std::optional<Vec3> target;                     // target = [x, y, z]
+  // Where `preset` was written, so that the app (which owns the preset list)
+  // can report an unknown preset at its line.
+  SourceLocation preset_location;
+};
+
+struct ViewSpec {                                 // [view]
+  bool floor = true;                              // floor = true
+  int width = 1280, height = 720;                 // size = [1280, 720] (headless default)
+  bool ui = true;                                 // ui = true (panels shown)
+  std::vector<std::string> panels;                // panels = ["robot", "skin", "view"] open at start
+};
+
+struct SceneDescription {
+  std::filesystem::path file;                     // where it was read from ("" when from text)
+  std::string name = "Untitled";                  // [scene] name
+  std::string description;                        // [scene] description
+  std::uint64_t seed = 1;                         // [scene] seed
+  RobotSpec robot;
+  SkinSpec skin;
+  CameraSpec camera;
+  ViewSpec view;
+
+  // A path from the scene file resolved against the file's directory.
+  std::filesystem::path resolve(const std::filesystem::path& p) const;
+};
+
+// ---- [SECTION] Loading -------------------------------------------------------------------------
+
+// Parses and validates a scene against the robot model (posture and joint names,
+// joint limits, skin part names). Throws Error (file:line:col: field: what).
+SceneDescription parse_scene(std::string_view text, const std::string& file_name,
+                             const RobotModel& robot);
+SceneDescription load_scene(const std::filesystem::path& path, const RobotModel& robot);
+
+}  // namespace periskin

@@ -1,0 +1,48 @@
+// Fills a SceneView from a World: body shapes, taxels in skinGui colours,
+// receptive fields of the selected taxels. Also picks taxels under a ray, so
+// the window and headless runs share the same logic (MuJoCo's mjv_* layer).
+#pragma once
+
+#include <optional>
+#include <set>
+#include <vector>
+
+#include "sim/scene.h"
+#include "sim/scene_view.h"
+#include "sim/world.h"
+
+namespace periskin {
+
+// The shape of a receptive field as drawn: a cone along the taxel normal whose
+// apex sits `apex_offset` below the skin, reaching `extent` above it.
+struct ReceptiveFieldShape {
+  double half_angle = deg2rad(40.0);
+  double extent = 0.20;        // m above the skin
+  double apex_offset = 0.018;  // m below the skin (RF ~ one triangle wide at the skin)
+};
+
+struct ViewOptions {
+  std::set<SkinPartId> visible_parts;  // parts whose taxels are drawn
+  bool show_body = true;
+  bool show_taxels = true;
+  bool show_floor = true;
+  bool show_receptive_fields = false;  // cones of the selected taxels
+  std::vector<TaxelRef> selected;
+  ReceptiveFieldShape receptive_field;
+  float taxel_radius = 0.0022f;        // m, as drawn
+
+  // All parts visible, everything else from the scene.
+  static ViewOptions from_scene(const SceneDescription& scene);
+};
+
+// skinGui colours: idle grey, green with activation, red with touch (pressure wins).
+Vec4f taxel_colour(double activation, double pressure);
+
+SceneView build_scene_view(const World& world, const ViewOptions& options);
+
+// The visible taxel closest to the ray origin among those within `tolerance`
+// of the ray (m) and facing it; nullopt when none.
+std::optional<TaxelRef> pick_taxel(const World& world, const ViewOptions& options, const Vec3& origin,
+                                   const Vec3& direction, double tolerance = 0.005);
+
+}  // namespace periskin

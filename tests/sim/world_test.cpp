@@ -1,0 +1,86 @@
+#include "sim/world.h"
+
+#include <gtest/gtest.h>
+
+#include "skin/position_file.h"
+#include "support/test_support.h"
+
+namespace periskin {
+namespace {
+
+const RobotModel& robot() {
+  static const RobotModel r = RobotModel::icub_v2();
+  return r;
+}
+
+TEST(World, StartsInTheScenePostureWithOverrides) {
+  const SceneDescription d =
+      parse_scene("[robot]\nposture = \"home\"\n[robot.joints]\nl_elbow = 80\n", "w.toml", robot());
+  World w(d);
+  JointVector expected = robot().home();
+  expected[kLeftElbow] = deg2rad(80);
+  EXPECT_TRUE(w.joints().isApprox(expected, 1e-12));
+  EXPECT_EQ(w.skin().parts().size(), std::size(kAllSkinParts));
+  EXPECT_EQ(w.time(), 0.0);
+}
+
+TEST(World, SetJointsClampsAndMovesTheTaxels) {
+  World w(parse_scene("", "w.toml", robot()));
+  const SkinPart& forearm = *w.skin().find(SkinPartId::LeftForearm);
+  const Taxel& t = forearm.taxels.front();
+  const Vec3 before = w.taxel_position(forearm, t);
+  JointVector q = w.joints();
+  q[kLeftShoulderPitch] = deg2rad(-60);
+  q[kLeftElbow] = deg2rad(1000);  // far beyond the limit
+  w.set_joints(q);
+  EXPECT_NEAR(w.joints()[kLeftElbow], robot().joints()[kLeftElbow].max, 1e-12);
+  const Vec3 after = w.taxel_position(forearm, t);
+  EXPECT_GT((after - before).norm(), 0.01);
+  // The world position is the link pose applied to the link-frame position.
+  const int link = *robot().link_index(forearm.link);
+  EXPECT_TRUE(after.isApprox(w.link_pose(link) * t.position, 1e-12));
+  EXPECT_NEAR(w.taxel_normal(forearm, t).norm(), 1.0, 1e-12);
+}
+
+TEST(World, SkinStateHasOneValuePerSlot) {
+  World w(parse_scene("", "w.toml", robot()));
+  ASSERT_EQ(w.skin_state().size(), w.skin().parts().size());
+  for (std::size_t i = 0; i < w.skin().parts().size(); ++i) {
+    EXPECT_EQ(w.skin_state()[i].pressure.size(), static_cast<std::size_t>(w.skin().parts()[i].num_slots));
+    EXPECT_EQ(w.skin_state()[i].activation.size(), w.skin_state()[i].pressure.size());
+  }
+}
+
+TEST(World, SceneCalibrationReplacesAPart) {
+  testing::TempDir dir;
+  // A calibration written by the project itself: the procedural left forearm moved by 1 cm.
+  SkinPart part = make_procedural_part(robot(), SkinPartId::LeftForearm);
+  for (auto& t : part.taxels) t.position.z() += 0.01;
+  write_skin_position_file(dir / "calib/lf.txt", part);
+  const std::string scene = "[skin.calibration]\nl_forearm = \"calib/lf.txt\"\n";
+  World w(parse_scene(scene, (dir / "scene.toml").string(), robot()));
+  const SkinPart& got = *w.skin().find(SkinPartId::LeftForearm);
+  EXPECT_NE(got.source, "procedural");
+  ASSERT_EQ(got.taxels.size(), part.taxels.size());
+  EXPECT_NEAR(got.taxels[0].position.z(), part.taxels[0].position.z(), 1e-6);
+}
+
+TEST(World, MissingCalibrationFileIsAnErrorNamingIt) {
+  const std::string scene = "[skin.calibration]\nl_forearm = \"nowhere/lf.txt\"\n";
+  try {
+    World w(parse_scene(scene, "/tmp/s.toml", robot()));
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("nowhere/lf.txt"), std::string::npos) << e.what();
+  }
+}
+
+TEST(World, StepsAtAFixedTick) {
+  World w(parse_scene("", "w.toml", robot()));
+  for (int i = 0; i < 250; ++i) w.step();
+  EXPECT_EQ(w.ticks(), 250u);
+  EXPECT_NEAR(w.time(), 0.25, 1e-12);
+}
+
+}  // namespace
+}  // namespace periskin
