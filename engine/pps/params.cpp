@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "pps/text_support.h"
+
 namespace periskin {
 
 std::string_view to_string(Modality m) {
@@ -85,15 +87,16 @@ void PpsParams::validate(const SourceLocation& where) const {
   finite("threshold", threshold);
 
   if (!(rf.half_angle > 0.0 && rf.half_angle < deg2rad(90.0)))
-    reject(
-        where, "rf.half_angle",
-        "must be in (0, 90) degrees, got " + std::to_string(rad2deg(rf.half_angle)) + " degrees");
+    reject(where, "rf.half_angle",
+           "must be in (0, 90) degrees, got " + pps_text::format_number(rad2deg(rf.half_angle)) +
+               " degrees");
   if (rf.apex_offset < 0.0 || rf.apex_offset > 1.0)
-    reject(where, "rf.apex_offset", "must be in [0, 1] m, got " + std::to_string(rf.apex_offset));
+    reject(where, "rf.apex_offset",
+           "must be in [0, 1] m, got " + pps_text::format_number(rf.apex_offset));
   if (!(rf.extent > 0.0) || rf.extent > kMaxLength)
-    reject(where, "rf.extent", "must be in (0, 10] m, got " + std::to_string(rf.extent));
+    reject(where, "rf.extent", "must be in (0, 10] m, got " + pps_text::format_number(rf.extent));
   if (rf.depth < 0.0 || rf.depth > kMaxLength)
-    reject(where, "rf.depth", "must be in [0, 10] m, got " + std::to_string(rf.depth));
+    reject(where, "rf.depth", "must be in [0, 10] m, got " + pps_text::format_number(rf.depth));
 
   if (!(d_min < d_max)) reject(where, "d_min", "d_min must be below d_max");
   if (d_max - d_min > 2 * kMaxLength) reject(where, "d_max", "the D range exceeds 20 m");
@@ -109,20 +112,23 @@ void PpsParams::validate(const SourceLocation& where) const {
   }
   if (!(sigma_bins > 0.0) || sigma_bins > 100.0)
     reject(where, "sigma_bins",
-           "must be in (0, 100] bin widths, got " + std::to_string(sigma_bins));
+           "must be in (0, 100] bin widths, got " + pps_text::format_number(sigma_bins));
   if (min_bin_samples < 0) reject(where, "min_bin_samples", "must not be negative");
 
   if (!(buffer_length > 0.0) || buffer_length > kMaxTime)
-    reject(where, "buffer_length", "must be in (0, 600] s, got " + std::to_string(buffer_length));
+    reject(where, "buffer_length",
+           "must be in (0, 600] s, got " + pps_text::format_number(buffer_length));
   if (!(sample_step > 0.0) || sample_step > buffer_length)
-    reject(where, "sample_step",
-           "must be positive and at most buffer_length, got " + std::to_string(sample_step));
+    reject(
+        where, "sample_step",
+        "must be positive and at most buffer_length, got " + pps_text::format_number(sample_step));
   if (buffer_length / sample_step > 100000.0)
     reject(where, "sample_step", "buffer_length / sample_step exceeds 100000 samples");
   if (!(idle_clear > 0.0) || idle_clear > kMaxTime)
-    reject(where, "idle_clear", "must be in (0, 600] s, got " + std::to_string(idle_clear));
+    reject(where, "idle_clear",
+           "must be in (0, 600] s, got " + pps_text::format_number(idle_clear));
   if (threshold < 0.0 || threshold > 1.0)
-    reject(where, "threshold", "must be in [0, 1], got " + std::to_string(threshold));
+    reject(where, "threshold", "must be in [0, 1], got " + pps_text::format_number(threshold));
 }
 
 }  // namespace periskin

@@ -8,6 +8,7 @@
 #include "core/rng.h"
 #include "pps/event_learner.h"
 #include "pps/part_representation.h"
+#include "pps/text_support.h"
 
 namespace periskin {
 
@@ -25,8 +26,8 @@ namespace {
 }
 void check_range(const std::string& field, double v, double lo, double hi) {
   if (!std::isfinite(v) || v < lo || v > hi)
-    bad(field, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
-                   std::to_string(v));
+    bad(field, "must be in [" + pps_text::format_number(lo) + ", " + pps_text::format_number(hi) +
+                   "], got " + pps_text::format_number(v));
 }
 }  // namespace
 
