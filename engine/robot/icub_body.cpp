@@ -179,6 +179,8 @@ void add_torso_and_head(BodyBuilder& b) {
   // electronics box behind it.
   b.root("chest_cover", "chest", Kind::Box, at(Vec3(-0.028, 0, 0.142)), Vec3(0.100, 0.134, 0.165),
          kWhite, true);
+  b.root("chest_yoke", "chest", Kind::Box, at(Vec3(-0.026, 0, 0.203)), Vec3(0.090, 0.160, 0.040),
+         kLightGrey);
   b.root("chest_back", "chest", Kind::Box, at(Vec3(0.044, 0, 0.140)), Vec3(0.046, 0.118, 0.150),
          kDarkGrey);
   b.root("neck_base", "chest", Kind::Box, at(Vec3(-0.008, 0, 0.236)), Vec3(0.070, 0.075, 0.024),
@@ -196,8 +198,8 @@ void add_torso_and_head(BodyBuilder& b) {
   // eyes (0.068 apart, centred on the eye frames) stand out.
   b.root("head_shell", "head", Kind::Ellipsoid, at(Vec3(0.000, 0, 0.362)),
          Vec3(0.062, 0.058, 0.062), kWhite);
-  b.root("face_plate", "head", Kind::Ellipsoid, at(Vec3(-0.022, 0, 0.336)),
-         Vec3(0.045, 0.052, 0.0465), kFace);
+  b.root("face_plate", "head", Kind::Ellipsoid, at(Vec3(-0.024, 0, 0.343)),
+         Vec3(0.042, 0.054, 0.050), kFace);
   for (const Side side : {Side::Left, Side::Right}) {
     const std::string s(side_prefix(side));
     b.local(s + "eyeball", s + "eye", Kind::Sphere, Iso3::Identity(), Vec3(0.0125, 0, 0),
@@ -222,9 +224,9 @@ void add_arms(BodyBuilder& b, const RobotModel& robot) {
       segment(f2.translation() + 0.050 * pitch_axis, f2.translation() + 0.118 * pitch_axis),
       Vec3(0.031, 0.031, 0.068), kDarkGrey);
   b.sides_root("shoulder_roll_housing", "shoulder_pitch", Kind::Cylinder, at(shoulder, f3.linear()),
-               Vec3(0.030, 0.030, 0.070), kMidGrey);
+               Vec3(0.030, 0.030, 0.066), kDarkGrey);
   b.sides_root("shoulder_ball", "shoulder_roll", Kind::Sphere, at(shoulder), Vec3(0.033, 0, 0),
-               kDarkGrey);
+               kMidGrey);
 
   // Upper arm (frame 5: origin on the elbow axis, 1.5 cm ahead of the arm axis).
   const Iso3 f5_inv = b.zero_pose("l_upper_arm").inverse();
@@ -247,7 +249,8 @@ void add_arms(BodyBuilder& b, const RobotModel& robot) {
   b.sides_local("forearm_cover", "forearm", Kind::Cylinder,
                 at(0.5 * (cover_a + cover_b), frame_zx(to_wrist, Vec3::UnitX())),
                 Vec3(0.042, 0.033, (cover_b - cover_a).norm()), kWhite, true);
-  b.sides_local("wrist", "wrist_pitch", Kind::Sphere, Iso3::Identity(), Vec3(0.021, 0, 0),
+  // Wrist: the pitch joint's housing, along the pitch axis (z7) at the wrist centre.
+  b.sides_local("wrist", "forearm", Kind::Cylinder, Iso3::Identity(), Vec3(0.015, 0.015, 0.036),
                 kDarkGrey);
 
   // Hand (frame 9, left: x from the wrist to the fingers, the palm is the plane z = 0

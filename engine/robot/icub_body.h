@@ -9,13 +9,13 @@
 // Names (s = l | r):
 //   legs and pelvis (root): pelvis, torso_pitch_axle, <s>_hip, <s>_thigh, <s>_knee,
 //     <s>_shank, <s>_ankle, <s>_foot (its sole is at z = -root_height())
-//   waist (torso_roll), chest_cover, chest_back, neck_base (chest)
+//   waist (torso_roll), chest_cover, chest_yoke, chest_back, neck_base (chest)
 //   neck_pitch_axle (neck_pitch), neck (neck_roll), head_shell, face_plate (head)
 //   <s>_eyeball, <s>_pupil (<s>_eye; the pupil sits on the eye frame's +z, the optical axis)
 //   <s>_shoulder_pitch_housing, <s>_shoulder_roll_housing (<s>_shoulder_pitch),
 //   <s>_shoulder_ball (<s>_shoulder_roll), <s>_upper_arm_bone, <s>_upper_arm_cover,
-//   <s>_elbow_joint (<s>_upper_arm), <s>_forearm_cover (<s>_forearm), <s>_wrist
-//   (<s>_wrist_pitch), <s>_palm_cover, <s>_hand_back, <s>_thumb_base, and for
+//   <s>_elbow_joint (<s>_upper_arm), <s>_forearm_cover, <s>_wrist (<s>_forearm),
+//   <s>_palm_cover, <s>_hand_back, <s>_thumb_base, and for
 //   f = thumb | index | middle | ring | little: <s>_<f> and <s>_<f>_tip (<s>_hand).
 //
 // Skin covers (skin_cover = true: the surfaces the procedural skin lies on, and the

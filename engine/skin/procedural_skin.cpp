@@ -90,6 +90,26 @@ class CoverSurface {
   // Axial (local z) coordinate of a point given in the link frame.
   double axial_of(const Vec3& link_point) const { return (pose_.inverse() * link_point).z(); }
 
+  // The point (phi, z) of the surface that the plane point `uv` lands on when the
+  // plane is rolled onto the cover with its origin at (phi0, z0) and v along the
+  // generator: exact for a cone (it is developable), so distances in the module
+  // plane are kept on the surface.
+  void unroll(double phi0, double z0, const Vec2& uv, double& phi, double& z) const {
+    const double slope = (r_plus_ - r_minus_) / length_;
+    if (std::abs(slope) < 1e-9) {
+      z = z0 + uv.y();
+      phi = phi0 + uv.x() / radius(z);
+      return;
+    }
+    const double slant = std::sqrt(1 + slope * slope);  // slant length per unit of z
+    const double sin_half_angle = std::abs(slope) / slant;
+    const double s0 = radius(z0) / sin_half_angle;  // the origin's distance from the apex
+    const double away = slope > 0 ? 1.0 : -1.0;     // +v leads away from the apex?
+    const double along = s0 + away * uv.y(), across = uv.x();
+    phi = phi0 + std::atan2(across, along) / sin_half_angle;
+    z = z0 + away * (std::hypot(along, across) - s0) / slant;
+  }
+
   // Taxels of the placed modules: the patch's u = 0 at angle phi0, row 0 at axial z0.
   void lay(PartAssembler& out, double phi0, double z0, const std::vector<ModulePlacement>& placed,
            const std::vector<int>& triangles) const {
@@ -99,8 +119,9 @@ class CoverSurface {
     for (std::size_t m = 0; m < placed.size(); ++m) {
       const int tri = triangles[m];
       for (const ModuleTaxel& mt : triangle_module_layout(placed[m].corner_angle)) {
-        const Vec2 uv = placed[m].centroid + mt.offset;
-        const double z = z0 + uv.y(), r = radius(z), phi = phi0 + uv.x() / r;
+        double phi = 0, z = 0;
+        unroll(phi0, z0, placed[m].centroid + mt.offset, phi, z);
+        const double r = radius(z);
         const Vec3 p(r * std::cos(phi), r * std::sin(phi), z);
         const Vec3 n = Vec3(std::cos(phi), std::sin(phi), -slope).normalized();
         out.add(tri * kSlotsPerTriangle + mt.slot, pose_ * p, pose_.linear() * n,
@@ -128,7 +149,7 @@ constexpr double kRow = kTriangleSide / 2;  // v distance between consecutive ro
 
 // ---- [SECTION] Arms ----------------------------------------------------------------------------
 // Left forearm, V2-like, in the forearm frame (origin at the wrist, elbow at -y):
-// 16 modules (slots 0-191) on the +z7 half, 4 strips of 4 between 4.9 and 9.4 cm
+// 16 modules (slots 0-191) on the +z7 half, 4 strips of 4 between 4.5 and 9.3 cm
 // from the wrist; 8 modules on the -z7 half (triangles 16, 17, 19, 22, 24, 25, 28,
 // 29), 4 strips of 2, the middle strips one row nearer the wrist. These are the
 // places of the real V2 patches (../shared/data/icub-skin-positions).
@@ -139,7 +160,7 @@ SkinPart left_forearm(const RobotModel& robot) {
   const Vec3 to_elbow = (wrist_inv * zero_pose(robot, "l_elbow").translation()).normalized();
   auto axial = [&](double from_wrist) { return surface.axial_of(from_wrist * to_elbow); };
   // Rows run from the elbow towards the wrist (the cover's +z).
-  surface.lay(out, surface.angle_of(Vec3::UnitZ()), axial(0.0715) - 1.5 * kRow,
+  surface.lay(out, surface.angle_of(Vec3::UnitZ()), axial(0.069) - 1.5 * kRow,
               tile_module_strips(uniform_strips(4, 4)), triangle_range(0, 16));
   surface.lay(out, surface.angle_of(-Vec3::UnitZ()), axial(0.0635),
               tile_module_strips({{0, 2}, {1, 2}, {1, 2}, {0, 2}}),

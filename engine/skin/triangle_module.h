@@ -26,7 +26,7 @@ inline constexpr int kTriangleCentreSlot = 3;
 inline constexpr double kTaxelPitch = 0.0064;  // m
 // About 3 cm; 30.3 mm puts the taxels that face each other across the edge of two
 // neighbouring modules one pitch apart, so a patch reads as one lattice.
-inline constexpr double kTriangleSide = 0.0303;  // m
+inline constexpr double kTriangleSide = 0.032;  // m
 
 // True for slots 6 and 10 of a module (`slot` is the part's slot; slot % 12 is used).
 constexpr bool is_thermal_pad_slot(int slot) {

@@ -245,18 +245,20 @@ TEST(IcubBody, FeetTouchTheFloorAndTheRobotIsAboutAMetreTall) {
 TEST(IcubBody, ChestFitsBetweenTheArms) {
   // At home and at zero the upper arm and forearm covers stay out of the chest box.
   for (const JointVector& q : {icub().home(), icub().posture("zero")}) {
-    const BodyShape& chest = shape("chest_cover");
-    const Iso3 cw = world(chest, q);
-    for (const char* cover : {"l_upper_arm_cover", "r_upper_arm_cover", "l_forearm_cover"}) {
-      const BodyShape& c = shape(cover);
-      const Iso3 w = world(c, q);
-      for (int i = 0; i <= 10; ++i) {
-        const double t = i / 10.0;
-        const double z = (t - 0.5) * c.size.z(), r = c.size.x() + t * (c.size.y() - c.size.x());
-        for (int k = 0; k < 24; ++k) {
-          const double a = 2 * kPi * k / 24;
-          const Vec3 p = w * Vec3(r * std::cos(a), r * std::sin(a), z);
-          EXPECT_FALSE(inside_box(chest, cw, p, 0.002)) << cover << " t " << t << " a " << a;
+    for (const char* torso : {"chest_cover", "chest_yoke"}) {
+      const BodyShape& chest = shape(torso);
+      const Iso3 cw = world(chest, q);
+      for (const char* cover : {"l_upper_arm_cover", "r_upper_arm_cover", "l_forearm_cover"}) {
+        const BodyShape& c = shape(cover);
+        const Iso3 w = world(c, q);
+        for (int i = 0; i <= 10; ++i) {
+          const double t = i / 10.0;
+          const double z = (t - 0.5) * c.size.z(), r = c.size.x() + t * (c.size.y() - c.size.x());
+          for (int k = 0; k < 24; ++k) {
+            const double a = 2 * kPi * k / 24;
+            const Vec3 p = w * Vec3(r * std::cos(a), r * std::sin(a), z);
+            EXPECT_FALSE(inside_box(chest, cw, p, 0.002)) << torso << " " << cover << " t " << t;
+          }
         }
       }
     }
