@@ -12,7 +12,8 @@ namespace periskin {
 
 class Renderer {
  public:
-  // Needs a current GL 3.3 core context. Loads shaders from `shader_dir`
+  // Needs a current GL 3.3 core context, and is used with that context only
+  // (vertex arrays are not shared between contexts). Loads shaders from `shader_dir`
   // (default: resource_dir("shaders")); throws Error with the shader's file and
   // line when one fails to compile.
   explicit Renderer(const std::filesystem::path& shader_dir = {});
