@@ -3,7 +3,8 @@
 // The interactive app: a GLFW window with the 3D view and the Dear ImGui panels.
 // --frames/--screenshot run a fixed number of frames and save the window's
 // last frame, for smoke tests of the real window under Xvfb.
-#include <GL/gl.h>
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/glcorearb.h>
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
@@ -90,6 +91,7 @@ int gui_main(const std::vector<std::string>& argv) {
       fs.width = fb_w;
       fs.height = fb_h;
       fs.now = now;
+      fs.ignore_mouse = frames.has_value();  // scripted smoke runs: no hover from a stray pointer
       const InteractionResult r = draw_frame(state, renderer, fs);
       const bool last_frame = frames && frame + 1 >= *frames;
       if (state.screenshot_request || (last_frame && screenshot)) {

@@ -149,7 +149,7 @@ void selected_taxel_details(const AppState& state, const TaxelRef& ref) {
 
 void draw_skin_panel(AppState& state, double now) {
   const float avail = ImGui::GetIO().DisplaySize.y - status_bar_height() - 2 * kMargin;
-  place_right(kMargin, avail * 0.62f);
+  place_right(kMargin, avail * 0.70f);
   if (!ImGui::Begin("Skin", &state.ui.skin_panel, kPanelFlags)) {
     ImGui::End();
     return;
@@ -174,10 +174,12 @@ void draw_skin_panel(AppState& state, double now) {
           view.visible_parts.erase(part.id);
       }
       ImGui::TableNextColumn();
-      ImGui::Text("%zu taxels, %zu virtual", part.taxels.size(), part.virtual_taxels.size());
+      ImGui::Text("%3zu taxels", part.taxels.size());
       ImGui::TableNextColumn();
-      ImGui::TextDisabled("%s", part.source == "procedural" ? "procedural" : "file");
-      if (part.source != "procedural" && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", part.source.c_str());
+      ImGui::TextDisabled("%2zu virtual%s", part.virtual_taxels.size(),
+                          part.source == "procedural" ? "" : " (file)");
+      if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("%s", part.source == "procedural" ? "procedural layout" : part.source.c_str());
     }
     ImGui::EndTable();
   }
@@ -231,7 +233,7 @@ void draw_skin_panel(AppState& state, double now) {
 // ---- [SECTION] View panel ----------------------------------------------------------------------
 void draw_view_panel(AppState& state, double now) {
   const float avail = ImGui::GetIO().DisplaySize.y - status_bar_height() - 2 * kMargin;
-  place_right(kMargin + avail * 0.62f + kMargin, avail * 0.38f - kMargin);
+  place_right(kMargin + avail * 0.70f + kMargin, avail * 0.30f - kMargin);
   if (!ImGui::Begin("View", &state.ui.view_panel, kPanelFlags)) {
     ImGui::End();
     return;

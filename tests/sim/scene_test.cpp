@@ -73,7 +73,7 @@ panels = ["skin"]
   EXPECT_EQ(d.resolve(d.skin.calibration.at(SkinPartId::LeftForearm)),
             std::filesystem::path("/tmp/scenes/calib/left_forearm.txt"));
   EXPECT_EQ(d.camera.preset, "left_arm");
-  EXPECT_EQ(d.camera.preset_location.line, 18);
+  EXPECT_EQ(d.camera.preset_location.line, 17);  // line 1 is the empty first line
   EXPECT_NEAR(*d.camera.azimuth, deg2rad(30), 1e-12);
   EXPECT_EQ(*d.camera.target, Vec3(0, -0.1, 0.1));
   EXPECT_FALSE(d.view.floor);

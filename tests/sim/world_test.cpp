@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "skin/position_file.h"
+#include "skin/procedural_skin.h"
 #include "support/test_support.h"
 
 namespace periskin {

@@ -1,0 +1,29 @@
+# Whole-app tests.
+#   app_test             no GL: the command line (exit codes, error messages) of the periskin binary
+#   app_screenshot_test  labels "gl;screenshot": headless renders of shipped scenes, with and without
+#                        the UI, against goldens in screenshots/ (scripts/refresh-goldens rewrites them)
+#   WindowMatchesHeadless labels "gl;window": the real GLFW window under Xvfb shows what
+#                        `periskin render --ui` shows
+periskin_add_test(app_test
+  SOURCES cli_test.cpp
+  LIBS periskin_app)
+target_compile_definitions(app_test PRIVATE PERISKIN_BIN="$<TARGET_FILE:periskin>")
+add_dependencies(app_test periskin)
+
+periskin_add_test(app_screenshot_test
+  SOURCES screenshot_test.cpp
+  LIBS periskin_app periskin_screenshot_check
+  LABELS "gl;screenshot")
+
+find_program(XVFB_RUN xvfb-run)
+if(XVFB_RUN)
+  add_executable(app_window_test window_test.cpp)
+  target_link_libraries(app_window_test PRIVATE periskin_app periskin_screenshot_check periskin_test_support
+                                                GTest::gtest_main periskin_warnings)
+  target_compile_definitions(app_window_test PRIVATE PERISKIN_BIN="$<TARGET_FILE:periskin>"
+                                                     XVFB_RUN="${XVFB_RUN}")
+  add_dependencies(app_window_test periskin)
+  add_test(NAME WindowMatchesHeadless COMMAND app_window_test)
+  set_tests_properties(WindowMatchesHeadless PROPERTIES LABELS "gl;window" TIMEOUT 180
+                       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endif()
