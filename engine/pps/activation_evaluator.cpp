@@ -155,7 +155,7 @@ void dispatch_best(const Geometry& g, const std::vector<const ActivationTable*>&
 }  // namespace
 
 EvaluationStats evaluate_activations(const PartRepresentation& part, const TaxelBatch& taxels,
-                                     std::span<const ObjectState> objects, std::span<float> out,
+                                     std::span<const PerceivedObject> objects, std::span<float> out,
                                      std::span<int> best_object) {
   const std::size_t n = taxels.size();
   if (out.size() < n)
@@ -175,7 +175,7 @@ EvaluationStats evaluate_activations(const PartRepresentation& part, const Taxel
   EvaluationStats stats;
   ObjectArrays obj;
   for (std::size_t j = 0; j < objects.size(); ++j) {
-    const ObjectState& o = objects[j];
+    const PerceivedObject& o = objects[j];
     if (!is_finite(o)) {
       ++stats.objects_rejected;
       continue;

@@ -69,7 +69,7 @@ struct EvaluationStats {
 // the object giving that maximum (-1 when the activation is 0). Throws Error when
 // a taxel reads a representation the part does not have.
 EvaluationStats evaluate_activations(const PartRepresentation& part, const TaxelBatch& taxels,
-                                     std::span<const ObjectState> objects, std::span<float> out,
+                                     std::span<const PerceivedObject> objects, std::span<float> out,
                                      std::span<int> best_object = {});
 
 }  // namespace periskin

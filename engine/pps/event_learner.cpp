@@ -36,7 +36,7 @@ void PartLearner::drop_old(Buffer& b, double time) const {
 }
 
 void PartLearner::observe(double time, std::span<const TaxelPose> virtual_taxels,
-                          std::span<const ObjectState> objects) {
+                          std::span<const PerceivedObject> objects) {
   if (static_cast<int>(virtual_taxels.size()) != taxels_)
     throw Error("learner expects " + std::to_string(taxels_) + " virtual taxel poses, got " +
                 std::to_string(virtual_taxels.size()));
@@ -48,7 +48,7 @@ void PartLearner::observe(double time, std::span<const TaxelPose> virtual_taxels
   for (const auto& p : virtual_taxels)
     poses_finite &= p.position.allFinite() && p.normal.allFinite();
 
-  for (const ObjectState& o : objects) {
+  for (const PerceivedObject& o : objects) {
     if (!poses_finite || !is_finite(o)) {
       ++rejected_;
       continue;

@@ -46,7 +46,7 @@ class PartLearner {
   // Call every tick (any rate; samples are taken every sample_step). `virtual_taxels`
   // must hold part.size() poses in the order of part.ids() (throws Error otherwise).
   void observe(double time, std::span<const TaxelPose> virtual_taxels,
-               std::span<const ObjectState> objects);
+               std::span<const PerceivedObject> objects);
 
   // Object `object_id` touched the part on the virtual taxels `touched_ids` (ids as in
   // part.ids(), e.g. from part.touched_virtual_ids(contacted slots)). Learns into

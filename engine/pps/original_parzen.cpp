@@ -69,15 +69,15 @@ double OriginalParzenEvaluator::activation(double d, double ttc) const {
 
 void evaluate_activations_original(const PpsParams& params,
                                    std::span<const OriginalParzenEvaluator> evaluators,
-                                   const TaxelBatch& taxels, std::span<const ObjectState> objects,
-                                   std::span<float> out) {
+                                   const TaxelBatch& taxels,
+                                   std::span<const PerceivedObject> objects, std::span<float> out) {
   const ReceptiveField rf(params.rf);
   for (std::size_t i = 0; i < taxels.size(); ++i) {
     const int rep = taxels.representation(i);
     double best = 0;
     if (rep >= 0) {
       const TaxelFrame frame = TaxelFrame::from_pose(taxels.pose(i));
-      for (const ObjectState& o : objects) {
+      for (const PerceivedObject& o : objects) {
         if (!is_finite(o)) continue;
         const Vec3 d = displacement_to_object(point_in_taxel_frame(frame, o.position), o.radius,
                                               params.use_object_radius);

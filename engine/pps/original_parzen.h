@@ -47,7 +47,7 @@ class OriginalParzenEvaluator {
 // taken from OriginalParzenEvaluator. `evaluators[k]` stands for representation k.
 void evaluate_activations_original(const PpsParams& params,
                                    std::span<const OriginalParzenEvaluator> evaluators,
-                                   const TaxelBatch& taxels, std::span<const ObjectState> objects,
-                                   std::span<float> out);
+                                   const TaxelBatch& taxels,
+                                   std::span<const PerceivedObject> objects, std::span<float> out);
 
 }  // namespace periskin

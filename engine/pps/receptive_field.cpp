@@ -9,7 +9,7 @@ TaxelFrame TaxelFrame::from_pose(const TaxelPose& pose) {
   return {pose.position, frame_from_z(pose.normal)};
 }
 
-bool is_finite(const ObjectState& object) {
+bool is_finite(const PerceivedObject& object) {
   return object.position.allFinite() && object.velocity.allFinite() && std::isfinite(object.radius);
 }
 
@@ -75,8 +75,8 @@ bool ReceptiveField::contains(const Vec3& d) const {
 }
 
 namespace {
-TaxelObservation observe_local(const Vec3& centre, const Vec3& velocity, const ObjectState& object,
-                               const PpsParams& params) {
+TaxelObservation observe_local(const Vec3& centre, const Vec3& velocity,
+                               const PerceivedObject& object, const PpsParams& params) {
   const Vec3 d = displacement_to_object(centre, object.radius, params.use_object_radius);
   TaxelObservation o;
   o.distance = signed_distance(d);
@@ -86,13 +86,13 @@ TaxelObservation observe_local(const Vec3& centre, const Vec3& velocity, const O
 }
 }  // namespace
 
-TaxelObservation observe(const TaxelFrame& taxel, const ObjectState& object,
+TaxelObservation observe(const TaxelFrame& taxel, const PerceivedObject& object,
                          const PpsParams& params) {
   return observe_local(point_in_taxel_frame(taxel, object.position),
                        velocity_in_taxel_frame(taxel, object.velocity), object, params);
 }
 
-TaxelObservation observe(const TaxelPose& taxel, const ObjectState& object,
+TaxelObservation observe(const TaxelPose& taxel, const PerceivedObject& object,
                          const PpsParams& params) {
   return observe(TaxelFrame::from_pose(taxel), object, params);
 }

@@ -30,7 +30,7 @@ struct TaxelFrame {
 };
 
 // What perception reports about one object, in the common frame.
-struct ObjectState {
+struct PerceivedObject {
   int id = 0;                    // caller's identifier (stable over an approach)
   Vec3 position = Vec3::Zero();  // centre, m
   Vec3 velocity = Vec3::Zero();  // m/s
@@ -38,7 +38,7 @@ struct ObjectState {
 };
 
 // True when position, velocity and radius are all finite.
-bool is_finite(const ObjectState& object);
+bool is_finite(const PerceivedObject& object);
 
 // Point and velocity in the taxel frame. The velocity is rotated, never translated.
 Vec3 point_in_taxel_frame(const TaxelFrame& taxel, const Vec3& point);
@@ -81,9 +81,9 @@ struct TaxelObservation {
   bool inside = false;  // inside the RF
 };
 
-TaxelObservation observe(const TaxelPose& taxel, const ObjectState& object,
+TaxelObservation observe(const TaxelPose& taxel, const PerceivedObject& object,
                          const PpsParams& params);
-TaxelObservation observe(const TaxelFrame& taxel, const ObjectState& object,
+TaxelObservation observe(const TaxelFrame& taxel, const PerceivedObject& object,
                          const PpsParams& params);
 
 }  // namespace periskin

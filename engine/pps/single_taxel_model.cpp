@@ -125,7 +125,7 @@ SingleTaxelTrial run_trial(const SingleTaxelConfig& c, const Model& model, const
     const int steps = static_cast<int>(std::floor(duration / c.pps.sample_step + 1e-9));
     for (int k = 0; k <= steps; ++k) {
       const double time = k * c.pps.sample_step;
-      ObjectState measured;
+      PerceivedObject measured;
       measured.id = object_id;
       measured.position = start + velocity * time + Vec3(0, 0, c.offset);
       measured.velocity = velocity;
@@ -133,7 +133,7 @@ SingleTaxelTrial run_trial(const SingleTaxelConfig& c, const Model& model, const
         for (int a = 0; a < 3; ++a) measured.position[a] += noise.gaussian(0.0, c.position_noise);
       if (c.velocity_noise > 0)
         for (int a = 0; a < 3; ++a) measured.velocity[a] += noise.gaussian(0.0, c.velocity_noise);
-      const ObjectState one[1] = {measured};
+      const PerceivedObject one[1] = {measured};
       learner.observe(time, model.poses, one);
     }
     if (touched >= 0) {

@@ -42,7 +42,7 @@ void fill_counts(Representation& r, Rng& rng) {
 struct Setup {
   PartRepresentation part;
   TaxelBatch taxels;
-  std::vector<ObjectState> objects;
+  std::vector<PerceivedObject> objects;
   std::vector<OriginalParzenEvaluator> reference;
   double in_rf = 0;
 };
@@ -67,7 +67,7 @@ Setup make_setup(int n_taxels, int n_objects, bool two_d) {
     s.taxels.add(Vec3(x, 0, 0) + 0.04 * n, n, i % kRepresentations);
   }
   for (int j = 0; j < n_objects; ++j) {
-    ObjectState o;
+    PerceivedObject o;
     o.id = j;
     const double a = rng.uniform(0, 2 * kPi), r = rng.uniform(0.05, 0.25);
     o.position = Vec3(rng.uniform(0, 0.3), r * std::cos(a), r * std::sin(a));
@@ -150,11 +150,11 @@ LearningSetup make_learning(bool two_d) {
 void fill_buffer(PartLearner& learner, const LearningSetup& s) {
   const Vec3 target = s.poses[0].position, n = s.poses[0].normal;
   for (int k = 0; k < 60; ++k) {  // 3 s at 50 ms, from 24 cm to the skin
-    ObjectState o;
+    PerceivedObject o;
     o.id = 1;
     o.position = target + n * (0.24 - 0.004 * k) + Vec3(0.01, 0, 0);
     o.velocity = -0.08 * n;
-    const ObjectState objs[1] = {o};
+    const PerceivedObject objs[1] = {o};
     learner.observe(k * 0.05, s.poses, objs);
   }
 }
@@ -179,10 +179,10 @@ BENCHMARK(BM_LearningUpdate)->ArgName("2d")->Arg(0)->Arg(1)->Unit(benchmark::kMi
 void BM_LearnerSample(benchmark::State& state) {
   LearningSetup s = make_learning(false);
   PartLearner learner(s.part);
-  ObjectState o;
+  PerceivedObject o;
   o.id = 1;
   o.position = s.poses[0].position + 0.1 * s.poses[0].normal;
-  const ObjectState objs[1] = {o};
+  const PerceivedObject objs[1] = {o};
   double t = 0;
   for (auto _ : state) {
     learner.observe(t, s.poses, objs);

@@ -23,8 +23,8 @@ PartRepresentation random_part(const PpsParams& p, int n, Rng& rng) {
   return part;
 }
 
-ObjectState random_object(Rng& rng, int id) {
-  ObjectState o;
+PerceivedObject random_object(Rng& rng, int id) {
+  PerceivedObject o;
   o.id = id;
   o.position = Vec3(rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2), rng.uniform(-0.12, 0.25));
   o.velocity = Vec3(rng.gaussian(0, 0.1), rng.gaussian(0, 0.1), rng.gaussian(-0.2, 0.1));
@@ -34,7 +34,7 @@ ObjectState random_object(Rng& rng, int id) {
 
 // The scalar path the batch evaluator must agree with.
 float expected_activation(const PartRepresentation& part, const TaxelPose& pose, int rep,
-                          const std::vector<ObjectState>& objects, int* best) {
+                          const std::vector<PerceivedObject>& objects, int* best) {
   double a = 0;
   *best = -1;
   for (std::size_t j = 0; j < objects.size(); ++j) {
@@ -62,7 +62,7 @@ void check_against_scalar(const PpsParams& params, std::uint64_t seed) {
     batch.add(poses.back().position, poses.back().normal * 2.0,
               i % 7 == 6 ? -1 : i % 6);  // unnormalised on purpose
   }
-  std::vector<ObjectState> objects;
+  std::vector<PerceivedObject> objects;
   for (int j = 0; j < 5; ++j) objects.push_back(random_object(rng, j));
   std::vector<float> out(batch.size());
   std::vector<int> best(batch.size());
@@ -122,11 +122,11 @@ TEST(ActivationEvaluator, MaximumOverObjectsAndNonFiniteObjectsRejected) {
   for (int b = 0; b < 20; ++b) (b < 10 ? pos[b] : neg[b]) = 10;
   part.representation(0).set_counts(pos, neg);
   TaxelBatch batch = TaxelBatch::for_virtual_taxels(part, std::vector<TaxelPose>{TaxelPose{}});
-  ObjectState far, near, bad;
+  PerceivedObject far, near, bad;
   far.position = Vec3(0, 0, 0.18);
   near.position = Vec3(0, 0, 0.03);
   bad.position = Vec3(0, 0, std::numeric_limits<double>::quiet_NaN());
-  const std::vector<ObjectState> objects = {far, bad, near};
+  const std::vector<PerceivedObject> objects = {far, bad, near};
   float out[1];
   int best[1];
   const EvaluationStats s = evaluate_activations(part, batch, objects, out, best);
@@ -134,7 +134,7 @@ TEST(ActivationEvaluator, MaximumOverObjectsAndNonFiniteObjectsRejected) {
   EXPECT_EQ(s.objects_used, 2);
   EXPECT_FLOAT_EQ(out[0], static_cast<float>(part.representation(0).activation(0.03)));
   EXPECT_EQ(best[0], 2);
-  const std::vector<ObjectState> only_far = {far};
+  const std::vector<PerceivedObject> only_far = {far};
   evaluate_activations(part, batch, only_far, out);
   EXPECT_FLOAT_EQ(out[0], static_cast<float>(part.representation(0).activation(0.18)));
   EXPECT_LT(out[0], 0.4f);
@@ -149,9 +149,9 @@ TEST(ActivationEvaluator, PosesFollowSetPose) {
   part.representation(0).set_counts(std::vector<std::uint32_t>(20, 5),
                                     std::vector<std::uint32_t>(20, 5));
   TaxelBatch batch = TaxelBatch::for_virtual_taxels(part, std::vector<TaxelPose>{TaxelPose{}});
-  ObjectState o;
+  PerceivedObject o;
   o.position = Vec3(0, 0, 0.15);
-  const std::vector<ObjectState> objects = {o};
+  const std::vector<PerceivedObject> objects = {o};
   float out[1];
   evaluate_activations(part, batch, objects, out);
   EXPECT_GT(out[0], 0.0f);

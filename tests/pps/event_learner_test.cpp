@@ -18,8 +18,8 @@ struct Scene {
 };
 
 // An object falling straight onto taxel 0: z(t) = z0 - speed * t.
-ObjectState falling(double t, double z0, double speed, int id = 1) {
-  ObjectState o;
+PerceivedObject falling(double t, double z0, double speed, int id = 1) {
+  PerceivedObject o;
   o.id = id;
   o.position = Vec3(0, 0, z0 - speed * t);
   o.velocity = Vec3(0, 0, -speed);
@@ -33,7 +33,7 @@ double run_fall(PartLearner& learner, const Scene& s, double z0, double speed, d
   const int ticks = static_cast<int>(std::floor(contact / tick - 1e-9));
   for (int k = 0; k <= ticks; ++k) {
     const double t = k * tick;
-    const ObjectState o[1] = {falling(t, z0, speed, id)};
+    const PerceivedObject o[1] = {falling(t, z0, speed, id)};
     learner.observe(t, s.poses, o);
   }
   return contact;
@@ -110,10 +110,10 @@ TEST(PartLearner, ApproachThatNeverTouchesProducesNothing) {
   for (int k = 0; k <= 300; ++k) {
     const double t = k * 0.01;
     const double z = 0.05 + std::abs(0.15 - 0.1 * t);
-    ObjectState o;
+    PerceivedObject o;
     o.id = 4;
     o.position = Vec3(0, 0, z);
-    const ObjectState objs[1] = {o};
+    const PerceivedObject objs[1] = {o};
     learner.observe(t, s.poses, objs);
   }
   EXPECT_EQ(s.part.total_samples(), 0u);
@@ -129,14 +129,14 @@ TEST(PartLearner, BufferIsClearedAfterTheObjectLeftEveryRfForIdleClear) {
   const double step = s.part.params().sample_step;
   double t = 0;
   for (; t < 1.0; t += step) {  // inside taxel 0's RF
-    const ObjectState o[1] = {falling(0, 0.1, 0)};
+    const PerceivedObject o[1] = {falling(0, 0.1, 0)};
     learner.observe(t, s.poses, o);
   }
   ASSERT_GT(learner.buffered_samples(1), 10);
-  ObjectState away = falling(0, 0.1, 0);
+  PerceivedObject away = falling(0, 0.1, 0);
   away.position = Vec3(0.5, 0.5, 0.1);  // outside every RF, still tracked
   for (; t < 1.0 + s.part.params().idle_clear + 0.2; t += step) {
-    const ObjectState o[1] = {away};
+    const PerceivedObject o[1] = {away};
     learner.observe(t, s.poses, o);
   }
   EXPECT_EQ(learner.buffered_samples(1), 0);
@@ -153,20 +153,20 @@ TEST(PartLearner, AContactIsLearnedOnceUntilTheObjectLeaves) {
   const std::uint64_t after_first = s.part.total_samples();
   // The object rests on the skin for a while: no new samples, no second learning.
   for (double t = contact; t < contact + 1.0; t += 0.01) {
-    const ObjectState o[1] = {falling(0, 0.001, 0)};
+    const PerceivedObject o[1] = {falling(0, 0.001, 0)};
     learner.observe(t, s.poses, o);
     learner.learn_contact(t, 1, touched, s.part);
   }
   EXPECT_EQ(s.part.total_samples(), after_first);
   // It leaves every RF, then comes again: a new event.
-  ObjectState away = falling(0, 0.1, 0);
+  PerceivedObject away = falling(0, 0.1, 0);
   away.position = Vec3(0.5, 0.5, 0.1);
-  const ObjectState leave[1] = {away};
+  const PerceivedObject leave[1] = {away};
   learner.observe(contact + 1.1, s.poses, leave);
   PartLearner& l = learner;
   double t0 = contact + 1.2;
   for (int k = 0; k < 100; ++k) {
-    const ObjectState o[1] = {falling(k * 0.01, 0.15, 0.1)};
+    const PerceivedObject o[1] = {falling(k * 0.01, 0.15, 0.1)};
     l.observe(t0 + k * 0.01, s.poses, o);
   }
   EXPECT_TRUE(learner.learn_contact(t0 + 1.5, 1, touched, s.part).learned);
@@ -177,17 +177,17 @@ TEST(PartLearner, AContactIsLearnedOnceUntilTheObjectLeaves) {
 TEST(PartLearner, NonFiniteInputIsRejectedAndCounted) {
   Scene s;
   PartLearner learner(s.part);
-  ObjectState bad = falling(0, 0.1, 0.1);
+  PerceivedObject bad = falling(0, 0.1, 0.1);
   bad.position.x() = std::numeric_limits<double>::quiet_NaN();
-  ObjectState inf_vel = falling(0, 0.1, 0.1, 2);
+  PerceivedObject inf_vel = falling(0, 0.1, 0.1, 2);
   inf_vel.velocity.z() = -std::numeric_limits<double>::infinity();
-  const ObjectState objs[2] = {bad, inf_vel};
+  const PerceivedObject objs[2] = {bad, inf_vel};
   learner.observe(0.0, s.poses, objs);
   EXPECT_EQ(learner.rejected_non_finite(), 2u);
   EXPECT_EQ(learner.tracked_objects(), 0);
   std::vector<TaxelPose> bad_poses = s.poses;
   bad_poses[1].normal.y() = std::numeric_limits<double>::infinity();
-  const ObjectState good[1] = {falling(0, 0.1, 0.1)};
+  const PerceivedObject good[1] = {falling(0, 0.1, 0.1)};
   learner.observe(0.05, bad_poses, good);
   EXPECT_EQ(learner.rejected_non_finite(), 3u);
   learner.observe(std::numeric_limits<double>::quiet_NaN(), s.poses, good);
@@ -201,7 +201,7 @@ TEST(PartLearner, SamplesEverySampleStepWhateverTheTickRate) {
   Scene s;
   PartLearner learner(s.part);
   for (int k = 0; k < 1000; ++k) {  // 1 s at 1 kHz, inside the RF
-    const ObjectState o[1] = {falling(0, 0.1, 0)};
+    const PerceivedObject o[1] = {falling(0, 0.1, 0)};
     learner.observe(k * 0.001, s.poses, o);
   }
   EXPECT_EQ(learner.buffered_samples(1), 20);  // t = 0, 0.05, ..., 0.95
@@ -233,7 +233,7 @@ TEST(PartLearner, TwoDimensionalLearningUsesTtc) {
   const double z0 = 0.1995, speed = 0.25;
   const double contact = z0 / speed;
   for (int k = 0; k * 0.05 < contact; ++k) {
-    const ObjectState o[1] = {falling(k * 0.05, z0, speed)};
+    const PerceivedObject o[1] = {falling(k * 0.05, z0, speed)};
     learner.observe(k * 0.05, poses, o);
   }
   const int touched[] = {3};

@@ -72,10 +72,10 @@ TEST(OriginalParzen, BatchFollowsRfAndPerQueryEvaluation) {
   batch.add(Vec3::Zero(), Vec3::UnitZ(), 0);
   batch.add(Vec3(1, 0, 0), Vec3::UnitZ(), 0);   // far from the object
   batch.add(Vec3(0, 0, 0), Vec3::UnitZ(), -1);  // no representation
-  ObjectState o;
+  PerceivedObject o;
   o.position = Vec3(0.0, 0.01, 0.12);
   std::vector<float> out(3);
-  evaluate_activations_original(p, evals, batch, std::vector<ObjectState>{o}, out);
+  evaluate_activations_original(p, evals, batch, std::vector<PerceivedObject>{o}, out);
   EXPECT_NEAR(out[0], evals[0].activation(o.position.norm()), 1e-6);
   EXPECT_GT(out[0], 0.0f);
   EXPECT_EQ(out[1], 0.0f);

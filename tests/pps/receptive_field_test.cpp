@@ -49,7 +49,7 @@ TEST(TaxelFrame, VelocitiesAreRotatedNeverTranslated) {
   EXPECT_TRUE(point_in_taxel_frame(f, p).isApprox(Vec3(0.01, 0.02, 0.15), 1e-12));
   // An object 0.15 m in front of a taxel far from the origin, approaching at 0.1 m/s along
   // the normal: TTC 1.5 s (a velocity moved like a point would be off by the taxel position).
-  ObjectState o;
+  PerceivedObject o;
   o.position = f.position + f.rotation.col(2) * 0.15;
   o.velocity = -0.1 * f.rotation.col(2);
   const TaxelObservation ob = observe(f, o, PpsParams{});
@@ -145,7 +145,7 @@ TEST(Observe, PoseAndFrameAgreeForAnyRotationAboutTheNormal) {
     TaxelFrame frame = TaxelFrame::from_pose(pose);
     frame.rotation =
         frame.rotation * Eigen::AngleAxisd(rng.uniform(0, 6.28), Vec3::UnitZ()).toRotationMatrix();
-    ObjectState o;
+    PerceivedObject o;
     o.position = pose.position + 0.15 * Vec3(rng.gaussian(), rng.gaussian(), rng.gaussian());
     o.velocity = Vec3(rng.gaussian(), rng.gaussian(), rng.gaussian());
     o.radius = rng.uniform() < 0.5 ? -1.0 : 0.02;
@@ -158,7 +158,7 @@ TEST(Observe, PoseAndFrameAgreeForAnyRotationAboutTheNormal) {
 }
 
 TEST(Observe, KnownRadiusMeasuresToTheSurface) {
-  ObjectState o;
+  PerceivedObject o;
   o.position = Vec3(0, 0, 0.1);
   o.radius = 0.03;
   PpsParams p;
@@ -170,8 +170,8 @@ TEST(Observe, KnownRadiusMeasuresToTheSurface) {
   EXPECT_NEAR(observe(TaxelPose{}, o, p).distance, 0.10, 1e-15);
 }
 
-TEST(ObjectState, FiniteCheck) {
-  ObjectState o;
+TEST(PerceivedObject, FiniteCheck) {
+  PerceivedObject o;
   EXPECT_TRUE(is_finite(o));
   o.velocity.x() = std::numeric_limits<double>::infinity();
   EXPECT_FALSE(is_finite(o));
