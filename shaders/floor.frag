@@ -24,7 +24,11 @@ void main() {
   float minor = grid_line(v_world.xy, 0.1, 1.0);
   float major = grid_line(v_world.xy, 0.5, 1.6);
   albedo = mix(albedo, albedo * 1.5, max(minor * 0.45, major * 0.9));
-  vec3 c = shade(albedo, n, v_world, 0.08, 16.0);
+  // A flat, matte floor: every light term but the shadow is the same across
+  // it, so this is much cheaper than shade() over the most pixels of a frame.
+  vec3 light = u_sky_color + u_key_color * max(u_key_dir.z, 0.0) * key_visibility(v_world, n) +
+               u_fill_color * max(u_fill_dir.z, 0.0);
+  vec3 c = albedo * light;
   vec3 floor_srgb = linear_to_srgb(tone_map(c));
   float d = length(v_world.xy);
   float keep = 1.0 - smoothstep(u_floor_fade.x, u_floor_fade.y, d);

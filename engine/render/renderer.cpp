@@ -98,6 +98,7 @@ constexpr int kShadowMapSize = 2048;
 constexpr float kTaxelLift = 0.0008f;  // m; picking.cpp uses the same
 constexpr float kRingLift = 0.0011f;
 constexpr std::size_t kMaxCachedMeshes = 512;
+constexpr float kTaxelRadiusForDetail = 0.0022f;  // m: an iCub taxel as drawn
 
 bool finite_color(const Vec4f& c) {
   return c.allFinite();
@@ -157,10 +158,11 @@ Mat4f orthographic(double half, double near_clip, double far_clip) {
 
 struct Renderer::Impl {
   std::unique_ptr<ShaderProgram> mesh, shadow, floor, taxel, cone, line, background;
-  GpuMesh box, sphere, arrow_shaft, arrow_head, disc, ring, cone_template;
+  GpuMesh box, sphere, arrow_shaft, arrow_head, disc, small_disc, ring, cone_template;
   std::map<std::tuple<int, float, float, float>, GpuMesh> sized_meshes;  // cylinders, capsules
   GLuint empty_vao = 0;  // for the gl_VertexID-driven passes (background, floor)
-  GLuint taxel_vao = 0, ring_vao = 0, taxel_instances = 0, ring_instances = 0;
+  GLuint taxel_vao = 0, small_taxel_vao = 0, ring_vao = 0, taxel_instances = 0, ring_instances = 0;
+  float taxel_pixels_per_metre = 0;  // at the camera's target distance, this frame
   GLuint line_vao = 0, line_vbo = 0;
   GLuint shadow_fbo = 0, shadow_depth = 0;
 
@@ -206,11 +208,12 @@ Renderer::Impl::Impl(const std::filesystem::path& dir) {
   background = program("background.vert", "background.frag");
 
   box = upload(make_box_mesh());
-  sphere = upload(make_sphere_mesh(48, 24));
+  sphere = upload(make_sphere_mesh(36, 18));
   arrow_shaft = upload(make_tapered_cylinder_mesh(1, 1, 1, 20));
   arrow_head = upload(make_tapered_cylinder_mesh(1, 0, 1, 24));
-  disc = upload(make_disc_mesh(18));
-  ring = upload(make_ring_mesh(1.2, 1.65, 24));
+  disc = upload(make_disc_mesh(12));
+  small_disc = upload(make_disc_mesh(6));
+  ring = upload(make_ring_mesh(1.2, 1.65, 16));
   cone_template = upload(make_cone_template_mesh(56, 6));
   glGenVertexArrays(1, &empty_vao);
 
@@ -222,7 +225,7 @@ Renderer::Impl::Impl(const std::filesystem::path& dir) {
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, templ.ibo);
-    glGenBuffers(1, &instances);
+    if (instances == 0) glGenBuffers(1, &instances);
     glBindBuffer(GL_ARRAY_BUFFER, instances);
     const GLsizei stride = sizeof(TaxelInstance);
     const struct {
@@ -242,6 +245,7 @@ Renderer::Impl::Impl(const std::filesystem::path& dir) {
     glBindVertexArray(0);
   };
   instanced(disc, taxel_vao, taxel_instances);
+  instanced(small_disc, small_taxel_vao, taxel_instances);  // same instances, coarser disc
   instanced(ring, ring_vao, ring_instances);
 
   glGenVertexArrays(1, &line_vao);
@@ -284,12 +288,13 @@ Renderer::Impl::Impl(const std::filesystem::path& dir) {
 
 Renderer::Impl::~Impl() {
   for (auto& [key, m] : sized_meshes) destroy(m);
-  for (GpuMesh* m : {&box, &sphere, &arrow_shaft, &arrow_head, &disc, &ring, &cone_template})
+  for (GpuMesh* m :
+       {&box, &sphere, &arrow_shaft, &arrow_head, &disc, &small_disc, &ring, &cone_template})
     destroy(*m);
   const GLuint buffers[] = {taxel_instances, ring_instances, line_vbo};
   glDeleteBuffers(3, buffers);
-  const GLuint arrays[] = {empty_vao, taxel_vao, ring_vao, line_vao};
-  glDeleteVertexArrays(4, arrays);
+  const GLuint arrays[] = {empty_vao, taxel_vao, small_taxel_vao, ring_vao, line_vao};
+  glDeleteVertexArrays(5, arrays);
   glDeleteFramebuffers(1, &shadow_fbo);
   glDeleteTextures(1, &shadow_depth);
 }
@@ -312,8 +317,8 @@ const GpuMesh& Renderer::Impl::mesh_for(const ViewShape& s) {
   auto it = sized_meshes.find(key);
   if (it != sized_meshes.end()) return it->second;
   const MeshData data = s.kind == ViewShape::Kind::Capsule
-                            ? make_capsule_mesh(a.x(), a.z(), 40, 10)
-                            : make_tapered_cylinder_mesh(a.x(), a.y(), a.z(), 40);
+                            ? make_capsule_mesh(a.x(), a.z(), 28, 6)
+                            : make_tapered_cylinder_mesh(a.x(), a.y(), a.z(), 36);
   return sized_meshes.emplace(key, upload(data)).first->second;
 }
 
@@ -398,6 +403,7 @@ void Renderer::Impl::setup_frame(const SceneView& scene, const Camera& camera) {
   const double aspect = double(width) / double(height);
   view_projection = (camera.projection(aspect) * camera.view()).cast<float>();
   eye = camera.eye().cast<float>();
+  taxel_pixels_per_metre = float(height / (2 * std::tan(camera.fovy / 2) * camera.distance));
   // The key light is fixed in the world: above, in front of the robot and to
   // its right (upper left of the front view), so the body shades and casts
   // its shadow behind it. The fill follows the camera, from its right.
@@ -559,7 +565,11 @@ void Renderer::Impl::draw_taxels(const SceneView& scene) {
     glDrawElementsInstanced(GL_TRIANGLES, templ.index_count, GL_UNSIGNED_INT, nullptr,
                             GLsizei(list.size()));
   };
-  draw_instances(all, taxel_vao, taxel_instances, disc, 0, kTaxelLift);
+  // Seen from afar a taxel is a few pixels wide: a hexagon draws it as well
+  // as a 12-gon at half the triangles (tiny triangles are what costs on llvmpipe).
+  const bool small = taxel_pixels_per_metre * kTaxelRadiusForDetail < 4.0f;
+  draw_instances(all, small ? small_taxel_vao : taxel_vao, taxel_instances,
+                 small ? small_disc : disc, 0, kTaxelLift);
   draw_instances(highlighted, ring_vao, ring_instances, ring, 1, kRingLift);
   glDisable(GL_POLYGON_OFFSET_FILL);
 }
