@@ -44,14 +44,14 @@ PartTaxels::PartTaxels(const SkinPart& part) : id_(part.id), num_slots_(part.num
 void PartTaxels::press(std::span<const PatchPoint> points, double radius, double centre_pressure,
                        std::vector<TaxelPress>& out) const {
   const std::size_t first = out.size();
+  const double radius2 = radius * radius;
   for (const PatchPoint& pt : points) {
     if ((pt.position - centre_).norm() > radius_ + radius) continue;
     for (std::size_t i = 0; i < positions_.size(); ++i) {
-      if (normals_[i].dot(pt.normal) <= 0) continue;
-      const double r = (positions_[i] - pt.position).norm();
-      const double v = taxel_pressure(centre_pressure, r, radius);
-      if (v <= 0) continue;
-      out.push_back({slots_[i], v});
+      const double r2 = (positions_[i] - pt.position).squaredNorm();
+      if (r2 > radius2 || normals_[i].dot(pt.normal) <= 0) continue;
+      const double v = taxel_pressure(centre_pressure, std::sqrt(r2), radius);
+      if (v > 0) out.push_back({slots_[i], v});
     }
   }
   // One entry per slot with its highest value, ascending slots.

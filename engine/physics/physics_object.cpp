@@ -115,7 +115,8 @@ void check_range(const std::string& field, double v, double lo, double hi) {
 void validate_pose(const Iso3& pose, const std::string& field) {
   if (!all_finite(pose.matrix())) fail(field, "must be finite (NaN or Inf in the pose)");
   const Mat3 r = pose.linear();
-  if (!(r.transpose() * r).isApprox(Mat3::Identity(), 1e-6) || r.determinant() < 0)
+  const double off = ((r.transpose() * r) - Mat3::Identity()).cwiseAbs().maxCoeff();
+  if (!(off < 1e-6) || r.determinant() < 0)
     fail(field, "the rotation is not a rotation (not orthonormal or a reflection)");
   if (pose.translation().norm() > 1e5) fail(field, "is absurdly far away (more than 100 km)");
 }

@@ -326,9 +326,10 @@ AddObjectResult PhysicsWorld::Impl::add(const ObjectSpec& spec) {
   o->body->setLinearVelocity(to_bt(spec.linear_velocity));
   o->body->setAngularVelocity(to_bt(spec.angular_velocity));
   if (params.ccd) {
-    const double inner = object_inner_radius(spec.shape, spec.size);
-    o->body->setCcdMotionThreshold(0.5 * inner);
-    o->body->setCcdSweptSphereRadius(0.9 * inner);
+    // CCD when a tick moves the object more than half the radius of its touching surface
+    // (5 m/s for a 1 cm ball); Bullet then sweeps a sphere that fits inside it.
+    o->body->setCcdMotionThreshold(0.5 * o->curvature_radius);
+    o->body->setCcdSweptSphereRadius(0.9 * object_inner_radius(spec.shape, spec.size));
   }
   if (!spec.gravity) o->body->setFlags(o->body->getFlags() | BT_DISABLE_WORLD_GRAVITY);
   o->body->setUserIndex(kObjectBody);
@@ -398,9 +399,7 @@ void PhysicsWorld::Impl::step(double dt) {
           poses[i] = interpolate(current[i], target[i], s);
         move_bodies(poses, false);
       }
-    } else if (k == 1) {
-      move_bodies(current, false);  // the body stays: Bullet derives zero velocity
-    }
+    }  // else the bodies stay where they are: Bullet derives zero velocity
     for (auto& o : objects) {
       if (!o->carried) continue;
       o->body->activate(true);

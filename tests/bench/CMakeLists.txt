@@ -25,3 +25,12 @@ if(NOT TARGET benchmark::benchmark)
 endif()
 add_executable(pps_bench pps_bench.cpp)
 target_link_libraries(pps_bench PRIVATE periskin_pps benchmark::benchmark periskin_warnings)
+
+# ---- physics: ticks per second (real-time factor) of the Bullet world with the full body and
+# 1, 10, 50 objects thrown, carried (approach) or resting (tests/bench/physics_bench.cpp)
+if(NOT TARGET benchmark::benchmark)
+  find_package(benchmark REQUIRED)
+endif()
+add_executable(physics_bench physics_bench.cpp)
+target_link_libraries(physics_bench PRIVATE periskin_physics periskin_skin periskin_robot
+                                            benchmark::benchmark periskin_warnings)
