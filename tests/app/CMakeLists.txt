@@ -27,3 +27,8 @@ if(XVFB_RUN)
   set_tests_properties(WindowMatchesHeadless PROPERTIES LABELS "gl;window" TIMEOUT 180
                        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endif()
+
+# ---- GUI (issue 4): the plot widget (no GL: ImGui's core alone)
+periskin_add_test(app_plot_widget_test
+  SOURCES plot_widget_test.cpp
+  LIBS periskin_app)

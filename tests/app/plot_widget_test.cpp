@@ -1,0 +1,228 @@
+// The plot widget: its pure geometry (mapping, polyline reduction, nearest
+// sample, colour map) and, in an ImGui context without any GL backend (ImGui's
+// core runs alone, like its example_null), its layout, legend and hover readout.
+#include "app/ui/plot_widget.h"
+
+#include <gtest/gtest.h>
+#include <imgui.h>
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace periskin::app {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+PlotTransform transform_100x50() {
+  PlotTransform t;
+  t.min = ImVec2(10, 20);
+  t.max = ImVec2(110, 70);
+  t.x = {0, 10};
+  t.y = {-1, 1};
+  return t;
+}
+
+TEST(PlotTransformTest, MapsCornersAndRoundTrips) {
+  const PlotTransform t = transform_100x50();
+  EXPECT_FLOAT_EQ(t.to_pixel(0, -1).x, 10);
+  EXPECT_FLOAT_EQ(t.to_pixel(0, -1).y, 70);  // y grows downwards on screen
+  EXPECT_FLOAT_EQ(t.to_pixel(10, 1).x, 110);
+  EXPECT_FLOAT_EQ(t.to_pixel(10, 1).y, 20);
+  for (double x : {0.5, 3.25, 9.0}) EXPECT_NEAR(t.x_of(t.to_pixel(x, 0).x), x, 1e-5);
+  for (double y : {-0.75, 0.0, 0.6}) EXPECT_NEAR(t.y_of(t.to_pixel(0, y).y), y, 1e-5);
+  EXPECT_TRUE(t.contains(ImVec2(50, 40)));
+  EXPECT_FALSE(t.contains(ImVec2(5, 40)));
+}
+
+TEST(PlotTransformTest, HugeValuesStayNearTheArea) {
+  const PlotTransform t = transform_100x50();
+  const ImVec2 p = t.to_pixel(1e300, -1e300);
+  EXPECT_TRUE(std::isfinite(p.x) && std::isfinite(p.y));
+  EXPECT_LT(p.x, 110 + 5000);
+  EXPECT_LT(p.y, 70 + 5000);
+}
+
+TEST(PolylineSegmentsTest, NonFiniteValuesSplitTheLine) {
+  const PlotTransform t = transform_100x50();
+  const std::vector<double> x = {1, 2, 3, 4, 5, 6, 7};
+  const std::vector<double> y = {0, 0.5, kNaN, 0.2, 0.3, 0.4, kNaN};
+  const auto segs = polyline_segments(t, x, y);
+  ASSERT_EQ(segs.size(), 2u);
+  EXPECT_EQ(segs[0].size(), 2u);
+  EXPECT_EQ(segs[1].size(), 3u);
+  EXPECT_FLOAT_EQ(segs[1].front().x, t.to_pixel(4, 0).x);
+}
+
+TEST(PolylineSegmentsTest, ThousandsOfSamplesReduceToAFewPerColumnKeepingSpikes) {
+  const PlotTransform t = transform_100x50();  // 100 px wide
+  std::vector<double> x, y;
+  for (int i = 0; i < 20000; ++i) {
+    x.push_back(10.0 * i / 19999.0);
+    y.push_back(0.1 * std::sin(i * 0.01));
+  }
+  y[12345] = 0.95;  // a one-sample spike
+  const auto segs = polyline_segments(t, x, y);
+  ASSERT_EQ(segs.size(), 1u);
+  EXPECT_LE(segs[0].size(), 4u * 102u);
+  float top = 1e9f;
+  for (const ImVec2& p : segs[0]) top = std::min(top, p.y);
+  EXPECT_NEAR(top, t.to_pixel(0, 0.95).y, 1e-3);
+}
+
+TEST(PolylineSegmentsTest, KeepsOnlyTheVisibleRangeAndItsNeighbours) {
+  const PlotTransform t = transform_100x50();  // x in [0, 10]
+  const std::vector<double> x = {-30, -20, -1, 5, 11, 20, 30};
+  const std::vector<double> y(x.size(), 0.0);
+  const auto segs = polyline_segments(t, x, y);
+  ASSERT_EQ(segs.size(), 1u);
+  ASSERT_EQ(segs[0].size(), 3u);  // -1 (to reach the left edge), 5, 11
+  EXPECT_LT(segs[0].front().x, t.min.x);
+  EXPECT_GT(segs[0].back().x, t.max.x);
+}
+
+TEST(NearestIndexTest, PicksTheClosestSample) {
+  const std::vector<double> x = {0.0, 1.0, 2.0, 4.0};
+  EXPECT_EQ(nearest_index(x, -5), 0);
+  EXPECT_EQ(nearest_index(x, 0.4), 0);
+  EXPECT_EQ(nearest_index(x, 0.6), 1);
+  EXPECT_EQ(nearest_index(x, 3.1), 3);
+  EXPECT_EQ(nearest_index(x, 99), 3);
+  EXPECT_EQ(nearest_index({}, 1.0), -1);
+}
+
+TEST(ActivationColourTest, GetsGreenerAndBrighterWithActivation) {
+  auto green = [](double v) { return (activation_colour(v) >> IM_COL32_G_SHIFT) & 0xFF; };
+  EXPECT_LT(green(0.0), green(0.5));
+  EXPECT_LT(green(0.5), green(1.0));
+  EXPECT_EQ(activation_colour(-3), activation_colour(0));
+  EXPECT_EQ(activation_colour(7), activation_colour(1));
+  EXPECT_EQ(activation_colour(kNaN), activation_colour(0));
+}
+
+// An ImGui context with a built font atlas and no renderer: frames can be run and
+// their draw lists and item state inspected.
+class PlotWidgetTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ctx_ = ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr;
+    io.DisplaySize = ImVec2(800, 600);
+    io.DeltaTime = 1.0f / 60.0f;
+    unsigned char* pixels = nullptr;
+    int w = 0, h = 0;
+    io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);
+  }
+  void TearDown() override { ImGui::DestroyContext(ctx_); }
+
+  // One frame with a window at (0, 0) holding the plot built by `fill`.
+  template <class Fill>
+  PlotResult frame(ImVec2 mouse, Fill fill) {
+    ImGui::GetIO().MousePos = mouse;
+    ImGui::NewFrame();
+    ImGui::SetNextWindowPos(ImVec2(0, 0));
+    ImGui::SetNextWindowSize(ImVec2(500, 300));
+    ImGui::Begin("plot window", nullptr, ImGuiWindowFlags_NoDecoration);
+    Plot p("##p", ImVec2(400, 200));
+    fill(p);
+    const PlotResult r = p.draw();
+    ImGui::End();
+    ImGui::Render();
+    return r;
+  }
+
+  ImGuiContext* ctx_ = nullptr;
+  std::vector<double> xs_ = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10};
+  std::vector<double> ys_ = {0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0};
+};
+
+TEST_F(PlotWidgetTest, TicksCoverTheAxesAndTheAreaFitsTheFrame) {
+  const PlotResult r = frame(ImVec2(-1000, -1000), [&](Plot& p) {
+    p.x_axis({0, 10}, "time (s)");
+    p.y_axis({0, 1}, "activation");
+    p.line("taxel", xs_, ys_, IM_COL32(0, 255, 0, 255));
+  });
+  ASSERT_GE(r.x_ticks.values.size(), 3u);
+  ASSERT_GE(r.y_ticks.values.size(), 3u);
+  EXPECT_DOUBLE_EQ(r.x_ticks.values.front(), 0.0);
+  EXPECT_DOUBLE_EQ(r.x_ticks.values.back(), 10.0);
+  for (double v : r.y_ticks.values) EXPECT_TRUE(v >= 0 && v <= 1);
+  const ImVec2 origin = ImGui::GetStyle().WindowPadding;
+  EXPECT_GT(r.transform.min.x, origin.x);  // room for the y tick labels
+  EXPECT_GT(r.transform.min.y, origin.y);  // room for the y axis label
+  EXPECT_LT(r.transform.max.x, origin.x + 400);
+  EXPECT_LT(r.transform.max.y,
+            origin.y + 200 - 2 * ImGui::GetTextLineHeight());  // x ticks and label
+  EXPECT_FALSE(r.hovered);
+  EXPECT_TRUE(r.readout.empty());
+}
+
+TEST_F(PlotWidgetTest, LegendListsNamedItemsOnly) {
+  const std::vector<double> h = {0.5, 0.2};
+  const std::vector<double> c = {2, 4};
+  const PlotResult r = frame(ImVec2(-1000, -1000), [&](Plot& p) {
+    p.x_axis({0, 10}, "D (cm)");
+    p.y_axis({0, 1}, "f(D)");
+    p.line("smoothed", xs_, ys_, IM_COL32(0, 255, 0, 255));
+    p.line("", xs_, ys_, IM_COL32(0, 0, 255, 255));
+    p.bars("f(D)", c, h, 1.5, IM_COL32(100, 100, 200, 255));
+    p.hline(0.4, IM_COL32(255, 160, 0, 255), "threshold");
+    p.x_span(1, 2, IM_COL32(255, 0, 0, 60));
+    p.vmarker(3, IM_COL32(255, 255, 255, 255), "obj 1");
+  });
+  EXPECT_EQ(r.legend_entries, 3);
+}
+
+TEST_F(PlotWidgetTest, HoverReadsTheNearestSampleAndTheBarUnderThePointer) {
+  const std::vector<double> h = {0.25, 0.75};
+  const std::vector<double> c = {2, 6};
+  auto fill = [&](Plot& p) {
+    p.x_axis({0, 10}, "D (cm)");
+    p.y_axis({0, 1}, "f(D)");
+    p.readout_decimals(1, 2);
+    p.line("smoothed", xs_, ys_, IM_COL32(0, 255, 0, 255));
+    p.bars("f(D)", c, h, 2.0, IM_COL32(100, 100, 200, 255));
+  };
+  const PlotResult first = frame(ImVec2(-1000, -1000), fill);  // the window exists from now on
+  const ImVec2 at = first.transform.to_pixel(6.2, 0.5);
+  PlotResult r = frame(at, fill);
+  r = frame(at, fill);
+  ASSERT_TRUE(r.hovered);
+  EXPECT_NEAR(r.hover_x, 6.2, 0.05);
+  ASSERT_EQ(r.readout.size(), 3u);
+  EXPECT_EQ(r.readout[0], "D (cm)  6.2");
+  EXPECT_EQ(r.readout[1], "smoothed  0.60");  // nearest sample x = 6
+  EXPECT_EQ(r.readout[2], "f(D)  0.75");      // the bar over [5, 7]
+}
+
+TEST_F(PlotWidgetTest, HeatmapReadoutGivesTheCellUnderThePointer) {
+  // 2 columns x 2 rows over [0, 10] x [0, 1]; row 0 is the bottom one.
+  const std::vector<float> v = {0.1f, 0.2f, 0.3f, 0.4f};
+  auto fill = [&](Plot& p) {
+    p.x_axis({0, 10}, "D (cm)");
+    p.y_axis({0, 1}, "TTC (s)");
+    p.heatmap("activation", {0, 10}, {0, 1}, 2, 2, v);
+  };
+  const PlotResult first = frame(ImVec2(-1000, -1000), fill);
+  const ImVec2 at = first.transform.to_pixel(7.5, 0.8);  // right column, top row
+  frame(at, fill);
+  const PlotResult r = frame(at, fill);
+  ASSERT_TRUE(r.hovered);
+  ASSERT_FALSE(r.readout.empty());
+  EXPECT_EQ(r.readout.back(), "activation  0.40");
+}
+
+TEST_F(PlotWidgetTest, DegenerateRangesStillGiveADrawablePlot) {
+  const PlotResult r = frame(ImVec2(-1000, -1000), [&](Plot& p) {
+    p.x_axis({5, 5}, "t (s)");
+    p.y_axis({kNaN, 1}, "D (cm)");
+  });
+  EXPECT_GT(r.transform.x.span(), 0);
+  EXPECT_GT(r.transform.y.span(), 0);
+  EXPECT_TRUE(std::isfinite(r.transform.y.min));
+}
+
+}  // namespace
+}  // namespace periskin::app
