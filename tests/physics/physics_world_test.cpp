@@ -11,7 +11,9 @@
 
 #include "core/error.h"
 #include "core/rng.h"
+#include "skin/position_file.h"
 #include "skin/procedural_skin.h"
+#include "support/test_support.h"
 
 namespace periskin {
 namespace {
@@ -169,6 +171,72 @@ TEST(PhysicsWorld, BallDroppedOnLeftPalmTouchesPalmTaxelsOnly) {
   }
 }
 
+// Drops a ball on the left palm of a world built palm up; returns the slots of the left
+// hand that were touched (and fails on a touch of any other part).
+std::set<int> palm_drop_slots(PhysicsWorld& w) {
+  const auto [centre, normal] = palm_face(w.robot_pose());
+  w.add_object(ball(centre + Vec3(0, 0, 0.035), 0.015));
+  std::set<int> touched;
+  for (int t = 0; t < 200; ++t) {
+    w.step();
+    for (const SkinContact& c : w.contacts()) {
+      EXPECT_EQ(c.part, SkinPartId::LeftHand);
+      touched.insert(c.slots.begin(), c.slots.end());
+    }
+  }
+  return touched;
+}
+
+TEST(PhysicsWorld, SwappedSkinIsWhatTheTouchesMapTo) {
+  // The left hand's part moved to other slots: the touches follow the new map.
+  SkinModel shifted = skin();
+  SkinPart hand = *shifted.find(SkinPartId::LeftHand);
+  for (Taxel& t : hand.taxels) t.slot = t.slot < 96 ? t.slot + 60 : t.slot + 48;
+  hand.taxel2repr.clear();
+  for (Taxel& t : hand.taxels) t.representative = -1;
+  hand.reindex();
+  shifted.replace(hand);
+
+  PhysicsWorld original(icub(), skin(), {}, icub().link_poses(palm_up()));
+  PhysicsWorld swapped(icub(), skin(), {}, icub().link_poses(palm_up()));
+  swapped.set_skin(shifted);
+  const std::set<int> a = palm_drop_slots(original), b = palm_drop_slots(swapped);
+  ASSERT_FALSE(a.empty());
+  std::set<int> expected;
+  for (const int slot : a) expected.insert(slot < 96 ? slot + 60 : slot + 48);
+  EXPECT_EQ(b, expected);
+
+  // A part on a link the robot does not have is an error naming the part.
+  SkinModel bad = skin();
+  SkinPart moved = *bad.find(SkinPartId::Torso);
+  moved.link = "tail";
+  bad.replace(moved);
+  EXPECT_EQ(field_of([&] { swapped.set_skin(bad); }), "skin.torso.link");
+}
+
+TEST(PhysicsWorld, RealPalmCalibrationIsTouchedOnItsPalmSlots) {
+  PERISKIN_REQUIRE_SHARED(file, "icub-skin-positions/left_hand_V2_1.txt");
+  SkinModel real = skin();
+  real.replace(read_skin_position_file(file, SkinPartId::LeftHand));
+  PhysicsWorld w(icub(), real, {}, icub().link_poses(palm_up()));
+  const std::set<int> touched = palm_drop_slots(w);
+  ASSERT_GE(touched.size(), 3u) << "the real palm taxels lie on the simulated palm";
+  for (const int slot : touched) {
+    EXPECT_GE(slot, 96) << "palm slots are 96-143 on the iCub hand port";
+    EXPECT_LE(slot, 143);
+  }
+}
+
+TEST(PhysicsWorld, AMovedWorldKeepsReadingContacts) {
+  PhysicsWorld first(icub(), skin(), {}, icub().link_poses(palm_up()));
+  PhysicsWorld moved(std::move(first));
+  EXPECT_FALSE(palm_drop_slots(moved).empty());
+  PhysicsWorld assigned(icub(), skin());
+  assigned = std::move(moved);
+  assigned.clear_objects();
+  EXPECT_FALSE(palm_drop_slots(assigned).empty());
+}
+
 TEST(PhysicsWorld, TouchOffTheSkinReportsTheLinkWithoutTaxels) {
   // The head carries no skin: a ball landing on it is a contact with no part.
   const std::vector<Iso3> poses = icub().link_poses(icub().home());
@@ -188,6 +256,42 @@ TEST(PhysicsWorld, TouchOffTheSkinReportsTheLinkWithoutTaxels) {
       for (const double v : p) ASSERT_EQ(v, 0.0);
   }
   EXPECT_GT(contacts, 0);
+}
+
+TEST(PhysicsWorld, ATouchOnAPhalanxPressesNoFingertipTaxel) {
+  // A ball lands on the index finger's middle phalanx (not skin), just short of the
+  // fingertip (skin). With a 16 mm patch, fingertip taxels lie within it and face the
+  // contact, but Bullet says which shape was touched, so none is pressed.
+  const std::vector<Iso3> poses = icub().link_poses(palm_up());
+  const Iso3 tip = poses[link("l_hand")] * shape("l_index_tip").local;
+  const BodyShape& tip_shape = shape("l_index_tip");
+  const Vec3 axis = tip.linear().col(2);
+  const Vec3 tip_start = tip.translation() - axis * (0.5 * tip_shape.size.z() + tip_shape.size.x());
+  const Vec3 on_axis = tip_start - 0.002 * axis;
+  const double r = 0.01, finger_r = shape("l_index").size.x();
+  PhysicsParams params;
+  params.min_patch_radius = 0.016;
+  PhysicsWorld w(icub(), skin(), params, poses);
+  ObjectSpec s = ball(on_axis + Vec3(0, 0, finger_r + r + 0.002), r);
+  w.add_object(s);
+  const SkinPart& hand = *skin().find(SkinPartId::LeftHand);
+  bool touched = false;
+  for (int t = 0; t < 60 && !touched; ++t) {
+    w.step();
+    for (const SkinContact& c : w.contacts()) {
+      touched = true;
+      EXPECT_EQ(c.part, SkinPartId::LeftHand);
+      EXPECT_TRUE(c.slots.empty()) << "slot " << c.slots.front();
+      int near_facing = 0;
+      for (const Taxel& tx : hand.taxels) {
+        const Vec3 p = poses[link("l_hand")] * tx.position;
+        const Vec3 n = poses[link("l_hand")].linear() * tx.normal;
+        near_facing += (p - c.point).norm() < c.patch_radius && n.dot(c.normal) > 0;
+      }
+      EXPECT_GT(near_facing, 0) << "precondition: fingertip taxels within the patch";
+    }
+  }
+  EXPECT_TRUE(touched);
 }
 
 TEST(PhysicsWorld, ForearmSweepingIntoARestingBallMovesIt) {
@@ -211,7 +315,8 @@ TEST(PhysicsWorld, ForearmSweepingIntoARestingBallMovesIt) {
   s.gravity = false;
   const int id = w.add_object(s).id;
   const std::size_t fore_part = part_index(SkinPartId::LeftForearm);
-  int forearm_touches = 0;
+  int forearm_touches = 0, first_touch = -1;
+  double speed_after_touch = 0;
   const int sweep = 550;
   for (int t = 1; t <= sweep + 200; ++t) {
     std::array<double, 7> a = from;
@@ -220,6 +325,8 @@ TEST(PhysicsWorld, ForearmSweepingIntoARestingBallMovesIt) {
     w.step();
     for (const SkinContact& c : w.contacts())
       if (c.part == SkinPartId::LeftForearm && !c.slots.empty()) ++forearm_touches;
+    if (forearm_touches > 0 && first_touch < 0) first_touch = t;
+    if (t == first_touch + 2) speed_after_touch = w.object(id)->linear_velocity.norm();
     if (t == 1) {
       EXPECT_TRUE(w.contacts().empty());
     }
@@ -232,7 +339,20 @@ TEST(PhysicsWorld, ForearmSweepingIntoARestingBallMovesIt) {
   // Pushed the way the forearm moves (from its start position towards the target).
   const Vec3 sweep_dir = (target - forearm_point(start)).normalized();
   EXPECT_GT(moved.normalized().dot(sweep_dir), 0.5);
-  EXPECT_GT(o.linear_velocity.norm(), 0.01);
+  // Bullet derived the forearm's velocity from the poses: two ticks after the touch the
+  // ball already moves with the skin that hit it (a body teleported from pose to pose
+  // would only shove it out by penetration recovery, a few cm/s per tick), and it
+  // leaves at least that fast.
+  std::array<double, 7> near_end = to;
+  near_end[3] = to[3] - (to[3] - from[3]) / sweep;
+  const double skin_speed = (forearm_point(icub().link_poses(with_left_arm(to))) -
+                             forearm_point(icub().link_poses(with_left_arm(near_end))))
+                                .norm() /
+                            PhysicsWorld::kTimeStep;
+  ASSERT_GT(first_touch, 0);
+  EXPECT_LT(first_touch, sweep);
+  EXPECT_GT(speed_after_touch, 0.8 * skin_speed) << "skin speed " << skin_speed;
+  EXPECT_GT(o.linear_velocity.norm(), 0.8 * skin_speed) << "skin speed " << skin_speed;
 }
 
 // ---- Gravity, floor, world bounds ---------------------------------------------------------------
