@@ -627,9 +627,14 @@ int PhysicsWorld::num_objects() const {
 
 std::vector<ObjectState> PhysicsWorld::objects() const {
   std::vector<ObjectState> out;
+  objects(out);
+  return out;
+}
+
+void PhysicsWorld::objects(std::vector<ObjectState>& out) const {
+  out.clear();
   out.reserve(impl_->objects.size());
   for (const auto& o : impl_->objects) out.push_back(impl_->state(*o));
-  return out;
 }
 
 std::optional<ObjectState> PhysicsWorld::object(int id) const {

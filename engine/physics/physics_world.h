@@ -109,6 +109,9 @@ class PhysicsWorld {
   int num_objects() const;
   // States in ascending id order (ids are never reused).
   std::vector<ObjectState> objects() const;
+  // The same into a caller-owned vector (cleared first; no allocation once it has grown:
+  // for per-tick loops).
+  void objects(std::vector<ObjectState>& out) const;
   std::optional<ObjectState> object(int id) const;
 
   // These return false (and change nothing) for an unknown id, and throw Error for

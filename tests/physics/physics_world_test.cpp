@@ -672,6 +672,30 @@ TEST(PhysicsWorld, BadInputIsAnErrorNamingTheFieldAndLeavesTheWorldIntact) {
   EXPECT_EQ(snapshot(w), snapshot(control));
 }
 
+TEST(PhysicsWorld, ObjectStatesIntoACallerVectorEqualTheReturnedOnes) {
+  PhysicsWorld w(icub(), skin());
+  ObjectSpec cube = ball(Vec3(-0.5, 0.1, 0.2), 0.03);
+  cube.shape = ObjectShape::Cube;
+  cube.color = Vec4f(0.1f, 0.2f, 0.3f, 1.0f);
+  w.add_object(ball(Vec3(-0.5, -0.1, 0.2)));
+  w.add_object(cube);
+  w.step(0.05);
+  std::vector<ObjectState> out(5);  // stale content is replaced
+  w.objects(out);
+  const std::vector<ObjectState> returned = w.objects();
+  ASSERT_EQ(out.size(), 2u);
+  ASSERT_EQ(returned.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(out[i].id, returned[i].id);
+    EXPECT_TRUE(out[i].pose.isApprox(returned[i].pose, 0));
+  }
+  EXPECT_LT(out[0].id, out[1].id);
+  EXPECT_EQ(out[1].shape, ObjectShape::Cube);
+  EXPECT_EQ(out[1].color, cube.color);
+  EXPECT_DOUBLE_EQ(out[1].bounding_radius, object_bounding_radius(ObjectShape::Cube, 0.03));
+  EXPECT_DOUBLE_EQ(out[1].mass, cube.mass);
+}
+
 TEST(PhysicsWorld, UnknownIdsChangeNothing) {
   PhysicsWorld w(icub(), skin());
   EXPECT_FALSE(w.object(3).has_value());
