@@ -21,7 +21,8 @@ std::optional<TaxelRef> parse_taxel_ref(const std::string& s) {
   const char* b = s.data() + colon + 1;
   const char* e = s.data() + s.size();
   auto [p, ec] = std::from_chars(b, e, slot);
-  if (ec != std::errc() || p != e || slot < 0 || slot >= skin_part_slots(*part)) return std::nullopt;
+  if (ec != std::errc() || p != e || slot < 0 || slot >= skin_part_slots(*part))
+    return std::nullopt;
   return TaxelRef{*part, slot};
 }
 
@@ -34,7 +35,8 @@ namespace {
 
 std::string part_list() {
   std::string s;
-  for (SkinPartId id : kAllSkinParts) s += (s.empty() ? "" : ", ") + std::string(skin_part_name(id));
+  for (SkinPartId id : kAllSkinParts)
+    s += (s.empty() ? "" : ", ") + std::string(skin_part_name(id));
   return s;
 }
 
@@ -78,7 +80,8 @@ void read_skin(TomlTable& root, SceneDescription& d) {
     d.skin.visible.clear();
     for (const auto& p : *parts) {
       const auto id = skin_part_from_name(p);
-      if (!id) throw t->error("parts", "unknown skin part '" + p + "' (known: " + part_list() + ")");
+      if (!id)
+        throw t->error("parts", "unknown skin part '" + p + "' (known: " + part_list() + ")");
       d.skin.visible.push_back(*id);
     }
   }
@@ -87,14 +90,16 @@ void read_skin(TomlTable& root, SceneDescription& d) {
     for (const auto& s : *sel) {
       const auto ref = parse_taxel_ref(s);
       if (!ref)
-        throw t->error("selected", "'" + s + "' is not a taxel: write \"<part>:<slot>\", e.g. \"l_forearm:3\"");
+        throw t->error("selected",
+                       "'" + s + "' is not a taxel: write \"<part>:<slot>\", e.g. \"l_forearm:3\"");
       d.skin.selected.push_back(*ref);
     }
   }
   if (auto c = t->get_table("calibration")) {
     for (const auto& name : c->keys()) {
       const auto id = skin_part_from_name(name);
-      if (!id) throw c->error(name, "unknown skin part '" + name + "' (known: " + part_list() + ")");
+      if (!id)
+        throw c->error(name, "unknown skin part '" + name + "' (known: " + part_list() + ")");
       d.skin.calibration[*id] = *c->get_string(name);
     }
     c->finish();
@@ -128,18 +133,211 @@ void read_view(TomlTable& root, SceneDescription& d) {
     d.view.height = static_cast<int>((*v)[1]);
   }
   if (auto v = t->get_strings("panels")) {
-    static const char* known[] = {"robot", "skin", "view", "help"};
+    static const char* known[] = {"robot",   "skin",      "view",  "help",      "simulation",
+                                  "objects", "inspector", "plots", "parameters"};
+    std::string list;
+    for (const char* k : known) list += (list.empty() ? "" : ", ") + std::string(k);
     for (const auto& p : *v)
       if (std::find(std::begin(known), std::end(known), p) == std::end(known))
-        throw t->error("panels", "unknown panel '" + p + "' (known: robot, skin, view, help)");
+        throw t->error("panels", "unknown panel '" + p + "' (known: " + list + ")");
     d.view.panels = *v;
+  }
+  t->finish();
+}
+
+std::optional<SkinPartId> read_part(TomlTable& t, const std::string& key) {
+  auto v = t.get_string(key);
+  if (!v) return std::nullopt;
+  const auto id = skin_part_from_name(*v);
+  if (!id) throw t.error(key, "unknown skin part '" + *v + "' (known: " + part_list() + ")");
+  return id;
+}
+
+std::optional<std::pair<double, double>> read_range(TomlTable& t, const std::string& key, double lo,
+                                                    double hi) {
+  auto v = t.get_numbers(key, lo, hi);
+  if (!v) return std::nullopt;
+  if (v->size() != 2 || (*v)[0] >= (*v)[1])
+    throw t.error(key, "expected [min, max] with min < max");
+  return std::make_pair((*v)[0], (*v)[1]);
+}
+
+Vec4f read_color(TomlTable& t, const std::string& key, const Vec4f& fallback) {
+  auto v = t.get_numbers(key, 0, 1);
+  if (!v) return fallback;
+  if (v->size() != 3 && v->size() != 4)
+    throw t.error(key, "expected [r, g, b] or [r, g, b, a] in 0..1");
+  return Vec4f(static_cast<float>((*v)[0]), static_cast<float>((*v)[1]),
+               static_cast<float>((*v)[2]), v->size() == 4 ? static_cast<float>((*v)[3]) : 1.0f);
+}
+
+// shape, size, mass, color of an object (in [[objects]] and [[showers]]).
+void read_object_kind(TomlTable& t, ObjectShape& shape, double& size, double& mass, Vec4f& color) {
+  if (auto v = t.get_string("shape")) {
+    const auto s = object_shape_from_name(*v);
+    if (!s) throw t.error("shape", "unknown shape '" + *v + "' (known: sphere, cube, toy)");
+    shape = *s;
+  }
+  if (auto v = t.get_number("size", kMinObjectSize, kMaxObjectSize)) size = *v;
+  if (auto v = t.get_number("mass", kMinObjectMass, kMaxObjectMass)) mass = *v;
+  color = read_color(t, "color", color);
+}
+
+void read_pps(TomlTable& root, SceneDescription& d) {
+  auto t = root.get_table("pps");
+  if (!t) return;
+  PpsParams p;
+  if (auto v = t->get_string("modality")) {
+    const auto m = modality_from_string(*v);
+    if (!m) throw t->error("modality", "expected \"1D\" or \"2D\"");
+    if (*m == Modality::D2) p = PpsParams::two_dimensional();
+  }
+  if (auto v = t->get_number("threshold", 0, 1)) p.threshold = *v;
+  if (auto v = t->get_number("sigma", 0.05, 20)) p.sigma_bins = *v;
+  if (auto v = t->get_string("normalisation")) {
+    const auto n = normalisation_from_string(*v);
+    if (!n) throw t->error("normalisation", "expected \"probability\" or \"peak_one\"");
+    p.normalisation = *n;
+  }
+  if (auto v = t->get_string("rf_shape")) {
+    const auto r = rf_shape_from_string(*v);
+    if (!r) throw t->error("rf_shape", "expected \"cone\" or \"spherical_sector\"");
+    p.rf.shape = *r;
+  }
+  if (auto v = t->get_number("rf_angle", 1, 89)) p.rf.half_angle = deg2rad(*v);
+  if (auto v = t->get_number("rf_extent", 0.01, 1.0)) p.rf.extent = *v;
+  if (auto v = t->get_number("rf_apex_offset", 0, 0.2)) p.rf.apex_offset = *v;
+  if (auto v = read_range(*t, "d_range", -1, 2)) std::tie(p.d_min, p.d_max) = *v;
+  if (auto v = t->get_int("d_bins", 1, 1000)) p.d_bins = static_cast<int>(*v);
+  if (auto v = read_range(*t, "ttc_range", 0, 60)) std::tie(p.ttc_min, p.ttc_max) = *v;
+  if (auto v = t->get_int("ttc_bins", 1, 1000)) p.ttc_bins = static_cast<int>(*v);
+  if (auto v = t->get_number("buffer_length", 0.1, 60)) p.buffer_length = *v;
+  if (auto v = t->get_number("sample_step", 0.001, 1)) p.sample_step = *v;
+  if (auto v = t->get_bool("use_object_radius")) p.use_object_radius = *v;
+  if (auto v = t->get_string("load")) d.pps_file = *v;
+  if (auto v = t->get_bool("learning")) d.learning = *v;
+  try {
+    p.validate();
+  } catch (const Error& e) {
+    throw t->error("", e.message() + " (" + e.where().field + ")");
+  }
+  d.pps = p;
+  t->finish();
+}
+
+void read_perception(TomlTable& root, SceneDescription& d) {
+  auto t = root.get_table("perception");
+  if (!t) return;
+  OracleParams& p = d.perception;
+  if (auto v = t->get_number("rate", 1, 1000)) p.rate = *v;
+  if (auto v = t->get_number("position_noise", 0, 1)) p.position_noise = *v;
+  if (auto v = t->get_number("velocity_noise", 0, 10)) p.velocity_noise = *v;
+  if (auto v = t->get_vec3("offset")) {
+    if (v->norm() > 1) throw t->error("offset", "must be at most 1 m long");
+    p.offset = *v;
+  }
+  if (auto v = t->get_bool("radius_known")) p.radius_known = *v;
+  t->finish();
+}
+
+void read_physics(TomlTable& root, SceneDescription& d) {
+  auto t = root.get_table("physics");
+  if (!t) return;
+  PhysicsParams& p = d.physics;
+  if (auto v = t->get_vec3("gravity")) {
+    if (v->norm() > 100) throw t->error("gravity", "must be at most 100 m/s^2");
+    p.gravity = *v;
+  }
+  if (auto v = t->get_bool("floor")) p.floor = *v;
+  if (auto v = t->get_int("max_objects", 1, 1000)) p.max_objects = static_cast<int>(*v);
+  t->finish();
+}
+
+void read_belief(TomlTable& root, const RobotModel& robot, SceneDescription& d) {
+  auto t = root.get_table("belief");
+  if (!t) return;
+  if (auto j = t->get_table("joints")) {
+    for (const auto& name : j->keys()) {
+      const auto idx = robot.joint_index(name);
+      if (!idx) throw j->error(name, "unknown joint '" + name + "'");
+      d.belief.joint_offsets[*idx] = deg2rad(*j->get_number(name, -45, 45));
+    }
+    j->finish();
+  }
+  if (auto parts = t->get_table("parts")) {
+    for (const auto& name : parts->keys()) {
+      const auto id = skin_part_from_name(name);
+      if (!id)
+        throw parts->error(name, "unknown skin part '" + name + "' (known: " + part_list() + ")");
+      const Vec3 offset = *parts->get_vec3(name);
+      if (offset.norm() > 0.5)
+        throw parts->error(name, "an offset of more than 0.5 m is not a calibration error");
+      d.belief.part_errors[*id] = Iso3(Eigen::Translation3d(offset));
+    }
+    parts->finish();
+  }
+  t->finish();
+}
+
+void read_objects(TomlTable& root, SceneDescription& d) {
+  for (TomlTable& t : root.get_tables("objects")) {
+    ObjectSpec o;
+    read_object_kind(t, o.shape, o.size, o.mass, o.color);
+    if (auto v = t.get_vec3("position")) o.pose = Iso3(Eigen::Translation3d(*v));
+    if (auto v = t.get_vec3("velocity")) {
+      if (v->norm() > kMaxObjectSpeed)
+        throw t.error("velocity", "faster than the simulation allows");
+      o.linear_velocity = *v;
+    }
+    if (auto v = t.get_bool("gravity")) o.gravity = *v;
+    t.finish();
+    d.objects.push_back(o);
+  }
+}
+
+void read_showers(TomlTable& root, SceneDescription& d) {
+  for (TomlTable& t : root.get_tables("showers")) {
+    ShowerSpec s;
+    ApproachRequest& a = s.request.approach;
+    const auto part = read_part(t, "part");
+    if (!part) throw t.error("", "a shower needs part = \"<skin part>\"");
+    a.part = *part;
+    if (auto v = t.get_int("slot", 0, skin_part_slots(a.part) - 1)) a.slot = static_cast<int>(*v);
+    if (auto v = t.get_int("count", 1, 100000)) s.request.count = static_cast<int>(*v);
+    if (auto v = t.get_number("start", 0, 1e6)) s.start = *v;
+    if (auto v = read_range(t, "speed", 0.001, 2)) std::tie(a.speed_min, a.speed_max) = *v;
+    if (auto v = t.get_number("spread", 0, 0.5)) a.landing_sigma = *v;
+    if (auto v = t.get_number("gap", 0, 60)) s.request.gap = *v;
+    if (auto v = t.get_number("hold", 0, 10)) a.hold = *v;
+    read_object_kind(t, a.object.shape, a.object.size, a.object.mass, a.object.color);
+    t.finish();
+    d.showers.push_back(s);
+  }
+}
+
+void read_run(TomlTable& root, SceneDescription& d) {
+  auto t = root.get_table("run");
+  if (!t) return;
+  if (auto v = t->get_number("duration", 0, 1e6)) d.run.duration = *v;
+  if (auto v = t->get_number("log_period", 0.001, 10)) d.run.log_period = *v;
+  if (auto v = t->get_numbers("screenshots", 0, 1e6)) d.run.screenshots = *v;
+  if (auto v = t->get_bool("screenshot_ui")) d.run.screenshot_ui = *v;
+  if (auto sel = t->get_strings("log")) {
+    for (const auto& s : *sel) {
+      const auto ref = parse_taxel_ref(s);
+      if (!ref)
+        throw t->error("log",
+                       "'" + s + "' is not a taxel: write \"<part>:<slot>\", e.g. \"l_forearm:3\"");
+      d.probes.push_back(*ref);
+    }
   }
   t->finish();
 }
 
 }  // namespace
 
-SceneDescription parse_scene(std::string_view text, const std::string& file_name, const RobotModel& robot) {
+SceneDescription parse_scene(std::string_view text, const std::string& file_name,
+                             const RobotModel& robot) {
   TomlDocument doc(text, file_name);
   TomlTable root = doc.root();
   SceneDescription d;
@@ -151,6 +349,13 @@ SceneDescription parse_scene(std::string_view text, const std::string& file_name
   read_skin(root, d);
   read_camera(root, d);
   read_view(root, d);
+  read_pps(root, d);
+  read_perception(root, d);
+  read_physics(root, d);
+  read_belief(root, robot, d);
+  read_objects(root, d);
+  read_showers(root, d);
+  read_run(root, d);
   root.finish();
   return d;
 }

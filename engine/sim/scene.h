@@ -15,7 +15,12 @@
 
 #include "core/error.h"
 #include "core/math.h"
+#include "perception/oracle_perception.h"
+#include "physics/physics_object.h"
+#include "physics/physics_params.h"
+#include "pps/params.h"
 #include "robot/robot_model.h"
+#include "sim/object_movers.h"
 #include "skin/skin_model.h"
 
 namespace periskin {
@@ -32,45 +37,72 @@ std::optional<TaxelRef> parse_taxel_ref(const std::string& s);
 
 // ---- [SECTION] Sections ------------------------------------------------------------------------
 
-struct RobotSpec {                                // [robot]
-  std::string posture = "home";                   // posture = "home"
-  std::map<int, double> joints;                   // [robot.joints] name = degrees (joint index -> rad)
+struct RobotSpec {               // [robot]
+  std::string posture = "home";  // posture = "home"
+  std::map<int, double> joints;  // [robot.joints] name = degrees (joint index -> rad)
 };
 
-struct SkinSpec {                                 // [skin]
-  std::vector<SkinPartId> visible;                // parts = [...]   (default: all)
-  bool show_receptive_fields = false;             // receptive_fields = false
-  std::vector<TaxelRef> selected;                 // selected = ["l_forearm:3"]
+struct SkinSpec {                                           // [skin]
+  std::vector<SkinPartId> visible;                          // parts = [...]   (default: all)
+  bool show_receptive_fields = false;                       // receptive_fields = false
+  std::vector<TaxelRef> selected;                           // selected = ["l_forearm:3"]
   std::map<SkinPartId, std::filesystem::path> calibration;  // [skin.calibration] part = "file.txt"
 };
 
-struct CameraSpec {                               // [camera]
-  std::string preset = "front";                   // preset = "front"
-  std::optional<double> azimuth, elevation;       // degrees in the file, rad here
-  std::optional<double> distance;                 // m
-  std::optional<double> fovy;                     // fov = degrees
-  std::optional<Vec3> target;                     // target = [x, y, z]
+struct CameraSpec {                          // [camera]
+  std::string preset = "front";              // preset = "front"
+  std::optional<double> azimuth, elevation;  // degrees in the file, rad here
+  std::optional<double> distance;            // m
+  std::optional<double> fovy;                // fov = degrees
+  std::optional<Vec3> target;                // target = [x, y, z]
   // Where `preset` was written, so that the app (which owns the preset list)
   // can report an unknown preset at its line.
   SourceLocation preset_location;
 };
 
-struct ViewSpec {                                 // [view]
-  bool floor = true;                              // floor = true
-  int width = 1280, height = 720;                 // size = [1280, 720] (headless default)
-  bool ui = true;                                 // ui = true (panels shown)
-  std::vector<std::string> panels;                // panels = ["robot", "skin", "view"] open at start
+struct ViewSpec {                   // [view]
+  bool floor = true;                // floor = true
+  int width = 1280, height = 720;   // size = [1280, 720] (headless default)
+  bool ui = true;                   // ui = true (panels shown)
+  std::vector<std::string> panels;  // panels = ["robot", "skin", "view"] open at start
+};
+
+struct BeliefSpec {                                 // [belief]
+  JointVector joint_offsets = JointVector::Zero();  // [belief.joints] name = degrees
+  std::map<SkinPartId, Iso3> part_errors;  // [belief.parts] part = [dx, dy, dz] (m, link frame)
+};
+
+struct ShowerSpec {       // [[showers]]
+  double start = 0;       // start = s
+  ShowerRequest request;  // part, count, slot, speed, spread, gap, shape...
+};
+
+struct RunSpec {                    // [run] (periskin run)
+  double duration = 10;             // duration = s
+  double log_period = 0.01;         // log_period = s between CSV rows
+  std::vector<double> screenshots;  // screenshots = [s, ...]
+  bool screenshot_ui = false;       // screenshot_ui = false
 };
 
 struct SceneDescription {
-  std::filesystem::path file;                     // where it was read from ("" when from text)
-  std::string name = "Untitled";                  // [scene] name
-  std::string description;                        // [scene] description
-  std::uint64_t seed = 1;                         // [scene] seed
+  std::filesystem::path file;     // where it was read from ("" when from text)
+  std::string name = "Untitled";  // [scene] name
+  std::string description;        // [scene] description
+  std::uint64_t seed = 1;         // [scene] seed
   RobotSpec robot;
   SkinSpec skin;
   CameraSpec camera;
   ViewSpec view;
+  PpsParams pps;                    // [pps]
+  std::filesystem::path pps_file;   // [pps] load = "learned.pps" or ".ini"
+  bool learning = true;             // [pps] learning = true
+  OracleParams perception;          // [perception]
+  PhysicsParams physics;            // [physics]
+  BeliefSpec belief;                // [belief]
+  std::vector<ObjectSpec> objects;  // [[objects]]
+  std::vector<ShowerSpec> showers;  // [[showers]]
+  std::vector<TaxelRef> probes;     // [run] log = ["l_forearm:3"]
+  RunSpec run;                      // [run]
 
   // A path from the scene file resolved against the file's directory.
   std::filesystem::path resolve(const std::filesystem::path& p) const;

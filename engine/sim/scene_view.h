@@ -22,7 +22,7 @@ struct ViewShape {
   // Capsule: radius in x, straight length in z. Ellipsoid: semi-axes.
   Vec3 size = Vec3::Zero();
   Vec4f color = Vec4f(0.8f, 0.8f, 0.8f, 1.0f);  // alpha < 1 is drawn translucent
-  int pick_id = -1;  // returned by picking; -1 = not pickable
+  int pick_id = -1;                             // returned by picking; -1 = not pickable
 };
 
 // One taxel, drawn instanced as a small disc lying on the skin.
@@ -30,17 +30,17 @@ struct ViewTaxel {
   Vec3f position = Vec3f::Zero();
   Vec3f normal = Vec3f::UnitZ();
   Vec4f color = Vec4f(0.55f, 0.55f, 0.55f, 1.0f);
-  float radius = 0.0022f;  // m
+  float radius = 0.0022f;    // m
   bool highlighted = false;  // selected / voting: drawn with an outline ring
 };
 
 // A receptive field: a (truncated) cone from `apex` along `axis`.
 struct ViewCone {
-  Vec3f apex = Vec3f::Zero();     // world position of the cone's virtual apex
-  Vec3f axis = Vec3f::UnitZ();    // unit
-  float start = 0.0f;             // distance from the apex where the drawn volume starts
-  float length = 0.2f;            // distance from the apex where it ends
-  float half_angle = 0.7f;        // rad
+  Vec3f apex = Vec3f::Zero();   // world position of the cone's virtual apex
+  Vec3f axis = Vec3f::UnitZ();  // unit
+  float start = 0.0f;           // distance from the apex where the drawn volume starts
+  float length = 0.2f;          // distance from the apex where it ends
+  float half_angle = 0.7f;      // rad
   Vec4f color = Vec4f(0.2f, 0.8f, 0.3f, 0.18f);
 };
 
@@ -58,14 +58,14 @@ struct ViewLine {
 };
 
 struct SceneView {
-  std::vector<ViewShape> shapes;   // body and objects
-  std::vector<ViewTaxel> taxels;   // all visible taxels
-  std::vector<ViewCone> cones;     // receptive fields to show
-  std::vector<ViewArrow> arrows;   // e.g. the controller's P and N
-  std::vector<ViewLine> lines;     // trajectories, frames, debugging
+  std::vector<ViewShape> shapes;  // body and objects
+  std::vector<ViewTaxel> taxels;  // all visible taxels
+  std::vector<ViewCone> cones;    // receptive fields to show
+  std::vector<ViewArrow> arrows;  // e.g. the controller's P and N
+  std::vector<ViewLine> lines;    // trajectories, frames, debugging
 
   bool show_floor = true;
-  double floor_z = -0.6;           // floor height in the world frame (root is ~0.6 m above it)
+  double floor_z = -0.6;  // floor height in the world frame (root is ~0.6 m above it)
   Vec4f background = Vec4f(0.16f, 0.17f, 0.20f, 1.0f);
 };
 

@@ -16,13 +16,20 @@ std::string join(const std::string& path, const std::string& key) {
 
 std::string type_name(const toml::node& n) {
   switch (n.type()) {
-    case toml::node_type::string: return "a string";
-    case toml::node_type::integer: return "an integer";
-    case toml::node_type::floating_point: return "a number";
-    case toml::node_type::boolean: return "a boolean";
-    case toml::node_type::array: return "an array";
-    case toml::node_type::table: return "a table";
-    default: return "a date/time";
+    case toml::node_type::string:
+      return "a string";
+    case toml::node_type::integer:
+      return "an integer";
+    case toml::node_type::floating_point:
+      return "a number";
+    case toml::node_type::boolean:
+      return "a boolean";
+    case toml::node_type::array:
+      return "an array";
+    case toml::node_type::table:
+      return "a table";
+    default:
+      return "a date/time";
   }
 }
 
@@ -33,18 +40,25 @@ std::string fmt(double v) {
 }
 }  // namespace
 
-TomlTable::TomlTable(const toml::table& table, std::string path, std::shared_ptr<const std::string> file)
+TomlTable::TomlTable(const toml::table& table, std::string path,
+                     std::shared_ptr<const std::string> file)
     : table_(&table), path_(std::move(path)), file_(std::move(file)) {}
 
-const toml::node* TomlTable::node(const std::string& key) const { return table_->get(key); }
+const toml::node* TomlTable::node(const std::string& key) const {
+  return table_->get(key);
+}
 
-bool TomlTable::has(const std::string& key) const { return node(key) != nullptr; }
+bool TomlTable::has(const std::string& key) const {
+  return node(key) != nullptr;
+}
 
 std::vector<std::string> TomlTable::keys() const {
   std::vector<std::pair<toml::source_position, std::string>> k;
-  for (const auto& [key, value] : *table_) k.emplace_back(value.source().begin, std::string(key.str()));
+  for (const auto& [key, value] : *table_)
+    k.emplace_back(value.source().begin, std::string(key.str()));
   std::stable_sort(k.begin(), k.end(), [](const auto& a, const auto& b) {
-    return a.first.line != b.first.line ? a.first.line < b.first.line : a.first.column < b.first.column;
+    return a.first.line != b.first.line ? a.first.line < b.first.line
+                                        : a.first.column < b.first.column;
   });
   std::vector<std::string> out;
   for (auto& [pos, key] : k) out.push_back(std::move(key));
@@ -104,12 +118,13 @@ std::optional<long long> TomlTable::get_int(const std::string& key, long long mi
   if (!n->is_integer()) throw error(key, "expected an integer, found " + type_name(*n));
   const long long v = n->as_integer()->get();
   if (v < min || v > max)
-    throw error(key, "value " + std::to_string(v) + " is out of range [" + std::to_string(min) + ", " +
-                         std::to_string(max) + "]");
+    throw error(key, "value " + std::to_string(v) + " is out of range [" + std::to_string(min) +
+                         ", " + std::to_string(max) + "]");
   return v;
 }
 
-std::optional<std::vector<double>> TomlTable::get_numbers(const std::string& key, double min, double max) {
+std::optional<std::vector<double>> TomlTable::get_numbers(const std::string& key, double min,
+                                                          double max) {
   const toml::node* n = node(key);
   if (!n) return std::nullopt;
   used_.insert(key);
@@ -130,8 +145,8 @@ std::optional<std::vector<double>> TomlTable::get_numbers(const std::string& key
     }
     if (!std::isfinite(v) || v < min || v > max) {
       const auto& b = e.source().begin;
-      throw Error("element " + std::to_string(i) + " = " + fmt(v) + " is out of range [" + fmt(min) +
-                      ", " + fmt(max) + "]",
+      throw Error("element " + std::to_string(i) + " = " + fmt(v) + " is out of range [" +
+                      fmt(min) + ", " + fmt(max) + "]",
                   {*file_, static_cast<int>(b.line), static_cast<int>(b.column), join(path_, key)});
     }
     out.push_back(v);
@@ -142,7 +157,8 @@ std::optional<std::vector<double>> TomlTable::get_numbers(const std::string& key
 std::optional<Vec3> TomlTable::get_vec3(const std::string& key) {
   auto v = get_numbers(key, -1e6, 1e6);
   if (!v) return std::nullopt;
-  if (v->size() != 3) throw error(key, "expected 3 numbers [x, y, z], found " + std::to_string(v->size()));
+  if (v->size() != 3)
+    throw error(key, "expected 3 numbers [x, y, z], found " + std::to_string(v->size()));
   return Vec3((*v)[0], (*v)[1], (*v)[2]);
 }
 
@@ -182,7 +198,8 @@ std::vector<TomlTable> TomlTable::get_tables(const std::string& key) {
   if (!a || !a->is_array_of_tables())
     throw error(key, "expected an array of tables ([[" + join(path_, key) + "]])");
   for (std::size_t i = 0; i < a->size(); ++i)
-    out.emplace_back(*a->get(i)->as_table(), join(path_, key) + "[" + std::to_string(i) + "]", file_);
+    out.emplace_back(*a->get(i)->as_table(), join(path_, key) + "[" + std::to_string(i) + "]",
+                     file_);
   return out;
 }
 
@@ -197,7 +214,8 @@ TomlDocument::TomlDocument(std::string_view text, const std::string& file_name)
     doc_ = std::make_unique<toml::table>(toml::parse(text, file_name));
   } catch (const toml::parse_error& e) {
     const auto& b = e.source().begin;
-    throw Error(std::string(e.description()), {file_name, static_cast<int>(b.line), static_cast<int>(b.column)});
+    throw Error(std::string(e.description()),
+                {file_name, static_cast<int>(b.line), static_cast<int>(b.column)});
   }
 }
 
@@ -208,6 +226,8 @@ TomlDocument TomlDocument::load(const std::filesystem::path& path) {
 TomlDocument::~TomlDocument() = default;
 TomlDocument::TomlDocument(TomlDocument&&) noexcept = default;
 
-TomlTable TomlDocument::root() const { return TomlTable(*doc_, "", file_); }
+TomlTable TomlDocument::root() const {
+  return TomlTable(*doc_, "", file_);
+}
 
 }  // namespace periskin

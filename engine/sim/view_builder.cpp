@@ -29,11 +29,16 @@ Vec4f taxel_colour(double activation, double pressure) {
 namespace {
 ViewShape::Kind view_kind(BodyShape::Kind k) {
   switch (k) {
-    case BodyShape::Kind::Box: return ViewShape::Kind::Box;
-    case BodyShape::Kind::Cylinder: return ViewShape::Kind::Cylinder;
-    case BodyShape::Kind::Sphere: return ViewShape::Kind::Sphere;
-    case BodyShape::Kind::Capsule: return ViewShape::Kind::Capsule;
-    case BodyShape::Kind::Ellipsoid: return ViewShape::Kind::Ellipsoid;
+    case BodyShape::Kind::Box:
+      return ViewShape::Kind::Box;
+    case BodyShape::Kind::Cylinder:
+      return ViewShape::Kind::Cylinder;
+    case BodyShape::Kind::Sphere:
+      return ViewShape::Kind::Sphere;
+    case BodyShape::Kind::Capsule:
+      return ViewShape::Kind::Capsule;
+    case BodyShape::Kind::Ellipsoid:
+      return ViewShape::Kind::Ellipsoid;
   }
   return ViewShape::Kind::Box;
 }
@@ -59,6 +64,19 @@ SceneView build_scene_view(const World& world, const ViewOptions& options) {
       v.size = s.size;
       v.color = s.color;
       v.pick_id = static_cast<int>(i);
+      view.shapes.push_back(v);
+    }
+  }
+
+  // Objects, drawn from the same primitives they collide with.
+  for (const ObjectState& o : world.objects()) {
+    for (const ObjectPrimitive& prim : object_primitives(o.shape, o.size)) {
+      ViewShape v;
+      v.kind = view_kind(prim.kind);
+      v.pose = o.pose * prim.local;
+      v.size = prim.size;
+      v.color = o.color;
+      v.pick_id = kObjectPickBase + o.id;
       view.shapes.push_back(v);
     }
   }
@@ -99,8 +117,8 @@ SceneView build_scene_view(const World& world, const ViewOptions& options) {
   return view;
 }
 
-std::optional<TaxelRef> pick_taxel(const World& world, const ViewOptions& options, const Vec3& origin,
-                                   const Vec3& direction, double tolerance) {
+std::optional<TaxelRef> pick_taxel(const World& world, const ViewOptions& options,
+                                   const Vec3& origin, const Vec3& direction, double tolerance) {
   const Vec3 dir = direction.normalized();
   double best_t = std::numeric_limits<double>::infinity();
   std::optional<TaxelRef> best;

@@ -29,11 +29,14 @@ struct ViewOptions {
   bool show_receptive_fields = false;  // cones of the selected taxels
   std::vector<TaxelRef> selected;
   ReceptiveFieldShape receptive_field;
-  float taxel_radius = 0.0022f;        // m, as drawn
+  float taxel_radius = 0.0022f;  // m, as drawn
 
   // All parts visible, everything else from the scene.
   static ViewOptions from_scene(const SceneDescription& scene);
 };
+
+// ViewShape::pick_id of objects: kObjectPickBase + object id (body shapes use their index).
+inline constexpr int kObjectPickBase = 1 << 20;
 
 // skinGui colours: idle grey, green with activation, red with touch (pressure wins).
 Vec4f taxel_colour(double activation, double pressure);
@@ -42,7 +45,8 @@ SceneView build_scene_view(const World& world, const ViewOptions& options);
 
 // The visible taxel closest to the ray origin among those within `tolerance`
 // of the ray (m) and facing it; nullopt when none.
-std::optional<TaxelRef> pick_taxel(const World& world, const ViewOptions& options, const Vec3& origin,
-                                   const Vec3& direction, double tolerance = 0.005);
+std::optional<TaxelRef> pick_taxel(const World& world, const ViewOptions& options,
+                                   const Vec3& origin, const Vec3& direction,
+                                   double tolerance = 0.005);
 
 }  // namespace periskin

@@ -1,31 +1,67 @@
-// World: one robot model, one skin model and the state a tick changes
-// (MuJoCo's mjModel/mjData split, kept in one object that owns both).
+// World: one model and one state, and the fixed-step tick of ARCHITECTURE.md.
+//
+//   physics step (1 ms)   -> contacts -> tactile value per taxel (TRUE body)
+//   perception (30 Hz)    -> perceived objects (believed)
+//   pps (every tick)      -> activation of every virtual taxel (BELIEVED body)
+//   learning              -> buffers sampled every 50 ms; a contact turns them into examples
+//   robot                 -> joint angles -> link poses (control joins here, issue 5)
 //
 // [SECTION] Construction   from a scene file or from models
-// [SECTION] Robot state    joint angles -> link poses
-// [SECTION] Skin queries   taxels in the world frame
-// [SECTION] Time           fixed-step ticks
+// [SECTION] Robot state    joint angles -> true and believed link poses
+// [SECTION] Skin           taxels in the world frame, per-slot state
+// [SECTION] Objects        add, throw, approach, shower, drag, clear
+// [SECTION] Perception and peripersonal space
+// [SECTION] Time           fixed-step ticks, deterministic for a scene and seed
 #pragma once
 
 #include <cstdint>
+#include <deque>
+#include <map>
 #include <memory>
+#include <optional>
+#include <set>
 #include <vector>
 
 #include "core/math.h"
 #include "core/rng.h"
+#include "perception/oracle_perception.h"
+#include "physics/physics_world.h"
+#include "pps/params.h"
 #include "robot/robot_model.h"
+#include "sim/object_movers.h"
+#include "sim/probes.h"
 #include "sim/scene.h"
+#include "sim/skin_pps.h"
 #include "skin/skin_model.h"
 
 namespace periskin {
 
+// The robot's model errors: what it believes differs from what it is (paper
+// Figs. 7 and 9). Perception and the peripersonal space use the believed body;
+// physics and touch use the true one.
+struct BodyBelief {
+  JointVector joint_offsets = JointVector::Zero();  // rad, believed = true + offset
+  std::map<SkinPartId, Iso3> part_errors;           // believed taxel = link * error * taxel
+  bool operator==(const BodyBelief&) const = default;
+};
+
+// One line of the world's event log (contacts, learning, refusals).
+struct WorldEvent {
+  double time = 0;
+  std::string text;
+};
+
 class World {
  public:
   // ---- [SECTION] Construction ----------------------------------------------------------------
-  // Builds the procedural skin, replaces the parts the scene calibrates from
-  // position files, and sets the scene's posture and joints.
+  // Everything the scene declares: procedural skin with the calibrated parts
+  // replaced, posture, PPS/physics/perception parameters, a representation to
+  // start from, the belief errors, objects and showers (at their start times).
   explicit World(const SceneDescription& scene);
   World(RobotModel robot, SkinModel skin, std::uint64_t seed = 1);
+  ~World();
+  World(World&&) noexcept;
+  World& operator=(World&&) noexcept;
 
   const RobotModel& robot() const { return robot_; }
   const SkinModel& skin() const { return skin_; }
@@ -33,23 +69,30 @@ class World {
   // ---- [SECTION] Robot state -----------------------------------------------------------------
   const JointVector& joints() const { return q_; }
   // Sets the joint angles (clamped into the limits) and updates the link poses.
+  // The physics bodies follow during the next tick (they push what they meet).
   void set_joints(const JointVector& q);
   void set_posture(const std::string& name);
   const std::vector<Iso3>& link_poses() const { return link_poses_; }
   const Iso3& link_pose(int link) const { return link_poses_[static_cast<std::size_t>(link)]; }
+  const BodyBelief& belief() const { return belief_; }
+  void set_belief(const BodyBelief& b);
+  const std::vector<Iso3>& believed_link_poses() const { return believed_link_poses_; }
 
-  // ---- [SECTION] Skin queries ----------------------------------------------------------------
-  const Iso3& part_pose(const SkinPart& part) const;
-  Vec3 taxel_position(const SkinPart& part, const Taxel& taxel) const;  // world frame
-  Vec3 taxel_normal(const SkinPart& part, const Taxel& taxel) const;    // world frame, unit
+  // ---- [SECTION] Skin ------------------------------------------------------------------------
+  const Iso3& part_pose(const SkinPart& part) const;  // true link pose
+  Iso3 believed_part_pose(const SkinPart& part) const;
+  Vec3 taxel_position(const SkinPart& part, const Taxel& taxel) const;  // world frame, true
+  Vec3 taxel_normal(const SkinPart& part, const Taxel& taxel) const;    // world frame, unit, true
   // nullptr when the part or slot does not exist.
   const Taxel* find_taxel(const TaxelRef& ref) const;
-  // Swaps one part's calibration (e.g. a real robot's position file); its state is reset.
+  std::optional<std::size_t> part_index(SkinPartId id) const;
+  // Swaps one part's calibration (e.g. a real robot's position file); its state
+  // is reset and its representation rebuilt on the new geometry.
   void replace_skin_part(SkinPart part);
 
   // Per-slot state of each skin part, indexed like skin().parts(): the tactile
   // value (0..255, 0 = no pressure, as on the iCub ports) and the
-  // peripersonal-space activation (0..1).
+  // peripersonal-space activation (0..1) of the slot's virtual taxel.
   struct SkinPartState {
     std::vector<double> pressure;
     std::vector<double> activation;
@@ -57,28 +100,109 @@ class World {
   const std::vector<SkinPartState>& skin_state() const { return skin_state_; }
   std::vector<SkinPartState>& skin_state() { return skin_state_; }
 
+  // ---- [SECTION] Objects ---------------------------------------------------------------------
+  // Refusals (the object cap) come back in the result and the event log.
+  AddObjectResult add_object(const ObjectSpec& spec);
+  AddObjectResult throw_object(const ThrowRequest& request);
+  AddObjectResult start_approach(const ApproachRequest& request);
+  void start_shower(const ShowerRequest& request);
+  void stop_shower();  // the approach under way finishes; no new one starts
+  const ShowerStatus& shower() const { return shower_status_; }
+  // Drag: the object follows `target` (a spring on its velocity, gravity off)
+  // until released, when it keeps its velocity (so it can be flung).
+  bool drag_object(int id, const Vec3& target);
+  void release_drag();
+  std::optional<int> dragged_object() const { return drag_id_; }
+  bool remove_object(int id);
+  void clear_objects();  // also ends approaches and the shower
+  std::vector<ObjectState> objects() const;
+  std::optional<ObjectState> object(int id) const;
+  std::optional<ApproachPhase> approach_phase(int id) const;
+  // The object whose bounding sphere the ray enters first.
+  std::optional<int> pick_object(const Vec3& origin, const Vec3& direction) const;
+  const PhysicsWorld& physics() const { return *physics_; }
+  const std::vector<SkinContact>& contacts() const;  // of the last tick
+
+  // ---- [SECTION] Perception and peripersonal space -----------------------------------------
+  const OracleParams& perception_params() const { return perception_->params(); }
+  void set_perception_params(const OracleParams& p);
+  const std::vector<TrackedObject>& perceived_objects() const { return perception_->objects(); }
+  const SkinPps& pps() const { return *pps_; }
+  SkinPps& pps() { return *pps_; }
+  bool learning() const { return learning_; }
+  void set_learning(bool on) { learning_ = on; }
+  // Observations of the taxel's virtual taxel by every perceived object (believed body).
+  struct TaxelView {
+    int object = -1;
+    TaxelObservation observation;
+    double activation = 0;
+  };
+  std::vector<TaxelView> observe_taxel(const TaxelRef& ref) const;
+  TaxelProbes& probes() { return probes_; }
+  const TaxelProbes& probes() const { return probes_; }
+
   // ---- [SECTION] Time ------------------------------------------------------------------------
   static constexpr double kTimeStep = 0.001;  // s
   double time() const { return time_; }
   std::uint64_t ticks() const { return ticks_; }
-  // One fixed tick (kTimeStep).
+  // One fixed tick (kTimeStep): physics, perception, pps, learning, movers.
   void step();
+  void step_for(double seconds);  // whole ticks
   Rng& rng() { return rng_; }
+
+  const std::deque<WorldEvent>& events() const { return events_; }
+  struct Counters {
+    std::uint64_t contacts = 0;                         // contact onsets (object x part)
+    std::map<SkinPartId, std::uint64_t> part_contacts;  // contact onsets per part
+    std::uint64_t learned_events = 0;                   // contacts that produced examples
+    std::uint64_t approaches = 0, approach_touches = 0, approach_misses = 0;
+    std::uint64_t throws = 0;
+    std::uint64_t refusals = 0;
+  };
+  const Counters& counters() const { return counters_; }
 
  private:
   World(const RobotModel& robot, const SceneDescription& scene);
+  struct Approach;
   void update_link_poses();
   void index_skin();  // part links and per-slot state, after the skin model changed
-  std::vector<int> part_links_;  // per skin part index: link index
+  void log(std::string text);
+  void tick_movers();
+  void tick_shower();
+  void handle_contacts();
+  void update_pps();
+  void record_probes();
+  std::vector<PerceivedObject> perceived_for_pps() const;
 
   RobotModel robot_;
   SkinModel skin_;
+  std::vector<int> part_links_;  // per skin part index: link index
+
   JointVector q_ = JointVector::Zero();
-  std::vector<Iso3> link_poses_;
+  std::vector<Iso3> link_poses_, believed_link_poses_;
+  BodyBelief belief_;
   std::vector<SkinPartState> skin_state_;
+
+  std::unique_ptr<PhysicsWorld> physics_;
+  std::unique_ptr<OraclePerception> perception_;
+  std::unique_ptr<SkinPps> pps_;
+  bool learning_ = true;
+  TaxelProbes probes_;
+
+  std::vector<std::unique_ptr<Approach>> approaches_;
+  std::optional<ShowerRequest> shower_;
+  ShowerStatus shower_status_;
+  double shower_next_start_ = 0;
+  std::optional<int> drag_id_;
+  Vec3 drag_target_ = Vec3::Zero();
+  std::set<std::pair<int, std::size_t>> touching_;  // (object, part) in contact at the last tick
+  std::vector<std::pair<double, ShowerRequest>> scheduled_showers_;
+
   double time_ = 0;
   std::uint64_t ticks_ = 0;
   Rng rng_;
+  std::deque<WorldEvent> events_;
+  Counters counters_;
 };
 
 }  // namespace periskin

@@ -10,7 +10,9 @@ const RobotModel& robot() {
   return r;
 }
 
-World make_world(const std::string& scene = "") { return World(parse_scene(scene, "v.toml", robot())); }
+World make_world(const std::string& scene = "") {
+  return World(parse_scene(scene, "v.toml", robot()));
+}
 
 TEST(ViewBuilder, DrawsEveryShapeAndTheVisibleTaxels) {
   World w = make_world();
@@ -50,11 +52,12 @@ TEST(ViewBuilder, SelectedTaxelIsHighlightedWithItsReceptiveField) {
 }
 
 TEST(ViewBuilder, ColoursFollowSkinGui) {
-  const Vec4f idle = taxel_colour(0, 0), active = taxel_colour(1, 0), touched = taxel_colour(0.5, 200);
-  EXPECT_NEAR(idle.x(), idle.y(), 0.05);               // grey
-  EXPECT_GT(active.y(), active.x() + 0.5f);            // green
-  EXPECT_GT(touched.x(), touched.y() + 0.5f);          // red wins over activation
-  EXPECT_GT(taxel_colour(0.5, 0).y(), idle.y());       // partial activation: greener than idle
+  const Vec4f idle = taxel_colour(0, 0), active = taxel_colour(1, 0),
+              touched = taxel_colour(0.5, 200);
+  EXPECT_NEAR(idle.x(), idle.y(), 0.05);          // grey
+  EXPECT_GT(active.y(), active.x() + 0.5f);       // green
+  EXPECT_GT(touched.x(), touched.y() + 0.5f);     // red wins over activation
+  EXPECT_GT(taxel_colour(0.5, 0).y(), idle.y());  // partial activation: greener than idle
   EXPECT_LT(taxel_colour(0.5, 0).y(), active.y());
 }
 

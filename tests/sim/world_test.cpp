@@ -47,7 +47,8 @@ TEST(World, SkinStateHasOneValuePerSlot) {
   World w(parse_scene("", "w.toml", robot()));
   ASSERT_EQ(w.skin_state().size(), w.skin().parts().size());
   for (std::size_t i = 0; i < w.skin().parts().size(); ++i) {
-    EXPECT_EQ(w.skin_state()[i].pressure.size(), static_cast<std::size_t>(w.skin().parts()[i].num_slots));
+    EXPECT_EQ(w.skin_state()[i].pressure.size(),
+              static_cast<std::size_t>(w.skin().parts()[i].num_slots));
     EXPECT_EQ(w.skin_state()[i].activation.size(), w.skin_state()[i].pressure.size());
   }
 }

@@ -1,0 +1,93 @@
+// The peripersonal space of the whole skin: one representation and one
+// learner per skin part, evaluated on the BELIEVED body. The World feeds it
+// every tick; the GUI reads and tunes it.
+//
+// Virtual taxels are the representative taxels of each part (the ids of
+// taxel2Repr); every taxel shows the activation of its virtual taxel.
+#pragma once
+
+#include <span>
+#include <string>
+#include <vector>
+
+#include "pps/activation_evaluator.h"
+#include "pps/event_learner.h"
+#include "pps/part_representation.h"
+#include "skin/skin_model.h"
+
+namespace periskin {
+
+class SkinPps {
+ public:
+  // A blank representation for every part of `skin` (mapping = its taxel2Repr).
+  SkinPps(const SkinModel& skin, const PpsParams& params);
+
+  const PpsParams& params() const { return params_; }
+  // True when going from a to b changes the bins (modality, ranges, bin counts):
+  // the counts cannot be kept.
+  static bool changes_layout(const PpsParams& a, const PpsParams& b);
+  // New parameters, live. Counts are kept when the layout is the same (sigma,
+  // normalisation, RF, buffers, threshold...); otherwise they are reset, so the
+  // GUI asks the user first. Learners restart (their buffers are dropped).
+  void set_params(const PpsParams& p);
+
+  const BodyRepresentation& representation() const { return body_; }
+  // Replaces the learned state (a loaded file). Every part of `body` must match a
+  // skin part by name and slot count; parts the file lacks start blank. Throws
+  // Error naming the part otherwise; on error nothing changes.
+  void set_representation(const BodyRepresentation& body);
+  void reset_counts();
+  // After the skin model changed (a part recalibrated): the virtual taxel geometry
+  // is recomputed, the counts are kept when the mapping is unchanged.
+  void set_skin(const SkinModel& skin);
+
+  // ---- per tick -------------------------------------------------------------------------
+  // part_poses[p]: believed pose of part p's link (indexed like skin.parts()).
+  void update_poses(std::span<const Iso3> part_poses);
+  // Activations of every virtual taxel against `objects`.
+  void evaluate(std::span<const PerceivedObject> objects);
+  void observe(double time, std::span<const PerceivedObject> objects);
+  // A contact of `object_id` on part p at `slots`: learns (positives for the
+  // touched virtual taxels, negatives for the others of the part).
+  LearningReport on_contact(double time, std::size_t part, int object_id,
+                            std::span<const int> slots);
+
+  // ---- reading -------------------------------------------------------------------------
+  std::size_t part_count() const { return parts_.size(); }
+  const PartRepresentation& part(std::size_t p) const {
+    return body_.parts()[parts_[p].body_index];
+  }
+  // Ids (slots) of part p's virtual taxels, the order of everything below.
+  const std::vector<int>& virtual_ids(std::size_t p) const { return part(p).ids(); }
+  std::span<const TaxelPose> virtual_poses(std::size_t p) const { return parts_[p].poses; }
+  std::span<const float> virtual_activations(std::size_t p) const { return parts_[p].activation; }
+  // Index in the last evaluate()'s objects of the most activating object, -1 when none.
+  std::span<const int> best_objects(std::size_t p) const { return parts_[p].best; }
+  // Activation of every slot of part p (num_slots values): its virtual taxel's activation.
+  void slot_activations(std::size_t p, std::span<double> out) const;
+
+  std::uint64_t learned_events() const;
+  std::uint64_t rejected_non_finite() const;
+  // Objects ignored by the last evaluate() because of NaN/Inf.
+  int objects_rejected() const { return objects_rejected_; }
+
+ private:
+  struct Part {
+    std::size_t body_index = 0;
+    std::vector<Vec3> local_positions, local_normals;  // virtual taxels, link frame
+    std::vector<TaxelPose> poses;                      // believed, world frame
+    TaxelBatch batch;
+    std::vector<float> activation;
+    std::vector<int> best;
+    mutable std::vector<float> spread;  // per slot scratch
+  };
+  void build_parts();
+  PpsParams params_;
+  SkinModel skin_;  // the geometry the virtual taxels were placed on
+  BodyRepresentation body_;
+  std::vector<Part> parts_;
+  std::vector<PartLearner> learners_;
+  int objects_rejected_ = 0;
+};
+
+}  // namespace periskin

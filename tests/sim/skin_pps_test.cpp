@@ -1,0 +1,101 @@
+#include "sim/skin_pps.h"
+
+#include <gtest/gtest.h>
+
+#include "pps/pps_file.h"
+#include "skin/procedural_skin.h"
+
+namespace periskin {
+namespace {
+
+const SkinModel& skin() {
+  static const SkinModel s = make_procedural_skin(RobotModel::icub_v2());
+  return s;
+}
+
+std::size_t index_of(SkinPartId id) {
+  for (std::size_t i = 0; i < skin().parts().size(); ++i)
+    if (skin().parts()[i].id == id) return i;
+  return 0;
+}
+
+TEST(SkinPps, OneRepresentationPerVirtualTaxel) {
+  SkinPps pps(skin(), PpsParams{});
+  ASSERT_EQ(pps.part_count(), skin().parts().size());
+  for (std::size_t p = 0; p < pps.part_count(); ++p) {
+    EXPECT_EQ(pps.part(p).name(), skin().parts()[p].name);
+    EXPECT_EQ(pps.virtual_ids(p), skin().parts()[p].virtual_taxels);
+    EXPECT_EQ(pps.virtual_poses(p).size(), pps.virtual_ids(p).size());
+  }
+}
+
+TEST(SkinPps, ActivatesTheTaxelAnObjectApproaches) {
+  SkinPps pps(skin(), PpsParams{});
+  const std::size_t p = index_of(SkinPartId::Torso);
+  std::vector<Iso3> poses(skin().parts().size(), Iso3::Identity());
+  pps.update_poses(poses);
+  // Teach the first virtual taxel of the torso that 5 cm means contact.
+  const TaxelPose pose = pps.virtual_poses(p)[0];
+  PerceivedObject o{1, pose.position + 0.05 * pose.normal, -0.1 * pose.normal, 0.01};
+  std::vector<PerceivedObject> objects{o};
+  double t = 0;
+  for (int i = 0; i < 40; ++i, t += 0.01) {
+    objects[0].position = pose.position + (0.2 - 0.005 * i) * pose.normal;
+    pps.observe(t, objects);
+  }
+  const int slot = pps.virtual_ids(p)[0];
+  const std::vector<int> slots{slot};
+  const LearningReport r = pps.on_contact(t, p, 1, slots);
+  EXPECT_TRUE(r.learned);
+  EXPECT_GT(r.positive_examples, 0);
+  objects[0].position = pose.position + 0.05 * pose.normal;
+  pps.evaluate(objects);
+  EXPECT_GT(pps.virtual_activations(p)[0], 0.5f);
+  EXPECT_EQ(pps.best_objects(p)[0], 0);
+  std::vector<double> per_slot(static_cast<std::size_t>(skin().parts()[p].num_slots));
+  pps.slot_activations(p, per_slot);
+  EXPECT_FLOAT_EQ(static_cast<float>(per_slot[static_cast<std::size_t>(slot)]),
+                  pps.virtual_activations(p)[0]);
+}
+
+TEST(SkinPps, RetuningKeepsCountsUnlessTheBinsChange) {
+  SkinPps pps(skin(), PpsParams{});
+  const std::size_t p = index_of(SkinPartId::LeftForearm);
+  BodyRepresentation body = pps.representation();
+  body.find("l_forearm")->representation(0).add_sample(0.02, 0, true);
+  pps.set_representation(body);
+  EXPECT_EQ(pps.part(p).total_samples(), 1u);
+
+  PpsParams q = pps.params();
+  q.sigma_bins = 2.0;
+  q.threshold = 0.3;
+  q.rf.half_angle = deg2rad(30);
+  EXPECT_FALSE(SkinPps::changes_layout(pps.params(), q));
+  pps.set_params(q);
+  EXPECT_EQ(pps.part(p).total_samples(), 1u);
+  EXPECT_EQ(pps.params().sigma_bins, 2.0);
+
+  q.d_bins = 10;
+  EXPECT_TRUE(SkinPps::changes_layout(pps.params(), q));
+  pps.set_params(q);
+  EXPECT_EQ(pps.part(p).total_samples(), 0u);
+  EXPECT_TRUE(SkinPps::changes_layout(PpsParams{}, PpsParams::two_dimensional()));
+}
+
+TEST(SkinPps, AMismatchedRepresentationIsRefusedAndNothingChanges) {
+  SkinPps pps(skin(), PpsParams{});
+  BodyRepresentation body = pps.representation();
+  body.find("torso")->representation(0).add_sample(0.02, 0, true);
+  pps.set_representation(body);
+
+  BodyRepresentation wrong;
+  wrong.add(PartRepresentation::from_mapping("l_forearm", PpsParams{}, std::vector<int>(100, -1)));
+  EXPECT_THROW(pps.set_representation(wrong), Error);
+  BodyRepresentation alien;
+  alien.add(PartRepresentation::from_mapping("l_foot", PpsParams{}, std::vector<int>(384, -1)));
+  EXPECT_THROW(pps.set_representation(alien), Error);
+  EXPECT_EQ(pps.representation().find("torso")->total_samples(), 1u);
+}
+
+}  // namespace
+}  // namespace periskin
