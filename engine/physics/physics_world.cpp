@@ -413,7 +413,12 @@ void PhysicsWorld::Impl::step(double dt) {
   moving = false;
 
   for (std::size_t i = 0; i < objects.size();) {
-    if (to_eigen(objects[i]->body->getWorldTransform().getOrigin()).norm() > params.world_radius) {
+    // Also catches a state that became NaN (never handed on to the renderer or the PPS).
+    const btRigidBody& b = *objects[i]->body;
+    const double reach = to_eigen(b.getWorldTransform().getOrigin()).norm();
+    const bool finite =
+        all_finite(to_eigen(b.getLinearVelocity())) && all_finite(to_eigen(b.getAngularVelocity()));
+    if (!(reach <= params.world_radius) || !finite) {
       removed.push_back(objects[i]->id);
       world.removeRigidBody(objects[i]->body.get());
       objects.erase(objects.begin() + static_cast<std::ptrdiff_t>(i));

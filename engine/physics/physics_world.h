@@ -140,7 +140,8 @@ class PhysicsWorld {
   // the step's ticks).
   const std::vector<SkinContact>& contacts() const;
   const std::vector<std::vector<double>>& pressures() const;
-  // Objects removed by the last step because they left params.world_radius.
+  // Objects removed by the last step because they left params.world_radius (or, should
+  // Bullet ever blow up, because their state stopped being finite).
   const std::vector<int>& removed_objects() const;
 
  private:
