@@ -4,9 +4,10 @@
 //
 // The model (parameters in PhysicsParams, [SECTION] Touch):
 // - patch radius a = clamp(sqrt(2 R (skin_compliance + penetration)), min, max), R the
-//   object's curvature radius: a ball of 3 cm gives a = 1.3 cm, i.e. about 10 taxels
-//   of a palm or forearm, and never fewer than the 3 active taxels a real iCub contact
-//   needs; a sharper or lighter touch gives the 1 cm minimum;
+//   object's curvature radius: a ball of 3 cm gives a = 1.3 cm; the 1 cm minimum (a
+//   small or sharp object) already holds 8-11 taxels of a palm or forearm, so a touch
+//   inside a skin patch activates well over the 3 taxels a real iCub contact needs
+//   (fewer only at the border of the skin);
 // - a taxel is touched when it lies within a of a touching point and faces it (its
 //   normal has a positive dot product with the contact normal, so the far side of a
 //   fingertip is not pressed through the finger);
