@@ -66,14 +66,14 @@ World::World(const RobotModel& robot, const SceneDescription& scene)
 
   JointVector q = robot_.posture(scene.robot.posture);
   for (const auto& [joint, value] : scene.robot.joints) q[joint] = value;
-  set_joints(q);
-  physics_->place_robot(link_poses_);
+  set_joints(q, Motion::Teleport);
   update_pps();
 
   for (const ObjectSpec& o : scene.objects) add_object(o);
   for (const auto& s : scene.showers) scheduled_showers_.emplace_back(s.start, s.request);
   std::stable_sort(scheduled_showers_.begin(), scheduled_showers_.end(),
                    [](const auto& a, const auto& b) { return a.first < b.first; });
+  probes_ = TaxelProbes(scene.run.log_period);
   for (const TaxelRef& t : scene.probes) probes_.add(t);
 }
 
@@ -107,17 +107,19 @@ void World::index_skin() {
 
 void World::log(std::string text) {
   events_.push_back({time_, std::move(text)});
+  ++events_logged_;
   while (events_.size() > kMaxEvents) events_.pop_front();
 }
 
 // ---- [SECTION] Robot state and belief ----------------------------------------------------------
-void World::set_joints(const JointVector& q) {
+void World::set_joints(const JointVector& q, Motion motion) {
   q_ = robot_.clamp(q);
   update_link_poses();
+  if (motion == Motion::Teleport) teleport_pending_ = true;
 }
 
 void World::set_posture(const std::string& name) {
-  set_joints(robot_.posture(name));
+  set_joints(robot_.posture(name), Motion::Teleport);
 }
 
 void World::update_link_poses() {
@@ -567,7 +569,12 @@ void World::handle_contacts() {
 void World::step() {
   tick_shower();
   tick_movers();
-  physics_->set_robot_pose(link_poses_);
+  if (teleport_pending_) {
+    physics_->place_robot(link_poses_);
+    teleport_pending_ = false;
+  } else {
+    physics_->set_robot_pose(link_poses_);
+  }
   physics_->step(PhysicsWorld::kTimeStep);
   time_ += kTimeStep;
   ++ticks_;

@@ -69,9 +69,12 @@ class World {
   // ---- [SECTION] Robot state -----------------------------------------------------------------
   const JointVector& joints() const { return q_; }
   // Sets the joint angles (clamped into the limits) and updates the link poses.
-  // The physics bodies follow during the next tick (they push what they meet).
-  void set_joints(const JointVector& q);
-  void set_posture(const std::string& name);
+  // Move: the physics bodies follow during the next tick and push what they meet
+  // (sliders, controllers). Teleport: they jump there at rest (posture presets),
+  // so a jump does not turn into a huge velocity that launches the objects.
+  enum class Motion { Move, Teleport };
+  void set_joints(const JointVector& q, Motion motion = Motion::Move);
+  void set_posture(const std::string& name);  // a teleport
   const std::vector<Iso3>& link_poses() const { return link_poses_; }
   const Iso3& link_pose(int link) const { return link_poses_[static_cast<std::size_t>(link)]; }
   const BodyBelief& belief() const { return belief_; }
@@ -150,7 +153,10 @@ class World {
   void step_for(double seconds);  // whole ticks
   Rng& rng() { return rng_; }
 
+  // The most recent events (at most 200) and how many were ever logged, so that a
+  // reader polling now and then can tell which ones are new.
   const std::deque<WorldEvent>& events() const { return events_; }
+  std::uint64_t events_logged() const { return events_logged_; }
   struct Counters {
     std::uint64_t contacts = 0;                         // contact onsets (object x part)
     std::map<SkinPartId, std::uint64_t> part_contacts;  // contact onsets per part
@@ -179,6 +185,7 @@ class World {
   std::vector<int> part_links_;  // per skin part index: link index
 
   JointVector q_ = JointVector::Zero();
+  bool teleport_pending_ = false;
   std::vector<Iso3> link_poses_, believed_link_poses_;
   BodyBelief belief_;
   std::vector<SkinPartState> skin_state_;
@@ -202,6 +209,7 @@ class World {
   std::uint64_t ticks_ = 0;
   Rng rng_;
   std::deque<WorldEvent> events_;
+  std::uint64_t events_logged_ = 0;
   Counters counters_;
 };
 
