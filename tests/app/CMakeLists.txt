@@ -32,3 +32,17 @@ endif()
 periskin_add_test(app_plot_widget_test
   SOURCES plot_widget_test.cpp
   LIBS periskin_app)
+
+# ---- GUI (issue 4): panels after scripted runs against goldens screenshots/gui_*.png
+periskin_add_test(app_gui_screenshot_test
+  SOURCES gui_screenshot_test.cpp
+  LIBS periskin_app periskin_screenshot_check
+  LABELS "gl;screenshot")
+
+# periskin run: outputs, determinism, bad input (runs the real binary; screenshots need EGL).
+periskin_add_test(app_run_test
+  SOURCES run_command_test.cpp
+  LIBS periskin_app
+  LABELS gl)
+target_compile_definitions(app_run_test PRIVATE PERISKIN_BIN="$<TARGET_FILE:periskin>")
+add_dependencies(app_run_test periskin)

@@ -1,0 +1,231 @@
+// periskin run --scene FILE [--duration S] [--out DIR] [--seed N] [--log PART:SLOT]...
+//
+// Runs a scene headless as fast as the machine allows (deterministic for the
+// scene and seed) and writes, in DIR:
+//   representation.pps   the learned representation (Periskin's own format)
+//   representation.ini   the same in the original code's .ini format
+//   taxels.csv           time, then D, activation and pressure of every logged taxel
+//   events.csv           contacts, learning, refusals
+//   shot-<t>.png         screenshots at the scene's [run] screenshots times
+//   summary.md           what ran, how fast, what was learned
+#include <unistd.h>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+#include "app/cli/args.h"
+#include "app/command.h"
+#include "app/ui/app_state.h"
+#include "app/ui/headless.h"
+#include "core/file_io.h"
+#include "core/resources.h"
+#include "pps/ini_format.h"
+#include "pps/pps_file.h"
+
+namespace periskin::app {
+namespace {
+
+std::string csv_number(double v) {
+  if (!std::isfinite(v)) return "";
+  std::ostringstream s;
+  s << std::setprecision(6) << v;
+  return s.str();
+}
+
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+class Progress {
+ public:
+  explicit Progress(double total) : total_(total), tty_(::isatty(STDERR_FILENO)) {}
+  void show(double t) {
+    const int pct = total_ > 0 ? static_cast<int>(100.0 * t / total_) : 100;
+    if (pct == last_) return;
+    last_ = pct;
+    if (tty_) {
+      const int w = 40, filled = pct * w / 100;
+      std::fprintf(stderr, "\r  [%s%s] %3d%%  t = %.1f / %.1f s", std::string(filled, '#').c_str(),
+                   std::string(w - filled, '.').c_str(), pct, t, total_);
+      if (pct >= 100) std::fprintf(stderr, "\n");
+    } else if (pct % 10 == 0) {
+      std::fprintf(stderr, "  %3d%%  t = %.1f / %.1f s\n", pct, t, total_);
+    }
+  }
+
+ private:
+  double total_;
+  bool tty_;
+  int last_ = -1;
+};
+
+int run_main(const std::vector<std::string>& argv) {
+  Args args(
+      argv,
+      {{"scene", true, "scene file (required)", "FILE"},
+       {"duration", true, "simulated seconds (default: the scene's [run] duration)", "S"},
+       {"out", true, "output directory (default: out/<scene name>)", "DIR"},
+       {"seed", true, "random seed (default: the scene's)", "N"},
+       {"log", true, "also log this taxel, e.g. l_forearm:3 (comma-separated list)", "PART:SLOT"},
+       {"size", true, "screenshot size (default: the scene's [view] size)", "WxH"}},
+      /*allow_positional=*/true);
+  if (args.help()) {
+    std::printf(
+        "usage: periskin run --scene FILE [--duration S] [--out DIR] [--seed N] [--log "
+        "PART:SLOT]\n\n%s",
+        args.usage().c_str());
+    return kExitOk;
+  }
+  std::string scene_file = args.value("scene").value_or("");
+  if (!args.positional().empty()) {
+    if (!scene_file.empty() || args.positional().size() > 1)
+      throw UsageError("unexpected argument '" + args.positional().back() + "'");
+    scene_file = args.positional().front();
+  }
+  if (scene_file.empty()) throw UsageError("--scene FILE is required");
+
+  SceneDescription scene = load_scene(scene_file, RobotModel::icub_v2());
+  if (auto d = args.number("duration", 0, 1e6)) scene.run.duration = *d;
+  if (auto s = args.integer("seed", 0, (1LL << 62))) scene.seed = static_cast<std::uint64_t>(*s);
+  if (auto list = args.value("log")) {
+    std::stringstream ss(*list);
+    std::string item;
+    while (std::getline(ss, item, ',')) {
+      const auto ref = parse_taxel_ref(item);
+      if (!ref)
+        throw UsageError("--log: '" + item +
+                         "' is not a taxel (write PART:SLOT, e.g. l_forearm:3)");
+      scene.probes.push_back(*ref);
+    }
+  }
+  int width = scene.view.width, height = scene.view.height;
+  if (auto sz = args.size("size")) std::tie(width, height) = *sz;
+  const std::filesystem::path out = args.value("out").value_or(
+      (std::filesystem::path("out") / std::filesystem::path(scene_file).stem()).string());
+  std::filesystem::create_directories(out);
+
+  AppState state = AppState::from_scene(scene);
+  World& world = *state.world;
+  for (const TaxelRef& t : scene.probes)
+    if (!world.find_taxel(t))
+      throw UsageError("logged taxel " + to_string(t) + " does not exist on this skin");
+
+  std::vector<double> shots = scene.run.screenshots;
+  std::sort(shots.begin(), shots.end());
+  std::unique_ptr<HeadlessRenderer> renderer;
+  if (!shots.empty()) renderer = std::make_unique<HeadlessRenderer>(scene.run.screenshot_ui);
+
+  std::ofstream taxels_csv(out / "taxels.csv.tmp");
+  taxels_csv << "time";
+  for (const TaxelRef& t : world.probes().taxels()) {
+    const std::string n = to_string(t);
+    taxels_csv << "," << n << "_distance," << n << "_activation," << n << "_pressure";
+  }
+  taxels_csv << "\n";
+  std::ofstream events_csv(out / "events.csv.tmp");
+  events_csv << "time,event\n";
+
+  std::fprintf(stderr, "periskin run: %s, %.1f s simulated, seed %llu -> %s\n", scene_file.c_str(),
+               scene.run.duration, static_cast<unsigned long long>(scene.seed), out.c_str());
+  Progress progress(scene.run.duration);
+  const auto wall0 = std::chrono::steady_clock::now();
+  const auto total_ticks =
+      static_cast<long long>(std::llround(scene.run.duration / World::kTimeStep));
+  double written_until = -1;  // time of the last CSV row
+  std::uint64_t events_done = 0;
+  std::size_t next_shot = 0;
+  auto flush_logs = [&]() {
+    // Probes: rows in time order (all probes share the schedule).
+    // Probes share one schedule, so sample k of every probe has the same time. The
+    // rings hold minutes of samples; flushing every half second loses none.
+    const TaxelProbes& pr = world.probes();
+    if (pr.size() > 0) {
+      const auto& first = pr.samples(0);
+      for (std::size_t k = 0; k < first.size(); ++k) {
+        if (first[k].time <= written_until) continue;
+        taxels_csv << csv_number(first[k].time);
+        for (std::size_t i = 0; i < pr.size(); ++i) {
+          const ProbeSample& s = pr.samples(i)[k];
+          taxels_csv << "," << csv_number(s.distance) << "," << csv_number(s.activation) << ","
+                     << csv_number(s.pressure);
+        }
+        taxels_csv << "\n";
+        written_until = first[k].time;
+      }
+    }
+    const auto& ev = world.events();
+    const std::uint64_t fresh = world.events_logged() - events_done;
+    for (std::size_t i = ev.size() - std::min<std::uint64_t>(fresh, ev.size()); i < ev.size(); ++i)
+      events_csv << csv_number(ev[i].time) << "," << quoted(ev[i].text) << "\n";
+    events_done = world.events_logged();
+  };
+
+  for (long long tick = 0; tick < total_ticks; ++tick) {
+    while (next_shot < shots.size() && world.time() + 1e-9 >= shots[next_shot]) {
+      std::ostringstream name;
+      name << "shot-" << std::fixed << std::setprecision(1) << shots[next_shot] << ".png";
+      write_png(out / name.str(), renderer->render(state, width, height));
+      ++next_shot;
+    }
+    world.step();
+    if (tick % 500 == 499) {
+      flush_logs();
+      progress.show(world.time());
+    }
+  }
+  while (next_shot < shots.size() && shots[next_shot] <= world.time() + 1e-9) {
+    std::ostringstream name;
+    name << "shot-" << std::fixed << std::setprecision(1) << shots[next_shot] << ".png";
+    write_png(out / name.str(), renderer->render(state, width, height));
+    ++next_shot;
+  }
+  flush_logs();
+  progress.show(scene.run.duration);
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+
+  taxels_csv.close();
+  events_csv.close();
+  std::filesystem::rename(out / "taxels.csv.tmp", out / "taxels.csv");
+  std::filesystem::rename(out / "events.csv.tmp", out / "events.csv");
+  save_representation(out / "representation.pps", world.pps().representation());
+  export_ini_file(out / "representation.ini", world.pps().representation());
+
+  const World::Counters& c = world.counters();
+  std::ostringstream md;
+  md << "# periskin run: " << scene.name << "\n\n"
+     << "- scene: `" << scene_file << "`, seed " << scene.seed << "\n"
+     << "- simulated: " << world.time() << " s (" << world.ticks() << " ticks of 1 ms) in "
+     << std::setprecision(3) << wall << " s wall: " << std::setprecision(3)
+     << (wall > 0 ? world.time() / wall : 0) << "x real time\n"
+     << "- approaches: " << c.approaches << " (" << c.approach_touches << " pressed the skin, "
+     << c.approach_misses << " did not); throws: " << c.throws << "; refusals: " << c.refusals
+     << "\n"
+     << "- contact onsets: " << c.contacts << "; learned events: " << c.learned_events << "\n\n"
+     << "| part | virtual taxels | samples learned | contacts |\n|---|---|---|---|\n";
+  for (std::size_t p = 0; p < world.skin().parts().size(); ++p) {
+    const SkinPart& part = world.skin().parts()[p];
+    const auto it = c.part_contacts.find(part.id);
+    md << "| " << part.name << " | " << world.pps().part(p).size() << " | "
+       << world.pps().part(p).total_samples() << " | "
+       << (it == c.part_contacts.end() ? 0 : it->second) << " |\n";
+  }
+  write_file_atomic(out / "summary.md", md.str());
+  std::fprintf(stderr,
+               "periskin run: %.1f s simulated in %.1f s (%.1fx real time), %llu learned events\n",
+               world.time(), wall, wall > 0 ? world.time() / wall : 0.0,
+               static_cast<unsigned long long>(c.learned_events));
+  std::printf("%s\n", out.c_str());
+  return kExitOk;
+}
+
+const CommandRegistration kRun(
+    {"run", "run a scene headless and write its learned representation, logs, pictures", run_main});
+
+}  // namespace
+}  // namespace periskin::app
