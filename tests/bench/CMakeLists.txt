@@ -34,3 +34,7 @@ endif()
 add_executable(physics_bench physics_bench.cpp)
 target_link_libraries(physics_bench PRIVATE periskin_physics periskin_skin periskin_robot
                                             benchmark::benchmark periskin_warnings)
+
+# ---- sim: real-time factor of the whole World::step with 1, 10, 50 objects (tests/bench/sim_bench.cpp)
+add_executable(sim_bench sim_bench.cpp)
+target_link_libraries(sim_bench PRIVATE periskin_sim benchmark::benchmark periskin_warnings)
