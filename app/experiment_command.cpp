@@ -10,9 +10,8 @@
 // unit-tested; this file parses flags, shows progress, and writes CSV, PNG and
 // Markdown. Bad flags print a message and exit with code 2.
 //
-// [SECTION] Flags     [SECTION] Progress    [SECTION] CSV
+// [SECTION] CSV
 // [SECTION] Figures   [SECTION] single-taxel  [SECTION] paper   [SECTION] Registration
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -23,6 +22,8 @@
 #include <string>
 #include <vector>
 
+#include "app/cli/args.h"
+#include "app/cli/progress.h"
 #include "app/command.h"
 #include "core/error.h"
 #include "core/file_io.h"
@@ -33,108 +34,6 @@ namespace periskin::app {
 namespace {
 
 namespace fs = std::filesystem;
-
-// ---- [SECTION] Flags ---------------------------------------------------------------------------
-// A bad command line: the message is printed and the command exits with kExitBadInput.
-struct BadFlag {
-  std::string message;
-};
-
-// "--name value" or "--name=value"; flags without a value are listed in `switches`.
-std::map<std::string, std::string> parse_flags(const std::vector<std::string>& args,
-                                               const std::vector<std::string>& known,
-                                               const std::vector<std::string>& switches) {
-  std::map<std::string, std::string> out;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    std::string a = args[i];
-    if (a == "-h") a = "--help";
-    if (a.rfind("--", 0) != 0) throw BadFlag{"unexpected argument '" + a + "'"};
-    std::string name = a.substr(2), value;
-    bool has_value = false;
-    if (const auto eq = name.find('='); eq != std::string::npos) {
-      value = name.substr(eq + 1);
-      name = name.substr(0, eq);
-      has_value = true;
-    }
-    const bool is_switch = std::find(switches.begin(), switches.end(), name) != switches.end();
-    if (!is_switch && std::find(known.begin(), known.end(), name) == known.end())
-      throw BadFlag{"unknown flag '--" + name + "'"};
-    if (is_switch) {
-      if (has_value) throw BadFlag{"--" + name + " takes no value"};
-    } else if (!has_value) {
-      if (i + 1 >= args.size() || args[i + 1].rfind("--", 0) == 0)
-        throw BadFlag{"--" + name + " needs a value"};
-      value = args[++i];
-    }
-    if (out.count(name)) throw BadFlag{"--" + name + " is given twice"};
-    out[name] = value;
-  }
-  return out;
-}
-
-long long whole_number(const std::string& flag, const std::string& text, long long lo,
-                       long long hi) {
-  std::size_t used = 0;
-  long long v = 0;
-  try {
-    v = std::stoll(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size())
-    throw BadFlag{"--" + flag + ": expected a whole number, got '" + text + "'"};
-  if (v < lo || v > hi)
-    throw BadFlag{"--" + flag + ": " + text + " is out of [" + std::to_string(lo) + ", " +
-                  std::to_string(hi) + "]"};
-  return v;
-}
-
-double real_number(const std::string& flag, const std::string& text) {
-  std::size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size() || !std::isfinite(v))
-    throw BadFlag{"--" + flag + ": expected a number, got '" + text + "'"};
-  return v;
-}
-
-// ---- [SECTION] Progress ------------------------------------------------------------------------
-// A progress bar on stderr when it is a terminal; otherwise a plain line every 10%.
-class Progress {
- public:
-  Progress(std::string label, int total) : label_(std::move(label)), total_(std::max(1, total)) {
-    tty_ = ::isatty(STDERR_FILENO) == 1;
-  }
-  void update(int done) {
-    if (tty_) {
-      constexpr int kWidth = 30;
-      const int filled = kWidth * done / total_;
-      std::fprintf(stderr, "\r%s [%s%s] %3d%% (%d/%d)", label_.c_str(),
-                   std::string(filled, '#').c_str(), std::string(kWidth - filled, '.').c_str(),
-                   100 * done / total_, done, total_);
-      if (done >= total_) std::fputc('\n', stderr);
-      std::fflush(stderr);
-      return;
-    }
-    const int decile = 10 * done / total_;
-    if (decile != last_decile_ || done == total_) {
-      if (decile != last_decile_)
-        std::fprintf(stderr, "%s: %d/%d trials (%d%%)\n", label_.c_str(), done, total_,
-                     100 * done / total_);
-      last_decile_ = decile;
-    }
-  }
-
- private:
-  std::string label_;
-  int total_;
-  bool tty_ = false;
-  int last_decile_ = 0;
-};
 
 // ---- [SECTION] CSV -----------------------------------------------------------------------------
 std::string num(double v) {
@@ -283,36 +182,40 @@ const char* kSingleHelp =
     "\n"
     "writes DIR/counts.csv, curves.csv, trials.csv and single_taxel.png\n";
 
-int run_single_taxel(const std::vector<std::string>& args) {
-  const auto flags = parse_flags(args,
-                                 {"events", "trials", "bins", "sigma", "offset", "pos-noise",
-                                  "vel-noise", "seed", "out", "count"},
-                                 {"help"});
-  if (flags.count("help")) {
+int run_single_taxel(const std::vector<std::string>& argv) {
+  const Args args(argv,
+                  {{"events", true, ""},
+                   {"trials", true, ""},
+                   {"bins", true, ""},
+                   {"sigma", true, ""},
+                   {"offset", true, ""},
+                   {"pos-noise", true, ""},
+                   {"vel-noise", true, ""},
+                   {"seed", true, ""},
+                   {"out", true, ""},
+                   {"count", true, ""}},
+                  /*allow_positional=*/false);
+  if (args.help()) {
     std::fputs(kSingleHelp, stdout);
     return kExitOk;
   }
   SingleTaxelConfig c;
-  const auto get = [&](const char* k) -> std::optional<std::string> {
-    const auto it = flags.find(k);
-    return it == flags.end() ? std::nullopt : std::optional<std::string>(it->second);
-  };
-  if (auto v = get("events"))
-    c.events = static_cast<int>(whole_number("events", *v, 1, 10'000'000));
-  if (auto v = get("trials")) c.trials = static_cast<int>(whole_number("trials", *v, 1, 10'000));
-  if (auto v = get("bins")) c.bins = static_cast<int>(whole_number("bins", *v, 1, 4096));
-  if (auto v = get("sigma")) c.sigma_bins = real_number("sigma", *v);
-  if (auto v = get("offset")) c.offset = real_number("offset", *v);
-  if (auto v = get("pos-noise")) c.position_noise = real_number("pos-noise", *v);
-  if (auto v = get("vel-noise")) c.velocity_noise = real_number("vel-noise", *v);
-  if (auto v = get("seed"))
-    c.seed = static_cast<std::uint64_t>(whole_number("seed", *v, 0, (1LL << 62)));
-  if (auto v = get("count")) {
+  if (auto v = args.integer("events", 1, 10'000'000)) c.events = static_cast<int>(*v);
+  if (auto v = args.integer("trials", 1, 10'000)) c.trials = static_cast<int>(*v);
+  if (auto v = args.integer("bins", 1, 4096)) c.bins = static_cast<int>(*v);
+  // Ranges of the real-valued flags are checked by SingleTaxelConfig::validate below.
+  constexpr double kAny = 1e300;
+  if (auto v = args.number("sigma", -kAny, kAny)) c.sigma_bins = *v;
+  if (auto v = args.number("offset", -kAny, kAny)) c.offset = *v;
+  if (auto v = args.number("pos-noise", -kAny, kAny)) c.position_noise = *v;
+  if (auto v = args.number("vel-noise", -kAny, kAny)) c.velocity_noise = *v;
+  if (auto v = args.integer("seed", 0, (1LL << 62))) c.seed = static_cast<std::uint64_t>(*v);
+  if (auto v = args.value("count")) {
     if (*v != "fired" && *v != "contacts")
-      throw BadFlag{"--count: expected 'fired' or 'contacts', got '" + *v + "'"};
+      throw UsageError("--count: expected 'fired' or 'contacts', got '" + *v + "'");
     c.count_contacts_only = *v == "contacts";
   }
-  const fs::path out = get("out").value_or("experiment-single-taxel");
+  const fs::path out = args.value("out").value_or("experiment-single-taxel");
   try {
     c.validate();
   } catch (const Error& e) {
@@ -320,10 +223,10 @@ int run_single_taxel(const std::vector<std::string>& args) {
     if (flag.rfind("experiment.", 0) == 0) flag = flag.substr(11);
     if (flag == "sigma_bins") flag = "sigma";
     std::replace(flag.begin(), flag.end(), '_', '-');
-    throw BadFlag{"--" + flag + ": " + e.message()};
+    throw UsageError("--" + flag + ": " + e.message());
   }
 
-  Progress progress("single-taxel", c.trials);
+  Progress progress("single-taxel", c.trials, "trials");
   const SingleTaxelResult r = run_single_taxel(c, [&](int done, int total) {
     (void)total;
     progress.update(done);
@@ -386,22 +289,20 @@ std::string fixed(double v, int decimals = 3) {
   return buf;
 }
 
-int run_paper(const std::vector<std::string>& args) {
-  const auto flags = parse_flags(args, {"out", "seed"}, {"help"});
-  if (flags.count("help")) {
+int run_paper(const std::vector<std::string>& argv) {
+  const Args args(argv, {{"out", true, ""}, {"seed", true, ""}}, /*allow_positional=*/false);
+  if (args.help()) {
     std::fputs(kPaperHelp, stdout);
     return kExitOk;
   }
-  std::uint64_t seed = 1;
-  if (auto it = flags.find("seed"); it != flags.end())
-    seed = static_cast<std::uint64_t>(whole_number("seed", it->second, 0, (1LL << 62)));
-  const fs::path out =
-      flags.count("out") ? fs::path(flags.at("out")) : fs::path("experiment-paper");
+  const std::uint64_t seed =
+      static_cast<std::uint64_t>(args.integer("seed", 0, (1LL << 62)).value_or(1));
+  const fs::path out = args.value("out").value_or("experiment-paper");
 
   const auto configs = paper_configurations(seed);
   int total = 0;
   for (const auto& pc : configs) total += pc.config.trials;
-  Progress progress("paper", total);
+  Progress progress("paper", total, "trials");
   std::vector<Ran> ran;
   int done_before = 0;
   for (const auto& pc : configs) {
@@ -578,9 +479,9 @@ int experiment(const std::vector<std::string>& args) {
     std::fprintf(stderr, "periskin experiment: unknown experiment '%s'\n%s", args[0].c_str(),
                  kHelp);
     return kExitBadInput;
-  } catch (const BadFlag& b) {
+  } catch (const UsageError& b) {
     std::fprintf(stderr, "periskin experiment %s: %s (see 'periskin experiment %s --help')\n",
-                 args[0].c_str(), b.message.c_str(), args[0].c_str());
+                 args[0].c_str(), b.what(), args[0].c_str());
     return kExitBadInput;
   }
 }

@@ -8,7 +8,6 @@
 //   events.csv           contacts, learning, refusals
 //   shot-<t>.png         screenshots at the scene's [run] screenshots times
 //   summary.md           what ran, how fast, what was learned
-#include <unistd.h>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -17,6 +16,7 @@
 #include <sstream>
 
 #include "app/cli/args.h"
+#include "app/cli/progress.h"
 #include "app/command.h"
 #include "app/ui/app_state.h"
 #include "app/ui/headless.h"
@@ -40,29 +40,6 @@ std::string quoted(const std::string& s) {
   for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
   return out + "\"";
 }
-
-class Progress {
- public:
-  explicit Progress(double total) : total_(total), tty_(::isatty(STDERR_FILENO)) {}
-  void show(double t) {
-    const int pct = total_ > 0 ? static_cast<int>(100.0 * t / total_) : 100;
-    if (pct == last_) return;
-    last_ = pct;
-    if (tty_) {
-      const int w = 40, filled = pct * w / 100;
-      std::fprintf(stderr, "\r  [%s%s] %3d%%  t = %.1f / %.1f s", std::string(filled, '#').c_str(),
-                   std::string(w - filled, '.').c_str(), pct, t, total_);
-      if (pct >= 100) std::fprintf(stderr, "\n");
-    } else if (pct % 10 == 0) {
-      std::fprintf(stderr, "  %3d%%  t = %.1f / %.1f s\n", pct, t, total_);
-    }
-  }
-
- private:
-  double total_;
-  bool tty_;
-  int last_ = -1;
-};
 
 int run_main(const std::vector<std::string>& argv) {
   Args args(
@@ -132,7 +109,7 @@ int run_main(const std::vector<std::string>& argv) {
 
   std::fprintf(stderr, "periskin run: %s, %.1f s simulated, seed %llu -> %s\n", scene_file.c_str(),
                scene.run.duration, static_cast<unsigned long long>(scene.seed), out.c_str());
-  Progress progress(scene.run.duration);
+  Progress progress("periskin run", scene.run.duration, "s simulated");
   const auto wall0 = std::chrono::steady_clock::now();
   const auto total_ticks =
       static_cast<long long>(std::llround(scene.run.duration / World::kTimeStep));
@@ -175,7 +152,7 @@ int run_main(const std::vector<std::string>& argv) {
     world.step();
     if (tick % 500 == 499) {
       flush_logs();
-      progress.show(world.time());
+      progress.update(world.time());
     }
   }
   while (next_shot < shots.size() && shots[next_shot] <= world.time() + 1e-9) {
@@ -185,7 +162,7 @@ int run_main(const std::vector<std::string>& argv) {
     ++next_shot;
   }
   flush_logs();
-  progress.show(scene.run.duration);
+  progress.update(scene.run.duration);
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
 

@@ -34,16 +34,23 @@ Args::Args(const std::vector<std::string>& argv, std::vector<Spec> specs, bool a
       values_[name] = "1";
       continue;
     }
+    if (values_.count(name)) throw UsageError("option --" + name + " is given twice");
     if (inline_value) {
       values_[name] = *inline_value;
     } else {
-      if (i + 1 >= argv.size()) throw UsageError("option --" + name + " needs a value (" + spec->value_name + ")");
+      // "--out --seed 3": a flag followed by another flag has no value (negative numbers
+      // such as "--offset -0.08" are values).
+      const bool next_is_flag = i + 1 < argv.size() && argv[i + 1].rfind("--", 0) == 0;
+      if (i + 1 >= argv.size() || next_is_flag)
+        throw UsageError("option --" + name + " needs a value (" + spec->value_name + ")");
       values_[name] = argv[++i];
     }
   }
 }
 
-bool Args::flag(const std::string& name) const { return values_.count(name) > 0; }
+bool Args::flag(const std::string& name) const {
+  return values_.count(name) > 0;
+}
 
 std::optional<std::string> Args::value(const std::string& name) const {
   auto it = values_.find(name);
@@ -66,7 +73,8 @@ std::optional<double> Args::number(const std::string& name, double min, double m
   return x;
 }
 
-std::optional<long long> Args::integer(const std::string& name, long long min, long long max) const {
+std::optional<long long> Args::integer(const std::string& name, long long min,
+                                       long long max) const {
   auto v = value(name);
   if (!v) return std::nullopt;
   long long x = 0;
@@ -74,8 +82,8 @@ std::optional<long long> Args::integer(const std::string& name, long long min, l
   if (ec != std::errc() || p != v->data() + v->size())
     throw UsageError("--" + name + ": '" + *v + "' is not an integer");
   if (x < min || x > max)
-    throw UsageError("--" + name + ": " + std::to_string(x) + " is out of range [" + std::to_string(min) +
-                     ", " + std::to_string(max) + "]");
+    throw UsageError("--" + name + ": " + std::to_string(x) + " is out of range [" +
+                     std::to_string(min) + ", " + std::to_string(max) + "]");
   return x;
 }
 
@@ -91,7 +99,8 @@ std::optional<std::pair<int, int>> Args::size(const std::string& name) const {
     ok = r1.ec == std::errc() && r1.ptr == v->data() + x && r2.ec == std::errc() &&
          r2.ptr == v->data() + v->size();
   }
-  if (!ok) throw UsageError("--" + name + ": '" + *v + "' is not a size WIDTHxHEIGHT, e.g. 1280x720");
+  if (!ok)
+    throw UsageError("--" + name + ": '" + *v + "' is not a size WIDTHxHEIGHT, e.g. 1280x720");
   if (w < 16 || h < 16 || w > 8192 || h > 8192)
     throw UsageError("--" + name + ": " + *v + " is out of range (16 to 8192 pixels each way)");
   return std::make_pair(w, h);

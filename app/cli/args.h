@@ -19,9 +19,9 @@ class UsageError : public std::runtime_error {
 class Args {
  public:
   struct Spec {
-    std::string name;   // without dashes: "scene"
-    bool takes_value;   // false: a boolean flag
-    std::string help;   // for --help
+    std::string name;  // without dashes: "scene"
+    bool takes_value;  // false: a boolean flag
+    std::string help;  // for --help
     std::string value_name = "VALUE";
   };
 
