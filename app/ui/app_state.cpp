@@ -2,6 +2,8 @@
 
 #include "core/error.h"
 
+#include <algorithm>
+
 namespace periskin::app {
 
 AppState AppState::load(const std::filesystem::path& scene_file) {
@@ -16,7 +18,8 @@ AppState AppState::from_scene(SceneDescription scene) {
     for (const auto& n : camera_preset_names()) names += (names.empty() ? "" : ", ") + n;
     SourceLocation where = scene.camera.preset_location;
     if (where.file.empty()) where.file = scene.file.string();
-    throw Error("unknown camera preset '" + scene.camera.preset + "' (known: " + names + ")", where);
+    throw Error("unknown camera preset '" + scene.camera.preset + "' (known: " + names + ")",
+                where);
   }
   s.scene = std::move(scene);
   s.world = std::make_unique<World>(s.scene);
@@ -24,11 +27,23 @@ AppState AppState::from_scene(SceneDescription scene) {
   s.camera_preset = s.scene.camera.preset;
   s.camera = s.scene_camera();
   const auto& panels = s.scene.view.panels;
-  auto has = [&](const char* p) { return std::find(panels.begin(), panels.end(), p) != panels.end(); };
+  auto has = [&](const char* p) {
+    return std::find(panels.begin(), panels.end(), p) != panels.end();
+  };
   s.ui.robot_panel = has("robot");
   s.ui.skin_panel = has("skin");
   s.ui.view_panel = has("view");
+  s.ui.simulation_panel = has("simulation");
+  s.ui.objects_panel = has("objects");
+  s.ui.inspector_panel = has("inspector");
+  s.ui.plots_panel = has("plots");
+  s.ui.parameters_panel = has("parameters");
   s.ui.help = has("help");
+  s.ui.parameters.edited = s.world->pps().params();
+  if (!s.view.selected.empty())
+    s.ui.objects.part = static_cast<int>(
+        std::find(std::begin(kAllSkinParts), std::end(kAllSkinParts), s.view.selected.back().part) -
+        std::begin(kAllSkinParts));
   s.ui.panels_visible = s.scene.view.ui;
   return s;
 }
@@ -54,6 +69,11 @@ void AppState::set_camera_preset(const std::string& name) {
     camera = *c;
     camera_preset = name;
   }
+}
+
+std::optional<TaxelRef> AppState::inspected() const {
+  if (view.selected.empty()) return std::nullopt;
+  return view.selected.back();
 }
 
 void AppState::message(const std::string& text, double now, double seconds) {

@@ -1,5 +1,6 @@
 // Everything the GUI shows and edits, shared by the window and headless runs:
-// the World, what is drawn (ViewOptions), the camera and the UI's own state.
+// the World, how it is stepped against the wall clock (RealtimeStepper), what is
+// drawn (ViewOptions), the camera and the UI's own state.
 #pragma once
 
 #include <filesystem>
@@ -7,29 +8,85 @@
 #include <optional>
 #include <string>
 
+#include "pps/params.h"
 #include "render/camera.h"
+#include "sim/object_movers.h"
+#include "sim/realtime.h"
 #include "sim/scene.h"
 #include "sim/view_builder.h"
 #include "sim/world.h"
 
 namespace periskin::app {
 
+class Autosave;
+
+// An object held by the mouse (Ctrl+left drag): it follows the point where the
+// pointer's ray meets the plane through the object facing the camera.
+struct ObjectDrag {
+  int object = -1;
+  Vec3 plane_point = Vec3::Zero();
+  Vec3 plane_normal = Vec3::UnitX();
+};
+
+// The Objects panel's choices: what is thrown, approached or showered, and how.
+struct ObjectControls {
+  ObjectKind kind{ObjectShape::Sphere, 0.025, 0.05, Vec4f(0.95f, 0.55f, 0.10f, 1.0f)};
+  float throw_speed = 3.0f;                    // m/s at the target
+  int part = 1;                                // index into kAllSkinParts (l_forearm)
+  bool at_selected_taxel = true;               // approach the inspected taxel when there is one
+  float speed_min = 0.05f, speed_max = 0.15f;  // m/s (the paper's 5-15 cm/s)
+  float spread = 0.05f;                        // m, sigma of the landing point
+  int shower_count = 100;
+  float shower_gap = 0.2f;  // s
+};
+
+// The Parameters panel: an edited copy of the PPS parameters. Changes that keep
+// the bins apply at once; a change of bins, ranges or modality waits for the
+// user's confirmation (a modal) when there are learned counts to lose.
+struct ParameterControls {
+  PpsParams edited;
+  bool layout_pending = false;  // edited has other bins than the world's, awaiting confirmation
+  bool ask_layout = false;      // open the confirmation modal this frame
+  bool ask_reset = false;       // open the "reset the counts" modal this frame
+  char representation_file[512] = "learned.pps";
+  char ini_file[512] = "taxels1D_learned.ini";
+};
+
+// The live plots: a time window that scrolls with the simulation, or stays put
+// while frozen (the simulation goes on).
+struct PlotControls {
+  bool frozen = false;
+  double frozen_at = 0;  // simulated time at the right edge while frozen
+  float window = 10.0f;  // s shown
+};
+
 struct UiState {
   bool panels_visible = true;  // Tab
   bool robot_panel = true;
   bool skin_panel = true;
   bool view_panel = true;
-  bool help = false;           // F1
-  std::string status;          // last message for the status bar
-  double status_until = 0;     // wall time (s) until which the status message shows
-  std::string renderer;        // GL context description, for the status bar
-  bool headless = false;       // no window: the status bar shows no fps
+  bool simulation_panel = false;
+  bool objects_panel = false;
+  bool inspector_panel = false;
+  bool plots_panel = false;
+  bool parameters_panel = false;
+  bool help = false;        // F1
+  std::string status;       // last message for the status bar
+  double status_until = 0;  // wall time (s) until which the status message shows
+  std::string renderer;     // GL context description, for the status bar
+  bool headless = false;    // no window: the status bar shows no fps
   // Display size the panels were last laid out for; a new size lays them out again.
   float layout_width = 0, layout_height = 0;
   double fps = 0;
   // Skin panel: position-file import/export fields.
   char position_file[512] = "";
   int position_file_part = 1;  // index into kAllSkinParts
+  // A relayout is due (a panel was opened or closed): panels go back to their places.
+  unsigned open_panels_mask = ~0u;
+  ObjectControls objects;
+  ParameterControls parameters;
+  PlotControls plots;
+  std::optional<ObjectDrag> drag;
 };
 
 struct AppState {
@@ -39,7 +96,13 @@ struct AppState {
   Camera camera;
   std::string camera_preset = "front";
   UiState ui;
-  std::optional<std::filesystem::path> screenshot_request;  // set by Ctrl+P, taken by the frame loop
+  RealtimeStepper
+      stepper;  // pause, single step, speed (the window loop advances the World with it)
+  // Periodic saves of the learned representation (window runs only: headless runs and
+  // tests leave it empty and never read or write autosaves).
+  std::shared_ptr<Autosave> autosave;
+  std::optional<std::filesystem::path>
+      screenshot_request;  // set by Ctrl+P, taken by the frame loop
 
   // Loads a scene file; throws Error (file:line:col) when it is malformed.
   static AppState load(const std::filesystem::path& scene_file);
@@ -50,6 +113,9 @@ struct AppState {
   void reset_camera();
   void set_camera_preset(const std::string& name);  // unknown names are ignored
   void message(const std::string& text, double now, double seconds = 4.0);
+
+  // The taxel the inspector shows: the last selected one.
+  std::optional<TaxelRef> inspected() const;
 };
 
 }  // namespace periskin::app

@@ -10,6 +10,35 @@
 
 namespace periskin::app {
 
+namespace {
+// The cones drawn are the receptive fields the peripersonal space uses.
+void sync_receptive_field(AppState& state) {
+  const ReceptiveFieldParams& rf = state.world->pps().params().rf;
+  state.view.receptive_field.half_angle = rf.half_angle;
+  state.view.receptive_field.extent = rf.extent;
+  state.view.receptive_field.apex_offset = rf.apex_offset;
+}
+
+// The inspected taxel's cone stands out from the other selected taxels' cones.
+void highlight_inspected_cone(const AppState& state, SceneView& view) {
+  const auto ref = state.inspected();
+  if (!ref || view.cones.empty()) return;
+  const SkinPart* part = state.world->skin().find(ref->part);
+  const Taxel* taxel = state.world->find_taxel(*ref);
+  if (!part || !taxel) return;
+  const Vec3 pos = state.world->taxel_position(*part, *taxel);
+  const Vec3 nrm = state.world->taxel_normal(*part, *taxel);
+  const Vec3f apex = (pos - nrm * state.view.receptive_field.apex_offset).cast<float>();
+  for (ViewCone& c : view.cones) {
+    if ((c.apex - apex).norm() < 1e-4f) {
+      c.color = Vec4f(0.45f, 0.95f, 0.35f, 0.30f);
+    } else if (view.cones.size() > 1) {
+      c.color.w() *= 0.6f;
+    }
+  }
+}
+}  // namespace
+
 InteractionResult draw_frame(AppState& state, Renderer& renderer, const FrameSettings& settings) {
   InteractionResult result;
   if (settings.ui) {
@@ -21,11 +50,14 @@ InteractionResult draw_frame(AppState& state, Renderer& renderer, const FrameSet
       io.MouseWheel = io.MouseWheelH = 0;
     }
     ImGui::NewFrame();
-    if (settings.interactive) result = handle_interaction(state, settings.width, settings.height, settings.now);
+    if (settings.interactive)
+      result = handle_interaction(state, settings.width, settings.height, settings.now);
     draw_panels(state, settings.now);
     ImGui::Render();
   }
-  const SceneView view = build_scene_view(*state.world, state.view);
+  sync_receptive_field(state);
+  SceneView view = build_scene_view(*state.world, state.view);
+  highlight_inspected_cone(state, view);
   renderer.render(view, state.camera, settings.width, settings.height);
   if (settings.ui) ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   return result;

@@ -9,12 +9,12 @@
 namespace periskin::app {
 
 struct FrameSettings {
-  int width = 1280;        // framebuffer size in pixels
+  int width = 1280;  // framebuffer size in pixels
   int height = 720;
-  double now = 0;          // wall time, s (status messages)
-  bool ui = true;          // draw the ImGui panels
-  bool interactive = true; // handle mouse and keyboard
-  bool ignore_mouse = false; // scripted runs: the pointer is nowhere (no hover effects)
+  double now = 0;             // wall time, s (status messages)
+  bool ui = true;             // draw the ImGui panels
+  bool interactive = true;    // handle mouse and keyboard
+  bool ignore_mouse = false;  // scripted runs: the pointer is nowhere (no hover effects)
 };
 
 // Needs a current GL context, the ImGui context (when ui) with its OpenGL3

@@ -1,5 +1,8 @@
 #include "app/ui/headless.h"
 
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/glcorearb.h>
+
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
 
@@ -16,6 +19,25 @@ struct HeadlessRenderer::Impl {
   std::unique_ptr<Renderer> renderer;
   ImGuiContext* imgui = nullptr;
   bool ui = false;
+  std::unique_ptr<Framebuffer> kept;  // draw()'s framebuffer
+
+  FrameSettings settings(AppState& state, int width, int height) const {
+    state.ui.headless = true;
+    if (state.ui.renderer.empty()) state.ui.renderer = context->description();
+    FrameSettings fs;
+    fs.width = width;
+    fs.height = height;
+    fs.ui = ui;
+    fs.interactive = false;
+    if (ui) {
+      ImGui::SetCurrentContext(imgui);
+      ImGuiIO& io = ImGui::GetIO();
+      io.DisplaySize = ImVec2(static_cast<float>(width), static_cast<float>(height));
+      io.DisplayFramebufferScale = ImVec2(1, 1);
+      io.DeltaTime = 1.0f / 60.0f;
+    }
+    return fs;
+  }
 };
 
 HeadlessRenderer::HeadlessRenderer(bool ui) : impl_(std::make_unique<Impl>()) {
@@ -36,34 +58,32 @@ HeadlessRenderer::~HeadlessRenderer() {
     ImGui_ImplOpenGL3_Shutdown();
     ImGui::DestroyContext(impl_->imgui);
   }
+  impl_->kept.reset();
   impl_->renderer.reset();
 }
 
-std::string HeadlessRenderer::description() const { return impl_->context->description(); }
+std::string HeadlessRenderer::description() const {
+  return impl_->context->description();
+}
 
 Image HeadlessRenderer::render(AppState& state, int width, int height) {
   impl_->context->make_current();
   Framebuffer fb(width, height);
   fb.bind();
-  state.ui.headless = true;
-  if (state.ui.renderer.empty()) state.ui.renderer = description();
-  FrameSettings fs;
-  fs.width = width;
-  fs.height = height;
-  fs.ui = impl_->ui;
-  fs.interactive = false;
-  if (impl_->ui) {
-    ImGui::SetCurrentContext(impl_->imgui);
-    ImGuiIO& io = ImGui::GetIO();
-    io.DisplaySize = ImVec2(static_cast<float>(width), static_cast<float>(height));
-    io.DisplayFramebufferScale = ImVec2(1, 1);
-    io.DeltaTime = 1.0f / 60.0f;
-    // Auto-sized windows (help, tables) need a couple of frames to settle.
-    for (int i = 0; i < 3; ++i) draw_frame(state, *impl_->renderer, fs);
-  } else {
-    draw_frame(state, *impl_->renderer, fs);
-  }
+  const FrameSettings fs = impl_->settings(state, width, height);
+  // Auto-sized windows (help, tables) need a couple of frames to settle.
+  const int frames = impl_->ui ? 3 : 1;
+  for (int i = 0; i < frames; ++i) draw_frame(state, *impl_->renderer, fs);
   return fb.read();
+}
+
+void HeadlessRenderer::draw(AppState& state, int width, int height) {
+  impl_->context->make_current();
+  if (!impl_->kept || impl_->kept->width() != width || impl_->kept->height() != height)
+    impl_->kept = std::make_unique<Framebuffer>(width, height);
+  impl_->kept->bind();
+  draw_frame(state, *impl_->renderer, impl_->settings(state, width, height));
+  glFinish();
 }
 
 }  // namespace periskin::app

@@ -21,6 +21,9 @@ class HeadlessRenderer {
   // Renders `state` at width x height. With ui, a few frames are run first so
   // auto-sized panels settle, exactly as a window's first frames would.
   Image render(AppState& state, int width, int height);
+  // One frame into a framebuffer kept between calls, finished on the GPU but not
+  // read back: the frame time a window would see (benchmarks).
+  void draw(AppState& state, int width, int height);
   std::string description() const;
 
  private:

@@ -13,7 +13,9 @@ constexpr const char* kFontPath = "/usr/share/fonts/truetype/dejavu/DejaVuSans.t
 constexpr float kFontSize = 15.0f;
 }  // namespace
 
-bool using_dejavu_font() { return g_dejavu; }
+bool using_dejavu_font() {
+  return g_dejavu;
+}
 
 ImGuiContext* create_imgui_context() {
   IMGUI_CHECKVERSION();

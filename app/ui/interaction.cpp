@@ -6,6 +6,9 @@
 #include <algorithm>
 #include <ctime>
 
+#include "app/ui/object_gestures.h"
+#include "app/ui/user_actions.h"
+
 namespace periskin::app {
 
 const std::vector<Shortcut>& shortcuts() {
@@ -13,8 +16,19 @@ const std::vector<Shortcut>& shortcuts() {
       {"Left drag", "rotate the camera"},
       {"Right drag, Shift+Left drag", "pan the camera"},
       {"Scroll", "zoom"},
-      {"Click a taxel", "select it (Ctrl+click: add to the selection)"},
+      {"Click a taxel", "select and inspect it (Ctrl+click: add to the selection)"},
+      {"Ctrl+Left drag an object", "grab it and move it (released on mouse up, keeps its speed)"},
+      {"T, Ctrl+Right click", "throw an object from the camera at the point under the mouse"},
+      {"A", "approach the inspected taxel (or the Objects panel's part)"},
+      {"S", "start or stop a shower of approaches"},
+      {"Delete, Backspace", "remove all objects"},
+      {"Space", "pause or run the simulation"},
+      {"Right arrow", "one step of 1 ms (Shift: 50 ms)"},
+      {"+  -", "faster / slower (0.1x to 10x)"},
+      {"L", "learning on or off"},
+      {"P", "pin the inspected taxel to the live plots, or unpin it"},
       {"F1", "show or hide this help"},
+      {"F2 ... F9", "Simulation, Objects, Inspector, Plots, Parameters, Robot, Skin, View panel"},
       {"Tab", "show or hide the panels"},
       {"Ctrl+P", "save a screenshot (PNG in the current directory)"},
       {"Ctrl+A", "reset the camera to the scene's view"},
@@ -22,14 +36,16 @@ const std::vector<Shortcut>& shortcuts() {
       {"H", "robot to the home posture"},
       {"F", "show or hide the receptive fields of the selected taxels"},
       {"Esc", "clear the selection"},
-      {"Ctrl+Q", "quit"},
+      {"Ctrl+Q", "quit (the learned representation is autosaved)"},
   };
   return list;
 }
 
 namespace {
 
-bool pressed(int key) { return ImGui::IsKeyPressed(key, false); }
+bool pressed(int key) {
+  return ImGui::IsKeyPressed(key, false);
+}
 
 void cycle_preset(AppState& s, int step) {
   const auto& names = camera_preset_names();
@@ -49,9 +65,29 @@ std::string screenshot_name() {
   return buf;
 }
 
-void handle_keys(AppState& s, double now, InteractionResult& r) {
+void toggle_panels(AppState& s) {
+  struct Key {
+    int key;
+    bool UiState::*panel;
+  };
+  static constexpr Key kPanelKeys[] = {
+      {GLFW_KEY_F2, &UiState::simulation_panel}, {GLFW_KEY_F3, &UiState::objects_panel},
+      {GLFW_KEY_F4, &UiState::inspector_panel},  {GLFW_KEY_F5, &UiState::plots_panel},
+      {GLFW_KEY_F6, &UiState::parameters_panel}, {GLFW_KEY_F7, &UiState::robot_panel},
+      {GLFW_KEY_F8, &UiState::skin_panel},       {GLFW_KEY_F9, &UiState::view_panel},
+  };
+  for (const Key& k : kPanelKeys)
+    if (pressed(k.key)) {
+      bool& on = s.ui.*k.panel;
+      on = !on;
+      if (on) s.ui.panels_visible = true;
+    }
+}
+
+void handle_keys(AppState& s, int width, int height, double now, InteractionResult& r) {
   const ImGuiIO& io = ImGui::GetIO();
   if (pressed(GLFW_KEY_F1)) s.ui.help = !s.ui.help;
+  toggle_panels(s);
   if (io.KeyCtrl && pressed(GLFW_KEY_P)) s.screenshot_request = screenshot_name();
   if (io.KeyCtrl && pressed(GLFW_KEY_Q)) r.quit = true;
   if (io.WantTextInput) return;  // typing in a field: plain keys belong to it
@@ -66,17 +102,71 @@ void handle_keys(AppState& s, double now, InteractionResult& r) {
     s.world->set_posture("home");
     s.message("home posture", now);
   }
-  if (!io.KeyCtrl && pressed(GLFW_KEY_F)) s.view.show_receptive_fields = !s.view.show_receptive_fields;
+  if (!io.KeyCtrl && pressed(GLFW_KEY_F))
+    s.view.show_receptive_fields = !s.view.show_receptive_fields;
   if (pressed(GLFW_KEY_ESCAPE)) s.view.selected.clear();
+
+  if (pressed(GLFW_KEY_SPACE)) toggle_pause(s, now);
+  if (ImGui::IsKeyPressed(GLFW_KEY_RIGHT, true)) step_ticks(s, io.KeyShift ? 50 : 1);
+  if (pressed(GLFW_KEY_EQUAL) || pressed(GLFW_KEY_KP_ADD)) speed_up(s, now);
+  if (pressed(GLFW_KEY_MINUS) || pressed(GLFW_KEY_KP_SUBTRACT)) slow_down(s, now);
+  if (pressed(GLFW_KEY_DELETE) || pressed(GLFW_KEY_BACKSPACE)) clear_objects(s, now);
+  if (!io.KeyCtrl && pressed(GLFW_KEY_L)) toggle_learning(s, now);
+  if (!io.KeyCtrl && pressed(GLFW_KEY_A)) approach(s, now);
+  if (!io.KeyCtrl && pressed(GLFW_KEY_S)) toggle_shower(s, now);
+  if (!io.KeyCtrl && pressed(GLFW_KEY_P)) {
+    if (const auto t = s.inspected())
+      toggle_pin(s, *t, now);
+    else
+      s.message("select a taxel first (click it), then P pins it", now);
+  }
+  // A throw aims at what is under the pointer, so only while it is over the 3D view.
+  if (!io.KeyCtrl && pressed(GLFW_KEY_T) && !io.WantCaptureMouse && ImGui::IsMousePosValid())
+    throw_along(s, s.camera.ray(io.MousePos.x, io.MousePos.y, width, height), now);
+}
+
+// Ctrl+left press on an object grabs it; it follows the pointer until the button is up.
+// Returns true while an object is held (the camera then stays put).
+bool handle_drag(AppState& s, int width, int height) {
+  const ImGuiIO& io = ImGui::GetIO();
+  World& world = *s.world;
+  if (s.ui.drag) {
+    if (!ImGui::IsMouseDown(0) || !world.object(s.ui.drag->object)) {
+      world.release_drag();
+      s.ui.drag.reset();
+      return true;  // the release of a drag is no click
+    }
+    const Ray ray = s.camera.ray(io.MousePos.x, io.MousePos.y, width, height);
+    if (const auto p = intersect({s.ui.drag->plane_point, s.ui.drag->plane_normal}, ray))
+      world.drag_object(s.ui.drag->object, *p);
+    return true;
+  }
+  if (io.WantCaptureMouse || !io.KeyCtrl || !ImGui::IsMouseClicked(0)) return false;
+  const Ray ray = s.camera.ray(io.MousePos.x, io.MousePos.y, width, height);
+  const auto id = world.pick_object(ray.origin, ray.direction);
+  if (!id) return false;
+  const auto o = world.object(*id);
+  if (!o) return false;
+  const DragPlane plane = drag_plane(s.camera, o->pose.translation());
+  s.ui.drag = ObjectDrag{*id, plane.point, plane.normal};
+  world.drag_object(*id, o->pose.translation());
+  return true;
 }
 
 void handle_mouse(AppState& s, int width, int height, double now) {
   const ImGuiIO& io = ImGui::GetIO();
+  if (handle_drag(s, width, height)) return;
   if (io.WantCaptureMouse) return;
+  if (io.KeyCtrl && ImGui::IsMouseReleased(1)) {  // Ctrl+right click (not a pan): throw
+    const ImVec2 drag = ImGui::GetMouseDragDelta(1, 0.0f);
+    if (drag.x * drag.x + drag.y * drag.y < io.MouseDragThreshold * io.MouseDragThreshold)
+      throw_along(s, s.camera.ray(io.MousePos.x, io.MousePos.y, width, height), now);
+  }
   const ImVec2 d = io.MouseDelta;
   const bool pan_drag = ImGui::IsMouseDown(1) || (ImGui::IsMouseDown(0) && io.KeyShift);
   if (ImGui::IsMouseDragging(0) && !io.KeyShift) s.camera.rotate(d.x, d.y);
-  if (pan_drag && (ImGui::IsMouseDragging(0) || ImGui::IsMouseDragging(1))) s.camera.pan(d.x, d.y, height);
+  if (pan_drag && (ImGui::IsMouseDragging(0) || ImGui::IsMouseDragging(1)))
+    s.camera.pan(d.x, d.y, height);
   if (io.MouseWheel != 0) s.camera.zoom(io.MouseWheel);
 
   // A click is a press and release that never became a drag.
@@ -101,7 +191,7 @@ void handle_mouse(AppState& s, int width, int height, double now) {
 
 InteractionResult handle_interaction(AppState& state, int width, int height, double now) {
   InteractionResult r;
-  handle_keys(state, now, r);
+  handle_keys(state, width, height, now, r);
   handle_mouse(state, width, height, now);
   return r;
 }

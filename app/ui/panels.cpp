@@ -7,9 +7,11 @@
 
 #include <imgui.h>
 
+#include <cmath>
 #include <cstdio>
 
 #include "app/ui/interaction.h"
+#include "app/ui/panel_layout.h"
 #include "core/error.h"
 #include "skin/position_file.h"
 
@@ -17,23 +19,10 @@ namespace periskin::app {
 
 // ---- [SECTION] Layout --------------------------------------------------------------------------
 namespace {
-constexpr float kMargin = 10.0f;
-constexpr float kLeftWidth = 340.0f;
-constexpr float kRightWidth = 330.0f;
+constexpr float kLeftWidth = kLeftColumnWidth;
 constexpr ImGuiWindowFlags kPanelFlags = ImGuiWindowFlags_NoSavedSettings;
-// Panels keep where the user put them, until the display size changes.
-ImGuiCond g_layout_cond = ImGuiCond_FirstUseEver;
-
-void place_left(float y, float h) {
-  ImGui::SetNextWindowPos(ImVec2(kMargin, y), g_layout_cond);
-  ImGui::SetNextWindowSize(ImVec2(kLeftWidth, h), g_layout_cond);
-}
-
-void place_right(float y, float h) {
-  const ImVec2 d = ImGui::GetIO().DisplaySize;
-  ImGui::SetNextWindowPos(ImVec2(d.x - kRightWidth - kMargin, y), g_layout_cond);
-  ImGui::SetNextWindowSize(ImVec2(kRightWidth, h), g_layout_cond);
-}
+PanelRects g_rects;
+bool g_relayout = true;
 
 std::string fmt_vec(const Vec3& v, const char* unit_fmt = "%+.3f") {
   char buf[96];
@@ -41,20 +30,58 @@ std::string fmt_vec(const Vec3& v, const char* unit_fmt = "%+.3f") {
   std::snprintf(buf, sizeof buf, f.c_str(), v.x(), v.y(), v.z());
   return buf;
 }
+
+OpenPanels open_panels(const UiState& ui) {
+  OpenPanels o{};
+  auto set = [&](PanelId id, bool on) {
+    o[static_cast<std::size_t>(id)] = on && ui.panels_visible;
+  };
+  set(PanelId::Simulation, ui.simulation_panel);
+  set(PanelId::Objects, ui.objects_panel);
+  set(PanelId::Robot, ui.robot_panel);
+  set(PanelId::Skin, ui.skin_panel);
+  set(PanelId::Inspector, ui.inspector_panel);
+  set(PanelId::Parameters, ui.parameters_panel);
+  set(PanelId::View, ui.view_panel);
+  set(PanelId::Plots, ui.plots_panel);
+  return o;
+}
+
+unsigned mask_of(const OpenPanels& o) {
+  unsigned m = 0;
+  for (std::size_t i = 0; i < o.size(); ++i)
+    if (o[i]) m |= 1u << i;
+  return m;
+}
 }  // namespace
 
-float status_bar_height() { return ImGui::GetFrameHeight() + 8.0f; }
+float status_bar_height() {
+  return ImGui::GetFrameHeight() + 8.0f;
+}
+
+void place(PanelId id) {
+  place_panel(g_rects, id, g_relayout);
+}
 
 void draw_panels(AppState& state, double now) {
   const ImVec2 d = ImGui::GetIO().DisplaySize;
-  const bool relayout = d.x != state.ui.layout_width || d.y != state.ui.layout_height;
-  g_layout_cond = relayout ? ImGuiCond_Always : ImGuiCond_FirstUseEver;
+  const OpenPanels open = open_panels(state.ui);
+  const unsigned mask = mask_of(open);
+  g_relayout = d.x != state.ui.layout_width || d.y != state.ui.layout_height ||
+               mask != state.ui.open_panels_mask;
   state.ui.layout_width = d.x;
   state.ui.layout_height = d.y;
+  state.ui.open_panels_mask = mask;
+  g_rects = layout_panels(d, status_bar_height(), open);
   if (state.ui.panels_visible) {
+    if (state.ui.simulation_panel) draw_simulation_panel(state, now);
+    if (state.ui.objects_panel) draw_objects_panel(state, now);
     if (state.ui.robot_panel) draw_robot_panel(state, now);
     if (state.ui.skin_panel) draw_skin_panel(state, now);
+    if (state.ui.inspector_panel) draw_inspector_panel(state, now);
+    if (state.ui.parameters_panel) draw_parameters_panel(state, now);
     if (state.ui.view_panel) draw_view_panel(state, now);
+    if (state.ui.plots_panel) draw_plots_panel(state, now);
   }
   draw_status_bar(state, now);
   if (state.ui.help) draw_help(state);
@@ -75,8 +102,7 @@ constexpr JointGroup kGroups[] = {
 }  // namespace
 
 void draw_robot_panel(AppState& state, double now) {
-  const float avail = ImGui::GetIO().DisplaySize.y - status_bar_height() - 2 * kMargin;
-  place_left(kMargin, avail);
+  place(PanelId::Robot);
   if (!ImGui::Begin("Robot", &state.ui.robot_panel, kPanelFlags)) {
     ImGui::End();
     return;
@@ -148,8 +174,7 @@ void selected_taxel_details(const AppState& state, const TaxelRef& ref) {
 }  // namespace
 
 void draw_skin_panel(AppState& state, double now) {
-  const float avail = ImGui::GetIO().DisplaySize.y - status_bar_height() - 2 * kMargin;
-  place_right(kMargin, avail * 0.70f);
+  place(PanelId::Skin);
   if (!ImGui::Begin("Skin", &state.ui.skin_panel, kPanelFlags)) {
     ImGui::End();
     return;
@@ -157,11 +182,13 @@ void draw_skin_panel(AppState& state, double now) {
   World& world = *state.world;
   ViewOptions& view = state.view;
 
-  if (ImGui::SmallButton("all")) view.visible_parts.insert(std::begin(kAllSkinParts), std::end(kAllSkinParts));
+  if (ImGui::SmallButton("all"))
+    view.visible_parts.insert(std::begin(kAllSkinParts), std::end(kAllSkinParts));
   ImGui::SameLine();
   if (ImGui::SmallButton("none")) view.visible_parts.clear();
   ImGui::SameLine();
-  ImGui::TextDisabled("%d taxels in %zu parts", world.skin().total_taxels(), world.skin().parts().size());
+  ImGui::TextDisabled("%d taxels in %zu parts", world.skin().total_taxels(),
+                      world.skin().parts().size());
   if (ImGui::BeginTable("parts", 3, ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_RowBg)) {
     for (const SkinPart& part : world.skin().parts()) {
       ImGui::TableNextRow();
@@ -179,7 +206,8 @@ void draw_skin_panel(AppState& state, double now) {
       ImGui::TextDisabled("%2zu virtual%s", part.virtual_taxels.size(),
                           part.source == "procedural" ? "" : " (file)");
       if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("%s", part.source == "procedural" ? "procedural layout" : part.source.c_str());
+        ImGui::SetTooltip("%s",
+                          part.source == "procedural" ? "procedural layout" : part.source.c_str());
     }
     ImGui::EndTable();
   }
@@ -199,12 +227,13 @@ void draw_skin_panel(AppState& state, double now) {
   if (ImGui::CollapsingHeader("Calibration (skinGui position files)")) {
     const auto& ids = kAllSkinParts;
     ImGui::SetNextItemWidth(120);
-    ImGui::Combo("part", &state.ui.position_file_part,
-                 [](void*, int i, const char** out) {
-                   *out = skin_part_name(kAllSkinParts[i]).data();
-                   return true;
-                 },
-                 nullptr, static_cast<int>(std::size(ids)));
+    ImGui::Combo(
+        "part", &state.ui.position_file_part,
+        [](void*, int i, const char** out) {
+          *out = skin_part_name(kAllSkinParts[i]).data();
+          return true;
+        },
+        nullptr, static_cast<int>(std::size(ids)));
     ImGui::SetNextItemWidth(-1);
     ImGui::InputTextWithHint("##file", "positions/left_forearm_V2.txt", state.ui.position_file,
                              sizeof state.ui.position_file);
@@ -220,7 +249,8 @@ void draw_skin_panel(AppState& state, double now) {
     ImGui::SameLine();
     if (ImGui::Button("Export")) {
       try {
-        if (const SkinPart* part = world.skin().find(id)) write_skin_position_file(state.ui.position_file, *part);
+        if (const SkinPart* part = world.skin().find(id))
+          write_skin_position_file(state.ui.position_file, *part);
         state.message("exported " + std::string(state.ui.position_file), now);
       } catch (const Error& e) {
         state.message(e.what(), now, 10.0);
@@ -232,8 +262,7 @@ void draw_skin_panel(AppState& state, double now) {
 
 // ---- [SECTION] View panel ----------------------------------------------------------------------
 void draw_view_panel(AppState& state, double now) {
-  const float avail = ImGui::GetIO().DisplaySize.y - status_bar_height() - 2 * kMargin;
-  place_right(kMargin + avail * 0.70f + kMargin, avail * 0.30f - kMargin);
+  place(PanelId::View);
   if (!ImGui::Begin("View", &state.ui.view_panel, kPanelFlags)) {
     ImGui::End();
     return;
@@ -241,7 +270,8 @@ void draw_view_panel(AppState& state, double now) {
   ImGui::SetNextItemWidth(150);
   if (ImGui::BeginCombo("camera", state.camera_preset.c_str())) {
     for (const auto& name : camera_preset_names())
-      if (ImGui::Selectable(name.c_str(), name == state.camera_preset)) state.set_camera_preset(name);
+      if (ImGui::Selectable(name.c_str(), name == state.camera_preset))
+        state.set_camera_preset(name);
     ImGui::EndCombo();
   }
   ImGui::SameLine();
@@ -251,7 +281,8 @@ void draw_view_panel(AppState& state, double now) {
   }
   float fov = static_cast<float>(rad2deg(state.camera.fovy));
   ImGui::SetNextItemWidth(150);
-  if (ImGui::SliderFloat("field of view", &fov, 15, 100, "%.0f deg")) state.camera.fovy = deg2rad(fov);
+  if (ImGui::SliderFloat("field of view", &fov, 15, 100, "%.0f deg"))
+    state.camera.fovy = deg2rad(fov);
   ImGui::Checkbox("body", &state.view.show_body);
   ImGui::SameLine();
   ImGui::Checkbox("taxels", &state.view.show_taxels);
@@ -259,8 +290,23 @@ void draw_view_panel(AppState& state, double now) {
   ImGui::Checkbox("floor", &state.view.show_floor);
   float r_mm = state.view.taxel_radius * 1000.0f;
   ImGui::SetNextItemWidth(150);
-  if (ImGui::SliderFloat("taxel size", &r_mm, 1.0f, 5.0f, "%.1f mm")) state.view.taxel_radius = r_mm / 1000.0f;
+  if (ImGui::SliderFloat("taxel size", &r_mm, 1.0f, 5.0f, "%.1f mm"))
+    state.view.taxel_radius = r_mm / 1000.0f;
   if (ImGui::Button("Screenshot (Ctrl+P)")) state.screenshot_request = "periskin-screenshot.png";
+  if (ImGui::CollapsingHeader("Panels (F2 ... F9)")) {
+    UiState& ui = state.ui;
+    ImGui::Checkbox("Simulation", &ui.simulation_panel);
+    ImGui::SameLine(110);
+    ImGui::Checkbox("Objects", &ui.objects_panel);
+    ImGui::SameLine(210);
+    ImGui::Checkbox("Inspector", &ui.inspector_panel);
+    ImGui::Checkbox("Plots", &ui.plots_panel);
+    ImGui::SameLine(110);
+    ImGui::Checkbox("Parameters", &ui.parameters_panel);
+    ImGui::SameLine(210);
+    ImGui::Checkbox("Robot", &ui.robot_panel);
+    ImGui::Checkbox("Skin", &ui.skin_panel);
+  }
   ImGui::End();
 }
 
@@ -272,9 +318,9 @@ void draw_status_bar(AppState& state, double now) {
   ImGui::SetNextWindowSize(ImVec2(d.x, h));
   ImGui::PushStyleVar(ImGuiStyleVar_WindowRounding, 0.0f);
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(10, 4));
-  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
-                                 ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
-                                 ImGuiWindowFlags_NoBringToFrontOnFocus;
+  const ImGuiWindowFlags flags =
+      ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
+      ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoBringToFrontOnFocus;
   if (ImGui::Begin("##status", nullptr, flags)) {
     ImGui::TextUnformatted(state.scene.name.c_str());
     ImGui::SameLine();
@@ -288,6 +334,30 @@ void draw_status_bar(AppState& state, double now) {
     ImGui::TextDisabled("|");
     ImGui::SameLine();
     ImGui::Text("t = %.3f s", state.world->time());
+    ImGui::SameLine();
+    const RealtimeStepper& st = state.stepper;
+    if (st.paused()) {
+      ImGui::TextColored(ImVec4(0.98f, 0.70f, 0.30f, 1), "paused");
+    } else {
+      const double achieved = st.achieved_speed();
+      if (!state.ui.headless && achieved > 0 && std::abs(achieved - st.speed()) > 0.05 * st.speed())
+        ImGui::TextColored(ImVec4(0.98f, 0.70f, 0.30f, 1), "%.2gx (achieved %.2gx)", st.speed(),
+                           achieved);
+      else
+        ImGui::Text("%.2gx", st.speed());
+    }
+    if (const std::size_t n = state.world->objects().size(); n > 0) {
+      ImGui::SameLine();
+      ImGui::TextDisabled("|");
+      ImGui::SameLine();
+      ImGui::Text("%zu object%s", n, n == 1 ? "" : "s");
+    }
+    if (const auto learned = state.world->counters().learned_events; learned > 0) {
+      ImGui::SameLine();
+      ImGui::TextDisabled("|");
+      ImGui::SameLine();
+      ImGui::Text("%llu learned", static_cast<unsigned long long>(learned));
+    }
     if (!state.view.selected.empty()) {
       ImGui::SameLine();
       ImGui::TextDisabled("|");
@@ -300,10 +370,19 @@ void draw_status_bar(AppState& state, double now) {
       ImGui::SameLine();
       ImGui::TextColored(ImVec4(0.95f, 0.85f, 0.45f, 1), "%s", state.ui.status.c_str());
     }
+    // Right-aligned: the GL context when there is room for it, the help hint always.
     const char* hint = "F1 help";
-    const float w = ImGui::CalcTextSize(hint).x + ImGui::CalcTextSize(state.ui.renderer.c_str()).x + 40;
-    ImGui::SameLine(std::max(ImGui::GetCursorPosX() + 20, d.x - w));
-    ImGui::TextDisabled("%s   %s", state.ui.renderer.c_str(), hint);
+    ImGui::SameLine();
+    const float used = ImGui::GetCursorPosX() + 20;
+    const float hint_w = ImGui::CalcTextSize(hint).x + 20;
+    const float renderer_w = ImGui::CalcTextSize(state.ui.renderer.c_str()).x + 24;
+    if (used + renderer_w + hint_w <= d.x) {
+      ImGui::SameLine(d.x - renderer_w - hint_w);
+      ImGui::TextDisabled("%s   %s", state.ui.renderer.c_str(), hint);
+    } else {
+      ImGui::SameLine(std::max(used, d.x - hint_w));
+      ImGui::TextDisabled("%s", hint);
+    }
   }
   ImGui::End();
   ImGui::PopStyleVar(2);
@@ -312,8 +391,8 @@ void draw_status_bar(AppState& state, double now) {
 void draw_help(AppState& state) {
   const ImVec2 d = ImGui::GetIO().DisplaySize;
   ImGui::SetNextWindowPos(ImVec2(d.x * 0.5f, d.y * 0.5f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
-  const ImGuiWindowFlags flags =
-      ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoCollapse;
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_AlwaysAutoResize |
+                                 ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoCollapse;
   if (ImGui::Begin("Help (F1)", &state.ui.help, flags)) {
     if (ImGui::BeginTable("shortcuts", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) {
       for (const Shortcut& s : shortcuts()) {

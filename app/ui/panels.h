@@ -1,9 +1,11 @@
-// The GUI's panels: Robot, Skin, View, the status bar and the F1 help.
-// Layout is fixed relative to the display size, so window and headless
-// renders of the same size show the same thing.
+// The GUI's panels: Simulation, Objects, Robot, Skin, Taxel inspector,
+// Parameters, View, Live plots, the status bar and the F1 help. Where they go is
+// app/ui/panel_layout.h; each panel lives in its own file (panels.cpp holds
+// Robot, Skin, View, the status bar and the help).
 #pragma once
 
 #include "app/ui/app_state.h"
+#include "app/ui/panel_layout.h"
 
 namespace periskin::app {
 
@@ -11,13 +13,24 @@ namespace periskin::app {
 void draw_panels(AppState& state, double now);
 
 // The individual panels (used by draw_panels).
+void draw_simulation_panel(AppState& state, double now);  // simulation_panel.cpp
+void draw_objects_panel(AppState& state, double now);     // objects_panel.cpp
 void draw_robot_panel(AppState& state, double now);
 void draw_skin_panel(AppState& state, double now);
+void draw_inspector_panel(AppState& state, double now);   // inspector_panel.cpp
+void draw_parameters_panel(AppState& state, double now);  // parameters_panel.cpp
 void draw_view_panel(AppState& state, double now);
+void draw_plots_panel(AppState& state, double now);  // plots_panel.cpp
 void draw_status_bar(AppState& state, double now);
 void draw_help(AppState& state);
 
+// Before a panel's ImGui::Begin: puts it where this frame's layout says.
+void place(PanelId id);
+
 // Height of the status bar in pixels (the 3D view is not covered by it).
 float status_bar_height();
+
+// Colour of the i-th pinned taxel in the live plots (and its label in the inspector).
+ImU32 probe_colour(std::size_t i);
 
 }  // namespace periskin::app

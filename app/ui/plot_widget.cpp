@@ -114,10 +114,12 @@ ImU32 activation_colour(double value) {
     double at;
     float r, g, b;
   };
+  // Dark at 0, a clear green at the threshold range (0.3-0.5), pale at 1.
   static constexpr Stop kStops[] = {{0.00, 0.16f, 0.18f, 0.22f},
-                                    {0.40, 0.12f, 0.45f, 0.25f},
-                                    {0.75, 0.25f, 0.80f, 0.35f},
-                                    {1.00, 0.80f, 0.97f, 0.55f}};
+                                    {0.20, 0.12f, 0.36f, 0.22f},
+                                    {0.45, 0.16f, 0.62f, 0.30f},
+                                    {0.75, 0.38f, 0.86f, 0.40f},
+                                    {1.00, 0.85f, 0.98f, 0.60f}};
   for (std::size_t i = 1; i < std::size(kStops); ++i) {
     if (value <= kStops[i].at) {
       const Stop& a = kStops[i - 1];
@@ -252,45 +254,64 @@ std::vector<std::string> Plot::hover_lines(double hx, double hy) const {
   return out;
 }
 
-void Plot::draw_legend(ImDrawList* dl, const PlotTransform& t, int* entries) const {
-  struct Entry {
-    std::string name;
-    ImU32 colour;
-    int kind;  // 0 line, 1 box, 2 dashed
-  };
-  std::vector<Entry> e;
+std::vector<Plot::LegendEntry> Plot::legend_entries() const {
+  std::vector<LegendEntry> e;
   for (const Line& l : lines_)
-    if (!l.name.empty()) e.push_back({l.name, l.colour, 0});
+    if (!l.name.empty() && legend_lines_) e.push_back({l.name, l.colour, 0});
   for (const Bars& b : bars_)
     if (!b.name.empty()) e.push_back({b.name, b.colour, 1});
   for (const HLine& h : hlines_)
     if (!h.name.empty()) e.push_back({h.name, h.colour, h.dashed ? 2 : 0});
   for (const Band& b : bands_)
     if (!b.name.empty()) e.push_back({b.name, b.colour, 1});
-  *entries = static_cast<int>(e.size());
+  return e;
+}
+
+namespace {
+constexpr float kSwatch = 16.0f, kLegendPad = 5.0f, kLegendGap = 12.0f;
+
+float legend_row_width(const std::vector<Plot::LegendEntry>& e) {
+  float w = 0;
+  for (const auto& x : e) w += kSwatch + 5.0f + ImGui::CalcTextSize(x.name.c_str()).x + kLegendGap;
+  return e.empty() ? 0.0f : w - kLegendGap;
+}
+
+void draw_legend_entry(ImDrawList* dl, const Plot::LegendEntry& x, float sx, float y) {
+  const float fh = ImGui::GetTextLineHeight();
+  const float cy = y + fh * 0.5f;
+  if (x.kind == 1)
+    dl->AddRectFilled(ImVec2(sx + 2, y + 3), ImVec2(sx + kSwatch - 2, y + fh - 3), x.colour);
+  else if (x.kind == 2)
+    dashed_hline(dl, sx, sx + kSwatch, cy, x.colour, 2.0f);
+  else
+    dl->AddLine(ImVec2(sx, cy), ImVec2(sx + kSwatch, cy), x.colour, 2.0f);
+  dl->AddText(ImVec2(sx + kSwatch + 5.0f, y), kLabelText, x.name.c_str());
+}
+}  // namespace
+
+void Plot::draw_legend(ImDrawList* dl, const PlotTransform& t, const std::vector<LegendEntry>& e,
+                       LegendPlace place, float row_y) const {
   if (e.empty()) return;
+  if (place == LegendPlace::Above || place == LegendPlace::Below) {
+    // One row, right-aligned with the plot area: the data stay uncovered.
+    float x = t.max.x - legend_row_width(e);
+    for (const LegendEntry& en : e) {
+      draw_legend_entry(dl, en, x, row_y);
+      x += kSwatch + 5.0f + ImGui::CalcTextSize(en.name.c_str()).x + kLegendGap;
+    }
+    return;
+  }
   const float fh = ImGui::GetTextLineHeight();
   float w = 0;
-  for (const Entry& x : e) w = std::max(w, ImGui::CalcTextSize(x.name.c_str()).x);
-  const float swatch = 16.0f, pad = 5.0f;
-  const float box_w = pad + swatch + 5.0f + w + pad;
-  const float box_h = pad + e.size() * fh + pad;
+  for (const LegendEntry& x : e) w = std::max(w, ImGui::CalcTextSize(x.name.c_str()).x);
+  const float box_w = kLegendPad + kSwatch + 5.0f + w + kLegendPad;
+  const float box_h = kLegendPad + e.size() * fh + kLegendPad;
   const float x0 = legend_left_ ? t.min.x + 6.0f : t.max.x - 6.0f - box_w;
   const float y0 = t.min.y + 6.0f;
   dl->AddRectFilled(ImVec2(x0, y0), ImVec2(x0 + box_w, y0 + box_h), IM_COL32(16, 18, 22, 200),
                     3.0f);
-  for (std::size_t i = 0; i < e.size(); ++i) {
-    const float y = y0 + pad + i * fh;
-    const float cy = y + fh * 0.5f;
-    const float sx = x0 + pad;
-    if (e[i].kind == 1)
-      dl->AddRectFilled(ImVec2(sx + 2, y + 3), ImVec2(sx + swatch - 2, y + fh - 3), e[i].colour);
-    else if (e[i].kind == 2)
-      dashed_hline(dl, sx, sx + swatch, cy, e[i].colour, 2.0f);
-    else
-      dl->AddLine(ImVec2(sx, cy), ImVec2(sx + swatch, cy), e[i].colour, 2.0f);
-    dl->AddText(ImVec2(sx + swatch + 5.0f, y), kLabelText, e[i].name.c_str());
-  }
+  for (std::size_t i = 0; i < e.size(); ++i)
+    draw_legend_entry(dl, e[i], x0 + kLegendPad, y0 + kLegendPad + i * fh);
 }
 
 PlotResult Plot::draw() {
@@ -318,7 +339,21 @@ PlotResult Plot::draw() {
 
   const float left = ylabel_w + kTick + 4.0f;
   const float top = y_label_.empty() ? 4.0f : fh + 3.0f;
-  const float bottom = kTick + fh + (x_label_.empty() ? 2.0f : fh + 2.0f);
+  float bottom = kTick + fh + (x_label_.empty() ? 2.0f : fh + 2.0f);
+
+  // The legend: in the row of the y label when it fits there, else in a row of its own
+  // under the x axis when it fits the width, else in a box inside the plot.
+  const std::vector<LegendEntry> legend = legend_entries();
+  result.legend_entries = static_cast<int>(legend.size());
+  const float legend_w = legend_row_width(legend);
+  const float y_label_w = y_label_.empty() ? 0.0f : ImGui::CalcTextSize(y_label_.c_str()).x + 16.0f;
+  LegendPlace legend_place = LegendPlace::Inside;
+  if (!legend.empty() && !y_label_.empty() && y_label_w + legend_w <= size.x - 8.0f) {
+    legend_place = LegendPlace::Above;
+  } else if (!legend.empty() && legend_w <= size.x - 8.0f) {
+    legend_place = LegendPlace::Below;
+    bottom += fh + 2.0f;
+  }
   float right = std::max(6.0f, last_xlabel_w * 0.5f + 2.0f);
   if (!heatmaps_.empty())
     right = std::max(right, 12.0f + 10.0f + ImGui::CalcTextSize("1.0").x + 4.0f);
@@ -401,7 +436,11 @@ PlotResult Plot::draw() {
       dl->AddLine(ImVec2(x, t.min.y), ImVec2(x, t.max.y), m.colour, 1.5f);
       dl->AddTriangleFilled(ImVec2(x - 5, t.max.y), ImVec2(x + 5, t.max.y), ImVec2(x, t.max.y - 7),
                             m.colour);
-      if (!m.label.empty()) dl->AddText(ImVec2(x + 3, t.min.y + 1), m.colour, m.label.c_str());
+      if (!m.label.empty()) {  // right of the line, or left of it near the right edge
+        const float w = ImGui::CalcTextSize(m.label.c_str()).x;
+        const float lx = x + 3 + w > t.max.x ? x - 3 - w : x + 3;
+        dl->AddText(ImVec2(lx, t.min.y + 1), m.colour, m.label.c_str());
+      }
     } else {
       const ImVec2 p = t.to_pixel(m.x, m.y);
       dl->AddCircle(p, 5.0f, IM_COL32(0, 0, 0, 200), 16, 3.5f);
@@ -449,7 +488,8 @@ PlotResult Plot::draw() {
     dl->AddText(ImVec2(x1 + 3, t.max.y - fh + 2), kTickText, "0");
   }
 
-  draw_legend(dl, t, &result.legend_entries);
+  draw_legend(dl, t, legend, legend_place,
+              legend_place == LegendPlace::Above ? origin.y : origin.y + size.y - fh - 1.0f);
 
   if (result.hovered) {
     result.hover_x = t.x_of(mouse.x);

@@ -104,8 +104,13 @@ class Plot {
   // drawn with activation_colour. Adds a colour scale at the right.
   void heatmap(std::string name, plot::Range x_range, plot::Range y_range, int cols, int rows,
                std::span<const float> values);
-  // Draws the legend (top right by default, top left when asked).
+  // The legend goes in one row above the plot when it fits beside the y label, else in
+  // a row under the x axis when it fits the width, else in a box inside the plot, top
+  // right (or top left when asked).
   void legend_top_left(bool left) { legend_left_ = left; }
+  // Leaves line series out of the legend (they stay in the hover readout), e.g. when
+  // the panel names them already.
+  void legend_without_lines() { legend_lines_ = false; }
 
   // Lays out, draws and handles the pointer. Call once.
   PlotResult draw();
@@ -149,7 +154,19 @@ class Plot {
   };
 
   std::vector<std::string> hover_lines(double hx, double hy) const;
-  void draw_legend(ImDrawList* dl, const PlotTransform& t, int* entries) const;
+
+ public:
+  struct LegendEntry {
+    std::string name;
+    ImU32 colour;
+    int kind;  // 0 line, 1 box, 2 dashed line
+  };
+
+ private:
+  enum class LegendPlace { Above, Below, Inside };
+  std::vector<LegendEntry> legend_entries() const;
+  void draw_legend(ImDrawList* dl, const PlotTransform& t, const std::vector<LegendEntry>& e,
+                   LegendPlace place, float row_y) const;
 
   std::string id_;
   ImVec2 size_;
@@ -158,6 +175,7 @@ class Plot {
   int x_ticks_ = 5, y_ticks_ = 4;
   int x_decimals_ = -1, y_decimals_ = -1;
   bool legend_left_ = false;
+  bool legend_lines_ = true;
   std::vector<Line> lines_;
   std::vector<Bars> bars_;
   std::vector<Band> bands_;

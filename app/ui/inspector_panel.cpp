@@ -1,0 +1,236 @@
+// The taxel inspector: the learned representation of the inspected taxel's
+// virtual taxel, as in the paper's Fig. 6 (the frequencies f(D) as bars and the
+// Parzen-smoothed activation as a curve, the threshold line), the positive and
+// negative counts per bin, the current D of every perceived object as a marker,
+// and in 2D (D x TTC) a heat map of the activation with the objects on it.
+//
+// [SECTION] Plots      1D and 2D
+// [SECTION] Panel
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <vector>
+
+#include "app/ui/panels.h"
+#include "app/ui/plot_widget.h"
+#include "app/ui/user_actions.h"
+
+namespace periskin::app {
+
+namespace {
+constexpr ImU32 kFreqBars = IM_COL32(95, 135, 200, 200);
+constexpr ImU32 kSmoothed = IM_COL32(70, 225, 100, 255);
+constexpr ImU32 kThreshold = IM_COL32(250, 170, 60, 255);
+constexpr ImU32 kPositive = IM_COL32(235, 85, 70, 230);
+constexpr ImU32 kNegative = IM_COL32(130, 150, 185, 230);
+constexpr double kCm = 100.0;
+
+ImU32 object_colour(const World& world, int id) {
+  if (const auto o = world.object(id))
+    return ImGui::ColorConvertFloat4ToU32(ImVec4(o->color.x(), o->color.y(), o->color.z(), 1.0f));
+  return IM_COL32(255, 255, 255, 255);
+}
+
+// ---- [SECTION] Plots ---------------------------------------------------------------------------
+// Bin centres in cm and the per-bin sums over TTC (1D: the bins themselves).
+struct DBins {
+  std::vector<double> centres_cm, positive, negative;
+  double width_cm = 0;
+};
+
+DBins d_bins(const Representation& r) {
+  DBins b;
+  const BinAxis& d = r.d_axis();
+  const int cols = r.ttc_axis().bins;
+  b.width_cm = d.width() * kCm;
+  const auto& pos = r.positive_counts();
+  const auto& neg = r.negative_counts();
+  for (int i = 0; i < d.bins; ++i) {
+    b.centres_cm.push_back(d.centre(i) * kCm);
+    double p = 0, n = 0;
+    for (int j = 0; j < cols; ++j) {
+      const auto k = static_cast<std::size_t>(i * cols + j);
+      p += pos[k];
+      n += neg[k];
+    }
+    b.positive.push_back(p);
+    b.negative.push_back(n);
+  }
+  return b;
+}
+
+plot::Range d_range_cm(const Representation& r) {
+  return {r.d_axis().min * kCm, r.d_axis().max * kCm};
+}
+
+void activation_plot_1d(const World& world, const Representation& r,
+                        const std::vector<World::TaxelView>& views, const DBins& bins,
+                        float height) {
+  std::vector<double> xs, ys;
+  constexpr int kPoints = 161;
+  for (int i = 0; i < kPoints; ++i) {
+    const double d = r.d_axis().min + (r.d_axis().max - r.d_axis().min) * i / (kPoints - 1);
+    xs.push_back(d * kCm);
+    ys.push_back(r.activation(d));
+  }
+  // f as the representation counts it (min_bin_samples applies).
+  const std::vector<double> f = r.frequencies();
+  Plot p("##activation", ImVec2(-1, height));
+  p.x_axis(d_range_cm(r), "D (cm)");
+  p.y_axis({0, 1.05}, "probability");
+  p.readout_decimals(1, 2);
+  p.bars("f(D)", bins.centres_cm, f, bins.width_cm, kFreqBars);
+  p.line("smoothed", xs, ys, kSmoothed, 2.2f);
+  p.hline(r.params().threshold, kThreshold, "threshold");
+  for (const World::TaxelView& v : views) {
+    if (!std::isfinite(v.observation.distance)) continue;
+    const double d = v.observation.distance * kCm;
+    if (d < d_range_cm(r).min || d > d_range_cm(r).max) continue;
+    p.vmarker(d, object_colour(world, v.object), "#" + std::to_string(v.object));
+  }
+  p.draw();
+}
+
+void counts_plot(const Representation& r, const DBins& bins, float height) {
+  const double top = std::max({1.0, *std::max_element(bins.positive.begin(), bins.positive.end()),
+                               *std::max_element(bins.negative.begin(), bins.negative.end())});
+  Plot p("##counts", ImVec2(-1, height));
+  p.x_axis(d_range_cm(r), "D (cm)");
+  p.y_axis(plot::snapped_range({0, top}, 3), "samples", 3);
+  p.readout_decimals(1, 0);
+  p.bars("positive", bins.centres_cm, bins.positive, bins.width_cm / 2, kPositive,
+         -bins.width_cm / 4);
+  p.bars("negative", bins.centres_cm, bins.negative, bins.width_cm / 2, kNegative,
+         bins.width_cm / 4);
+  p.draw();
+}
+
+void heatmap_plot_2d(const World& world, const Representation& r,
+                     const std::vector<World::TaxelView>& views, float height) {
+  constexpr int kCols = 60, kRows = 24;
+  const BinAxis& d = r.d_axis();
+  const BinAxis& t = r.ttc_axis();
+  std::vector<float> values(static_cast<std::size_t>(kCols * kRows));
+  for (int row = 0; row < kRows; ++row)
+    for (int col = 0; col < kCols; ++col) {
+      const double dd = d.min + (d.max - d.min) * (col + 0.5) / kCols;
+      const double tt = t.min + (t.max - t.min) * (row + 0.5) / kRows;
+      values[static_cast<std::size_t>(row * kCols + col)] =
+          static_cast<float>(r.activation(dd, tt));
+    }
+  Plot p("##heatmap", ImVec2(-1, height));
+  p.x_axis(d_range_cm(r), "D (cm)");
+  p.y_axis({t.min, t.max}, "TTC (s)");
+  p.readout_decimals(1, 2);
+  p.heatmap("activation", d_range_cm(r), {t.min, t.max}, kCols, kRows, values);
+  for (const World::TaxelView& v : views) {
+    const double dd = v.observation.distance, tt = v.observation.ttc;
+    if (!std::isfinite(dd) || !std::isfinite(tt) || dd < d.min || dd > d.max || tt < t.min ||
+        tt > t.max)
+      continue;
+    p.point(dd * kCm, tt, object_colour(world, v.object), "#" + std::to_string(v.object));
+  }
+  p.draw();
+}
+
+void objects_table(const World& world, const std::vector<World::TaxelView>& views) {
+  if (views.empty()) {
+    ImGui::TextDisabled("No object in sight.");
+    return;
+  }
+  const ImGuiTableFlags flags = ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_RowBg;
+  if (!ImGui::BeginTable("objects", 5, flags)) return;
+  ImGui::TableSetupColumn("object");
+  ImGui::TableSetupColumn("D (cm)");
+  ImGui::TableSetupColumn("TTC (s)");
+  ImGui::TableSetupColumn("in RF");
+  ImGui::TableSetupColumn("activation");
+  ImGui::TableHeadersRow();
+  int rows = 0;
+  for (const World::TaxelView& v : views) {
+    if (++rows > 4) break;
+    ImGui::TableNextRow();
+    ImGui::TableNextColumn();
+    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(object_colour(world, v.object)), "#%d",
+                       v.object);
+    ImGui::TableNextColumn();
+    ImGui::Text("%+.1f", v.observation.distance * kCm);
+    ImGui::TableNextColumn();
+    if (std::isfinite(v.observation.ttc))
+      ImGui::Text("%.2f", v.observation.ttc);
+    else
+      ImGui::TextDisabled("never");
+    ImGui::TableNextColumn();
+    ImGui::TextUnformatted(v.observation.inside ? "yes" : "no");
+    ImGui::TableNextColumn();
+    ImGui::Text("%.2f", v.activation);
+  }
+  ImGui::EndTable();
+  if (views.size() > 4) ImGui::TextDisabled("and %zu more", views.size() - 4);
+}
+}  // namespace
+
+// ---- [SECTION] Panel ---------------------------------------------------------------------------
+void draw_inspector_panel(AppState& state, double now) {
+  place(PanelId::Inspector);
+  if (!ImGui::Begin("Taxel inspector", &state.ui.inspector_panel,
+                    ImGuiWindowFlags_NoSavedSettings)) {
+    ImGui::End();
+    return;
+  }
+  const World& world = *state.world;
+  const auto ref = state.inspected();
+  const auto part = ref ? world.part_index(ref->part) : std::nullopt;
+  if (!ref || !part) {
+    ImGui::TextDisabled("Click a taxel to inspect what it learned.");
+    ImGui::End();
+    return;
+  }
+  const PartRepresentation& rep = world.pps().part(*part);
+  const int index = rep.representation_of_slot(ref->slot);
+  ImGui::TextUnformatted(to_string(*ref).c_str());
+  ImGui::SameLine();
+  if (index < 0) {
+    ImGui::TextDisabled("reports to no virtual taxel (thermal pad or empty slot)");
+    ImGui::End();
+    return;
+  }
+  const int virtual_id = rep.ids()[static_cast<std::size_t>(index)];
+  ImGui::TextDisabled("virtual %d (%s)", virtual_id,
+                      std::string(to_string(rep.modality())).c_str());
+  const bool pinned = is_pinned(state, *ref);
+  const char* pin = pinned ? "Unpin (P)" : "Pin to plots (P)";
+  ImGui::SameLine(ImGui::GetWindowContentRegionMax().x - ImGui::CalcTextSize(pin).x -
+                  2 * ImGui::GetStyle().FramePadding.x);
+  if (ImGui::SmallButton(pin)) toggle_pin(state, *ref, now);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("show this taxel in the live plots");
+
+  const Representation& r = rep.representation(index);
+  const DBins bins = d_bins(r);
+  const double pos = std::accumulate(bins.positive.begin(), bins.positive.end(), 0.0);
+  const double neg = std::accumulate(bins.negative.begin(), bins.negative.end(), 0.0);
+  ImGui::Text("%.0f samples:", pos + neg);
+  ImGui::SameLine();
+  ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(kPositive), "%.0f positive", pos);
+  ImGui::SameLine();
+  ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(kNegative), "%.0f negative", neg);
+
+  const std::vector<World::TaxelView> views = world.observe_taxel(*ref);
+  const float avail = ImGui::GetContentRegionAvail().y;
+  const float table_h = views.empty() ? ImGui::GetTextLineHeightWithSpacing()
+                                      : ImGui::GetFrameHeightWithSpacing() *
+                                            (1 + std::min<std::size_t>(views.size(), 4));
+  const float plots_h = std::max(200.0f, avail - table_h - 8);
+  if (r.modality() == Modality::D2) {
+    heatmap_plot_2d(world, r, views, plots_h * 0.60f);
+  } else {
+    activation_plot_1d(world, r, views, bins, plots_h * 0.60f);
+  }
+  counts_plot(r, bins, plots_h * 0.40f - ImGui::GetStyle().ItemSpacing.y);
+  objects_table(world, views);
+  ImGui::End();
+}
+
+}  // namespace periskin::app

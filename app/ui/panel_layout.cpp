@@ -1,0 +1,78 @@
+#include "app/ui/panel_layout.h"
+
+#include <algorithm>
+#include <vector>
+
+namespace periskin::app {
+
+namespace {
+struct ColumnEntry {
+  PanelId id;
+  float share;  // of the column's height
+};
+constexpr ColumnEntry kLeft[] = {
+    {PanelId::Simulation, 0.48f}, {PanelId::Objects, 0.52f}, {PanelId::Robot, 1.0f}};
+constexpr ColumnEntry kRight[] = {{PanelId::Skin, 0.70f},
+                                  {PanelId::Inspector, 0.64f},
+                                  {PanelId::Parameters, 0.72f},
+                                  {PanelId::View, 0.30f}};
+constexpr float kPlotsShare = 0.44f;
+
+bool is_open(const OpenPanels& open, PanelId id) {
+  return open[static_cast<std::size_t>(id)];
+}
+
+// Stacks the open panels of a column from the top; returns true when any is open.
+template <std::size_t N>
+bool stack(const ColumnEntry (&column)[N], const OpenPanels& open, float x, float width,
+           float avail, PanelRects& out) {
+  std::vector<ColumnEntry> shown;
+  float total = 0;
+  for (const ColumnEntry& e : column)
+    if (is_open(open, e.id)) {
+      shown.push_back(e);
+      total += e.share;
+    }
+  const float scale = total > 1.0f ? 1.0f / total : 1.0f;
+  float y = kPanelMargin;
+  for (std::size_t i = 0; i < shown.size(); ++i) {
+    // The first panel of a column takes its share; the next ones give a margin of
+    // theirs to the gap above them.
+    const float h = shown[i].share * scale * avail - (i == 0 ? 0.0f : kPanelMargin);
+    out[static_cast<std::size_t>(shown[i].id)] =
+        PanelRect{ImVec2(x, y), ImVec2(width, std::max(h, 40.0f))};
+    y += h + kPanelMargin;
+  }
+  return !shown.empty();
+}
+}  // namespace
+
+PanelRects layout_panels(ImVec2 display, float status_bar, const OpenPanels& open) {
+  PanelRects out;
+  const float avail = std::max(display.y - status_bar - 2 * kPanelMargin, 100.0f);
+  const bool left = stack(kLeft, open, kPanelMargin, kLeftColumnWidth, avail, out);
+  const float right_x = display.x - kRightColumnWidth - kPanelMargin;
+  const bool right = stack(kRight, open, right_x, kRightColumnWidth, avail, out);
+  if (is_open(open, PanelId::Plots)) {
+    float x0 = left ? 2 * kPanelMargin + kLeftColumnWidth : kPanelMargin;
+    float x1 = right ? right_x - kPanelMargin : display.x - kPanelMargin;
+    if (x1 - x0 < 320.0f) {  // a narrow display: the whole width
+      x0 = kPanelMargin;
+      x1 = display.x - kPanelMargin;
+    }
+    const float h = kPlotsShare * avail;
+    out[static_cast<std::size_t>(PanelId::Plots)] =
+        PanelRect{ImVec2(x0, display.y - status_bar - kPanelMargin - h), ImVec2(x1 - x0, h)};
+  }
+  return out;
+}
+
+void place_panel(const PanelRects& rects, PanelId id, bool relayout) {
+  const auto& r = rects[static_cast<std::size_t>(id)];
+  if (!r) return;
+  const ImGuiCond cond = relayout ? ImGuiCond_Always : ImGuiCond_FirstUseEver;
+  ImGui::SetNextWindowPos(r->pos, cond);
+  ImGui::SetNextWindowSize(r->size, cond);
+}
+
+}  // namespace periskin::app

@@ -1,0 +1,44 @@
+// Where the panels go: a fixed layout relative to the display size, so that the
+// window and headless renders of one size show the same thing, and the robot in
+// the middle of the view stays visible.
+//
+//   left column (340 px)   Simulation, Objects, Robot
+//   right column (330 px)  Skin, Inspector, Parameters, View
+//   bottom, between them   Live plots
+//
+// Each panel has a share of its column's height; when the open panels of a
+// column ask for more than the column, their shares are scaled down (they scroll).
+// Panels keep where the user moves them until the display size or the set of open
+// panels changes, when they go back to their places.
+#pragma once
+
+#include <imgui.h>
+
+#include <array>
+#include <cstddef>
+#include <optional>
+
+namespace periskin::app {
+
+enum class PanelId { Simulation, Objects, Robot, Skin, Inspector, Parameters, View, Plots };
+inline constexpr std::size_t kPanelCount = 8;
+
+struct PanelRect {
+  ImVec2 pos, size;
+};
+using PanelRects = std::array<std::optional<PanelRect>, kPanelCount>;
+using OpenPanels = std::array<bool, kPanelCount>;
+
+inline constexpr float kPanelMargin = 10.0f;
+inline constexpr float kLeftColumnWidth = 340.0f;
+inline constexpr float kRightColumnWidth = 330.0f;
+
+// The rectangles of the open panels on a display of `display` pixels whose bottom
+// `status_bar` pixels are the status bar.
+PanelRects layout_panels(ImVec2 display, float status_bar, const OpenPanels& open);
+
+// Before ImGui::Begin of a panel: its place from the layout of this frame, forced
+// when `relayout` (see above), only the first time otherwise.
+void place_panel(const PanelRects& rects, PanelId id, bool relayout);
+
+}  // namespace periskin::app

@@ -1,0 +1,191 @@
+#include "app/ui/user_actions.h"
+
+#include <algorithm>
+#include <cstdio>
+
+#include "app/ui/object_gestures.h"
+#include "core/error.h"
+
+namespace periskin::app {
+
+namespace {
+std::string speed_text(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, s < 1 ? "%.1fx" : "%.0fx", s);
+  return buf;
+}
+}  // namespace
+
+void toggle_pause(AppState& state, double now) {
+  state.stepper.toggle_pause();
+  state.message(state.stepper.paused() ? "paused" : "running", now);
+}
+
+void step_ticks(AppState& state, int ticks) {
+  state.stepper.request_step(ticks);
+}
+
+void speed_up(AppState& state, double now) {
+  state.stepper.faster();
+  state.message("speed " + speed_text(state.stepper.speed()), now);
+}
+
+void slow_down(AppState& state, double now) {
+  state.stepper.slower();
+  state.message("speed " + speed_text(state.stepper.speed()), now);
+}
+
+void toggle_learning(AppState& state, double now) {
+  state.world->set_learning(!state.world->learning());
+  state.message(state.world->learning() ? "learning on" : "learning off (activations only)", now);
+}
+
+SkinPartId target_part(const AppState& state) {
+  const ObjectControls& c = state.ui.objects;
+  if (c.at_selected_taxel) {
+    if (const auto t = state.inspected()) return t->part;
+  }
+  const int i = std::clamp(c.part, 0, static_cast<int>(std::size(kAllSkinParts)) - 1);
+  return kAllSkinParts[static_cast<std::size_t>(i)];
+}
+
+ApproachRequest approach_request(const AppState& state) {
+  const ObjectControls& c = state.ui.objects;
+  ApproachRequest r;
+  r.object = c.kind;
+  r.part = target_part(state);
+  if (c.at_selected_taxel) {
+    if (const auto t = state.inspected(); t && state.world->find_taxel(*t)) r.slot = t->slot;
+  }
+  r.speed_min = std::max(0.005, static_cast<double>(std::min(c.speed_min, c.speed_max)));
+  r.speed_max = std::max(r.speed_min, static_cast<double>(std::max(c.speed_min, c.speed_max)));
+  r.landing_sigma = std::max(0.0f, c.spread);
+  return r;
+}
+
+void approach(AppState& state, double now) {
+  try {
+    const ApproachRequest r = approach_request(state);
+    const AddObjectResult a = state.world->start_approach(r);
+    if (a.added())
+      state.message("approach to " + std::string(skin_part_name(r.part)) +
+                        (r.slot ? ":" + std::to_string(*r.slot) : std::string()),
+                    now);
+    else
+      state.message(a.refusal, now, 8.0);
+  } catch (const Error& e) {
+    state.message(e.what(), now, 8.0);
+  }
+}
+
+void toggle_shower(AppState& state, double now) {
+  World& world = *state.world;
+  if (world.shower().active) {
+    world.stop_shower();
+    state.message("shower stopped", now);
+    return;
+  }
+  try {
+    ShowerRequest r;
+    r.approach = approach_request(state);
+    r.count = std::max(1, state.ui.objects.shower_count);
+    r.gap = std::max(0.0f, state.ui.objects.shower_gap);
+    world.start_shower(r);
+    state.message("shower of " + std::to_string(r.count) + " approaches at " +
+                      std::string(skin_part_name(r.approach.part)),
+                  now);
+  } catch (const Error& e) {
+    state.message(e.what(), now, 8.0);
+  }
+}
+
+void throw_along(AppState& state, const Ray& ray, double now) {
+  try {
+    const Vec3 target = throw_target(*state.world, state.view, ray);
+    const ThrowRequest t = throw_from_camera(state.camera, state.ui.objects.kind,
+                                             state.ui.objects.throw_speed, target);
+    const AddObjectResult r = state.world->throw_object(t);
+    state.message(r.added() ? "thrown (object " + std::to_string(r.id) + ")" : r.refusal, now,
+                  r.added() ? 3.0 : 8.0);
+  } catch (const Error& e) {
+    state.message(e.what(), now, 8.0);
+  }
+}
+
+void clear_objects(AppState& state, double now) {
+  const std::size_t n = state.world->objects().size();
+  state.world->clear_objects();
+  state.ui.drag.reset();
+  state.message("removed " + std::to_string(n) + " object" + (n == 1 ? "" : "s"), now);
+}
+
+namespace {
+void apply_params(AppState& state, const PpsParams& p, double now) {
+  try {
+    state.world->pps().set_params(p);
+  } catch (const Error& e) {
+    state.message(e.what(), now, 8.0);
+  }
+  state.ui.parameters.edited = state.world->pps().params();
+  state.ui.parameters.layout_pending = false;
+}
+}  // namespace
+
+void apply_live_parameters(AppState& state, const PpsParams& edited, double now) {
+  PpsParams next = state.world->pps().params();  // the bins stay the World's
+  next.threshold = edited.threshold;
+  next.sigma_bins = edited.sigma_bins;
+  next.normalisation = edited.normalisation;
+  next.rf = edited.rf;
+  next.buffer_length = edited.buffer_length;
+  next.sample_step = edited.sample_step;
+  apply_params(state, next, now);
+}
+
+BinChange propose_bins(AppState& state, double now) {
+  ParameterControls& pc = state.ui.parameters;
+  if (!SkinPps::changes_layout(state.world->pps().params(), pc.edited)) {
+    pc.layout_pending = false;
+    return BinChange::None;
+  }
+  if (state.world->pps().representation().total_samples() == 0) {
+    apply_params(state, pc.edited, now);
+    state.message("new bins", now);
+    return BinChange::Applied;
+  }
+  pc.layout_pending = true;
+  pc.ask_layout = true;
+  return BinChange::NeedsConfirmation;
+}
+
+void confirm_bins(AppState& state, double now) {
+  apply_params(state, state.ui.parameters.edited, now);
+  state.message("new bins: the counts were reset", now);
+}
+
+void cancel_bins(AppState& state) {
+  state.ui.parameters.edited = state.world->pps().params();
+  state.ui.parameters.layout_pending = false;
+  state.ui.parameters.ask_layout = false;
+}
+
+bool is_pinned(const AppState& state, const TaxelRef& taxel) {
+  const auto& t = state.world->probes().taxels();
+  return std::find(t.begin(), t.end(), taxel) != t.end();
+}
+
+void toggle_pin(AppState& state, const TaxelRef& taxel, double now) {
+  TaxelProbes& probes = state.world->probes();
+  if (probes.remove(taxel)) {
+    state.message("unpinned " + to_string(taxel), now);
+    return;
+  }
+  if (!state.world->find_taxel(taxel)) {
+    state.message("no taxel " + to_string(taxel) + " to pin", now);
+    return;
+  }
+  probes.add(taxel);
+  state.message("pinned " + to_string(taxel) + " to the live plots", now);
+}
+
+}  // namespace periskin::app

@@ -1,0 +1,46 @@
+// What a shortcut or a button does, in one place, so that the key and the button
+// always do the same thing. Each reports what happened in the status bar.
+#pragma once
+
+#include "app/ui/app_state.h"
+
+namespace periskin::app {
+
+void toggle_pause(AppState& state, double now);
+// Runs `ticks` fixed ticks at the next advance (works while paused).
+void step_ticks(AppState& state, int ticks);
+void speed_up(AppState& state, double now);
+void slow_down(AppState& state, double now);
+void toggle_learning(AppState& state, double now);
+
+// The approach the Objects panel describes, at the inspected taxel when asked and
+// there is one, else at the chosen part.
+ApproachRequest approach_request(const AppState& state);
+// The skin part the approach and the shower go to.
+SkinPartId target_part(const AppState& state);
+void approach(AppState& state, double now);
+// Starts a shower as the Objects panel describes it, or stops the one under way.
+void toggle_shower(AppState& state, double now);
+// Throws the Objects panel's object from the camera along `ray` (see object_gestures.h).
+void throw_along(AppState& state, const Ray& ray, double now);
+void clear_objects(AppState& state, double now);
+
+// Parameters (ParameterControls). Live fields (threshold, sigma, normalisation, RF,
+// buffer, sampling) of `edited` apply at once, keeping the counts; an invalid value
+// is reported and the World keeps its parameters.
+void apply_live_parameters(AppState& state, const PpsParams& edited, double now);
+// A change of bins, modality or ranges in state.ui.parameters.edited:
+enum class BinChange {
+  None,               // the layout is the World's
+  Applied,            // nothing was learned yet: applied at once
+  NeedsConfirmation,  // counts would be lost: layout_pending is set, the panel asks
+};
+BinChange propose_bins(AppState& state, double now);
+void confirm_bins(AppState& state, double now);  // applies the pending bins, resetting the counts
+void cancel_bins(AppState& state);               // back to the World's parameters
+
+// Adds the taxel to the live plots, or removes it when it is there already.
+void toggle_pin(AppState& state, const TaxelRef& taxel, double now);
+bool is_pinned(const AppState& state, const TaxelRef& taxel);
+
+}  // namespace periskin::app

@@ -1,0 +1,77 @@
+// Screenshot tests of the GUI of issue 4 after a scripted run: a scene is
+// loaded, the World is stepped a fixed number of simulated seconds headless
+// (deterministic for the scene and seed), and the window's panels are rendered
+// through app::HeadlessRenderer and compared with goldens in screenshots/gui_*.png.
+//
+//   gui_learning     the inspector (f(D) bars, smoothed curve, threshold, counts,
+//                    object markers) and the live plots (D and activation of two
+//                    pinned taxels, touches shaded) during a shower on the left forearm
+//   gui_learning_2d  the same with the D x TTC representation: the inspector's heat map
+//   gui_controls     Simulation, Objects and Parameters panels with a shower under way
+#include <gtest/gtest.h>
+
+#include <memory>
+
+#include "app/ui/app_state.h"
+#include "app/ui/headless.h"
+#include "core/resources.h"
+#include "render/screenshot_check.h"
+
+namespace periskin {
+namespace {
+
+struct GuiCase {
+  const char* name;   // golden: screenshots/<name>.png
+  const char* scene;  // in scenes/
+  double seconds;     // simulated before the picture
+  ImageTolerance tolerance;
+};
+
+// llvmpipe renders are deterministic on one machine; as in screenshot_test.cpp the
+// tolerance absorbs other CPUs and Mesa builds: no channel off by more than 64, at
+// most 0.5% of the pixels (UI text is sharp) off by more than 8.
+const GuiCase kCases[] = {
+    {"gui_learning", "gui-learning.toml", 35.0, {64, 0.005, 8}},
+    {"gui_learning_2d", "gui-learning-2d.toml", 35.0, {64, 0.005, 8}},
+    {"gui_controls", "gui-controls.toml", 6.0, {64, 0.005, 8}},
+};
+
+// One EGL context and ImGui context for the whole program.
+app::HeadlessRenderer& renderer() {
+  static std::unique_ptr<app::HeadlessRenderer> r = std::make_unique<app::HeadlessRenderer>(true);
+  return *r;
+}
+
+class GuiScreenshotGLTest : public ::testing::TestWithParam<GuiCase> {};
+
+TEST_P(GuiScreenshotGLTest, MatchesGoldenAfterAScriptedRun) {
+  const GuiCase& c = GetParam();
+  app::AppState state = app::AppState::load(resource_file("scenes", c.scene));
+  ASSERT_EQ(state.autosave, nullptr);  // headless runs never touch autosaves
+  state.world->step_for(c.seconds);
+  const Image image = renderer().render(state, 1280, 720);
+  EXPECT_TRUE(testing::matches_golden(image, std::string(c.name) + ".png", c.tolerance));
+}
+
+INSTANTIATE_TEST_SUITE_P(Gui, GuiScreenshotGLTest, ::testing::ValuesIn(kCases),
+                         [](const auto& param_info) { return std::string(param_info.param.name); });
+
+// The scripted run is what makes the picture: the shower learned something, the
+// pinned taxels recorded, and two runs give the same pixels.
+TEST(GuiScreenshotDeterminismGLTest, SameRunSamePixels) {
+  auto run = [] {
+    app::AppState s = app::AppState::load(resource_file("scenes", "gui-learning.toml"));
+    s.world->step_for(8.0);
+    return s;
+  };
+  app::AppState a = run(), b = run();
+  EXPECT_GT(a.world->counters().approaches, 0u);
+  ASSERT_EQ(a.world->probes().size(), 2u);
+  EXPECT_GT(a.world->probes().samples(0).size(), 100u);
+  const Image ia = renderer().render(a, 640, 400);
+  const Image ib = renderer().render(b, 640, 400);
+  EXPECT_EQ(ia.rgba, ib.rgba);
+}
+
+}  // namespace
+}  // namespace periskin
