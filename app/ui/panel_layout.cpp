@@ -50,16 +50,23 @@ bool stack(const ColumnEntry (&column)[N], const OpenPanels& open, float x, floa
 PanelRects layout_panels(ImVec2 display, float status_bar, const OpenPanels& open) {
   PanelRects out;
   const float avail = std::max(display.y - status_bar - 2 * kPanelMargin, 100.0f);
-  const bool left = stack(kLeft, open, kPanelMargin, kLeftColumnWidth, avail, out);
   const float right_x = display.x - kRightColumnWidth - kPanelMargin;
-  const bool right = stack(kRight, open, right_x, kRightColumnWidth, avail, out);
-  if (is_open(open, PanelId::Plots)) {
-    float x0 = left ? 2 * kPanelMargin + kLeftColumnWidth : kPanelMargin;
-    float x1 = right ? right_x - kPanelMargin : display.x - kPanelMargin;
-    if (x1 - x0 < 320.0f) {  // a narrow display: the whole width
-      x0 = kPanelMargin;
-      x1 = display.x - kPanelMargin;
-    }
+  bool left_open = false, right_open = false;
+  for (const ColumnEntry& e : kLeft) left_open |= is_open(open, e.id);
+  for (const ColumnEntry& e : kRight) right_open |= is_open(open, e.id);
+  const float x0 = left_open ? 2 * kPanelMargin + kLeftColumnWidth : kPanelMargin;
+  const float x1 = right_open ? right_x - kPanelMargin : display.x - kPanelMargin;
+  // The plots want room between the columns; on a narrow display they join the right column.
+  const bool plots_between = is_open(open, PanelId::Plots) && x1 - x0 >= 320.0f;
+  stack(kLeft, open, kPanelMargin, kLeftColumnWidth, avail, out);
+  if (is_open(open, PanelId::Plots) && !plots_between) {
+    const ColumnEntry with_plots[] = {
+        kRight[0], kRight[1], kRight[2], kRight[3], {PanelId::Plots, kPlotsShare}};
+    stack(with_plots, open, right_x, kRightColumnWidth, avail, out);
+  } else {
+    stack(kRight, open, right_x, kRightColumnWidth, avail, out);
+  }
+  if (plots_between) {
     const float h = kPlotsShare * avail;
     out[static_cast<std::size_t>(PanelId::Plots)] =
         PanelRect{ImVec2(x0, display.y - status_bar - kPanelMargin - h), ImVec2(x1 - x0, h)};

@@ -85,6 +85,7 @@ void draw_panels(AppState& state, double now) {
   }
   draw_status_bar(state, now);
   if (state.ui.help) draw_help(state);
+  draw_parameter_modals(state, now);
 }
 
 // ---- [SECTION] Robot panel ---------------------------------------------------------------------

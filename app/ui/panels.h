@@ -22,6 +22,10 @@ void draw_parameters_panel(AppState& state, double now);  // parameters_panel.cp
 void draw_view_panel(AppState& state, double now);
 void draw_plots_panel(AppState& state, double now);  // plots_panel.cpp
 void draw_status_bar(AppState& state, double now);
+// The confirmations the Parameters panel asks for (new bins, reset of the counts). They
+// are begun last, at the top level: ImGui 1.86 asserts when a window first appears
+// after a modal that opened in the same frame.
+void draw_parameter_modals(AppState& state, double now);
 void draw_help(AppState& state);
 
 // Before a panel's ImGui::Begin: puts it where this frame's layout says.

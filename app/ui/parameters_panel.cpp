@@ -114,8 +114,8 @@ void bin_parameters(AppState& state, double now) {
   }
   if (done) propose_bins(state, now);
   ParameterControls& pc = state.ui.parameters;
-  if (pc.layout_pending && !pc.ask_layout && !ImGui::IsPopupOpen("Reset the learned counts?")) {
-    // The modal was dismissed some other way: offer it again.
+  if (pc.layout_pending && !pc.ask_layout) {
+    // The question stays open until answered here or in the modal.
     if (ImGui::Button("Apply the new bins...")) pc.ask_layout = true;
     ImGui::SameLine();
     if (ImGui::Button("Keep the old ones")) cancel_bins(state);
@@ -246,11 +246,14 @@ void draw_parameters_panel(AppState& state, double now) {
   live_parameters(state, now);
   ImGui::Separator();
   bin_parameters(state, now);
-  layout_modal(state, now);
   ImGui::Separator();
   if (ImGui::CollapsingHeader("Files", ImGuiTreeNodeFlags_DefaultOpen)) files(state, now);
-  reset_modal(state, now);
   ImGui::End();
+}
+
+void draw_parameter_modals(AppState& state, double now) {
+  layout_modal(state, now);
+  reset_modal(state, now);
 }
 
 }  // namespace periskin::app

@@ -53,3 +53,9 @@ periskin_add_test(app_experiment_test
   LIBS periskin_app)
 target_compile_definitions(app_experiment_test PRIVATE PERISKIN_BIN="$<TARGET_FILE:periskin>")
 add_dependencies(app_experiment_test periskin)
+
+# ---- GUI (issue 4): layout, gestures, actions, shortcuts, panels, files, autosave (no GL)
+periskin_add_test(app_gui_test
+  SOURCES panel_layout_test.cpp object_gestures_test.cpp user_actions_test.cpp interaction_test.cpp
+          panels_test.cpp representation_files_test.cpp autosave_test.cpp
+  LIBS periskin_app)

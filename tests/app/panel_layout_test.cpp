@@ -1,0 +1,91 @@
+// Where the panels go: inside the display, above the status bar, never on top of
+// each other, in their columns, and (for the foundation's panels) where they were.
+#include "app/ui/panel_layout.h"
+
+#include <gtest/gtest.h>
+
+namespace periskin::app {
+namespace {
+
+constexpr float kStatus = 30.0f;
+
+OpenPanels only(std::initializer_list<PanelId> ids) {
+  OpenPanels o{};
+  for (PanelId id : ids) o[static_cast<std::size_t>(id)] = true;
+  return o;
+}
+
+bool overlap(const PanelRect& a, const PanelRect& b) {
+  return a.pos.x < b.pos.x + b.size.x && b.pos.x < a.pos.x + a.size.x &&
+         a.pos.y < b.pos.y + b.size.y && b.pos.y < a.pos.y + a.size.y;
+}
+
+void expect_tidy(const PanelRects& r, ImVec2 display) {
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    if (!r[i]) continue;
+    EXPECT_GE(r[i]->pos.x, 0) << i;
+    EXPECT_GE(r[i]->pos.y, 0) << i;
+    EXPECT_LE(r[i]->pos.x + r[i]->size.x, display.x) << i;
+    EXPECT_LE(r[i]->pos.y + r[i]->size.y, display.y - kStatus + 0.01f) << i;
+    for (std::size_t j = i + 1; j < r.size(); ++j)
+      if (r[j]) {
+        EXPECT_FALSE(overlap(*r[i], *r[j])) << i << " and " << j;
+      }
+  }
+}
+
+TEST(PanelLayoutTest, EveryPanelOpenStaysTidyAt1280x720) {
+  OpenPanels all;
+  all.fill(true);
+  const ImVec2 d(1280, 720);
+  const PanelRects r = layout_panels(d, kStatus, all);
+  for (const auto& p : r) EXPECT_TRUE(p.has_value());
+  expect_tidy(r, d);
+}
+
+TEST(PanelLayoutTest, ClosedPanelsGetNoPlace) {
+  const PanelRects r = layout_panels(ImVec2(1280, 720), kStatus, only({PanelId::Inspector}));
+  for (std::size_t i = 0; i < r.size(); ++i)
+    EXPECT_EQ(r[i].has_value(), i == static_cast<std::size_t>(PanelId::Inspector)) << i;
+}
+
+TEST(PanelLayoutTest, TheFoundationsPanelsKeepTheirPlaces) {
+  // Robot on the left, full height; Skin 70% and View 30% on the right.
+  const ImVec2 d(1280, 720);
+  const float avail = d.y - kStatus - 2 * kPanelMargin;
+  const PanelRects r =
+      layout_panels(d, kStatus, only({PanelId::Robot, PanelId::Skin, PanelId::View}));
+  const auto& robot = *r[static_cast<std::size_t>(PanelId::Robot)];
+  const auto& skin = *r[static_cast<std::size_t>(PanelId::Skin)];
+  const auto& view = *r[static_cast<std::size_t>(PanelId::View)];
+  EXPECT_FLOAT_EQ(robot.pos.x, kPanelMargin);
+  EXPECT_FLOAT_EQ(robot.size.y, avail);
+  EXPECT_FLOAT_EQ(skin.pos.x, d.x - kRightColumnWidth - kPanelMargin);
+  EXPECT_FLOAT_EQ(skin.size.y, avail * 0.70f);
+  EXPECT_FLOAT_EQ(view.pos.y, kPanelMargin + avail * 0.70f + kPanelMargin);
+  EXPECT_FLOAT_EQ(view.size.y, avail * 0.30f - kPanelMargin);
+}
+
+TEST(PanelLayoutTest, PlotsGoBetweenTheColumnsAtTheBottom) {
+  const ImVec2 d(1280, 720);
+  const PanelRects r =
+      layout_panels(d, kStatus, only({PanelId::Simulation, PanelId::Inspector, PanelId::Plots}));
+  const auto& plots = *r[static_cast<std::size_t>(PanelId::Plots)];
+  EXPECT_FLOAT_EQ(plots.pos.x, 2 * kPanelMargin + kLeftColumnWidth);
+  EXPECT_FLOAT_EQ(plots.pos.x + plots.size.x, d.x - kRightColumnWidth - 2 * kPanelMargin);
+  EXPECT_FLOAT_EQ(plots.pos.y + plots.size.y, d.y - kStatus - kPanelMargin);
+  EXPECT_LT(plots.size.y, 0.5f * d.y);  // the robot above it stays in sight
+  // Alone, they take the whole width.
+  const PanelRects alone = layout_panels(d, kStatus, only({PanelId::Plots}));
+  EXPECT_FLOAT_EQ(alone[static_cast<std::size_t>(PanelId::Plots)]->size.x, d.x - 2 * kPanelMargin);
+}
+
+TEST(PanelLayoutTest, ASmallDisplayStaysTidy) {
+  OpenPanels all;
+  all.fill(true);
+  const ImVec2 d(900, 500);
+  expect_tidy(layout_panels(d, kStatus, all), d);
+}
+
+}  // namespace
+}  // namespace periskin::app

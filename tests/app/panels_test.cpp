@@ -1,0 +1,128 @@
+// Every panel drawn in ImGui frames without GL, as a user would see them after a
+// scripted run: in 1D and 2D, with objects, a shower, pinned taxels, no selection,
+// a frozen plot; the bins confirmation opens as a modal and its answer is obeyed.
+#include "app/ui/panels.h"
+
+#include <gtest/gtest.h>
+#include <imgui_internal.h>  // FindWindowByName: which windows a frame drew
+
+#include "app/ui/user_actions.h"
+#include "app_test_support.h"
+
+namespace periskin::app {
+namespace {
+
+constexpr const char* kScene = R"(
+[scene]
+name = "panels"
+seed = 3
+[skin]
+selected = ["l_forearm:291"]
+receptive_fields = true
+[view]
+panels = ["simulation", "objects", "inspector", "plots", "parameters", "robot", "skin", "view", "help"]
+[[showers]]
+part = "l_forearm"
+slot = 291
+count = 5
+[run]
+log = ["l_forearm:291", "l_forearm:207"]
+)";
+
+void draw_some_frames(AppState& s, testing::ImGuiFrames& f, int n = 3) {
+  for (int i = 0; i < n; ++i) f.frame([&] { draw_panels(s, 0.0); });
+}
+
+TEST(PanelsTest, EveryPanelDrawsDuringAShowerIn1DAnd2D) {
+  testing::ImGuiFrames frames;
+  AppState s = testing::app_state(kScene);
+  s.world->step_for(3.0);
+  ASSERT_FALSE(s.world->objects().empty());
+  ASSERT_GT(s.world->probes().samples(0).size(), 10u);
+  EXPECT_NO_FATAL_FAILURE(draw_some_frames(s, frames));
+  // The layout of this frame put every panel somewhere: they all drew a window.
+  for (const char* name : {"Simulation", "Objects", "Taxel inspector", "Live plots", "Parameters",
+                           "Robot", "Skin", "View", "Help (F1)"}) {
+    EXPECT_NE(ImGui::FindWindowByName(name), nullptr) << name;
+  }
+  s.world->pps().set_params(PpsParams::two_dimensional());
+  s.ui.parameters.edited = s.world->pps().params();
+  s.world->step_for(1.0);
+  EXPECT_NO_FATAL_FAILURE(draw_some_frames(s, frames));
+}
+
+TEST(PanelsTest, NoSelectionNoPinsAndAFrozenPlotStillDraw) {
+  testing::ImGuiFrames frames;
+  AppState s = testing::app_state(kScene);
+  s.view.selected.clear();
+  s.world->probes().clear();
+  draw_some_frames(s, frames);
+  s.world->probes().add({SkinPartId::LeftForearm, 291});
+  s.world->step_for(0.5);
+  s.ui.plots.frozen = true;
+  s.ui.plots.frozen_at = 0.2;
+  s.world->step_for(0.5);
+  EXPECT_NO_FATAL_FAILURE(draw_some_frames(s, frames));
+  EXPECT_DOUBLE_EQ(s.ui.plots.frozen_at, 0.2);  // drawing does not move a frozen view
+}
+
+TEST(PanelsTest, TheBinsConfirmationIsAModalThatCancelKeepsTheCounts) {
+  testing::ImGuiFrames frames;
+  AppState s = testing::app_state(kScene);
+  BodyRepresentation body = s.world->pps().representation();  // something learned
+  body.parts().front().representation(0).add_sample(0.05, 0.0, true);
+  s.world->pps().set_representation(body);
+  const auto learned = s.world->pps().representation().total_samples();
+  ASSERT_GT(learned, 0u);
+  s.ui.parameters.edited.d_bins = 8;
+  ASSERT_EQ(propose_bins(s, 0.0), BinChange::NeedsConfirmation);
+  draw_some_frames(s, frames, 2);
+  bool open = false;
+  frames.frame([&] {
+    draw_panels(s, 0.0);
+    open = ImGui::IsPopupOpen("Reset the learned counts?");  // begun at the top level
+  });
+  EXPECT_TRUE(open);
+  EXPECT_EQ(s.world->pps().representation().total_samples(), learned);
+  cancel_bins(s);
+  draw_some_frames(s, frames, 2);
+  EXPECT_EQ(s.world->pps().params().d_bins, 20);
+  EXPECT_EQ(s.world->pps().representation().total_samples(), learned);
+}
+
+// ImGui 1.86 asserts when a window appears after a modal that is not yet active: the
+// modals are begun last, so panels may open in any frame while one is up.
+TEST(PanelsTest, PanelsOpenWhileTheConfirmationIsUp) {
+  testing::ImGuiFrames frames;
+  AppState s = testing::app_state("[scene]\nname = \"p\"\n[view]\npanels = [\"parameters\"]\n");
+  BodyRepresentation body = s.world->pps().representation();
+  body.parts().front().representation(0).add_sample(0.05, 0.0, true);
+  s.world->pps().set_representation(body);
+  s.ui.parameters.edited.d_bins = 8;
+  ASSERT_EQ(propose_bins(s, 0.0), BinChange::NeedsConfirmation);
+  s.ui.inspector_panel = s.ui.plots_panel = true;  // first drawn in the modal's first frame
+  draw_some_frames(s, frames, 1);
+  s.ui.help = s.ui.simulation_panel = true;  // and while it is up
+  EXPECT_NO_FATAL_FAILURE(draw_some_frames(s, frames, 2));
+  bool open = false;
+  frames.frame([&] {
+    draw_panels(s, 0.0);
+    open = ImGui::IsPopupOpen("Reset the learned counts?");
+  });
+  EXPECT_TRUE(open);
+}
+
+TEST(PanelsTest, OpeningAPanelLaysThePanelsOutAgain) {
+  testing::ImGuiFrames frames;
+  AppState s = testing::app_state("[scene]\nname = \"p\"\n[view]\npanels = [\"skin\"]\n");
+  draw_some_frames(s, frames);
+  ImGuiWindow* skin = ImGui::FindWindowByName("Skin");
+  ASSERT_NE(skin, nullptr);
+  const float skin_height = skin->Size.y;
+  s.ui.inspector_panel = true;  // shares the right column with Skin now
+  draw_some_frames(s, frames);
+  EXPECT_LT(skin->Size.y, skin_height);
+}
+
+}  // namespace
+}  // namespace periskin::app

@@ -1,0 +1,112 @@
+// Save, load, import and export of the learned representation from the GUI, on
+// files the test writes: round trips, and bad files that leave the World untouched
+// with an error naming the file and line.
+#include "app/ui/representation_files.h"
+
+#include <gtest/gtest.h>
+
+#include "app_test_support.h"
+#include "core/file_io.h"
+#include "pps/ini_format.h"
+#include "support/test_support.h"
+
+namespace periskin::app {
+namespace {
+
+constexpr const char* kScene = "[scene]\nname = \"files\"\n";
+
+void learn(World& w) {
+  BodyRepresentation body = w.pps().representation();
+  auto& r = body.parts().front().representation(2);
+  r.add_sample(0.03, 0.0, true);
+  r.add_sample(0.03, 0.0, true);
+  r.add_sample(0.12, 0.0, false);
+  w.pps().set_representation(body);
+}
+
+TEST(RepresentationFilesTest, SaveAndLoadGiveBackTheCounts) {
+  testing::TempDir dir;
+  AppState a = testing::app_state(kScene);
+  learn(*a.world);
+  const std::string saved = save_representation_file(*a.world, dir / "r.pps");
+  EXPECT_NE(saved.find("3 samples"), std::string::npos) << saved;
+  AppState b = testing::app_state(kScene);
+  load_representation_file(*b.world, dir / "r.pps");
+  const auto& pa = a.world->pps().representation().parts().front().representation(2);
+  const auto& pb = b.world->pps().representation().parts().front().representation(2);
+  EXPECT_EQ(pa.positive_counts(), pb.positive_counts());
+  EXPECT_EQ(pa.negative_counts(), pb.negative_counts());
+}
+
+TEST(RepresentationFilesTest, AMalformedFileNamesFileAndLineAndChangesNothing) {
+  testing::TempDir dir;
+  write_file_atomic(dir / "bad.pps", "periskin_pps 1\npart l_forearm\nmodality 1D\nd_bins many\n");
+  AppState s = testing::app_state(kScene);
+  learn(*s.world);
+  try {
+    load_representation_file(*s.world, dir / "bad.pps");
+    FAIL() << "expected an Error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find((dir / "bad.pps").string() + ":"), std::string::npos)
+        << e.what();
+    EXPECT_GT(e.where().line, 0);
+  }
+  EXPECT_EQ(s.world->pps().representation().total_samples(), 3u);
+}
+
+TEST(RepresentationFilesTest, AFileForAnotherSkinIsRefusedWithItsName) {
+  testing::TempDir dir;
+  // A valid .ini whose l_forearm has 12 slots: not this skin's 384.
+  write_file_atomic(dir / "small.ini",
+                    "[l_forearm]\nmodality 1D\nsize 12\nnTaxels 1\next (-0.1 0.2)\nbinsNum (4 1)\n"
+                    "Mapping (3 3 3 -1 -1 -1 -1 -1 -1 -1 -1 -1)\n3 (5 4 1 0) (0 2 3 7)\n");
+  AppState s = testing::app_state(kScene);
+  learn(*s.world);
+  try {
+    import_ini_representation(*s.world, dir / "small.ini");
+    FAIL() << "expected an Error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("small.ini"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("l_forearm"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(s.world->pps().representation().total_samples(), 3u);
+  EXPECT_EQ(s.world->pps().params().d_bins, 20);
+}
+
+TEST(RepresentationFilesTest, ExportAndImportIniKeepCountsAndTheOtherParameters) {
+  testing::TempDir dir;
+  AppState a = testing::app_state(kScene);
+  learn(*a.world);
+  export_ini_representation(*a.world, dir / "r.ini");
+  AppState b = testing::app_state(kScene);
+  PpsParams p = b.world->pps().params();
+  p.threshold = 0.3;  // not in .ini files: stays the World's
+  b.world->pps().set_params(p);
+  const std::string line = import_ini_representation(*b.world, dir / "r.ini");
+  EXPECT_NE(line.find("imported 3 samples"), std::string::npos) << line;
+  EXPECT_DOUBLE_EQ(b.world->pps().params().threshold, 0.3);
+  EXPECT_EQ(b.world->pps().representation().parts().front().representation(2).positive_counts(),
+            a.world->pps().representation().parts().front().representation(2).positive_counts());
+}
+
+TEST(RepresentationFilesTest, NoFileNameIsAnError) {
+  AppState s = testing::app_state(kScene);
+  EXPECT_THROW(save_representation_file(*s.world, ""), Error);
+  EXPECT_THROW(load_representation_file(*s.world, ""), Error);
+  EXPECT_THROW(import_ini_representation(*s.world, ""), Error);
+  EXPECT_THROW(export_ini_representation(*s.world, ""), Error);
+}
+
+TEST(RepresentationFilesTest, AMissingFileIsAnErrorNamingIt) {
+  testing::TempDir dir;
+  AppState s = testing::app_state(kScene);
+  try {
+    load_representation_file(*s.world, dir / "absent.pps");
+    FAIL() << "expected an Error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("absent.pps"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace periskin::app
