@@ -141,6 +141,28 @@ const JointVector& AvoidReachController::update(const RobotModel& robot, const J
   s.ignored_total += static_cast<std::uint64_t>(s.ignored_taxels);
   const std::optional<int> best = most_activated(s.votes);
 
+  // What the leading part voted (shown in every mode, Off included).
+  s.voters = 0;
+  s.max_activation = 0;
+  if (best) {
+    const auto b = static_cast<std::size_t>(*best);
+    const ControlPart& part = parts[b];
+    const PartVote& vote = s.votes[b];
+    s.active_part = *best;
+    if (s.active_part_name != part.name) s.active_part_name = part.name;
+    s.point = vote.point;
+    s.normal = vote.normal;
+    s.voters = vote.voters;
+    s.max_activation = vote.max_activation;
+    for (int i : voters_[b]) {
+      s.voting_taxels.push_back(i);
+      s.voting_ids.push_back(part.taxels[static_cast<std::size_t>(i)].id);
+    }
+  } else if (phase_ != ControlPhase::Moving && phase_ != ControlPhase::Holding) {
+    s.active_part = -1;  // while the motion persists, the last part stays the active one
+    s.active_part_name.clear();
+  }
+
   if (!all_finite(q)) {
     s.state_rejected = true;
     go_idle();
@@ -150,7 +172,6 @@ const JointVector& AvoidReachController::update(const RobotModel& robot, const J
   if (mode_ == ControlMode::Off) {
     go_idle();
     s.phase = phase_;
-    s.active_part = best.value_or(-1);
     s.time_since_trigger = since_trigger_;
     return command_;
   }
@@ -159,25 +180,15 @@ const JointVector& AvoidReachController::update(const RobotModel& robot, const J
   if (best) {
     const auto b = static_cast<std::size_t>(*best);
     const ControlPart& part = parts[b];
-    const PartVote& vote = s.votes[b];
     // Validates the chain and frame (a programming error throws here).
     const Iso3 frame = chain_frame(robot, q, part.chain, part.frame);
     chain_ = part.chain;
     frame_ = part.frame;
-    local_point_ = frame.inverse() * vote.point;
-    direction_ = mode_ == ControlMode::Avoid ? Vec3(-vote.direction) : vote.direction;
+    local_point_ = frame.inverse() * s.votes[b].point;
+    direction_ = mode_ == ControlMode::Avoid ? Vec3(-s.votes[b].direction) : s.votes[b].direction;
     since_trigger_ = 0;
     phase_ = ControlPhase::Moving;
     s.triggered = true;
-    s.active_part = *best;
-    if (s.active_part_name != part.name) s.active_part_name = part.name;
-    s.normal = vote.normal;
-    s.voters = vote.voters;
-    s.max_activation = vote.max_activation;
-    for (int i : voters_[b]) {
-      s.voting_taxels.push_back(i);
-      s.voting_ids.push_back(part.taxels[static_cast<std::size_t>(i)].id);
-    }
   } else if (phase_ == ControlPhase::Moving || phase_ == ControlPhase::Holding) {
     since_trigger_ += dt;
     if (phase_ == ControlPhase::Moving && since_trigger_ > params_.hold_time)

@@ -13,10 +13,14 @@
 // through it (Gauss-Newton on the two eyes' angular errors). Both steps stay in
 // the joint limits; when the neck cannot turn far enough the eyes make up the rest.
 //
-// How the head gets there (GazeController::update): every joint moves toward its
-// goal with a velocity that is limited (speed_fraction of JointInfo::max_velocity),
-// acceleration-limited (smooth start), braked so as to stop on the goal, and
-// first-order near it (time constants neck_time, eye_time).
+// How the head gets there (GazeController::update): the neck heads for the final
+// angles; the eyes fixate from the head's CURRENT pose (a quick saccade, then they
+// counter-rotate while the neck turns, as the iCub's gaze controller does), so the
+// target is in view long before the neck arrives. Every joint moves toward its goal
+// with a velocity that is limited (speed_fraction of JointInfo::max_velocity),
+// acceleration-limited (smooth start), braked so as to stop on the goal, first-order
+// near it (time constants neck_time, eye_time), plus the goal's own velocity while
+// it moves smoothly.
 //
 //   GazeController gaze;                                  // reach 0.7 m, ...
 //   std::vector<GazeObject> seen = {{id, position_in_root_frame}, ...};
@@ -56,8 +60,10 @@ struct GazeObject {
 struct GazeStatus {
   bool tracking = false;  // an object in reach is being looked at
   int target_id = -1;
-  Vec3 target = Vec3::Zero();              // root frame
-  JointVector goal = JointVector::Zero();  // head and eye entries: where they are going
+  Vec3 target = Vec3::Zero();  // root frame
+  // Head and eye entries: where they are going (the neck: its final angles; the eyes: the
+  // fixation from the head's current pose, which becomes the final one as the neck arrives).
+  JointVector goal = JointVector::Zero();
   // Largest distance of the target from the two optical axes at the CURRENT joints (m);
   // 0 when not tracking.
   double fixation_error = 0;
@@ -69,8 +75,9 @@ struct GazeStatus {
 
 // The head and eye angles (in a copy of q; torso and arms untouched) that fixate
 // `target`, within the joint limits, and how far the target lies from each optical
-// axis with them (m). The neck's current angles in q only seed the solve: the goal
-// depends on the torso angles and the target alone.
+// axis with them (m). The head and eye angles in q only seed the solve (the
+// controller passes its previous goal, so a moving target costs an iteration or
+// two): the goal depends on the torso angles and the target alone.
 struct Fixation {
   JointVector q = JointVector::Zero();
   double left_error = 0, right_error = 0;  // m
@@ -99,6 +106,11 @@ class GazeController {
   GazeStatus status_;
   JointVector command_ = JointVector::Zero();
   JointVector previous_ = JointVector::Zero();  // last command, for the acceleration limit
+  // The last final fixation, for the target and torso angles it was solved for.
+  bool cached_ = false;
+  Vec3 cached_target_ = Vec3::Zero();
+  Vec3 cached_torso_ = Vec3::Zero();
+  Fixation final_;
 };
 
 }  // namespace periskin

@@ -38,3 +38,18 @@ target_link_libraries(physics_bench PRIVATE periskin_physics periskin_skin peris
 # ---- sim: real-time factor of the whole World::step with 1, 10, 50 objects (tests/bench/sim_bench.cpp)
 add_executable(sim_bench sim_bench.cpp)
 target_link_libraries(sim_bench PRIVATE periskin_sim benchmark::benchmark periskin_warnings)
+
+# ---- app: the GUI's frame time at 1280x720 on the GUI learning scene, panels included (tests/bench/gui_bench.cpp)
+if(NOT TARGET benchmark::benchmark)
+  find_package(benchmark REQUIRED)
+endif()
+add_executable(gui_bench gui_bench.cpp)
+target_link_libraries(gui_bench PRIVATE periskin_app benchmark::benchmark periskin_warnings)
+
+# ---- control: one avoidance/reaching update (vote + DLS), the vote, one DLS solve, one gaze
+# update and one fixation solve (tests/bench/control_bench.cpp)
+if(NOT TARGET benchmark::benchmark)
+  find_package(benchmark REQUIRED)
+endif()
+add_executable(control_bench control_bench.cpp)
+target_link_libraries(control_bench PRIVATE periskin_control benchmark::benchmark periskin_warnings)

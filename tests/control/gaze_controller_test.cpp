@@ -92,8 +92,10 @@ TEST(Gaze, ConvergesSmoothlyWithinSpeedLimits) {
     JointVector q = icub().home();
     const std::vector<GazeObject> seen = {{3, t}};
     JointVector last = JointVector::Zero();
+    double in_view = -1;  // first time both axes pass within 1 cm
     for (int i = 0; i < 3000; ++i) {
       const JointVector qdot = gaze.update(icub(), q, seen, dt);
+      if (in_view < 0 && gaze.status().fixation_error < 0.01) in_view = i * dt;
       for (int j = 0; j < kNumJoints; ++j) {
         const JointInfo& info = icub().joints()[static_cast<std::size_t>(j)];
         if (j < kNeckPitch) {
@@ -115,6 +117,10 @@ TEST(Gaze, ConvergesSmoothlyWithinSpeedLimits) {
     EXPECT_LT(optical_axis_distance(icub(), q, Side::Right, t), 0.01) << t.transpose();
     EXPECT_LT(s.fixation_error, 0.01);
     EXPECT_TRUE(head_within_limits(q));
+    // The eyes fixate from the moving head: the target is in view well before the neck
+    // arrives (the neck alone, at 60 deg/s, needs over a second for these targets).
+    EXPECT_GE(in_view, 0.0);
+    EXPECT_LT(in_view, 0.6) << t.transpose();
   }
 }
 
