@@ -65,10 +65,11 @@ void draw_simulation_panel(AppState& state, double now) {
     ImGui::TextColored(kWarn, "paused");
   } else if (!state.ui.headless) {
     const double target = stepper.speed(), achieved = stepper.achieved_speed();
-    if (achieved > 0 && std::abs(achieved - target) > 0.05 * target)
+    if (achieved > 0 && std::abs(achieved - target) > 0.05 * target) {
       ImGui::TextColored(kWarn, "achieved %.2gx", achieved);
-    else
-      ImGui::TextDisabled("real time x %.2g", target);
+      if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("the computer cannot keep up with the target speed");
+    }
   }
   ImGui::Text("t = %.3f s", world.time());
 

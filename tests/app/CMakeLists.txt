@@ -59,3 +59,10 @@ periskin_add_test(app_gui_test
   SOURCES panel_layout_test.cpp object_gestures_test.cpp user_actions_test.cpp interaction_test.cpp
           panels_test.cpp representation_files_test.cpp autosave_test.cpp
   LIBS periskin_app)
+
+# ---- GUI (issue 4): the window command's autosave flags (no display needed)
+periskin_add_test(app_gui_command_test
+  SOURCES gui_command_test.cpp
+  LIBS periskin_app)
+target_compile_definitions(app_gui_command_test PRIVATE PERISKIN_BIN="$<TARGET_FILE:periskin>")
+add_dependencies(app_gui_command_test periskin)
