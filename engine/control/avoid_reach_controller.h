@@ -102,15 +102,18 @@ struct AvoidReachStatus {
   ControlMode mode = ControlMode::Off;
   ControlPhase phase = ControlPhase::Idle;
   bool triggered = false;  // a part voted this tick
-  // The part being moved (this tick's vote, or the last one while the motion persists):
-  int active_part = -1;            // index into the parts given to update(); -1 when none
-  std::string active_part_name;    // its name
-  Vec3 point = Vec3::Zero();       // P, root frame (current position of the controlled point)
-  Vec3 normal = Vec3::Zero();      // N as voted (weighting as set; not unit)
-  int voters = 0;                  // k
-  double max_activation = 0;       // of the voters
-  std::vector<int> voting_taxels;  // indices into the active part's taxels (this tick)
-  std::vector<int> voting_ids;     // their ControlTaxel::id
+  // The leading part: this tick's most activated part (in every mode, Off included, so
+  // the GUI can draw P and N), or the last one while the motion persists without a vote.
+  int active_part = -1;          // index into the parts given to update(); -1 when none
+  std::string active_part_name;  // its name
+  // P, root frame: this tick's vote; while moving, holding or returning without a vote,
+  // where the last voted point (fixed on its part) is now.
+  Vec3 point = Vec3::Zero();
+  Vec3 normal = Vec3::Zero();              // N of the last vote (weighting as set; not unit)
+  int voters = 0;                          // k this tick (0 when nothing voted)
+  double max_activation = 0;               // of this tick's voters
+  std::vector<int> voting_taxels;          // indices into the active part's taxels (this tick)
+  std::vector<int> voting_ids;             // their ControlTaxel::id
   Vec3 cartesian_velocity = Vec3::Zero();  // commanded velocity of P, m/s (0 when stopped)
   Vec3 predicted_velocity = Vec3::Zero();  // J qdot: what P does with the command
   double distance_from_home = 0;           // m, of P from its home position

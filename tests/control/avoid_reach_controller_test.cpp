@@ -432,6 +432,32 @@ TEST(AvoidReachController, AbsurdParametersAreRejectedNamingTheField) {
   }
 }
 
+TEST(AvoidReachController, WeightingAndThresholdAreLive) {
+  Loop loop;
+  loop.controller.set_mode(ControlMode::Avoid);
+  Skin arm = forearm("l_forearm");
+  arm.activate_around(Vec3(1, 0, 0), 35, 0.6);
+  arm.activation[0] = 0.9;  // one stronger taxel
+  loop.tick({&arm});
+  const PartVote mean =
+      vote_part(loop.parts[0].taxels, AvoidReachParams{}.threshold, VoteWeighting::WeightedMean);
+  EXPECT_TRUE(loop.controller.status().point.isApprox(mean.point, 1e-12));
+  EXPECT_EQ(loop.controller.status().voters, 9);
+
+  AvoidReachParams p;
+  p.weighting = VoteWeighting::Paper;
+  p.threshold = 0.7;  // only the strong taxel votes now
+  loop.controller.set_params(p);
+  loop.tick({&arm});
+  const AvoidReachStatus& s = loop.controller.status();
+  const PartVote paper = vote_part(loop.parts[0].taxels, 0.7, VoteWeighting::Paper);
+  EXPECT_EQ(s.voters, 1);
+  EXPECT_EQ(s.voting_taxels, std::vector<int>{0});
+  EXPECT_TRUE(s.point.isApprox(paper.point, 1e-12));
+  // The paper's P with a = 0.9 lies 10% of the way from the taxel to the root origin.
+  EXPECT_TRUE(s.point.isApprox(0.9 * loop.parts[0].taxels[0].position, 1e-12));
+}
+
 TEST(AvoidReachController, ModeAndPhaseNames) {
   for (ControlMode m : {ControlMode::Off, ControlMode::Avoid, ControlMode::Reach})
     EXPECT_EQ(control_mode_from(to_string(m)), m);
