@@ -81,7 +81,8 @@ struct UiState {
   // Skin panel: position-file import/export fields.
   char position_file[512] = "";
   int position_file_part = 1;  // index into kAllSkinParts
-  // A relayout is due (a panel was opened or closed): panels go back to their places.
+  // The open panels (bit i = PanelId i) at the last layout: when the set changes, the
+  // panels go back to their places.
   unsigned open_panels_mask = ~0u;
   ObjectControls objects;
   ParameterControls parameters;
@@ -96,13 +97,13 @@ struct AppState {
   Camera camera;
   std::string camera_preset = "front";
   UiState ui;
-  RealtimeStepper
-      stepper;  // pause, single step, speed (the window loop advances the World with it)
+  // Pause, single step, speed: the window loop advances the World with it.
+  RealtimeStepper stepper;
   // Periodic saves of the learned representation (window runs only: headless runs and
   // tests leave it empty and never read or write autosaves).
   std::shared_ptr<Autosave> autosave;
-  std::optional<std::filesystem::path>
-      screenshot_request;  // set by Ctrl+P, taken by the frame loop
+  // Set by Ctrl+P, taken by the frame loop.
+  std::optional<std::filesystem::path> screenshot_request;
 
   // Loads a scene file; throws Error (file:line:col) when it is malformed.
   static AppState load(const std::filesystem::path& scene_file);

@@ -219,9 +219,10 @@ void draw_inspector_panel(AppState& state, double now) {
 
   const std::vector<World::TaxelView> views = world.observe_taxel(*ref);
   const float avail = ImGui::GetContentRegionAvail().y;
-  const float table_h = views.empty() ? ImGui::GetTextLineHeightWithSpacing()
-                                      : ImGui::GetFrameHeightWithSpacing() *
-                                            (1 + std::min<std::size_t>(views.size(), 4));
+  const float table_h = ImGui::GetFrameHeightWithSpacing() +  // the receptive-field checkbox
+                        (views.empty() ? ImGui::GetTextLineHeightWithSpacing()
+                                       : ImGui::GetFrameHeightWithSpacing() *
+                                             (1 + std::min<std::size_t>(views.size(), 4)));
   const float plots_h = std::max(200.0f, avail - table_h - 8);
   if (r.modality() == Modality::D2) {
     heatmap_plot_2d(world, r, views, plots_h * 0.60f);
@@ -230,6 +231,7 @@ void draw_inspector_panel(AppState& state, double now) {
   }
   counts_plot(r, bins, plots_h * 0.40f - ImGui::GetStyle().ItemSpacing.y);
   objects_table(world, views);
+  ImGui::Checkbox("its receptive field in 3D (F)", &state.view.show_receptive_fields);
   ImGui::End();
 }
 

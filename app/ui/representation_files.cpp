@@ -25,6 +25,8 @@ void install(World& world, const BodyRepresentation& body, const std::filesystem
   } catch (const Error& e) {
     throw e.with_file(path.string());
   }
+  // The file brought its own parameters (threshold included): the controller follows them.
+  world.set_pps_params(world.pps().params());
 }
 }  // namespace
 

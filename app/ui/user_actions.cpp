@@ -122,7 +122,7 @@ void clear_objects(AppState& state, double now) {
 namespace {
 void apply_params(AppState& state, const PpsParams& p, double now) {
   try {
-    state.world->pps().set_params(p);
+    state.world->set_pps_params(p);  // the controller's threshold follows
   } catch (const Error& e) {
     state.message(e.what(), now, 8.0);
   }

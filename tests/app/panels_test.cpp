@@ -45,7 +45,7 @@ TEST(PanelsTest, EveryPanelDrawsDuringAShowerIn1DAnd2D) {
                            "Robot", "Skin", "View", "Help (F1)"}) {
     EXPECT_NE(ImGui::FindWindowByName(name), nullptr) << name;
   }
-  s.world->pps().set_params(PpsParams::two_dimensional());
+  s.world->set_pps_params(PpsParams::two_dimensional());
   s.ui.parameters.edited = s.world->pps().params();
   s.world->step_for(1.0);
   EXPECT_NO_FATAL_FAILURE(draw_some_frames(s, frames));

@@ -81,7 +81,7 @@ TEST(RepresentationFilesTest, ExportAndImportIniKeepCountsAndTheOtherParameters)
   AppState b = testing::app_state(kScene);
   PpsParams p = b.world->pps().params();
   p.threshold = 0.3;  // not in .ini files: stays the World's
-  b.world->pps().set_params(p);
+  b.world->set_pps_params(p);
   const std::string line = import_ini_representation(*b.world, dir / "r.ini");
   EXPECT_NE(line.find("imported 3 samples"), std::string::npos) << line;
   EXPECT_DOUBLE_EQ(b.world->pps().params().threshold, 0.3);

@@ -108,6 +108,7 @@ TEST(UserActionsTest, LiveParametersApplyAtOnceAndKeepTheCounts) {
   EXPECT_NEAR(now.rf.half_angle, deg2rad(30), 1e-12);
   EXPECT_EQ(now.d_bins, 20);
   EXPECT_EQ(s.world->pps().representation().total_samples(), 2u);
+  EXPECT_DOUBLE_EQ(s.world->controller().params().threshold, 0.25);  // the controller follows
 }
 
 TEST(UserActionsTest, AnInvalidLiveValueIsReportedAndTheWorldKeepsItsParameters) {
