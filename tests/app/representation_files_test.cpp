@@ -108,5 +108,30 @@ TEST(RepresentationFilesTest, AMissingFileIsAnErrorNamingIt) {
   }
 }
 
+// The real robot's learned files (../shared/data/pps-learned) through the GUI's Import
+// button: either they fit this skin and their counts arrive, or the refusal names the
+// file and the World keeps what it had.
+TEST(RepresentationFilesTest, RealLearnedFilesImportOrAreRefusedCleanly) {
+  for (const char* name : {"pps-learned/taxels1D_learned_rightHandLeftForearm.ini",
+                           "pps-learned/taxels2D_learned_rightHandLeftForearm.ini",
+                           "pps-learned/taxels1D_45cmRF_skinV2_perfect_all.ini"}) {
+    PERISKIN_REQUIRE_SHARED(file, name);
+    AppState s = testing::app_state(kScene);
+    learn(*s.world);
+    const BodyRepresentation expected = import_ini_file(file, s.world->pps().params());
+    try {
+      import_ini_representation(*s.world, file);
+      EXPECT_EQ(s.world->pps().representation().total_samples(), expected.total_samples()) << name;
+      for (const PartRepresentation& part : expected.parts())
+        EXPECT_NE(s.world->pps().representation().find(part.name()), nullptr)
+            << name << " " << part.name();
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(file.filename().string()), std::string::npos)
+          << e.what();
+      EXPECT_EQ(s.world->pps().representation().total_samples(), 3u) << name;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace periskin::app
