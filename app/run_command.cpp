@@ -7,15 +7,19 @@
 //   taxels.csv           time, then D, activation and pressure of every logged taxel
 //   events.csv           contacts, learning, refusals
 //   shot-<t>.png         screenshots at the scene's [run] screenshots times
-//   summary.md           what ran, how fast, what was learned
+//   control.png          with a controller on: the paper's Fig. 10/11 (distance and
+//                        activation of the voting taxels, commanded motion, touches)
+//   summary.md           what ran, how fast, what was learned, how each approach ended
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 
 #include "app/cli/args.h"
+#include "app/cli/control_figure.h"
 #include "app/cli/progress.h"
 #include "app/command.h"
 #include "app/ui/app_state.h"
@@ -97,6 +101,9 @@ int run_main(const std::vector<std::string>& argv) {
   std::unique_ptr<HeadlessRenderer> renderer;
   if (!shots.empty()) renderer = std::make_unique<HeadlessRenderer>(scene.run.screenshot_ui);
 
+  const bool controlled = scene.control_mode != ControlMode::Off;
+  ControlTrace trace(scene.run.log_period);
+
   std::ofstream taxels_csv(out / "taxels.csv.tmp");
   taxels_csv << "time";
   for (const TaxelRef& t : world.probes().taxels()) {
@@ -150,6 +157,7 @@ int run_main(const std::vector<std::string>& argv) {
       ++next_shot;
     }
     world.step();
+    if (controlled) trace.record(world);
     if (tick % 500 == 499) {
       flush_logs();
       progress.update(world.time());
@@ -171,6 +179,7 @@ int run_main(const std::vector<std::string>& argv) {
   std::filesystem::rename(out / "taxels.csv.tmp", out / "taxels.csv");
   std::filesystem::rename(out / "events.csv.tmp", out / "events.csv");
   save_representation(out / "representation.pps", world.pps().representation());
+  if (controlled) control_figure(world, trace, scene.name).save_png(out / "control.png");
   export_ini_file(out / "representation.ini", world.pps().representation());
 
   const World::Counters& c = world.counters();
@@ -192,6 +201,26 @@ int run_main(const std::vector<std::string>& argv) {
        << world.pps().part(p).total_samples() << " | "
        << (it == c.part_contacts.end() ? 0 : it->second) << " |\n";
   }
+  if (!world.approach_outcomes().empty()) {
+    int touched = 0, bumped = 0;
+    double closest = std::numeric_limits<double>::infinity();
+    md << "\n## Approaches\n\n| # | target | start [s] | end [s] | pressed the skin | hit the body | closest [cm] |\n"
+       << "|---|---|---|---|---|---|---|\n";
+    int i = 0;
+    for (const ApproachOutcome& a : world.approach_outcomes()) {
+      touched += a.touched;
+      bumped += a.bumped;
+      if (!a.touched && !a.bumped) closest = std::min(closest, a.min_distance);
+      md << "| " << ++i << " | " << skin_part_name(a.part) << ":" << a.slot << " | " << std::setprecision(4)
+         << a.start << " | " << a.end << " | " << (a.touched ? std::string(skin_part_name(*a.touched_part)) : std::string("no")) << " | "
+         << (a.bumped ? a.bumped_link : std::string("no"))
+         << " | " << std::setprecision(3) << 100 * a.min_distance << " |\n";
+    }
+    md << "\n" << touched << " of " << i << " approaches pressed the skin, " << bumped << " hit the body elsewhere";
+    if (std::isfinite(closest)) md << "; the smallest distance kept by the others: " << std::setprecision(3) << 100 * closest << " cm";
+    md << ".\n";
+  }
+  if (controlled) md << "\n![control](control.png)\n";
   write_file_atomic(out / "summary.md", md.str());
   std::fprintf(stderr,
                "periskin run: %.1f s simulated in %.1f s (%.1fx real time), %llu learned events\n",

@@ -47,6 +47,11 @@ double object_inner_radius(ObjectShape shape, double size);
 // it): the ball radius; half the edge for the cube; the end ball's radius for the toy.
 double object_curvature_radius(ObjectShape shape, double size);
 
+// Distance (m) from `point` (world frame) to the surface of an object of `shape`
+// and `size` at `pose`; 0 when the point is inside. Exact for spheres, boxes and
+// the toy's bar (a capped cylinder).
+double object_surface_distance(ObjectShape shape, double size, const Iso3& pose, const Vec3& point);
+
 // ---- [SECTION] Spec -----------------------------------------------------------------------------
 struct ObjectSpec {
   ObjectShape shape = ObjectShape::Sphere;

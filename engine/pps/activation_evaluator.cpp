@@ -101,21 +101,23 @@ void evaluate_kernel(const Geometry& g, const std::vector<const ActivationTable*
         const double dx = ox[j] - tx - orad[j] * ax;
         const double dy = oy[j] - ty - orad[j] * ay;
         const double dz = oz[j] - tz - orad[j] * az;
-        const double h = dx * ax + dy * ay + dz * az;  // height along the normal
+        const double h = dx * ax + dy * ay + dz * az;  // height of the surface along the normal
         const double dd = dx * dx + dy * dy + dz * dz;
-        const double ah = std::abs(h);
+        const double radial2 = dd - h * h;  // the same for the centre: the shift is along the normal
+        // Membership is tested on the centre (receptive_field.h), D on the surface.
+        const double hc = h + orad[j];
+        const double ah = std::abs(hc);
         const double from_apex = ah + g.apex;
-        const double radial2 = dd - h * h;
         bool inside;
-        if (h < 0.0 && g.cylinder_below) {
+        if (hc < 0.0 && g.cylinder_below) {
           inside = ah <= g.depth && radial2 <= g.cylinder_r2;
         } else {
           inside = radial2 <= from_apex * from_apex * g.tan2;
           if constexpr (Shape == RfShape::Cone) {
-            inside &= ah <= (h >= 0.0 ? g.extent : g.depth);
+            inside &= ah <= (hc >= 0.0 ? g.extent : g.depth);
           } else {
             inside &=
-                radial2 + from_apex * from_apex <= (h >= 0.0 ? g.sector_above2 : g.sector_below2);
+                radial2 + from_apex * from_apex <= (hc >= 0.0 ? g.sector_above2 : g.sector_below2);
           }
         }
         const double dist = std::sqrt(dd);

@@ -79,9 +79,9 @@ void evaluate_activations_original(const PpsParams& params,
       const TaxelFrame frame = TaxelFrame::from_pose(taxels.pose(i));
       for (const PerceivedObject& o : objects) {
         if (!is_finite(o)) continue;
-        const Vec3 d = displacement_to_object(point_in_taxel_frame(frame, o.position), o.radius,
-                                              params.use_object_radius);
-        if (!rf.contains(d)) continue;
+        const Vec3 centre = point_in_taxel_frame(frame, o.position);
+        if (!rf.contains(centre)) continue;  // membership on the centre (receptive_field.h)
+        const Vec3 d = displacement_to_object(centre, o.radius, params.use_object_radius);
         const double D = signed_distance(d);
         const double ttc = time_to_contact(d, velocity_in_taxel_frame(frame, o.velocity));
         best = std::max(best, evaluators[rep].activation(D, ttc));

@@ -81,7 +81,7 @@ TaxelObservation observe_local(const Vec3& centre, const Vec3& velocity,
   TaxelObservation o;
   o.distance = signed_distance(d);
   o.ttc = time_to_contact(d, velocity);
-  o.inside = ReceptiveField(params.rf).contains(d);
+  o.inside = ReceptiveField(params.rf).contains(centre);  // the centre is what is in the field
   return o;
 }
 }  // namespace

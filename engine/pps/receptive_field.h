@@ -47,6 +47,13 @@ Vec3 velocity_in_taxel_frame(const TaxelFrame& taxel, const Vec3& velocity);
 // The displacement from the taxel to the object, in the taxel frame, with the
 // object's radius taken off its z component when the radius is known and used
 // (the later code's convention: D then measures to the object's surface).
+//
+// Receptive-field membership is tested on the object's CENTRE, not on this
+// displacement: the field is the volume where an object is seen by the taxel, and
+// a 6 cm cube whose centre is 3 cm above the skin is in the field of the taxels
+// under it. Testing the radius-shifted point instead would shrink every field by
+// the object's radius (the field is only 3 cm wide at the skin), so a large object
+// about to touch would leave every field and switch the taxels off.
 Vec3 displacement_to_object(const Vec3& centre_in_taxel_frame, double radius, bool use_radius);
 
 // D = sgn(d . z) |d| (paper eq. 1). An object exactly on the taxel plane (d . z = 0)

@@ -8,6 +8,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/math.h"
 #include "physics/physics_object.h"
@@ -40,7 +41,8 @@ struct ThrowRequest {
 struct ApproachRequest {
   ObjectKind object{ObjectShape::Sphere, 0.02, 0.05, Vec4f(0.20f, 0.55f, 0.95f, 1.0f)};
   SkinPartId part = SkinPartId::LeftForearm;
-  std::optional<int> slot;  // target taxel; default: a random virtual taxel of the part
+  std::optional<int> slot;  // target taxel; default: a random one of `slots`
+  std::vector<int> slots;   // candidate targets; empty: every virtual taxel of the part
   double speed_min = 0.05;  // m/s, speed uniform in [min, max]
   double speed_max = 0.15;
   double landing_sigma = 0.05;       // m, Gaussian spread of the landing point (tangent plane)
@@ -68,6 +70,20 @@ struct ShowerStatus {
   int started = 0;  // approaches started so far
   int touched = 0;  // that pressed taxels (of any part)
   int missed = 0;   // that passed by, or hit the body where it has no skin
+};
+
+// How one approach ended (World::approach_outcomes()).
+struct ApproachOutcome {
+  int object = -1;
+  SkinPartId part = SkinPartId::LeftForearm;
+  int slot = 0;                // the target taxel
+  double start = 0, end = 0;   // s
+  bool touched = false;        // it pressed taxels (of any part)
+  bool bumped = false;         // it hit the body where there is no skin
+  std::optional<SkinPartId> touched_part;  // the first part it pressed
+  std::string bumped_link;                 // the first link it hit off the skin
+  double min_distance = 0;     // m, closest the object's surface came to the target part's taxels
+  bool from_shower = false;
 };
 
 // Phase of one approach.

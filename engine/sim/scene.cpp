@@ -1,6 +1,7 @@
 #include "sim/scene.h"
 
 #include <algorithm>
+#include <cmath>
 #include <charconv>
 
 #include "core/file_io.h"
@@ -303,6 +304,13 @@ void read_showers(TomlTable& root, SceneDescription& d) {
     if (!part) throw t.error("", "a shower needs part = \"<skin part>\"");
     a.part = *part;
     if (auto v = t.get_int("slot", 0, skin_part_slots(a.part) - 1)) a.slot = static_cast<int>(*v);
+    if (auto v = t.get_numbers("slots", 0, skin_part_slots(a.part) - 1)) {
+      for (double x : *v) {
+        if (x != std::floor(x)) throw t.error("slots", "slot numbers are whole numbers");
+        a.slots.push_back(static_cast<int>(x));
+      }
+      if (a.slots.empty()) throw t.error("slots", "give at least one slot, or leave slots out");
+    }
     if (auto v = t.get_int("count", 1, 100000)) s.request.count = static_cast<int>(*v);
     if (auto v = t.get_number("start", 0, 1e6)) s.start = *v;
     if (auto v = read_range(t, "speed", 0.001, 2)) std::tie(a.speed_min, a.speed_max) = *v;
@@ -312,6 +320,34 @@ void read_showers(TomlTable& root, SceneDescription& d) {
     read_object_kind(t, a.object.shape, a.object.size, a.object.mass, a.object.color);
     t.finish();
     d.showers.push_back(s);
+  }
+}
+
+void read_control(TomlTable& root, SceneDescription& d) {
+  if (auto t = root.get_table("control")) {
+    if (auto v = t->get_string("mode")) {
+      const auto m = control_mode_from(*v);
+      if (!m) throw t->error("mode", "expected \"off\", \"avoid\" or \"reach\"");
+      d.control_mode = *m;
+    }
+    AvoidReachParams& c = d.control;
+    if (auto v = t->get_number("speed", 0.001, 1.0)) c.speed = *v;
+    if (auto v = t->get_string("weighting")) {
+      const auto w = vote_weighting_from(*v);
+      if (!w) throw t->error("weighting", "expected \"weighted_mean\" or \"paper\"");
+      c.weighting = *w;
+    }
+    if (auto v = t->get_bool("torso")) c.use_torso = *v;
+    if (auto v = t->get_number("hold", 0, 10)) c.hold_time = *v;
+    if (auto v = t->get_number("return_delay", 0, 30)) c.return_delay = *v;
+    if (auto v = t->get_number("return_time", 0.05, 30)) c.return_time = *v;
+    if (auto v = t->get_number("max_distance", 0.01, 1.0)) c.max_distance = *v;
+    t->finish();
+  }
+  if (auto t = root.get_table("gaze")) {
+    if (auto v = t->get_bool("enabled")) d.gaze.enabled = *v;
+    if (auto v = t->get_number("reach", 0.1, 3.0)) d.gaze.reach_radius = *v;
+    t->finish();
   }
 }
 
@@ -355,6 +391,7 @@ SceneDescription parse_scene(std::string_view text, const std::string& file_name
   read_belief(root, robot, d);
   read_objects(root, d);
   read_showers(root, d);
+  read_control(root, d);
   read_run(root, d);
   root.finish();
   return d;

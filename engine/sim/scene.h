@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "control/avoid_reach_controller.h"
+#include "control/gaze_controller.h"
 #include "core/error.h"
 #include "core/math.h"
 #include "perception/oracle_perception.h"
@@ -99,6 +101,9 @@ struct SceneDescription {
   OracleParams perception;          // [perception]
   PhysicsParams physics;            // [physics]
   BeliefSpec belief;                // [belief]
+  ControlMode control_mode = ControlMode::Off;  // [control] mode = "off" | "avoid" | "reach"
+  AvoidReachParams control;                     // [control] (its threshold is [pps] threshold)
+  GazeParams gaze;                              // [gaze]
   std::vector<ObjectSpec> objects;  // [[objects]]
   std::vector<ShowerSpec> showers;  // [[showers]]
   std::vector<TaxelRef> probes;     // [run] log = ["l_forearm:3"]

@@ -140,7 +140,16 @@ void SkinPps::build_parts() {
     p.batch = TaxelBatch::for_virtual_taxels(*rep, p.poses);
     p.activation.assign(p.poses.size(), 0.0f);
     p.best.assign(p.poses.size(), -1);
-    p.spread.assign(static_cast<std::size_t>(sp.num_slots), 0.0f);
+    for (const Taxel& t : sp.taxels) {
+      const int rep_index = rep->representation_of_slot(t.slot);
+      p.taxel_local_positions.push_back(t.position);
+      p.taxel_local_normals.push_back(t.normal.normalized());
+      p.taxel_slots.push_back(t.slot);
+      p.taxel_poses.push_back({t.position, t.normal.normalized()});
+      p.taxel_batch.add(t.position, t.normal, rep_index);
+    }
+    p.taxel_activation.assign(sp.taxels.size(), 0.0f);
+    p.taxel_best.assign(sp.taxels.size(), -1);
     learners.emplace_back(*rep);
     parts.push_back(std::move(p));
   }
@@ -185,11 +194,27 @@ LearningReport SkinPps::on_contact(double time, std::size_t p, int object_id,
   return learners_[p].learn_contact(time, object_id, ids, rep);
 }
 
+void SkinPps::evaluate_taxels(std::span<const Iso3> part_poses, std::span<const PerceivedObject> objects) {
+  for (std::size_t p = 0; p < parts_.size(); ++p) {
+    Part& part = parts_[p];
+    const Iso3& pose = part_poses[p];
+    const Mat3 r = pose.linear();
+    for (std::size_t k = 0; k < part.taxel_poses.size(); ++k) {
+      part.taxel_poses[k].position = pose * part.taxel_local_positions[k];
+      part.taxel_poses[k].normal = r * part.taxel_local_normals[k];
+      part.taxel_batch.set_pose(k, part.taxel_poses[k]);
+    }
+    evaluate_activations(this->part(p), part.taxel_batch, objects, part.taxel_activation, part.taxel_best);
+  }
+}
+
 void SkinPps::slot_activations(std::size_t p, std::span<double> out) const {
   const Part& part = parts_[p];
-  this->part(p).spread_to_slots(part.activation, part.spread);
-  const std::size_t n = std::min(out.size(), part.spread.size());
-  for (std::size_t i = 0; i < n; ++i) out[i] = part.spread[i];
+  std::fill(out.begin(), out.end(), 0.0);
+  for (std::size_t k = 0; k < part.taxel_slots.size(); ++k) {
+    const auto slot = static_cast<std::size_t>(part.taxel_slots[k]);
+    if (slot < out.size()) out[slot] = part.taxel_activation[k];
+  }
 }
 
 std::uint64_t SkinPps::learned_events() const {

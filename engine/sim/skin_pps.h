@@ -3,7 +3,13 @@
 // every tick; the GUI reads and tunes it.
 //
 // Virtual taxels are the representative taxels of each part (the ids of
-// taxel2Repr); every taxel shows the activation of its virtual taxel.
+// taxel2Repr): they learn (one representation each) and are what the learners
+// observe. Every taxel has its own receptive field (paper, II-B), so activations
+// are ALSO evaluated per taxel: each taxel, at its own pose, reads the
+// representation of its virtual taxel. Near the skin the receptive fields are
+// narrow (3 cm wide at the skin), so the triangle centres alone leave gaps where
+// an object a centimetre away is in nobody's field; the per-taxel activations
+// close them. They are what the skin shows and what the controller votes with.
 #pragma once
 
 #include <span>
@@ -63,7 +69,17 @@ class SkinPps {
   std::span<const float> virtual_activations(std::size_t p) const { return parts_[p].activation; }
   // Index in the last evaluate()'s objects of the most activating object, -1 when none.
   std::span<const int> best_objects(std::size_t p) const { return parts_[p].best; }
-  // Activation of every slot of part p (num_slots values): its virtual taxel's activation.
+
+  // ---- every taxel (a slower rate is fine: the iCub skin streams at 50 Hz) ------------------
+  // Activation of every taxel of every part at its own believed pose.
+  void evaluate_taxels(std::span<const Iso3> part_poses, std::span<const PerceivedObject> objects);
+  // Indexed like SkinPart::taxels of part p.
+  std::span<const int> taxel_slots(std::size_t p) const { return parts_[p].taxel_slots; }
+  std::span<const TaxelPose> taxel_poses(std::size_t p) const { return parts_[p].taxel_poses; }
+  std::span<const float> taxel_activations(std::size_t p) const { return parts_[p].taxel_activation; }
+  std::span<const int> taxel_best_objects(std::size_t p) const { return parts_[p].taxel_best; }
+  // Activation of every slot of part p (num_slots values) from the last evaluate_taxels();
+  // slots without a taxel read 0.
   void slot_activations(std::size_t p, std::span<double> out) const;
 
   std::uint64_t learned_events() const;
@@ -79,7 +95,13 @@ class SkinPps {
     TaxelBatch batch;
     std::vector<float> activation;
     std::vector<int> best;
-    mutable std::vector<float> spread;  // per slot scratch
+    // Every taxel of the part.
+    std::vector<Vec3> taxel_local_positions, taxel_local_normals;
+    std::vector<int> taxel_slots;
+    std::vector<TaxelPose> taxel_poses;
+    TaxelBatch taxel_batch;
+    std::vector<float> taxel_activation;
+    std::vector<int> taxel_best;
   };
   void build_parts();
   PpsParams params_;

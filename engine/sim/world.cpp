@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "core/error.h"
@@ -30,7 +31,11 @@ struct World::Approach {
   double phase_start = 0;
   bool touched = false;  // pressed taxels of some skin part
   bool bumped = false;   // hit the body where there is no skin
+  std::optional<SkinPartId> touched_part;
+  std::string bumped_link;
   bool from_shower = false;
+  double start_time = 0;
+  double min_distance = std::numeric_limits<double>::infinity();
 };
 
 // ---- [SECTION] Construction --------------------------------------------------------------------
@@ -59,6 +64,11 @@ World::World(const RobotModel& robot, const SceneDescription& scene)
     pps_->set_representation(ini ? import_ini_file(path, scene.pps) : load_representation(path));
   }
   learning_ = scene.learning;
+  AvoidReachParams control = scene.control;
+  control.threshold = scene.pps.threshold;
+  controller_.set_params(control);
+  controller_.set_mode(scene.control_mode);
+  gaze_.set_params(scene.gaze);
   BodyBelief belief;
   belief.joint_offsets = scene.belief.joint_offsets;
   belief.part_errors = scene.belief.part_errors;
@@ -95,7 +105,9 @@ World& World::operator=(World&&) noexcept = default;
 void World::index_skin() {
   part_links_.clear();
   skin_state_.clear();
+  control_parts_.clear();
   for (const auto& part : skin_.parts()) {
+    control_parts_.push_back(make_control_part(robot_, part.name, part.link));
     const auto link = robot_.link_index(part.link);
     if (!link)
       throw Error("skin part " + part.name + " is mounted on unknown link '" + part.link + "'");
@@ -185,6 +197,7 @@ void World::replace_skin_part(SkinPart part) {
   *pps_ = std::move(pps);
   index_skin();
   physics_->set_skin(skin_);
+  next_taxel_update_ = time_;
   update_pps();
 }
 
@@ -233,7 +246,7 @@ AddObjectResult World::start_approach(const ApproachRequest& req) {
   if (req.slot) {
     slot = *req.slot;
   } else {
-    const auto& ids = pps_->virtual_ids(*p);
+    const auto& ids = req.slots.empty() ? pps_->virtual_ids(*p) : req.slots;
     if (ids.empty()) throw bad("part", "the part has no virtual taxels");
     slot = ids[static_cast<std::size_t>(rng_.uniform_int(0, static_cast<int>(ids.size()) - 1))];
   }
@@ -257,6 +270,7 @@ AddObjectResult World::start_approach(const ApproachRequest& req) {
   approach->direction = path / approach->path;
   approach->speed = rng_.uniform(req.speed_min, req.speed_max);
   approach->phase_start = time_;
+  approach->start_time = time_;
 
   ObjectSpec spec;
   spec.shape = req.object.shape;
@@ -381,6 +395,16 @@ void World::tick_movers() {
     const auto o = physics_->object(a.object);
     bool done = !o;
     if (o) {
+      // How close the object's surface comes to the target part's skin (true body).
+      const SkinPart& part = skin_.parts()[*part_index(a.target.part)];
+      const Iso3& pose = part_pose(part);
+      const Vec3 c = pose.inverse() * o->pose.translation();
+      for (const Taxel& t : part.taxels) {
+        // The surface is at least (centre distance - bounding radius) away: skip what cannot be nearer.
+        if ((t.position - c).norm() - o->bounding_radius >= a.min_distance) continue;
+        a.min_distance =
+            std::min(a.min_distance, object_surface_distance(o->shape, o->size, o->pose, pose * t.position));
+      }
       const double in_phase = time_ - a.phase_start;
       switch (a.phase) {
         case ApproachPhase::Approaching: {
@@ -411,6 +435,19 @@ void World::tick_movers() {
       }
     }
     if (done) {
+      ApproachOutcome out;
+      out.object = a.object;
+      out.part = a.target.part;
+      out.slot = a.target.slot;
+      out.start = a.start_time;
+      out.end = time_;
+      out.touched = a.touched;
+      out.bumped = a.bumped;
+      out.touched_part = a.touched_part;
+      out.bumped_link = a.bumped_link;
+      out.min_distance = a.min_distance;
+      out.from_shower = a.from_shower;
+      outcomes_.push_back(out);
       if (a.touched) {
         ++counters_.approach_touches;
       } else {
@@ -474,8 +511,21 @@ void World::update_pps() {
   const std::vector<PerceivedObject> objects = perceived_for_pps();
   pps_->evaluate(objects);
   if (learning_) pps_->observe(time_, objects);
-  for (std::size_t p = 0; p < skin_state_.size(); ++p)
-    pps_->slot_activations(p, skin_state_[p].activation);
+  // Every taxel at the skin's own rate: what the skin shows and the controller votes with.
+  if (time_ + 1e-9 >= next_taxel_update_) {
+    next_taxel_update_ = (std::floor(time_ / kTaxelPeriod + 1e-6) + 1.0) * kTaxelPeriod;
+    pps_->evaluate_taxels(poses, objects);
+    for (std::size_t p = 0; p < skin_state_.size(); ++p) {
+      pps_->slot_activations(p, skin_state_[p].activation);
+      ControlPart& part = control_parts_[p];
+      part.taxels.clear();
+      const auto slots = pps_->taxel_slots(p);
+      const auto tposes = pps_->taxel_poses(p);
+      const auto act = pps_->taxel_activations(p);
+      for (std::size_t k = 0; k < slots.size(); ++k)
+        part.taxels.push_back({tposes[k].position, tposes[k].normal, act[k], slots[k]});
+    }
+  }
 }
 
 std::vector<World::TaxelView> World::observe_taxel(const TaxelRef& ref) const {
@@ -535,13 +585,52 @@ void World::record_probes() {
   probes_.advance(time_);
 }
 
+// ---- [SECTION] Control -------------------------------------------------------------------------
+void World::set_control_params(const AvoidReachParams& params) {
+  AvoidReachParams p = params;
+  p.threshold = pps_->params().threshold;
+  controller_.set_params(p);
+}
+
+void World::set_pps_params(const PpsParams& params) {
+  pps_->set_params(params);
+  AvoidReachParams c = controller_.params();
+  c.threshold = params.threshold;
+  controller_.set_params(c);
+}
+
+void World::update_control() {
+  const bool gazing = gaze_.params().enabled;
+  if (controller_.mode() == ControlMode::Off && controller_.status().phase == ControlPhase::Idle && !gazing) return;
+  const JointVector believed_q = q_ + belief_.joint_offsets;
+  JointVector qdot = JointVector::Zero();
+  if (controller_.mode() != ControlMode::Off || controller_.status().phase != ControlPhase::Idle) {
+    // The parts' taxels and activations are refreshed with the taxel activations (update_pps).
+    qdot += controller_.update(robot_, believed_q, control_parts_, kTimeStep);
+  }
+  if (gazing) {
+    std::vector<GazeObject> seen;
+    for (const TrackedObject& t : perception_->objects()) seen.push_back({t.id, t.position});
+    qdot += gaze_.update(robot_, believed_q, seen, kTimeStep);
+  }
+  if (!qdot.isZero()) set_joints(q_ + qdot * kTimeStep, Motion::Move);
+}
+
 // ---- [SECTION] The tick ------------------------------------------------------------------------
 void World::handle_contacts() {
   std::set<std::pair<int, std::size_t>> now;
   for (const SkinContact& c : physics_->contacts()) {
     const bool on_skin = c.part && !c.slots.empty();
-    for (auto& a : approaches_)
-      if (a->object == c.object) (on_skin ? a->touched : a->bumped) = true;
+    for (auto& a : approaches_) {
+      if (a->object != c.object) continue;
+      if (on_skin) {
+        if (!a->touched) a->touched_part = c.part;
+        a->touched = true;
+      } else {
+        if (!a->bumped) a->bumped_link = robot_.links()[static_cast<std::size_t>(c.link)].name;
+        a->bumped = true;
+      }
+    }
     if (!on_skin) continue;
     const auto p = part_index(*c.part);
     if (!p) continue;
@@ -588,6 +677,7 @@ void World::step() {
   perception_->update(time_, truth, rng_);
   handle_contacts();
   update_pps();
+  update_control();
   record_probes();
 }
 

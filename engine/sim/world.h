@@ -4,13 +4,15 @@
 //   perception (30 Hz)    -> perceived objects (believed)
 //   pps (every tick)      -> activation of every virtual taxel (BELIEVED body)
 //   learning              -> buffers sampled every 50 ms; a contact turns them into examples
-//   robot                 -> joint angles -> link poses (control joins here, issue 5)
+//   control               -> avoid / reach the most activated part; gaze at the nearest object
+//   robot                 -> joint velocities integrated within limits -> link poses
 //
 // [SECTION] Construction   from a scene file or from models
 // [SECTION] Robot state    joint angles -> true and believed link poses
 // [SECTION] Skin           taxels in the world frame, per-slot state
 // [SECTION] Objects        add, throw, approach, shower, drag, clear
 // [SECTION] Perception and peripersonal space
+// [SECTION] Control        avoidance / reaching and gaze (issue 5)
 // [SECTION] Time           fixed-step ticks, deterministic for a scene and seed
 #pragma once
 
@@ -22,6 +24,8 @@
 #include <set>
 #include <vector>
 
+#include "control/avoid_reach_controller.h"
+#include "control/gaze_controller.h"
 #include "core/math.h"
 #include "core/rng.h"
 #include "perception/oracle_perception.h"
@@ -121,6 +125,8 @@ class World {
   std::vector<ObjectState> objects() const;
   std::optional<ObjectState> object(int id) const;
   std::optional<ApproachPhase> approach_phase(int id) const;
+  // Every approach that has ended, in order.
+  const std::vector<ApproachOutcome>& approach_outcomes() const { return outcomes_; }
   // The object whose bounding sphere the ray enters first.
   std::optional<int> pick_object(const Vec3& origin, const Vec3& direction) const;
   const PhysicsWorld& physics() const { return *physics_; }
@@ -144,8 +150,25 @@ class World {
   TaxelProbes& probes() { return probes_; }
   const TaxelProbes& probes() const { return probes_; }
 
+  // ---- [SECTION] Control ---------------------------------------------------------------------
+  // The controller reads the believed body and the activations of the virtual
+  // taxels; its threshold is the peripersonal space's (PpsParams::threshold).
+  const AvoidReachController& controller() const { return controller_; }
+  void set_control_mode(ControlMode mode) { controller_.set_mode(mode); }
+  // Throws Error naming the field; the threshold is taken from the PPS parameters.
+  void set_control_params(const AvoidReachParams& params);
+  const GazeController& gaze() const { return gaze_; }
+  void set_gaze_params(const GazeParams& params) { gaze_.set_params(params); }
+  // Sets the PPS parameters (SkinPps::set_params) and the controller's threshold with them.
+  void set_pps_params(const PpsParams& params);
+  // The control parts as the controller sees them: every taxel of each part with its
+  // believed pose and activation (ControlTaxel::id = slot), refreshed every kTaxelPeriod.
+  const std::vector<ControlPart>& control_parts() const { return control_parts_; }
+
   // ---- [SECTION] Time ------------------------------------------------------------------------
   static constexpr double kTimeStep = 0.001;  // s
+  // Period of the per-taxel activations (the iCub skin streams at 50 Hz).
+  static constexpr double kTaxelPeriod = 0.02;  // s
   double time() const { return time_; }
   std::uint64_t ticks() const { return ticks_; }
   // One fixed tick (kTimeStep): physics, perception, pps, learning, movers.
@@ -178,6 +201,7 @@ class World {
   void handle_contacts();
   void update_pps();
   void record_probes();
+  void update_control();
   std::vector<PerceivedObject> perceived_for_pps() const;
 
   RobotModel robot_;
@@ -195,8 +219,12 @@ class World {
   std::unique_ptr<SkinPps> pps_;
   bool learning_ = true;
   TaxelProbes probes_;
+  AvoidReachController controller_;
+  GazeController gaze_;
+  std::vector<ControlPart> control_parts_;
 
   std::vector<std::unique_ptr<Approach>> approaches_;
+  std::vector<ApproachOutcome> outcomes_;
   std::optional<ShowerRequest> shower_;
   ShowerStatus shower_status_;
   double shower_next_start_ = 0;
@@ -206,6 +234,7 @@ class World {
   std::vector<std::pair<double, ShowerRequest>> scheduled_showers_;
 
   double time_ = 0;
+  double next_taxel_update_ = 0;
   std::uint64_t ticks_ = 0;
   Rng rng_;
   std::deque<WorldEvent> events_;

@@ -52,10 +52,18 @@ TEST(SkinPps, ActivatesTheTaxelAnObjectApproaches) {
   pps.evaluate(objects);
   EXPECT_GT(pps.virtual_activations(p)[0], 0.5f);
   EXPECT_EQ(pps.best_objects(p)[0], 0);
+  // Every taxel at its own pose reads its virtual taxel's representation: the virtual
+  // taxel itself (a taxel too) reads the same value, its neighbours in the module
+  // something, and the taxels far away nothing.
+  pps.evaluate_taxels(poses, objects);
   std::vector<double> per_slot(static_cast<std::size_t>(skin().parts()[p].num_slots));
   pps.slot_activations(p, per_slot);
   EXPECT_FLOAT_EQ(static_cast<float>(per_slot[static_cast<std::size_t>(slot)]),
                   pps.virtual_activations(p)[0]);
+  std::size_t lit = 0;
+  for (double a : per_slot) lit += a > 0;
+  EXPECT_GT(lit, 1u);
+  EXPECT_LT(lit, skin().parts()[p].taxels.size() / 2);
 }
 
 TEST(SkinPps, RetuningKeepsCountsUnlessTheBinsChange) {
