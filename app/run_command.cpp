@@ -161,6 +161,10 @@ int run_main(const std::vector<std::string>& argv) {
     if (tick % 500 == 499) {
       flush_logs();
       progress.update(world.time());
+      // A scene whose showers are over and whose objects are gone has nothing left to do.
+      if (scene.run.stop_after_showers && !scene.showers.empty() && !world.showers_pending() &&
+          world.objects().empty() && next_shot >= shots.size())
+        break;
     }
   }
   while (next_shot < shots.size() && shots[next_shot] <= world.time() + 1e-9) {
@@ -170,7 +174,7 @@ int run_main(const std::vector<std::string>& argv) {
     ++next_shot;
   }
   flush_logs();
-  progress.update(scene.run.duration);
+  progress.update(scene.run.duration);  // 100% also when the run ended early
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
 
@@ -179,7 +183,11 @@ int run_main(const std::vector<std::string>& argv) {
   std::filesystem::rename(out / "taxels.csv.tmp", out / "taxels.csv");
   std::filesystem::rename(out / "events.csv.tmp", out / "events.csv");
   save_representation(out / "representation.pps", world.pps().representation());
-  if (controlled) control_figure(world, trace, scene.name).save_png(out / "control.png");
+  if (controlled) {
+    control_figure(world, trace, scene.name, scene.run.figure_window).save_png(out / "control.png");
+    if (scene.run.figure_window)
+      control_figure(world, trace, scene.name).save_png(out / "control-full.png");
+  }
   export_ini_file(out / "representation.ini", world.pps().representation());
 
   const World::Counters& c = world.counters();
@@ -204,20 +212,26 @@ int run_main(const std::vector<std::string>& argv) {
   if (!world.approach_outcomes().empty()) {
     int touched = 0, bumped = 0;
     double closest = std::numeric_limits<double>::infinity();
-    md << "\n## Approaches\n\n| # | target | start [s] | end [s] | pressed the skin | hit the body | closest [cm] |\n"
+    md << "\n## Approaches\n\n| # | target | start [s] | end [s] | pressed the skin | hit the body "
+          "| closest [cm] |\n"
        << "|---|---|---|---|---|---|---|\n";
     int i = 0;
     for (const ApproachOutcome& a : world.approach_outcomes()) {
       touched += a.touched;
       bumped += a.bumped;
       if (!a.touched && !a.bumped) closest = std::min(closest, a.min_distance);
-      md << "| " << ++i << " | " << skin_part_name(a.part) << ":" << a.slot << " | " << std::setprecision(4)
-         << a.start << " | " << a.end << " | " << (a.touched ? std::string(skin_part_name(*a.touched_part)) : std::string("no")) << " | "
-         << (a.bumped ? a.bumped_link : std::string("no"))
-         << " | " << std::setprecision(3) << 100 * a.min_distance << " |\n";
+      md << "| " << ++i << " | " << skin_part_name(a.part) << ":" << a.slot << " | "
+         << std::setprecision(4) << a.start << " | " << a.end << " | "
+         << (a.touched ? std::string(skin_part_name(*a.touched_part)) : std::string("no")) << " | "
+         << (a.bumped ? a.bumped_link : std::string("no")) << " | " << std::setprecision(3)
+         << 100 * a.min_distance << " |\n";
     }
-    md << "\n" << touched << " of " << i << " approaches pressed the skin, " << bumped << " hit the body elsewhere";
-    if (std::isfinite(closest)) md << "; the smallest distance kept by the others: " << std::setprecision(3) << 100 * closest << " cm";
+    md << "\n"
+       << touched << " of " << i << " approaches pressed the skin, " << bumped
+       << " hit the body elsewhere";
+    if (std::isfinite(closest))
+      md << "; the smallest distance kept by the others: " << std::setprecision(3) << 100 * closest
+         << " cm";
     md << ".\n";
   }
   if (controlled) md << "\n![control](control.png)\n";

@@ -4,7 +4,9 @@
 //   bottom: their activations with the threshold line, with touches shaded red.
 #pragma once
 
+#include <optional>
 #include <string>
+#include <utility>
 
 #include "plot/figure.h"
 #include "sim/control_trace.h"
@@ -12,8 +14,10 @@
 
 namespace periskin::app {
 
-// Empty optional-like figure (no panels drawn) is never returned: with no voter
-// the figure says so in its title.
-plot::Figure control_figure(const World& world, const ControlTrace& trace, const std::string& title);
+// Lines are triangle modules (virtual taxels) one of whose taxels voted, named by
+// the module's virtual taxel; with no voter the title says so.
+// `window`: the time span to show (s); the whole trace when empty.
+plot::Figure control_figure(const World& world, const ControlTrace& trace, const std::string& title,
+                            std::optional<std::pair<double, double>> window = std::nullopt);
 
 }  // namespace periskin::app

@@ -13,6 +13,13 @@ ControlTrace::ControlTrace(double period) : period_(period) {}
 void ControlTrace::record(const World& world) {
   if (world.time() + 1e-9 < next_) return;
   next_ = (std::floor(world.time() / period_ + 1e-6) + 1.0) * period_;
+  const SkinPps& pps = world.pps();
+  if (module_of_taxel_.size() != pps.part_count()) {
+    module_of_taxel_.assign(pps.part_count(), {});
+    for (std::size_t p = 0; p < pps.part_count(); ++p)
+      for (int slot : pps.taxel_slots(p))
+        module_of_taxel_[p].push_back(pps.part(p).representation_of_slot(slot));
+  }
 
   const AvoidReachStatus& st = world.controller().status();
   ControlTraceSample s;
@@ -25,38 +32,51 @@ void ControlTrace::record(const World& world) {
   const auto index = static_cast<std::uint32_t>(samples_.size());
   samples_.push_back(s);
 
-  const SkinPps& pps = world.pps();
-  const auto& tracked = world.perceived_objects();
+  std::vector<PerceivedObject> objects;
+  for (const TrackedObject& t : world.perceived_objects())
+    objects.push_back({t.id, t.position, t.velocity, t.radius});
+  std::vector<float> module_act;
   for (std::size_t p = 0; p < pps.part_count(); ++p) {
     const auto acts = pps.taxel_activations(p);
-    const auto best = pps.taxel_best_objects(p);
-    const auto poses = pps.taxel_poses(p);
-    for (std::size_t k = 0; k < acts.size(); ++k) {
-      if (acts[k] <= 0.0f) continue;
+    module_act.assign(pps.virtual_ids(p).size(), 0.0f);
+    for (std::size_t k = 0; k < acts.size(); ++k)
+      if (const int m = module_of_taxel_[p][k]; m >= 0)
+        module_act[static_cast<std::size_t>(m)] =
+            std::max(module_act[static_cast<std::size_t>(m)], acts[k]);
+    const auto poses = pps.virtual_poses(p);
+    for (std::size_t m = 0; m < module_act.size(); ++m) {
       float d = std::numeric_limits<float>::quiet_NaN();
-      if (best[k] >= 0 && static_cast<std::size_t>(best[k]) < tracked.size()) {
-        const TrackedObject& t = tracked[static_cast<std::size_t>(best[k])];
-        d = static_cast<float>(observe(poses[k], PerceivedObject{t.id, t.position, t.velocity, t.radius},
-                                       pps.params())
-                                   .distance);
+      for (const PerceivedObject& o : objects) {
+        const TaxelObservation ob = observe(poses[m], o, pps.params());
+        if (ob.inside && (std::isnan(d) || std::abs(ob.distance) < std::abs(d)))
+          d = static_cast<float>(ob.distance);
       }
-      readings_[{p, k}].push_back({index, acts[k], d});
+      if (module_act[m] > 0.0f || !std::isnan(d))
+        readings_[{p, m}].push_back({index, module_act[m], d});
     }
   }
-  if (st.active_part >= 0 && st.triggered)
-    for (int k : st.voting_taxels) ++voters_[{static_cast<std::size_t>(st.active_part), static_cast<std::size_t>(k)}];
+  if (st.active_part >= 0 && st.triggered) {
+    const auto p = static_cast<std::size_t>(st.active_part);
+    std::vector<bool> counted(pps.virtual_ids(p).size(), false);
+    for (int k : st.voting_taxels) {
+      const int m = module_of_taxel_[p][static_cast<std::size_t>(k)];
+      if (m < 0 || counted[static_cast<std::size_t>(m)]) continue;
+      counted[static_cast<std::size_t>(m)] = true;
+      ++voters_[{p, static_cast<std::size_t>(m)}];
+    }
+  }
 }
 
-std::vector<double> ControlTrace::activation(const TraceTaxel& taxel) const {
+std::vector<double> ControlTrace::activation(const TraceModule& m) const {
   std::vector<double> out(samples_.size(), 0.0);
-  if (auto it = readings_.find(taxel); it != readings_.end())
+  if (auto it = readings_.find(m); it != readings_.end())
     for (const Reading& r : it->second) out[r.sample] = r.activation;
   return out;
 }
 
-std::vector<double> ControlTrace::distance(const TraceTaxel& taxel) const {
+std::vector<double> ControlTrace::distance(const TraceModule& m) const {
   std::vector<double> out(samples_.size(), std::numeric_limits<double>::quiet_NaN());
-  if (auto it = readings_.find(taxel); it != readings_.end())
+  if (auto it = readings_.find(m); it != readings_.end())
     for (const Reading& r : it->second) out[r.sample] = r.distance;
   return out;
 }

@@ -1,12 +1,13 @@
-// A record of the margin of safety at work, for the paper's Figs. 10 and 11:
-// at a fixed period, the activation of every activated taxel and the distance D
-// of the object it sees, what the controller commands, and the touches.
-// `periskin run` draws the figure from it; the scenario tests measure with it.
+// A record of the margin of safety at work, for the paper's Figs. 10 and 11: at
+// a fixed period, for every triangle module (virtual taxel) the activation of its
+// most activated taxel and the distance D of the nearest object in its field,
+// what the controller commands, and the touches. The taxels vote one by one; the
+// record groups them by module so that a figure shows a handful of lines, as the
+// paper's do. `periskin run` draws the figure; the scenario tests measure with it.
 #pragma once
 
 #include <cstdint>
 #include <map>
-#include <set>
 #include <utility>
 #include <vector>
 
@@ -24,8 +25,8 @@ struct ControlTraceSample {
   double max_pressure = 0;     // over every slot of every part (0..255): a touch when > 0
 };
 
-// A taxel: (part index, index into SkinPart::taxels).
-using TraceTaxel = std::pair<std::size_t, std::size_t>;
+// A module: (part index, index into SkinPps::virtual_ids of that part).
+using TraceModule = std::pair<std::size_t, std::size_t>;
 
 class ControlTrace {
  public:
@@ -35,12 +36,12 @@ class ControlTrace {
 
   double period() const { return period_; }
   const std::vector<ControlTraceSample>& samples() const { return samples_; }
-  // The taxels that voted at least once, and how many samples each voted in.
-  const std::map<TraceTaxel, std::uint64_t>& voters() const { return voters_; }
-  // One value per sample for a taxel: its activation (0 when not activated) and the
-  // D of its most activating object (NaN when it saw none).
-  std::vector<double> activation(const TraceTaxel& taxel) const;
-  std::vector<double> distance(const TraceTaxel& taxel) const;
+  // The modules one of whose taxels voted, with the number of samples they voted in.
+  const std::map<TraceModule, std::uint64_t>& voters() const { return voters_; }
+  // One value per sample: the module's activation (its most activated taxel; 0 when
+  // none) and D of the nearest object in its virtual taxel's field (NaN when none).
+  std::vector<double> activation(const TraceModule& m) const;
+  std::vector<double> distance(const TraceModule& m) const;
 
  private:
   struct Reading {
@@ -50,8 +51,10 @@ class ControlTrace {
   double period_;
   double next_ = 0;
   std::vector<ControlTraceSample> samples_;
-  std::map<TraceTaxel, std::vector<Reading>> readings_;  // activated taxels only (sparse)
-  std::map<TraceTaxel, std::uint64_t> voters_;
+  std::map<TraceModule, std::vector<Reading>> readings_;  // modules with something to show (sparse)
+  std::map<TraceModule, std::uint64_t> voters_;
+  std::vector<std::vector<int>>
+      module_of_taxel_;  // per part, per taxel: index into virtual_ids, -1
 };
 
 }  // namespace periskin

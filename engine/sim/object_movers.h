@@ -76,13 +76,13 @@ struct ShowerStatus {
 struct ApproachOutcome {
   int object = -1;
   SkinPartId part = SkinPartId::LeftForearm;
-  int slot = 0;                // the target taxel
-  double start = 0, end = 0;   // s
-  bool touched = false;        // it pressed taxels (of any part)
-  bool bumped = false;         // it hit the body where there is no skin
+  int slot = 0;                            // the target taxel
+  double start = 0, end = 0;               // s
+  bool touched = false;                    // it pressed taxels (of any part)
+  bool bumped = false;                     // it hit the body where there is no skin
   std::optional<SkinPartId> touched_part;  // the first part it pressed
   std::string bumped_link;                 // the first link it hit off the skin
-  double min_distance = 0;     // m, closest the object's surface came to the target part's taxels
+  double min_distance = 0;  // m, closest the object's surface came to the target part's taxels
   bool from_shower = false;
 };
 

@@ -1,8 +1,8 @@
 #include "sim/scene.h"
 
 #include <algorithm>
-#include <cmath>
 #include <charconv>
+#include <cmath>
 
 #include "core/file_io.h"
 #include "sim/toml_reader.h"
@@ -358,6 +358,12 @@ void read_run(TomlTable& root, SceneDescription& d) {
   if (auto v = t->get_number("log_period", 0.001, 10)) d.run.log_period = *v;
   if (auto v = t->get_numbers("screenshots", 0, 1e6)) d.run.screenshots = *v;
   if (auto v = t->get_bool("screenshot_ui")) d.run.screenshot_ui = *v;
+  if (auto v = read_range(*t, "figure", 0, 1e6)) d.run.figure_window = *v;
+  if (auto v = t->get_string("stop")) {
+    if (*v != "duration" && *v != "showers")
+      throw t->error("stop", "expected \"duration\" or \"showers\"");
+    d.run.stop_after_showers = *v == "showers";
+  }
   if (auto sel = t->get_strings("log")) {
     for (const auto& s : *sel) {
       const auto ref = parse_taxel_ref(s);

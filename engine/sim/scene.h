@@ -84,6 +84,12 @@ struct RunSpec {                    // [run] (periskin run)
   double log_period = 0.01;         // log_period = s between CSV rows
   std::vector<double> screenshots;  // screenshots = [s, ...]
   bool screenshot_ui = false;       // screenshot_ui = false
+  // figure = [from, to]: the time span (s) of control.png (the whole run also goes to
+  // control-full.png); the whole run when absent.
+  std::optional<std::pair<double, double>> figure_window;
+  // stop = "showers" (default): the run also ends once the scene's showers are over
+  // and no object is left; stop = "duration": it runs for the whole duration.
+  bool stop_after_showers = true;
 };
 
 struct SceneDescription {
@@ -95,19 +101,19 @@ struct SceneDescription {
   SkinSpec skin;
   CameraSpec camera;
   ViewSpec view;
-  PpsParams pps;                    // [pps]
-  std::filesystem::path pps_file;   // [pps] load = "learned.pps" or ".ini"
-  bool learning = true;             // [pps] learning = true
-  OracleParams perception;          // [perception]
-  PhysicsParams physics;            // [physics]
-  BeliefSpec belief;                // [belief]
+  PpsParams pps;                                // [pps]
+  std::filesystem::path pps_file;               // [pps] load = "learned.pps" or ".ini"
+  bool learning = true;                         // [pps] learning = true
+  OracleParams perception;                      // [perception]
+  PhysicsParams physics;                        // [physics]
+  BeliefSpec belief;                            // [belief]
   ControlMode control_mode = ControlMode::Off;  // [control] mode = "off" | "avoid" | "reach"
   AvoidReachParams control;                     // [control] (its threshold is [pps] threshold)
   GazeParams gaze;                              // [gaze]
-  std::vector<ObjectSpec> objects;  // [[objects]]
-  std::vector<ShowerSpec> showers;  // [[showers]]
-  std::vector<TaxelRef> probes;     // [run] log = ["l_forearm:3"]
-  RunSpec run;                      // [run]
+  std::vector<ObjectSpec> objects;              // [[objects]]
+  std::vector<ShowerSpec> showers;              // [[showers]]
+  std::vector<TaxelRef> probes;                 // [run] log = ["l_forearm:3"]
+  RunSpec run;                                  // [run]
 
   // A path from the scene file resolved against the file's directory.
   std::filesystem::path resolve(const std::filesystem::path& p) const;

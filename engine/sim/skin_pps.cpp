@@ -194,7 +194,8 @@ LearningReport SkinPps::on_contact(double time, std::size_t p, int object_id,
   return learners_[p].learn_contact(time, object_id, ids, rep);
 }
 
-void SkinPps::evaluate_taxels(std::span<const Iso3> part_poses, std::span<const PerceivedObject> objects) {
+void SkinPps::evaluate_taxels(std::span<const Iso3> part_poses,
+                              std::span<const PerceivedObject> objects) {
   for (std::size_t p = 0; p < parts_.size(); ++p) {
     Part& part = parts_[p];
     const Iso3& pose = part_poses[p];
@@ -204,7 +205,8 @@ void SkinPps::evaluate_taxels(std::span<const Iso3> part_poses, std::span<const 
       part.taxel_poses[k].normal = r * part.taxel_local_normals[k];
       part.taxel_batch.set_pose(k, part.taxel_poses[k]);
     }
-    evaluate_activations(this->part(p), part.taxel_batch, objects, part.taxel_activation, part.taxel_best);
+    evaluate_activations(this->part(p), part.taxel_batch, objects, part.taxel_activation,
+                         part.taxel_best);
   }
 }
 

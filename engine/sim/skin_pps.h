@@ -76,7 +76,9 @@ class SkinPps {
   // Indexed like SkinPart::taxels of part p.
   std::span<const int> taxel_slots(std::size_t p) const { return parts_[p].taxel_slots; }
   std::span<const TaxelPose> taxel_poses(std::size_t p) const { return parts_[p].taxel_poses; }
-  std::span<const float> taxel_activations(std::size_t p) const { return parts_[p].taxel_activation; }
+  std::span<const float> taxel_activations(std::size_t p) const {
+    return parts_[p].taxel_activation;
+  }
   std::span<const int> taxel_best_objects(std::size_t p) const { return parts_[p].taxel_best; }
   // Activation of every slot of part p (num_slots values) from the last evaluate_taxels();
   // slots without a taxel read 0.

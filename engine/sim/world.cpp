@@ -400,10 +400,11 @@ void World::tick_movers() {
       const Iso3& pose = part_pose(part);
       const Vec3 c = pose.inverse() * o->pose.translation();
       for (const Taxel& t : part.taxels) {
-        // The surface is at least (centre distance - bounding radius) away: skip what cannot be nearer.
+        // The surface is at least (centre distance - bounding radius) away: skip what cannot be
+        // nearer.
         if ((t.position - c).norm() - o->bounding_radius >= a.min_distance) continue;
-        a.min_distance =
-            std::min(a.min_distance, object_surface_distance(o->shape, o->size, o->pose, pose * t.position));
+        a.min_distance = std::min(
+            a.min_distance, object_surface_distance(o->shape, o->size, o->pose, pose * t.position));
       }
       const double in_phase = time_ - a.phase_start;
       switch (a.phase) {
@@ -601,7 +602,9 @@ void World::set_pps_params(const PpsParams& params) {
 
 void World::update_control() {
   const bool gazing = gaze_.params().enabled;
-  if (controller_.mode() == ControlMode::Off && controller_.status().phase == ControlPhase::Idle && !gazing) return;
+  if (controller_.mode() == ControlMode::Off && controller_.status().phase == ControlPhase::Idle &&
+      !gazing)
+    return;
   const JointVector believed_q = q_ + belief_.joint_offsets;
   JointVector qdot = JointVector::Zero();
   if (controller_.mode() != ControlMode::Off || controller_.status().phase != ControlPhase::Idle) {

@@ -115,6 +115,8 @@ class World {
   void start_shower(const ShowerRequest& request);
   void stop_shower();  // the approach under way finishes; no new one starts
   const ShowerStatus& shower() const { return shower_status_; }
+  // True while a shower runs or one the scene declared has yet to start.
+  bool showers_pending() const { return shower_status_.active || !scheduled_showers_.empty(); }
   // Drag: the object follows `target` (a spring on its velocity, gravity off)
   // until released, when it keeps its velocity (so it can be flung).
   bool drag_object(int id, const Vec3& target);

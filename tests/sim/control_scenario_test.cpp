@@ -14,13 +14,14 @@ namespace {
 
 struct SessionResult {
   int approaches = 0;
-  int touched = 0;   // pressed the skin
-  int bumped = 0;    // hit the body where there is no skin
-  int no_contact = 0;  // neither
+  int touched = 0;       // pressed the skin
+  int bumped = 0;        // hit the body where there is no skin
+  int no_contact = 0;    // neither
   double closest = 1e9;  // smallest distance kept by the approaches that did not touch, m
 };
 
-SessionResult run_session(const std::string& scene_name, std::optional<ControlMode> mode = std::nullopt) {
+SessionResult run_session(const std::string& scene_name,
+                          std::optional<ControlMode> mode = std::nullopt) {
   SceneDescription d = load_scene(resource_file("scenes", scene_name), RobotModel::icub_v2());
   if (mode) d.control_mode = *mode;
   World w(d);
@@ -36,9 +37,11 @@ SessionResult run_session(const std::string& scene_name, std::optional<ControlMo
       r.closest = std::min(r.closest, a.min_distance);
     }
   }
-  std::printf("[ %s, controller %s ] %d approaches: %d pressed the skin, %d hit the body; closest kept %.1f cm\n",
-              scene_name.c_str(), std::string(to_string(w.controller().mode())).c_str(), r.approaches, r.touched,
-              r.bumped, 100 * r.closest);
+  std::printf(
+      "[ %s, controller %s ] %d approaches: %d pressed the skin, %d hit the body; closest kept "
+      "%.1f cm\n",
+      scene_name.c_str(), std::string(to_string(w.controller().mode())).c_str(), r.approaches,
+      r.touched, r.bumped, 100 * r.closest);
   return r;
 }
 
@@ -58,7 +61,9 @@ TEST(ControlScenario, AvoidanceKeepsTheRightPalmUntouched) {
 
 // Reaching succeeds when the part makes contact with the object: on its taxels or,
 // for the toy (a dumbbell), on the cover between them.
-int contacts(const SessionResult& r) { return r.approaches - r.no_contact; }
+int contacts(const SessionResult& r) {
+  return r.approaches - r.no_contact;
+}
 
 TEST(ControlScenario, ReachingTouchesWithTheLeftForearm) {
   const SessionResult r = run_session("reaching-left-forearm.toml");
