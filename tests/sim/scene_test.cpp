@@ -114,6 +114,102 @@ TEST(Scene, WrongTypesAndRangesAreErrors) {
   EXPECT_EQ(parse_error("scene = 3\n").where().field, "scene");
 }
 
+TEST(Scene, ReadsTheLearningAndControlSections) {
+  const SceneDescription d = parse_scene(R"(
+[pps]
+modality = "2D"
+threshold = 0.3
+rf_angle = 35
+load = "learned.pps"
+learning = false
+[perception]
+rate = 60
+position_noise = 0.02
+offset = [0.0, 0.0, 0.08]
+radius_known = false
+[physics]
+max_objects = 5
+[belief.joints]
+l_elbow = 5
+[belief.parts]
+l_forearm = [0.0, 0.01, 0.02]
+[control]
+mode = "reach"
+speed = 0.15
+torso = true
+weighting = "paper"
+max_distance = 0.25
+[gaze]
+enabled = false
+reach = 0.9
+[[objects]]
+shape = "cube"
+size = 0.04
+position = [-0.5, 0.0, 0.3]
+color = [1, 0, 0]
+[[showers]]
+part = "r_hand"
+count = 7
+slots = [101, 118]
+speed = [0.05, 0.1]
+start = 2.5
+[run]
+duration = 30
+figure = [0, 10]
+stop = "duration"
+log = ["r_hand:101"]
+)",
+                                         "s.toml", robot());
+  EXPECT_EQ(d.pps.modality, Modality::D2);
+  EXPECT_EQ(d.pps.d_bins, 8);  // the 2D defaults
+  EXPECT_DOUBLE_EQ(d.pps.threshold, 0.3);
+  EXPECT_NEAR(d.pps.rf.half_angle, deg2rad(35), 1e-12);
+  EXPECT_EQ(d.pps_file, std::filesystem::path("learned.pps"));
+  EXPECT_FALSE(d.learning);
+  EXPECT_DOUBLE_EQ(d.perception.rate, 60);
+  EXPECT_FALSE(d.perception.radius_known);
+  EXPECT_EQ(d.perception.offset, Vec3(0, 0, 0.08));
+  EXPECT_EQ(d.physics.max_objects, 5);
+  EXPECT_NEAR(d.belief.joint_offsets[kLeftElbow], deg2rad(5), 1e-12);
+  EXPECT_TRUE(
+      d.belief.part_errors.at(SkinPartId::LeftForearm).translation().isApprox(Vec3(0, 0.01, 0.02)));
+  EXPECT_EQ(d.control_mode, ControlMode::Reach);
+  EXPECT_DOUBLE_EQ(d.control.speed, 0.15);
+  EXPECT_TRUE(d.control.use_torso);
+  EXPECT_EQ(d.control.weighting, VoteWeighting::Paper);
+  EXPECT_FALSE(d.gaze.enabled);
+  EXPECT_DOUBLE_EQ(d.gaze.reach_radius, 0.9);
+  ASSERT_EQ(d.objects.size(), 1u);
+  EXPECT_EQ(d.objects[0].shape, ObjectShape::Cube);
+  ASSERT_EQ(d.showers.size(), 1u);
+  EXPECT_EQ(d.showers[0].request.approach.slots, (std::vector<int>{101, 118}));
+  EXPECT_DOUBLE_EQ(d.showers[0].start, 2.5);
+  EXPECT_EQ(d.run.figure_window, std::make_pair(0.0, 10.0));
+  EXPECT_FALSE(d.run.stop_after_showers);
+  EXPECT_EQ(d.probes.size(), 1u);
+}
+
+TEST(Scene, LearningAndControlErrorsNameTheField) {
+  EXPECT_EQ(parse_error("[pps]\nmodality = \"3D\"\n").where().field, "pps.modality");
+  EXPECT_EQ(parse_error("[pps]\nd_range = [0.2, -0.1]\n").where().field, "pps.d_range");
+  EXPECT_EQ(parse_error("[pps]\nthreshold = 1.5\n").where().field, "pps.threshold");
+  EXPECT_EQ(parse_error("[perception]\nrate = 0\n").where().field, "perception.rate");
+  EXPECT_EQ(parse_error("[control]\nmode = \"flee\"\n").where().field, "control.mode");
+  EXPECT_EQ(parse_error("[control]\nspeed = -1\n").where().field, "control.speed");
+  EXPECT_EQ(parse_error("[gaze]\nreach = 100\n").where().field, "gaze.reach");
+  EXPECT_EQ(parse_error("[belief.parts]\nl_forearm = [0, 0, 2]\n").where().field,
+            "belief.parts.l_forearm");
+  EXPECT_EQ(parse_error("[[objects]]\nshape = \"pyramid\"\n").where().field, "objects[0].shape");
+  EXPECT_EQ(parse_error("[[objects]]\nsize = 9\n").where().field, "objects[0].size");
+  EXPECT_EQ(parse_error("[[showers]]\ncount = 3\n").where().field, "showers[0]");
+  EXPECT_EQ(parse_error("[[showers]]\npart = \"r_hand\"\nslots = [1.5]\n").where().field,
+            "showers[0].slots");
+  EXPECT_EQ(parse_error("[[showers]]\npart = \"r_hand\"\nslots = [999]\n").where().field,
+            "showers[0].slots");
+  EXPECT_EQ(parse_error("[run]\nstop = \"never\"\n").where().field, "run.stop");
+  EXPECT_EQ(parse_error("[run]\nfigure = [5, 1]\n").where().field, "run.figure");
+}
+
 TEST(Scene, ShippedScenesParse) {
   const auto dir = resource_dir("scenes");
   int n = 0;

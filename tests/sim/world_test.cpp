@@ -86,3 +86,57 @@ TEST(World, StepsAtAFixedTick) {
 
 }  // namespace
 }  // namespace periskin
+
+namespace periskin {
+namespace {
+
+TEST(World, TheBelievedBodyCarriesTheCalibrationErrors) {
+  const SceneDescription d =
+      parse_scene("[belief.joints]\nl_elbow = 10\n[belief.parts]\nr_hand = [0.0, 0.0, 0.05]\n",
+                  "b.toml", RobotModel::icub_v2());
+  World w(d);
+  const SkinPart& forearm = *w.skin().find(SkinPartId::LeftForearm);
+  const SkinPart& hand = *w.skin().find(SkinPartId::RightHand);
+  // The true body is where the joints are; the believed one is off by the errors.
+  const int link = *w.robot().link_index(forearm.link);
+  EXPECT_TRUE(
+      w.link_pose(link).isApprox(w.robot().link_poses(w.joints())[static_cast<std::size_t>(link)]));
+  EXPECT_GT(
+      (w.believed_part_pose(forearm).translation() - w.part_pose(forearm).translation()).norm(),
+      0.005);
+  EXPECT_NEAR((w.believed_part_pose(hand).translation() - w.part_pose(hand).translation()).norm(),
+              0.05, 1e-9);
+  // The peripersonal space sits on the believed body.
+  const std::size_t p = *w.part_index(SkinPartId::RightHand);
+  const Taxel* t = hand.taxel_at_slot(w.pps().virtual_ids(p)[0]);
+  ASSERT_NE(t, nullptr);
+  EXPECT_TRUE(w.pps().virtual_poses(p)[0].position.isApprox(
+      w.believed_part_pose(hand) * t->position, 1e-9));
+}
+
+TEST(World, PerceptionReportsAtTheCameraRate) {
+  World w(parse_scene("[perception]\nrate = 20\nposition_noise = 0.0\n[gaze]\nenabled = false\n",
+                      "p.toml", RobotModel::icub_v2()));
+  ObjectSpec o;
+  o.gravity = false;
+  o.pose = Iso3(Eigen::Translation3d(Vec3(-0.8, 0.0, 0.3)));
+  o.linear_velocity = Vec3(0.5, 0, 0);
+  ASSERT_TRUE(w.add_object(o).added());
+  int updates = 0;
+  double last_stamp = -1;
+  for (int i = 0; i < 1000; ++i) {
+    w.step();
+    ASSERT_EQ(w.perceived_objects().size(), 1u);
+    if (w.perceived_objects()[0].stamp != last_stamp) {
+      ++updates;
+      last_stamp = w.perceived_objects()[0].stamp;
+    }
+  }
+  EXPECT_NEAR(updates, 20, 1);
+  // Between two measurements the belief lags the truth.
+  EXPECT_LE((w.perceived_objects()[0].position - w.object(0)->pose.translation()).norm(),
+            0.5 * 0.05 + 1e-9);
+}
+
+}  // namespace
+}  // namespace periskin
