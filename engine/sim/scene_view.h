@@ -32,6 +32,10 @@ struct ViewTaxel {
   Vec4f color = Vec4f(0.55f, 0.55f, 0.55f, 1.0f);
   float radius = 0.0022f;    // m
   bool highlighted = false;  // selected / voting: drawn with an outline ring
+  // Colour of that ring (sRGB; alpha unused), so that different highlights read apart:
+  // the selection's yellow by default, the controller's voting taxels their own
+  // (view_builder.h: voter_ring_colour).
+  Vec4f ring_color = Vec4f(1.0f, 0.80f, 0.18f, 1.0f);
 };
 
 // A receptive field: a (truncated) cone from `apex` along `axis`.

@@ -150,6 +150,14 @@ void SkinPps::build_parts() {
     }
     p.taxel_activation.assign(sp.taxels.size(), 0.0f);
     p.taxel_best.assign(sp.taxels.size(), -1);
+    std::size_t count = 0;
+    for (const Vec3& x : p.taxel_local_positions) p.local_centre += x, ++count;
+    for (const Vec3& x : p.local_positions) p.local_centre += x, ++count;
+    if (count > 0) p.local_centre /= static_cast<double>(count);
+    for (const Vec3& x : p.taxel_local_positions)
+      p.radius = std::max(p.radius, (x - p.local_centre).norm());
+    for (const Vec3& x : p.local_positions)
+      p.radius = std::max(p.radius, (x - p.local_centre).norm());
     learners.emplace_back(*rep);
     parts.push_back(std::move(p));
   }
@@ -157,7 +165,32 @@ void SkinPps::build_parts() {
   learners_ = std::move(learners);
 }
 
+void SkinPps::objects_near(const Part& part, const Iso3& pose,
+                           std::span<const PerceivedObject> objects,
+                           std::vector<PerceivedObject>& near, std::vector<int>& index) const {
+  near.clear();
+  index.clear();
+  // The farthest a receptive field reaches from its taxel (the cone's slant height),
+  // with a margin for the object's size.
+  // Every point of a cone lies within its slant height of the apex, which is
+  // apex_offset below the taxel (the part below the skin is no wider than that).
+  const double slant = (std::max(params_.rf.extent, params_.rf.depth) + params_.rf.apex_offset) /
+                       std::cos(params_.rf.half_angle);
+  const double reach = slant + params_.rf.apex_offset;
+  const Vec3 centre = pose * part.local_centre;
+  for (std::size_t j = 0; j < objects.size(); ++j) {
+    const PerceivedObject& o = objects[j];
+    const double r = o.radius > 0 ? o.radius : 0.0;
+    // Non-finite objects go through: the evaluator rejects and counts them.
+    if (!is_finite(o) || (o.position - centre).norm() <= part.radius + reach + r) {
+      near.push_back(o);
+      index.push_back(static_cast<int>(j));
+    }
+  }
+}
+
 void SkinPps::update_poses(std::span<const Iso3> part_poses) {
+  last_poses_.assign(part_poses.begin(), part_poses.end());
   for (std::size_t p = 0; p < parts_.size(); ++p) {
     Part& part = parts_[p];
     const Iso3& pose = part_poses[p];

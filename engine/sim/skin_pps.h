@@ -104,8 +104,16 @@ class SkinPps {
     TaxelBatch taxel_batch;
     std::vector<float> taxel_activation;
     std::vector<int> taxel_best;
+    // A sphere (link frame) holding every taxel and virtual taxel of the part: objects
+    // farther than its radius plus the receptive field's reach cannot activate the part.
+    Vec3 local_centre = Vec3::Zero();
+    double radius = 0;
   };
   void build_parts();
+  // The objects that can reach part p's receptive fields (indices kept by the caller's order).
+  void objects_near(const Part& part, const Iso3& pose, std::span<const PerceivedObject> objects,
+                    std::vector<PerceivedObject>& near, std::vector<int>& index) const;
+  std::vector<Iso3> last_poses_;  // believed part poses of the last update_poses()
   PpsParams params_;
   SkinModel skin_;  // the geometry the virtual taxels were placed on
   BodyRepresentation body_;

@@ -1,6 +1,7 @@
 #include "sim/view_builder.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace periskin {
@@ -26,6 +27,19 @@ Vec4f taxel_colour(double activation, double pressure) {
   return idle + (green - idle) * t;
 }
 
+Vec4f selection_ring_colour() {
+  return Vec4f(1.0f, 0.80f, 0.18f, 1.0f);
+}
+
+Vec4f voter_ring_colour() {
+  return Vec4f(0.20f, 0.90f, 1.0f, 1.0f);
+}
+
+Vec4f control_arrow_colour(ControlMode mode) {
+  return mode == ControlMode::Reach ? Vec4f(0.25f, 0.50f, 1.0f, 1.0f)
+                                    : Vec4f(0.95f, 0.25f, 0.85f, 1.0f);
+}
+
 namespace {
 ViewShape::Kind view_kind(BodyShape::Kind k) {
   switch (k) {
@@ -45,6 +59,45 @@ ViewShape::Kind view_kind(BodyShape::Kind k) {
 
 bool is_selected(const ViewOptions& o, SkinPartId part, int slot) {
   return std::find(o.selected.begin(), o.selected.end(), TaxelRef{part, slot}) != o.selected.end();
+}
+
+bool control_shown(const World& world, const ViewOptions& o) {
+  return o.show_control && world.controller().mode() != ControlMode::Off;
+}
+
+// The slots of the taxels that voted this tick (sorted), or none when the controller
+// is off, nothing voted, or the leading part is not `part_index`.
+std::vector<int> voter_slots(const World& world, const ViewOptions& o, std::size_t part_index) {
+  const AvoidReachStatus& st = world.controller().status();
+  if (!control_shown(world, o) || st.voters <= 0 || st.active_part < 0 ||
+      static_cast<std::size_t>(st.active_part) != part_index)
+    return {};
+  std::vector<int> slots = st.voting_ids;
+  std::sort(slots.begin(), slots.end());
+  return slots;
+}
+
+// P and the commanded direction while the controller moves (or a part votes), always on
+// the outer side of the skin so that the body never hides it: reaching, from P along +N
+// (toward the object); avoiding, along -N with its head at P (the push that P obeys; an
+// arrow from P along -N would run inside the limb). Translucent when no velocity is
+// commanded (e.g. the motion stopped at the maximum distance from home).
+void add_control_arrow(const World& world, const ViewOptions& o, SceneView& view) {
+  const AvoidReachStatus& st = world.controller().status();
+  if (!control_shown(world, o) || st.active_part < 0) return;
+  if (st.voters <= 0 && st.phase != ControlPhase::Moving) return;
+  const double n = st.normal.norm();
+  if (!st.point.allFinite() || !std::isfinite(n) || n < 1e-9) return;
+  if (!std::isfinite(o.control_arrow_length) || o.control_arrow_length <= 0) return;
+  const Vec3 outward = st.point + st.normal / n * o.control_arrow_length;
+  const bool reach = world.controller().mode() == ControlMode::Reach;
+  ViewArrow a;
+  a.from = (reach ? st.point : outward).cast<float>();
+  a.to = (reach ? outward : st.point).cast<float>();
+  a.radius = 0.0035f;
+  a.color = control_arrow_colour(world.controller().mode());
+  if (st.cartesian_velocity.isZero()) a.color.w() = 0.45f;
+  view.arrows.push_back(a);
 }
 }  // namespace
 
@@ -87,6 +140,7 @@ SceneView build_scene_view(const World& world, const ViewOptions& options) {
     const SkinPart& part = parts[p];
     const bool visible = options.show_taxels && options.visible_parts.count(part.id);
     const Iso3& pose = world.part_pose(part);
+    const std::vector<int> voters = visible ? voter_slots(world, options, p) : std::vector<int>{};
     for (const Taxel& t : part.taxels) {
       const bool selected = is_selected(options, part.id, t.slot);
       if (!visible && !selected) continue;
@@ -100,6 +154,10 @@ SceneView build_scene_view(const World& world, const ViewOptions& options) {
         vt.color = taxel_colour(state[p].activation[slot], state[p].pressure[slot]);
         vt.radius = options.taxel_radius;
         vt.highlighted = selected;
+        if (!selected && std::binary_search(voters.begin(), voters.end(), t.slot)) {
+          vt.highlighted = true;
+          vt.ring_color = voter_ring_colour();
+        }
         view.taxels.push_back(vt);
       }
       if (selected && options.show_receptive_fields) {
@@ -114,6 +172,7 @@ SceneView build_scene_view(const World& world, const ViewOptions& options) {
       }
     }
   }
+  add_control_arrow(world, options, view);
   return view;
 }
 

@@ -30,6 +30,14 @@ struct ViewOptions {
   std::vector<TaxelRef> selected;
   ReceptiveFieldShape receptive_field;
   float taxel_radius = 0.0022f;  // m, as drawn
+  // The avoidance / reaching controller while it is on (World::controller()): its point P
+  // and commanded direction as an arrow on the outer side of the skin (reaching: from P
+  // along +N; avoiding: along -N, ending at P, so the limb does not hide it), and the
+  // taxels that voted this tick outlined (voter_ring_colour(); a selected taxel keeps the
+  // selection's).
+  bool show_control = true;
+  // m: the arrow has a fixed, readable length; |N| depends on the weighting, not on a speed.
+  float control_arrow_length = 0.08f;
 
   // All parts visible, everything else from the scene.
   static ViewOptions from_scene(const SceneDescription& scene);
@@ -40,6 +48,13 @@ inline constexpr int kObjectPickBase = 1 << 20;
 
 // skinGui colours: idle grey, green with activation, red with touch (pressure wins).
 Vec4f taxel_colour(double activation, double pressure);
+
+// Outline colours (ViewTaxel::ring_color) and the controller's arrow, distinct from the
+// skin's green and red: the selection yellow, the voters cyan; the arrow magenta when
+// avoiding, blue when reaching.
+Vec4f selection_ring_colour();
+Vec4f voter_ring_colour();
+Vec4f control_arrow_colour(ControlMode mode);
 
 SceneView build_scene_view(const World& world, const ViewOptions& options);
 

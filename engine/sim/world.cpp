@@ -379,6 +379,19 @@ const std::vector<SkinContact>& World::contacts() const {
   return physics_->contacts();
 }
 
+void World::update_min_distance(Approach& a, const ObjectState& o) const {
+  const SkinPart& part = skin_.parts()[*part_index(a.target.part)];
+  const Iso3& pose = part_pose(part);
+  const Vec3 c = pose.inverse() * o.pose.translation();
+  for (const Taxel& t : part.taxels) {
+    // The surface is at least (centre distance - bounding radius) away: skip what cannot be nearer.
+    const double reach = a.min_distance + o.bounding_radius;
+    if ((t.position - c).squaredNorm() >= reach * reach) continue;
+    a.min_distance = std::min(a.min_distance,
+                              object_surface_distance(o.shape, o.size, o.pose, pose * t.position));
+  }
+}
+
 void World::tick_movers() {
   if (drag_id_) {
     if (auto o = physics_->object(*drag_id_)) {
@@ -395,17 +408,9 @@ void World::tick_movers() {
     const auto o = physics_->object(a.object);
     bool done = !o;
     if (o) {
-      // How close the object's surface comes to the target part's skin (true body).
-      const SkinPart& part = skin_.parts()[*part_index(a.target.part)];
-      const Iso3& pose = part_pose(part);
-      const Vec3 c = pose.inverse() * o->pose.translation();
-      for (const Taxel& t : part.taxels) {
-        // The surface is at least (centre distance - bounding radius) away: skip what cannot be
-        // nearer.
-        if ((t.position - c).norm() - o->bounding_radius >= a.min_distance) continue;
-        a.min_distance = std::min(
-            a.min_distance, object_surface_distance(o->shape, o->size, o->pose, pose * t.position));
-      }
+      // How close the object's surface comes to the target part's skin (true body),
+      // every 5 ms: at 15 cm/s that misses at most 0.75 mm.
+      if (ticks_ % 5 == 0) update_min_distance(a, *o);
       const double in_phase = time_ - a.phase_start;
       switch (a.phase) {
         case ApproachPhase::Approaching: {
@@ -510,11 +515,12 @@ void World::update_pps() {
   for (const SkinPart& part : skin_.parts()) poses.push_back(believed_part_pose(part));
   pps_->update_poses(poses);
   const std::vector<PerceivedObject> objects = perceived_for_pps();
-  pps_->evaluate(objects);
   if (learning_) pps_->observe(time_, objects);
-  // Every taxel at the skin's own rate: what the skin shows and the controller votes with.
+  // Activations at the skin's own rate (perception brings news at 30 Hz anyway):
+  // what the skin shows and the controller votes with.
   if (time_ + 1e-9 >= next_taxel_update_) {
     next_taxel_update_ = (std::floor(time_ / kTaxelPeriod + 1e-6) + 1.0) * kTaxelPeriod;
+    pps_->evaluate(objects);
     pps_->evaluate_taxels(poses, objects);
     for (std::size_t p = 0; p < skin_state_.size(); ++p) {
       pps_->slot_activations(p, skin_state_[p].activation);
@@ -612,9 +618,15 @@ void World::update_control() {
     qdot += controller_.update(robot_, believed_q, control_parts_, kTimeStep);
   }
   if (gazing) {
-    std::vector<GazeObject> seen;
-    for (const TrackedObject& t : perception_->objects()) seen.push_back({t.id, t.position});
-    qdot += gaze_.update(robot_, believed_q, seen, kTimeStep);
+    // The head runs at 100 Hz (as the iCub's gaze controller does): the command of one
+    // update is held for kGazePeriod.
+    if (time_ + 1e-9 >= next_gaze_update_) {
+      next_gaze_update_ = (std::floor(time_ / kGazePeriod + 1e-6) + 1.0) * kGazePeriod;
+      std::vector<GazeObject> seen;
+      for (const TrackedObject& t : perception_->objects()) seen.push_back({t.id, t.position});
+      gaze_qdot_ = gaze_.update(robot_, believed_q, seen, kGazePeriod);
+    }
+    qdot += gaze_qdot_;
   }
   if (!qdot.isZero()) set_joints(q_ + qdot * kTimeStep, Motion::Move);
 }

@@ -171,6 +171,8 @@ class World {
   static constexpr double kTimeStep = 0.001;  // s
   // Period of the per-taxel activations (the iCub skin streams at 50 Hz).
   static constexpr double kTaxelPeriod = 0.02;  // s
+  // Period of the gaze controller (the head and eyes).
+  static constexpr double kGazePeriod = 0.01;  // s
   double time() const { return time_; }
   std::uint64_t ticks() const { return ticks_; }
   // One fixed tick (kTimeStep): physics, perception, pps, learning, movers.
@@ -199,6 +201,7 @@ class World {
   void index_skin();  // part links and per-slot state, after the skin model changed
   void log(std::string text);
   void tick_movers();
+  void update_min_distance(Approach& a, const ObjectState& o) const;
   void tick_shower();
   void handle_contacts();
   void update_pps();
@@ -237,6 +240,8 @@ class World {
 
   double time_ = 0;
   double next_taxel_update_ = 0;
+  double next_gaze_update_ = 0;
+  JointVector gaze_qdot_ = JointVector::Zero();
   std::uint64_t ticks_ = 0;
   Rng rng_;
   std::deque<WorldEvent> events_;

@@ -140,3 +140,30 @@ TEST(World, PerceptionReportsAtTheCameraRate) {
 
 }  // namespace
 }  // namespace periskin
+
+namespace periskin {
+namespace {
+
+TEST(World, TheEyesFollowTheNearestObjectInReach) {
+  World w(parse_scene("", "g.toml", RobotModel::icub_v2()));
+  ObjectSpec o;
+  o.gravity = false;
+  o.size = 0.02;
+  const Vec3 target(-0.35, -0.15, 0.25);  // in front, to the robot's left, at eye level
+  o.pose = Iso3(Eigen::Translation3d(target));
+  ASSERT_TRUE(w.add_object(o).added());
+  const JointVector before = w.joints();
+  w.step_for(1.5);
+  EXPECT_GT(std::abs(w.joints()[kNeckYaw] - before[kNeckYaw]) + std::abs(w.joints()[kEyesVersion]),
+            0.1);
+  for (Side eye : {Side::Left, Side::Right})
+    EXPECT_LT(optical_axis_distance(w.robot(), w.joints(), eye, target), 0.01);
+  // Gone from reach: back to straight ahead.
+  w.clear_objects();
+  w.step_for(3.0);
+  EXPECT_NEAR(w.joints()[kNeckYaw], 0.0, 0.02);
+  EXPECT_NEAR(w.joints()[kEyesVersion], 0.0, 0.02);
+}
+
+}  // namespace
+}  // namespace periskin
