@@ -29,13 +29,7 @@ struct World::Approach {
   double path = 0;  // distance start -> landing
   ApproachPhase phase = ApproachPhase::Approaching;
   double phase_start = 0;
-  bool touched = false;  // pressed taxels of some skin part
-  bool bumped = false;   // hit the body where there is no skin
-  std::optional<SkinPartId> touched_part;
-  std::string bumped_link;
-  bool from_shower = false;
-  double start_time = 0;
-  double min_distance = std::numeric_limits<double>::infinity();
+  ApproachOutcome outcome;  // filled in as it goes; logged when it ends
 };
 
 // ---- [SECTION] Construction --------------------------------------------------------------------
@@ -270,7 +264,10 @@ AddObjectResult World::start_approach(const ApproachRequest& req) {
   approach->direction = path / approach->path;
   approach->speed = rng_.uniform(req.speed_min, req.speed_max);
   approach->phase_start = time_;
-  approach->start_time = time_;
+  approach->outcome.part = req.part;
+  approach->outcome.slot = slot;
+  approach->outcome.start = time_;
+  approach->outcome.min_distance = std::numeric_limits<double>::infinity();
 
   ObjectSpec spec;
   spec.shape = req.object.shape;
@@ -385,10 +382,11 @@ void World::update_min_distance(Approach& a, const ObjectState& o) const {
   const Vec3 c = pose.inverse() * o.pose.translation();
   for (const Taxel& t : part.taxels) {
     // The surface is at least (centre distance - bounding radius) away: skip what cannot be nearer.
-    const double reach = a.min_distance + o.bounding_radius;
+    const double reach = a.outcome.min_distance + o.bounding_radius;
     if ((t.position - c).squaredNorm() >= reach * reach) continue;
-    a.min_distance = std::min(a.min_distance,
-                              object_surface_distance(o.shape, o.size, o.pose, pose * t.position));
+    a.outcome.min_distance =
+        std::min(a.outcome.min_distance,
+                 object_surface_distance(o.shape, o.size, o.pose, pose * t.position));
   }
 }
 
@@ -415,7 +413,7 @@ void World::tick_movers() {
       switch (a.phase) {
         case ApproachPhase::Approaching: {
           const double progress = (o->pose.translation() - a.start).dot(a.direction);
-          if (a.touched || a.bumped) {
+          if (a.outcome.touched || a.outcome.bumped) {
             a.phase = ApproachPhase::Pressing;
             a.phase_start = time_;
           } else if (progress > a.path + a.request.overshoot || in_phase > 60.0) {
@@ -441,26 +439,16 @@ void World::tick_movers() {
       }
     }
     if (done) {
-      ApproachOutcome out;
-      out.object = a.object;
-      out.part = a.target.part;
-      out.slot = a.target.slot;
-      out.start = a.start_time;
-      out.end = time_;
-      out.touched = a.touched;
-      out.bumped = a.bumped;
-      out.touched_part = a.touched_part;
-      out.bumped_link = a.bumped_link;
-      out.min_distance = a.min_distance;
-      out.from_shower = a.from_shower;
-      outcomes_.push_back(out);
-      if (a.touched) {
+      a.outcome.object = a.object;
+      a.outcome.end = time_;
+      outcomes_.push_back(a.outcome);
+      if (a.outcome.touched) {
         ++counters_.approach_touches;
       } else {
         ++counters_.approach_misses;
       }
-      if (a.from_shower && shower_status_.active) {
-        (a.touched ? shower_status_.touched : shower_status_.missed)++;
+      if (a.outcome.from_shower && shower_status_.active) {
+        (a.outcome.touched ? shower_status_.touched : shower_status_.missed)++;
         shower_next_start_ = time_ + (shower_ ? shower_->gap : 0.0);
         if (shower_status_.started >= shower_status_.count && shower_status_.active) {
           shower_status_.active = false;
@@ -484,14 +472,14 @@ void World::tick_shower() {
   }
   if (!shower_status_.active || !shower_) return;
   const bool in_flight = std::any_of(approaches_.begin(), approaches_.end(),
-                                     [](const auto& a) { return a->from_shower; });
+                                     [](const auto& a) { return a->outcome.from_shower; });
   if (in_flight || time_ + 1e-9 < shower_next_start_ ||
       shower_status_.started >= shower_status_.count)
     return;
   const AddObjectResult r = start_approach(shower_->approach);
   ++shower_status_.started;
   if (r.added()) {
-    approaches_.back()->from_shower = true;
+    approaches_.back()->outcome.from_shower = true;
   } else {
     shower_next_start_ = time_ + 1.0;  // at the cap: try again later
   }
@@ -639,11 +627,12 @@ void World::handle_contacts() {
     for (auto& a : approaches_) {
       if (a->object != c.object) continue;
       if (on_skin) {
-        if (!a->touched) a->touched_part = c.part;
-        a->touched = true;
+        if (!a->outcome.touched) a->outcome.touched_part = c.part;
+        a->outcome.touched = true;
       } else {
-        if (!a->bumped) a->bumped_link = robot_.links()[static_cast<std::size_t>(c.link)].name;
-        a->bumped = true;
+        if (!a->outcome.bumped)
+          a->outcome.bumped_link = robot_.links()[static_cast<std::size_t>(c.link)].name;
+        a->outcome.bumped = true;
       }
     }
     if (!on_skin) continue;

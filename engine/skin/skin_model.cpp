@@ -37,23 +37,8 @@ std::optional<SkinPartId> skin_part_from_name(std::string_view name) {
 }
 
 std::string_view skin_part_link(SkinPartId id) {
-  switch (id) {
-    case SkinPartId::LeftHand:
-      return "l_hand";
-    case SkinPartId::LeftForearm:
-      return "l_forearm";
-    case SkinPartId::LeftUpperArm:
-      return "l_upper_arm";
-    case SkinPartId::RightHand:
-      return "r_hand";
-    case SkinPartId::RightForearm:
-      return "r_forearm";
-    case SkinPartId::RightUpperArm:
-      return "r_upper_arm";
-    case SkinPartId::Torso:
-      return "chest";
-  }
-  return "root";
+  // Every part is mounted on the link of its own name, but the torso skin on the chest.
+  return id == SkinPartId::Torso ? std::string_view("chest") : skin_part_name(id);
 }
 
 int skin_part_slots(SkinPartId id) {

@@ -13,22 +13,11 @@
 namespace periskin {
 namespace {
 
-struct RunResult {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
+using RunResult = testing::CommandResult;
 
 RunResult run(const std::string& args) {
-  const std::string cmd = std::string("env -u DISPLAY -u WAYLAND_DISPLAY ") + PERISKIN_BIN + " " + args + " 2>&1";
-  RunResult r;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n = 0;
-  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
-  const int status = ::pclose(p);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return testing::run_command(std::string("env -u DISPLAY -u WAYLAND_DISPLAY ") + PERISKIN_BIN +
+                              " " + args);
 }
 
 TEST(Cli, HelpListsTheCommands) {
@@ -42,7 +31,8 @@ TEST(Cli, MalformedSceneGivesFileLineColumnAndExitCode2) {
   testing::TempDir dir;
   const auto scene = dir / "broken.toml";
   write_file_atomic(scene, "[robot]\nposture = \"home\"\n[robot.joints]\nl_elbow = \"bent\"\n");
-  const RunResult r = run("render --scene " + scene.string() + " --out " + (dir / "x.png").string());
+  const RunResult r =
+      run("render --scene " + scene.string() + " --out " + (dir / "x.png").string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find(scene.string() + ":4:11: robot.joints.l_elbow: expected a number"),
             std::string::npos)
@@ -50,15 +40,18 @@ TEST(Cli, MalformedSceneGivesFileLineColumnAndExitCode2) {
   EXPECT_FALSE(std::filesystem::exists(dir / "x.png"));
 
   write_file_atomic(scene, "[camera\npreset = \"front\"\n");
-  const RunResult syntax = run("render --scene " + scene.string() + " --out " + (dir / "x.png").string());
+  const RunResult syntax =
+      run("render --scene " + scene.string() + " --out " + (dir / "x.png").string());
   EXPECT_EQ(syntax.exit_code, 2);
   EXPECT_NE(syntax.output.find(scene.string() + ":1:"), std::string::npos) << syntax.output;
 
   write_file_atomic(scene, "[camera]\npreset = \"nowhere\"\n");
-  const RunResult preset = run("render --scene " + scene.string() + " --out " + (dir / "x.png").string());
+  const RunResult preset =
+      run("render --scene " + scene.string() + " --out " + (dir / "x.png").string());
   EXPECT_EQ(preset.exit_code, 2);
-  EXPECT_NE(preset.output.find(scene.string() + ":2:10: camera.preset: unknown camera preset 'nowhere'"),
-            std::string::npos)
+  EXPECT_NE(
+      preset.output.find(scene.string() + ":2:10: camera.preset: unknown camera preset 'nowhere'"),
+      std::string::npos)
       << preset.output;
 }
 

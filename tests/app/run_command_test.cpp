@@ -1,6 +1,5 @@
 // periskin run: what it writes, that the same seed writes the same, and bad input.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <array>
 #include <cstdio>
@@ -17,16 +16,10 @@ namespace periskin {
 namespace {
 
 int run(const std::string& args, std::string* output = nullptr) {
-  const std::string cmd = std::string("env -u DISPLAY ") + PERISKIN_BIN + " run " + args + " 2>&1";
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (!p) return -1;
-  std::array<char, 4096> buf{};
-  std::string out;
-  std::size_t n = 0;
-  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
-  const int status = ::pclose(p);
-  if (output) *output = out;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  const testing::CommandResult r =
+      testing::run_command(std::string("env -u DISPLAY ") + PERISKIN_BIN + " run " + args);
+  if (output) *output = r.output;
+  return r.exit_code;
 }
 
 // A short learning scene the test writes itself.

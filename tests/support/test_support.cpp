@@ -1,7 +1,11 @@
 #include "support/test_support.h"
 
-#include <atomic>
+#include <sys/wait.h>
+
 #include <unistd.h>
+#include <array>
+#include <atomic>
+#include <cstdio>
 
 #include "core/resources.h"
 
@@ -23,6 +27,18 @@ TempDir::TempDir() {
 TempDir::~TempDir() {
   std::error_code ec;
   fs::remove_all(path_, ec);
+}
+
+CommandResult run_command(const std::string& command) {
+  CommandResult r;
+  FILE* p = ::popen((command + " 2>&1").c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf{};
+  std::size_t n = 0;
+  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
+  const int status = ::pclose(p);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
 }
 
 fs::path shared_data(const std::string& relative) {

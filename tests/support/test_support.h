@@ -22,6 +22,14 @@ class TempDir {
   std::filesystem::path path_;
 };
 
+// Runs a shell command; returns its exit code (-1 when it died from a signal) and its
+// stdout and stderr together. For the tests of the periskin binary's command line.
+struct CommandResult {
+  int exit_code = -1;
+  std::string output;
+};
+CommandResult run_command(const std::string& command);
+
 // Path of a file under ../shared/data (e.g. "icub-skin-positions/torso.txt"),
 // or empty when the shared data is absent.
 std::filesystem::path shared_data(const std::string& relative);
@@ -29,7 +37,8 @@ std::filesystem::path shared_data(const std::string& relative);
 }  // namespace periskin::testing
 
 // Skips the current test with a clear message when a ../shared/data file is absent.
-#define PERISKIN_REQUIRE_SHARED(var, relative)                                          \
-  const std::filesystem::path var = ::periskin::testing::shared_data(relative);         \
-  if (var.empty()) GTEST_SKIP() << "../shared/data/" << (relative)                     \
-                                << " is absent (fresh clone without ../shared): skipped"
+#define PERISKIN_REQUIRE_SHARED(var, relative)                                  \
+  const std::filesystem::path var = ::periskin::testing::shared_data(relative); \
+  if (var.empty())                                                              \
+  GTEST_SKIP() << "../shared/data/" << (relative)                               \
+               << " is absent (fresh clone without ../shared): skipped"
