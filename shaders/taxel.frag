@@ -4,14 +4,13 @@ in vec3 v_world;
 in vec3 v_normal;
 in vec4 v_color;
 in float v_rho;
-uniform int u_ring;           // 1: the highlight outline, 0: the taxel disc
-uniform vec3 u_ring_color;    // sRGB
+uniform int u_ring;           // 1: the highlight outline (v_color: the ring's colour), 0: the taxel disc
 out vec4 frag_color;
 void main() {
   vec3 n = normalize(v_normal);
   if (u_ring == 1) {
     // A bright, mostly self-lit outline, readable on any skin colour.
-    vec3 ring = srgb_to_linear(u_ring_color);
+    vec3 ring = srgb_to_linear(v_color.rgb);
     vec3 c = ring * 0.65 + shade(ring, n, v_world, 0.2, 24.0) * 0.45;
     frag_color = vec4(linear_to_srgb(tone_map(c)), 1.0);
     return;

@@ -38,6 +38,7 @@ AppState AppState::from_scene(SceneDescription scene) {
   s.ui.inspector_panel = has("inspector");
   s.ui.plots_panel = has("plots");
   s.ui.parameters_panel = has("parameters");
+  s.ui.controller_panel = has("controller");
   s.ui.help = has("help");
   s.ui.parameters.edited = s.world->pps().params();
   if (!s.view.selected.empty())

@@ -60,6 +60,12 @@ struct PlotControls {
   float window = 10.0f;  // s shown
 };
 
+// The Controller panel's own state: which approach outcomes its counters start from
+// (the user can start counting afresh, e.g. after switching the mode).
+struct ControllerControls {
+  std::size_t outcomes_from = 0;  // index into World::approach_outcomes()
+};
+
 struct UiState {
   bool panels_visible = true;  // Tab
   bool robot_panel = true;
@@ -70,6 +76,7 @@ struct UiState {
   bool inspector_panel = false;
   bool plots_panel = false;
   bool parameters_panel = false;
+  bool controller_panel = false;
   bool help = false;        // F1
   std::string status;       // last message for the status bar
   double status_until = 0;  // wall time (s) until which the status message shows
@@ -87,6 +94,7 @@ struct UiState {
   ObjectControls objects;
   ParameterControls parameters;
   PlotControls plots;
+  ControllerControls controller;
   std::optional<ObjectDrag> drag;
 };
 

@@ -26,9 +26,11 @@ const std::vector<Shortcut>& shortcuts() {
       {"Right arrow", "one step of 1 ms (Shift: 50 ms)"},
       {"+  -", "faster / slower (0.1x to 10x)"},
       {"L", "learning on or off"},
+      {"M", "controller mode: off, avoid, reach (Controller panel)"},
       {"P", "pin the inspected taxel to the live plots, or unpin it"},
       {"F1", "show or hide this help"},
-      {"F2 ... F9", "Simulation, Objects, Inspector, Plots, Parameters, Robot, Skin, View panel"},
+      {"F2 ... F10",
+       "Simulation, Objects, Inspector, Plots, Parameters, Robot, Skin, View, Controller panel"},
       {"Tab", "show or hide the panels"},
       {"Ctrl+P", "save a screenshot (PNG in the current directory)"},
       {"Ctrl+A", "reset the camera to the scene's view"},
@@ -71,10 +73,11 @@ void toggle_panels(AppState& s) {
     bool UiState::*panel;
   };
   static constexpr Key kPanelKeys[] = {
-      {GLFW_KEY_F2, &UiState::simulation_panel}, {GLFW_KEY_F3, &UiState::objects_panel},
-      {GLFW_KEY_F4, &UiState::inspector_panel},  {GLFW_KEY_F5, &UiState::plots_panel},
-      {GLFW_KEY_F6, &UiState::parameters_panel}, {GLFW_KEY_F7, &UiState::robot_panel},
-      {GLFW_KEY_F8, &UiState::skin_panel},       {GLFW_KEY_F9, &UiState::view_panel},
+      {GLFW_KEY_F2, &UiState::simulation_panel},  {GLFW_KEY_F3, &UiState::objects_panel},
+      {GLFW_KEY_F4, &UiState::inspector_panel},   {GLFW_KEY_F5, &UiState::plots_panel},
+      {GLFW_KEY_F6, &UiState::parameters_panel},  {GLFW_KEY_F7, &UiState::robot_panel},
+      {GLFW_KEY_F8, &UiState::skin_panel},        {GLFW_KEY_F9, &UiState::view_panel},
+      {GLFW_KEY_F10, &UiState::controller_panel},
   };
   for (const Key& k : kPanelKeys)
     if (pressed(k.key)) {
@@ -112,6 +115,7 @@ void handle_keys(AppState& s, int width, int height, double now, InteractionResu
   if (pressed(GLFW_KEY_MINUS) || pressed(GLFW_KEY_KP_SUBTRACT)) slow_down(s, now);
   if (pressed(GLFW_KEY_DELETE) || pressed(GLFW_KEY_BACKSPACE)) clear_objects(s, now);
   if (!io.KeyCtrl && pressed(GLFW_KEY_L)) toggle_learning(s, now);
+  if (!io.KeyCtrl && pressed(GLFW_KEY_M)) cycle_control_mode(s, now);
   if (!io.KeyCtrl && pressed(GLFW_KEY_A)) approach(s, now);
   if (!io.KeyCtrl && pressed(GLFW_KEY_S)) toggle_shower(s, now);
   if (!io.KeyCtrl && pressed(GLFW_KEY_P)) {

@@ -10,8 +10,10 @@ struct ColumnEntry {
   PanelId id;
   float share;  // of the column's height
 };
-constexpr ColumnEntry kLeft[] = {
-    {PanelId::Simulation, 0.48f}, {PanelId::Objects, 0.52f}, {PanelId::Robot, 1.0f}};
+constexpr ColumnEntry kLeft[] = {{PanelId::Simulation, 0.48f},
+                                 {PanelId::Objects, 0.52f},
+                                 {PanelId::Controller, 1.3f},
+                                 {PanelId::Robot, 1.0f}};
 constexpr ColumnEntry kRight[] = {{PanelId::Skin, 0.70f},
                                   {PanelId::Inspector, 0.64f},
                                   {PanelId::Parameters, 0.72f},

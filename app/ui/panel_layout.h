@@ -2,7 +2,7 @@
 // window and headless renders of one size show the same thing, and the robot in
 // the middle of the view stays visible.
 //
-//   left column (340 px)   Simulation, Objects, Robot
+//   left column (340 px)   Simulation, Objects, Controller, Robot
 //   right column (330 px)  Skin, Inspector, Parameters, View
 //   bottom, between them   Live plots
 //
@@ -20,8 +20,18 @@
 
 namespace periskin::app {
 
-enum class PanelId { Simulation, Objects, Robot, Skin, Inspector, Parameters, View, Plots };
-inline constexpr std::size_t kPanelCount = 8;
+enum class PanelId {
+  Simulation,
+  Objects,
+  Robot,
+  Skin,
+  Inspector,
+  Parameters,
+  View,
+  Plots,
+  Controller
+};
+inline constexpr std::size_t kPanelCount = 9;
 
 struct PanelRect {
   ImVec2 pos, size;

@@ -44,6 +44,7 @@ OpenPanels open_panels(const UiState& ui) {
   set(PanelId::Parameters, ui.parameters_panel);
   set(PanelId::View, ui.view_panel);
   set(PanelId::Plots, ui.plots_panel);
+  set(PanelId::Controller, ui.controller_panel);
   return o;
 }
 
@@ -76,6 +77,7 @@ void draw_panels(AppState& state, double now) {
   if (state.ui.panels_visible) {
     if (state.ui.simulation_panel) draw_simulation_panel(state, now);
     if (state.ui.objects_panel) draw_objects_panel(state, now);
+    if (state.ui.controller_panel) draw_controller_panel(state, now);
     if (state.ui.robot_panel) draw_robot_panel(state, now);
     if (state.ui.skin_panel) draw_skin_panel(state, now);
     if (state.ui.inspector_panel) draw_inspector_panel(state, now);
@@ -294,7 +296,7 @@ void draw_view_panel(AppState& state, double now) {
   if (ImGui::SliderFloat("taxel size", &r_mm, 1.0f, 5.0f, "%.1f mm"))
     state.view.taxel_radius = r_mm / 1000.0f;
   if (ImGui::Button("Screenshot (Ctrl+P)")) state.screenshot_request = "periskin-screenshot.png";
-  if (ImGui::CollapsingHeader("Panels (F2 ... F9)")) {
+  if (ImGui::CollapsingHeader("Panels (F2 ... F10)")) {
     UiState& ui = state.ui;
     ImGui::Checkbox("Simulation", &ui.simulation_panel);
     ImGui::SameLine(110);
@@ -307,6 +309,8 @@ void draw_view_panel(AppState& state, double now) {
     ImGui::SameLine(210);
     ImGui::Checkbox("Robot", &ui.robot_panel);
     ImGui::Checkbox("Skin", &ui.skin_panel);
+    ImGui::SameLine(110);
+    ImGui::Checkbox("Controller", &ui.controller_panel);
   }
   ImGui::End();
 }

@@ -1,4 +1,4 @@
-// The GUI's panels: Simulation, Objects, Robot, Skin, Taxel inspector,
+// The GUI's panels: Simulation, Objects, Controller, Robot, Skin, Taxel inspector,
 // Parameters, View, Live plots, the status bar and the F1 help. Where they go is
 // app/ui/panel_layout.h; each panel lives in its own file (panels.cpp holds
 // Robot, Skin, View, the status bar and the help).
@@ -15,6 +15,7 @@ void draw_panels(AppState& state, double now);
 // The individual panels (used by draw_panels).
 void draw_simulation_panel(AppState& state, double now);  // simulation_panel.cpp
 void draw_objects_panel(AppState& state, double now);     // objects_panel.cpp
+void draw_controller_panel(AppState& state, double now);  // controller_panel.cpp
 void draw_robot_panel(AppState& state, double now);
 void draw_skin_panel(AppState& state, double now);
 void draw_inspector_panel(AppState& state, double now);   // inspector_panel.cpp

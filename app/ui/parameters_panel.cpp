@@ -35,7 +35,7 @@ void live_parameters(AppState& state, double now) {
   bool changed = false;
   float v = static_cast<float>(p.threshold);
   label("threshold");
-  if (ImGui::SliderFloat("##threshold", &v, 0.0f, 1.0f, "%.2f")) p.threshold = v, changed = true;
+  if (ImGui::SliderFloat("##threshold", &v, 0.0f, 0.99f, "%.2f")) p.threshold = v, changed = true;
   v = static_cast<float>(p.sigma_bins);
   label("sigma");
   if (ImGui::SliderFloat("##sigma", &v, 0.1f, 4.0f, "%.2f bin widths",

@@ -169,6 +169,49 @@ void cancel_bins(AppState& state) {
   state.ui.parameters.ask_layout = false;
 }
 
+void set_control_mode(AppState& state, ControlMode mode, double now) {
+  state.world->set_control_mode(mode);
+  state.message("controller " + std::string(to_string(mode)), now);
+}
+
+void cycle_control_mode(AppState& state, double now) {
+  switch (state.world->controller().mode()) {
+    case ControlMode::Off:
+      return set_control_mode(state, ControlMode::Avoid, now);
+    case ControlMode::Avoid:
+      return set_control_mode(state, ControlMode::Reach, now);
+    case ControlMode::Reach:
+      return set_control_mode(state, ControlMode::Off, now);
+  }
+}
+
+void set_threshold(AppState& state, double threshold, double now) {
+  PpsParams next = state.world->pps().params();
+  next.threshold = threshold;
+  try {
+    state.world->set_pps_params(next);
+    state.ui.parameters.edited.threshold = state.world->pps().params().threshold;
+  } catch (const Error& e) {
+    state.message(e.what(), now, 8.0);
+  }
+}
+
+void apply_control_params(AppState& state, const AvoidReachParams& params, double now) {
+  try {
+    state.world->set_control_params(params);
+  } catch (const Error& e) {
+    state.message(e.what(), now, 8.0);
+  }
+}
+
+void apply_gaze_params(AppState& state, const GazeParams& params, double now) {
+  try {
+    state.world->set_gaze_params(params);
+  } catch (const Error& e) {
+    state.message(e.what(), now, 8.0);
+  }
+}
+
 bool is_pinned(const AppState& state, const TaxelRef& taxel) {
   const auto& t = state.world->probes().taxels();
   return std::find(t.begin(), t.end(), taxel) != t.end();

@@ -39,6 +39,16 @@ BinChange propose_bins(AppState& state, double now);
 void confirm_bins(AppState& state, double now);  // applies the pending bins, resetting the counts
 void cancel_bins(AppState& state);               // back to the World's parameters
 
+// The avoidance / reaching controller (Controller panel, M). The threshold is the
+// peripersonal space's: set_threshold changes PpsParams::threshold (the controller
+// follows, World::set_pps_params) and keeps a change of bins awaiting confirmation.
+void set_control_mode(AppState& state, ControlMode mode, double now);
+void cycle_control_mode(AppState& state, double now);  // off -> avoid -> reach -> off
+void set_threshold(AppState& state, double threshold, double now);
+// Invalid values are reported in the status bar; the World keeps its parameters.
+void apply_control_params(AppState& state, const AvoidReachParams& params, double now);
+void apply_gaze_params(AppState& state, const GazeParams& params, double now);
+
 // Adds the taxel to the live plots, or removes it when it is there already.
 void toggle_pin(AppState& state, const TaxelRef& taxel, double now);
 bool is_pinned(const AppState& state, const TaxelRef& taxel);

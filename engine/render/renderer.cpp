@@ -541,12 +541,18 @@ void Renderer::Impl::draw_taxels(const SceneView& scene) {
                        {c.x(), c.y(), c.z(), c.w()},
                        std::min(t.radius, 0.05f)};
     all.push_back(inst);
-    if (t.highlighted) highlighted.push_back(inst);
+    if (t.highlighted) {
+      // The ring's instance carries the ring's colour (the selection, the voters, ...).
+      const Vec4f ring_colour =
+          finite_color(t.ring_color) ? clamp_color(t.ring_color) : Vec4f(1.0f, 0.80f, 0.18f, 1.0f);
+      TaxelInstance outline = inst;
+      for (int k = 0; k < 4; ++k) outline.color[k] = ring_colour[k];
+      highlighted.push_back(outline);
+    }
   }
   if (all.empty()) return;
   taxel->use();
   set_lighting(*taxel);
-  set(*taxel, "u_ring_color", Vec3f(1.0f, 0.80f, 0.18f));
   glEnable(GL_CULL_FACE);
   glCullFace(GL_BACK);
   // The lift keeps discs above the cover; the offset covers what the lift

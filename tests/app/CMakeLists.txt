@@ -66,3 +66,9 @@ periskin_add_test(app_gui_command_test
   LIBS periskin_app)
 target_compile_definitions(app_gui_command_test PRIVATE PERISKIN_BIN="$<TARGET_FILE:periskin>")
 add_dependencies(app_gui_command_test periskin)
+
+# ---- GUI (issue 5): the Controller panel's actions, the panel in every mode, the arrow and
+# the voters in the 3D view (no GL; the shipped scenes/gui-avoidance.toml)
+periskin_add_test(app_gui_controller_test
+  SOURCES gui_controller_test.cpp
+  LIBS periskin_app)

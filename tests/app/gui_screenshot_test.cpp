@@ -8,6 +8,8 @@
 //                    pinned taxels, touches shaded) during a shower on the left forearm
 //   gui_learning_2d  the same with the D x TTC representation: the inspector's heat map
 //   gui_controls     Simulation, Objects and Parameters panels with a shower under way
+//   gui_avoidance    the Controller panel (issue 5) while the left forearm avoids a cube:
+//                    the arrow from P along -N and the voting taxels outlined in 3D
 #include <gtest/gtest.h>
 
 #include <memory>
@@ -16,6 +18,7 @@
 #include "app/ui/headless.h"
 #include "core/resources.h"
 #include "render/screenshot_check.h"
+#include "sim/view_builder.h"
 
 namespace periskin {
 namespace {
@@ -71,6 +74,31 @@ TEST(GuiScreenshotDeterminismGLTest, SameRunSamePixels) {
   const Image ia = renderer().render(a, 640, 400);
   const Image ib = renderer().render(b, 640, 400);
   EXPECT_EQ(ia.rgba, ib.rgba);
+}
+
+// The Controller panel of issue 5 on the avoidance demo, 15.3 s in: two approaches have
+// ended (kept clear), the cube of the third has entered the receptive fields, ten taxels
+// vote and the forearm moves away at 10 cm/s. The picture must show what the status says: the panel
+// open, the arrow (from P along -N) and the voters outlined.
+TEST(GuiControllerScreenshotGLTest, AvoidanceWhileTheArmMoves) {
+  app::AppState state = app::AppState::load(resource_file("scenes", "gui-avoidance.toml"));
+  state.ui.controller_panel = true;  // F10
+  state.world->step_for(15.3);
+  const AvoidReachStatus& st = state.world->controller().status();
+  ASSERT_EQ(st.mode, ControlMode::Avoid);
+  ASSERT_EQ(st.phase, ControlPhase::Moving);
+  ASSERT_GE(st.voters, 3);
+  EXPECT_GT(st.cartesian_velocity.norm(), 0.05);
+  const SceneView view = build_scene_view(*state.world, state.view);
+  ASSERT_EQ(view.arrows.size(), 1u);
+  int voter_rings = 0;
+  for (const ViewTaxel& t : view.taxels)
+    voter_rings += t.highlighted && t.ring_color.isApprox(voter_ring_colour());
+  EXPECT_EQ(voter_rings, st.voters);
+  const Image image = renderer().render(state, 1280, 720);
+  // As the other GUI goldens: no channel off by more than 64, at most 0.5% of the pixels
+  // off by more than 8.
+  EXPECT_TRUE(testing::matches_golden(image, "gui_avoidance.png", {64, 0.005, 8}));
 }
 
 }  // namespace

@@ -123,6 +123,23 @@ TEST_F(InteractionTest, FunctionKeysTogglePanels) {
   EXPECT_FALSE(state_.ui.inspector_panel);
   press(GLFW_KEY_F1);
   EXPECT_TRUE(state_.ui.help);
+  ASSERT_FALSE(state_.ui.controller_panel);
+  press(GLFW_KEY_F10);
+  EXPECT_TRUE(state_.ui.controller_panel);
+  press(GLFW_KEY_F10);
+  EXPECT_FALSE(state_.ui.controller_panel);
+}
+
+TEST_F(InteractionTest, MCyclesTheControllerModeOffAvoidReach) {
+  ASSERT_EQ(state_.world->controller().mode(), ControlMode::Off);
+  press(GLFW_KEY_M);
+  EXPECT_EQ(state_.world->controller().mode(), ControlMode::Avoid);
+  press(GLFW_KEY_M);
+  EXPECT_EQ(state_.world->controller().mode(), ControlMode::Reach);
+  press(GLFW_KEY_M);
+  EXPECT_EQ(state_.world->controller().mode(), ControlMode::Off);
+  press(GLFW_KEY_M, /*ctrl=*/true);  // Ctrl+M is no shortcut
+  EXPECT_EQ(state_.world->controller().mode(), ControlMode::Off);
 }
 
 TEST_F(InteractionTest, TThrowsFromTheCameraAtTheTaxelUnderThePointer) {
@@ -182,10 +199,27 @@ TEST_F(InteractionTest, CtrlLeftDragMovesAnObjectOnThePlaneFacingTheCamera) {
 TEST_F(InteractionTest, TheHelpListsEveryShortcutKey) {
   std::string all;
   for (const Shortcut& s : shortcuts()) all += std::string(s.keys) + "\n";
-  for (const char* key :
-       {"Space", "Right arrow", "+  -", "T, Ctrl+Right click", "Ctrl+Left drag", "Delete", "P", "A",
-        "S", "L", "F1", "F2 ... F9", "Tab", "Ctrl+P", "Ctrl+A", "H", "F", "Esc", "Ctrl+Q"})
-    EXPECT_NE(all.find(key), std::string::npos) << key;
+  const char* const keys[] = {"Space",
+                              "Right arrow",
+                              "+  -",
+                              "T, Ctrl+Right click",
+                              "Ctrl+Left drag",
+                              "Delete",
+                              "P",
+                              "A",
+                              "S",
+                              "L",
+                              "M",
+                              "F1",
+                              "F2 ... F10",
+                              "Tab",
+                              "Ctrl+P",
+                              "Ctrl+A",
+                              "H",
+                              "F",
+                              "Esc",
+                              "Ctrl+Q"};
+  for (const char* key : keys) EXPECT_NE(all.find(key), std::string::npos) << key;
 }
 
 }  // namespace

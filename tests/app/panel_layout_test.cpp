@@ -80,6 +80,23 @@ TEST(PanelLayoutTest, PlotsGoBetweenTheColumnsAtTheBottom) {
   EXPECT_FLOAT_EQ(alone[static_cast<std::size_t>(PanelId::Plots)]->size.x, d.x - 2 * kPanelMargin);
 }
 
+TEST(PanelLayoutTest, TheControllerGoesInTheLeftColumnBelowTheSimulation) {
+  const ImVec2 d(1280, 720);
+  const PanelRects r =
+      layout_panels(d, kStatus, only({PanelId::Simulation, PanelId::Controller, PanelId::Skin}));
+  const auto& sim = *r[static_cast<std::size_t>(PanelId::Simulation)];
+  const auto& ctl = *r[static_cast<std::size_t>(PanelId::Controller)];
+  EXPECT_FLOAT_EQ(ctl.pos.x, kPanelMargin);
+  EXPECT_FLOAT_EQ(ctl.size.x, kLeftColumnWidth);
+  EXPECT_FLOAT_EQ(ctl.pos.y, sim.pos.y + sim.size.y + kPanelMargin);
+  EXPECT_GT(ctl.size.y, sim.size.y);  // its settings, status and outcomes need the room
+  expect_tidy(r, d);
+  // Alone it has the whole column.
+  const PanelRects alone = layout_panels(d, kStatus, only({PanelId::Controller}));
+  EXPECT_FLOAT_EQ(alone[static_cast<std::size_t>(PanelId::Controller)]->size.y,
+                  d.y - kStatus - 2 * kPanelMargin);
+}
+
 TEST(PanelLayoutTest, ASmallDisplayStaysTidy) {
   OpenPanels all;
   all.fill(true);

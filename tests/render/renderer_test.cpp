@@ -217,6 +217,55 @@ TEST(RendererGLTest, TaxelsOnACoverWinOverItAndHighlightedOnesGetARing) {
   }
 }
 
+// Each ring takes its taxel's ring_color (the selection yellow, the controller's voters
+// cyan, ...), and a ring_color that is not finite falls back to the selection's yellow.
+TEST(RendererGLTest, EachRingHasItsTaxelsRingColour) {
+  SceneView s = empty_scene();
+  ViewShape cover;
+  cover.kind = ViewShape::Kind::Box;
+  cover.size = Vec3(0.02, 0.3, 0.2);
+  cover.pose.translation() = Vec3(0.01, 0, 0);
+  cover.color = Vec4f(0.35f, 0.35f, 0.35f, 1);
+  s.shapes.push_back(cover);
+  ViewTaxel t;
+  t.normal = -Vec3f::UnitX();
+  t.color = testing::activation_color(1);
+  t.radius = 0.004f;
+  t.highlighted = true;
+  const Vec4f colours[] = {Vec4f(1.0f, 0.80f, 0.18f, 1), Vec4f(0.20f, 0.90f, 1.0f, 1),
+                           Vec4f(1.0f, 0.1f, 0.9f, 1), Vec4f(std::nanf(""), 0.0f, 0.0f, 1)};
+  for (int i = 0; i < 4; ++i) {
+    t.position = Vec3f(0, -0.06f + 0.04f * i, 0);
+    t.ring_color = colours[i];
+    s.taxels.push_back(t);
+  }
+  Camera cam;
+  cam.target = Vec3::Zero();
+  cam.distance = 0.3;
+  cam.azimuth = 0;
+  cam.elevation = 0.1;
+  const Image img = render_offscreen(s, cam, kW, kH);
+  auto ring_sample = [&](const ViewTaxel& taxel) {
+    const Vec3 p = taxel.position.cast<double>() + Vec3(0, 0, 1.42 * taxel.radius);
+    const auto px = project_to_pixel(cam, p, kW, kH);
+    return rgb_at(img, int(px.x()), int(px.y()));
+  };
+  const auto yellow = ring_sample(s.taxels[0]), cyan = ring_sample(s.taxels[1]),
+             magenta = ring_sample(s.taxels[2]), fallback = ring_sample(s.taxels[3]);
+  auto text = [](const std::array<int, 3>& c) {
+    return std::to_string(c[0]) + "," + std::to_string(c[1]) + "," + std::to_string(c[2]);
+  };
+  EXPECT_TRUE(yellow[0] > 150 && yellow[1] > 110 && yellow[2] < 110) << text(yellow);
+  EXPECT_TRUE(cyan[2] > 150 && cyan[1] > 150 && cyan[0] < 110) << text(cyan);
+  EXPECT_TRUE(magenta[0] > 150 && magenta[2] > 150 && magenta[1] < 110) << text(magenta);
+  EXPECT_TRUE(fallback[0] > 150 && fallback[1] > 110 && fallback[2] < 110) << text(fallback);
+  // The discs inside the rings stay the taxels' own colour.
+  for (const ViewTaxel& taxel : s.taxels) {
+    const auto px = project_to_pixel(cam, taxel.position.cast<double>(), kW, kH);
+    EXPECT_TRUE(greenish(rgb_at(img, int(px.x()), int(px.y()))));
+  }
+}
+
 TEST(RendererGLTest, TranslucentShapesBlendOverWhatIsBehindAndHideBehindOpaque) {
   const Camera cam = [] {
     Camera c;
