@@ -7,8 +7,11 @@
 //   BM_GuiFrameWhileRunning      the same plus the World advanced by one frame at 1x
 //                                (16.7 ms of simulated time), as the window loop does
 //   BM_GuiFrameAllPanels         every panel open (Simulation, Objects, Robot, Skin,
-//                                Inspector, Parameters, View, Live plots)
+//                                Inspector, Parameters, View, Live plots, Controller)
 //   BM_GuiFramePanelsHidden      Tab: the 3D view and the status bar only
+//   BM_GuiFrameAvoiding          scenes/gui-avoidance.toml 15.3 s in, Controller panel open, the
+//                                World advanced by one frame at 1x: the controller moves the
+//                                forearm (arrow, voters' rings, status, outcomes table)
 //
 // Run: build-*/tests/bench/gui_bench [--benchmark_filter=...]
 #include <benchmark/benchmark.h>
@@ -68,7 +71,7 @@ void BM_GuiFrameAllPanels(benchmark::State& st) {
   app::AppState s = learning_scene();
   app::UiState& ui = s.ui;
   ui.simulation_panel = ui.objects_panel = ui.robot_panel = ui.skin_panel = ui.inspector_panel =
-      ui.parameters_panel = ui.view_panel = ui.plots_panel = true;
+      ui.parameters_panel = ui.view_panel = ui.plots_panel = ui.controller_panel = true;
   run_frames(st, s, false);
 }
 BENCHMARK(BM_GuiFrameAllPanels)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -79,6 +82,14 @@ void BM_GuiFramePanelsHidden(benchmark::State& st) {
   run_frames(st, s, false);
 }
 BENCHMARK(BM_GuiFramePanelsHidden)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_GuiFrameAvoiding(benchmark::State& st) {
+  app::AppState s = app::AppState::load(resource_file("scenes", "gui-avoidance.toml"));
+  s.ui.controller_panel = true;
+  s.world->step_for(15.3);
+  run_frames(st, s, true);
+}
+BENCHMARK(BM_GuiFrameAvoiding)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace periskin
