@@ -135,7 +135,7 @@ void read_view(TomlTable& root, SceneDescription& d) {
   }
   if (auto v = t->get_strings("panels")) {
     static const char* known[] = {"robot",   "skin",      "view",  "help",      "simulation",
-                                  "objects", "inspector", "plots", "parameters"};
+                                  "objects", "inspector", "plots", "parameters", "controller"};
     std::string list;
     for (const char* k : known) list += (list.empty() ? "" : ", ") + std::string(k);
     for (const auto& p : *v)

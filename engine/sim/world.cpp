@@ -588,9 +588,11 @@ void World::set_control_params(const AvoidReachParams& params) {
 }
 
 void World::set_pps_params(const PpsParams& params) {
-  pps_->set_params(params);
+  // Both must accept the threshold before either changes.
   AvoidReachParams c = controller_.params();
   c.threshold = params.threshold;
+  c.validate();
+  pps_->set_params(params);
   controller_.set_params(c);
 }
 

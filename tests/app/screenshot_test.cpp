@@ -32,21 +32,16 @@ const ScreenshotCase kCases[] = {
     {"skin_closeup_torso", "skin-closeup.toml", "torso", 640, 480, false, {64, 0.01, 8}},
 };
 
-class ScreenshotGLTest : public ::testing::TestWithParam<ScreenshotCase> {
- protected:
-  static app::HeadlessRenderer& renderer(bool ui) {
-    static std::unique_ptr<app::HeadlessRenderer> with_ui, without_ui;
-    auto& r = ui ? with_ui : without_ui;
-    if (!r) r = std::make_unique<app::HeadlessRenderer>(ui);
-    return *r;
-  }
-};
+class ScreenshotGLTest : public ::testing::TestWithParam<ScreenshotCase> {};
 
 TEST_P(ScreenshotGLTest, MatchesGolden) {
   const ScreenshotCase& c = GetParam();
   app::AppState state = app::AppState::load(resource_file("scenes", c.scene));
   if (*c.camera) state.set_camera_preset(c.camera);
-  const Image image = renderer(c.ui).render(state, c.width, c.height);
+  // A fresh renderer (and ImGui context) per case, as `periskin render` has: no panel
+  // state carries over from one scene to the next.
+  app::HeadlessRenderer renderer(c.ui);
+  const Image image = renderer.render(state, c.width, c.height);
   EXPECT_TRUE(testing::matches_golden(image, std::string(c.name) + ".png", c.tolerance));
 }
 
