@@ -9,6 +9,8 @@
 //   BM_GuiFrameAllPanels         every panel open (Simulation, Objects, Robot, Skin,
 //                                Inspector, Parameters, View, Live plots, Controller)
 //   BM_GuiFramePanelsHidden      Tab: the 3D view and the status bar only
+//   BM_DefaultSceneFrame         scenes/default.toml, the README's first command's scene, with
+//                                its panels (the issue-2 figure: one headless frame)
 //   BM_GuiFrameAvoiding          scenes/gui-avoidance.toml 15.3 s in, Controller panel open, the
 //                                World advanced by one frame at 1x: the controller moves the
 //                                forearm (arrow, voters' rings, status, outcomes table)
@@ -54,6 +56,12 @@ void run_frames(benchmark::State& st, app::AppState& s, bool step_world) {
   st.counters["fps"] =
       benchmark::Counter(static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
 }
+
+void BM_DefaultSceneFrame(benchmark::State& st) {
+  app::AppState s = app::AppState::load(resource_file("scenes", "default.toml"));
+  run_frames(st, s, false);
+}
+BENCHMARK(BM_DefaultSceneFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_GuiFrame(benchmark::State& st) {
   app::AppState s = learning_scene();
