@@ -1,55 +1,35 @@
-# Google Benchmark programs are added by each layer's bench file.
+# Google Benchmark programs: speed is measured here, never asserted in the unit
+# tests. Each program prints its figures; the issue notes report them (as ratios
+# against a reference run in the same binary where an issue asks for one).
+find_package(benchmark REQUIRED)
 
-# ---- robot: forward kinematics of all chains, one arm Jacobian (tests/bench/robot_bench.cpp)
-if(NOT TARGET benchmark::benchmark)
-  find_package(benchmark REQUIRED)
-endif()
-add_executable(robot_bench robot_bench.cpp)
-target_link_libraries(robot_bench PRIVATE periskin_robot benchmark::benchmark periskin_warnings)
+# periskin_add_bench(<name> LIBS ...): tests/bench/<name>.cpp
+function(periskin_add_bench name)
+  cmake_parse_arguments(B "" "" "LIBS" ${ARGN})
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE ${B_LIBS} benchmark::benchmark periskin_warnings)
+endfunction()
 
-# ---- render: one headless frame at 1280x720 and 640x480 (tests/bench/render_bench.cpp)
-if(NOT TARGET benchmark::benchmark)
-  find_package(benchmark REQUIRED)
-endif()
-add_executable(render_bench render_bench.cpp)
-target_link_libraries(render_bench PRIVATE periskin_render periskin_render_test_scenes benchmark::benchmark
-                                           periskin_warnings)
-if(TARGET periskin_robot AND TARGET periskin_skin)
-  target_link_libraries(render_bench PRIVATE periskin_robot periskin_skin)
-  target_compile_definitions(render_bench PRIVATE PERISKIN_BENCH_ICUB)
-endif()
+# robot: forward kinematics of all chains, one arm Jacobian
+periskin_add_bench(robot_bench LIBS periskin_robot)
 
-# ---- pps: activation evaluations (fast vs the original code's method), learning update (tests/bench/pps_bench.cpp)
-if(NOT TARGET benchmark::benchmark)
-  find_package(benchmark REQUIRED)
-endif()
-add_executable(pps_bench pps_bench.cpp)
-target_link_libraries(pps_bench PRIVATE periskin_pps benchmark::benchmark periskin_warnings)
+# render: one headless frame at 1280x720 and 640x480 (hand-built scenes and the procedural iCub)
+periskin_add_bench(render_bench LIBS periskin_render periskin_render_test_scenes periskin_robot periskin_skin)
+target_compile_definitions(render_bench PRIVATE PERISKIN_BENCH_ICUB)
 
-# ---- physics: ticks per second (real-time factor) of the Bullet world with the full body and
-# 1, 10, 50 objects thrown, carried (approach) or resting (tests/bench/physics_bench.cpp)
-if(NOT TARGET benchmark::benchmark)
-  find_package(benchmark REQUIRED)
-endif()
-add_executable(physics_bench physics_bench.cpp)
-target_link_libraries(physics_bench PRIVATE periskin_physics periskin_skin periskin_robot
-                                            benchmark::benchmark periskin_warnings)
+# pps: activation evaluations, fast against the original code's method; learning update
+periskin_add_bench(pps_bench LIBS periskin_pps)
 
-# ---- sim: real-time factor of the whole World::step with 1, 10, 50 objects (tests/bench/sim_bench.cpp)
-add_executable(sim_bench sim_bench.cpp)
-target_link_libraries(sim_bench PRIVATE periskin_sim benchmark::benchmark periskin_warnings)
+# physics: real-time factor of the Bullet world with the full body and 1, 10, 50 objects
+# thrown, carried (approach) or resting
+periskin_add_bench(physics_bench LIBS periskin_physics periskin_skin periskin_robot)
 
-# ---- app: the GUI's frame time at 1280x720 on the GUI learning scene, panels included (tests/bench/gui_bench.cpp)
-if(NOT TARGET benchmark::benchmark)
-  find_package(benchmark REQUIRED)
-endif()
-add_executable(gui_bench gui_bench.cpp)
-target_link_libraries(gui_bench PRIVATE periskin_app benchmark::benchmark periskin_warnings)
+# sim: real-time factor of the whole World::step with 1, 10, 50 objects
+periskin_add_bench(sim_bench LIBS periskin_sim)
 
-# ---- control: one avoidance/reaching update (vote + DLS), the vote, one DLS solve, one gaze
-# update and one fixation solve (tests/bench/control_bench.cpp)
-if(NOT TARGET benchmark::benchmark)
-  find_package(benchmark REQUIRED)
-endif()
-add_executable(control_bench control_bench.cpp)
-target_link_libraries(control_bench PRIVATE periskin_control benchmark::benchmark periskin_warnings)
+# control: one avoidance/reaching update (vote + DLS), the vote, one DLS solve, one gaze
+# update and one fixation solve
+periskin_add_bench(control_bench LIBS periskin_control)
+
+# app: frame times at 1280x720 (default scene, GUI learning scene, panels, the avoidance demo)
+periskin_add_bench(gui_bench LIBS periskin_app)
