@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <ostream>
 
 #include "app/ui/app_state.h"
 #include "app/ui/headless.h"
@@ -44,6 +45,9 @@ app::HeadlessRenderer& renderer() {
   static std::unique_ptr<app::HeadlessRenderer> r = std::make_unique<app::HeadlessRenderer>(true);
   return *r;
 }
+
+// gtest prints the case by its golden's name, not as raw bytes.
+void PrintTo(const GuiCase& c, std::ostream* os) { *os << c.name; }
 
 class GuiScreenshotGLTest : public ::testing::TestWithParam<GuiCase> {};
 

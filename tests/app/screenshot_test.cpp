@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <ostream>
 
 #include "app/ui/app_state.h"
 #include "app/ui/headless.h"
@@ -31,6 +32,9 @@ const ScreenshotCase kCases[] = {
     {"skin_closeup_ui", "skin-closeup.toml", "", 1280, 720, true, {64, 0.005, 8}},
     {"skin_closeup_torso", "skin-closeup.toml", "torso", 640, 480, false, {64, 0.01, 8}},
 };
+
+// gtest prints the case by its golden's name, not as raw bytes.
+void PrintTo(const ScreenshotCase& c, std::ostream* os) { *os << c.name; }
 
 class ScreenshotGLTest : public ::testing::TestWithParam<ScreenshotCase> {};
 
