@@ -77,17 +77,7 @@ void bin_parameters(AppState& state, double now) {
   clicked |= ImGui::RadioButton("2D: D x TTC", &modality, 1);
   if (clicked && (modality == 1) != (p.modality == Modality::D2)) {
     // Each modality starts from its own default bins; RF, sigma, buffers stay.
-    PpsParams base = modality == 0 ? PpsParams{} : PpsParams::two_dimensional();
-    base.rf = p.rf;
-    base.sigma_bins = p.sigma_bins;
-    base.normalisation = p.normalisation;
-    base.threshold = p.threshold;
-    base.buffer_length = p.buffer_length;
-    base.sample_step = p.sample_step;
-    base.min_bin_samples = p.min_bin_samples;
-    base.use_object_radius = p.use_object_radius;
-    base.idle_clear = p.idle_clear;
-    p = base;
+    p = p.with_layout_of(modality == 0 ? PpsParams{} : PpsParams::two_dimensional());
     done = true;
   }
   float range[2] = {static_cast<float>(p.d_min * 100), static_cast<float>(p.d_max * 100)};

@@ -50,6 +50,25 @@ PpsParams PpsParams::two_dimensional() {
   return p;
 }
 
+bool PpsParams::same_layout(const PpsParams& o) const {
+  if (modality != o.modality || d_min != o.d_min || d_max != o.d_max || d_bins != o.d_bins)
+    return false;
+  return modality != Modality::D2 ||
+         (ttc_min == o.ttc_min && ttc_max == o.ttc_max && ttc_bins == o.ttc_bins);
+}
+
+PpsParams PpsParams::with_layout_of(const PpsParams& layout) const {
+  PpsParams p = *this;
+  p.modality = layout.modality;
+  p.d_min = layout.d_min;
+  p.d_max = layout.d_max;
+  p.d_bins = layout.d_bins;
+  p.ttc_min = layout.ttc_min;
+  p.ttc_max = layout.ttc_max;
+  p.ttc_bins = layout.ttc_bins;
+  return p;
+}
+
 namespace {
 
 // Limits beyond which a value is certainly a mistake (a unit slip, a typo).

@@ -87,6 +87,12 @@ struct PpsParams {
   // The D x TTC variant: 8 x 4 bins over [-0.1, 0.2] m x [0, 1.2] s.
   static PpsParams two_dimensional();
 
+  // The bin layout: modality, D range and bins, and in 2D the TTC range and bins.
+  // Counts learned under one layout cannot be kept under another.
+  bool same_layout(const PpsParams& other) const;
+  // These parameters with the layout (modality, ranges, bin counts) of `layout`.
+  PpsParams with_layout_of(const PpsParams& layout) const;
+
   int ttc_bins_used() const { return modality == Modality::D2 ? ttc_bins : 1; }
   int bin_count() const { return d_bins * ttc_bins_used(); }
   double d_bin_width() const { return (d_max - d_min) / d_bins; }

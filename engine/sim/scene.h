@@ -69,9 +69,14 @@ struct ViewSpec {                   // [view]
   std::vector<std::string> panels;  // panels = ["robot", "skin", "view"] open at start
 };
 
-struct BeliefSpec {                                 // [belief]
-  JointVector joint_offsets = JointVector::Zero();  // [belief.joints] name = degrees
-  std::map<SkinPartId, Iso3> part_errors;  // [belief.parts] part = [dx, dy, dz] (m, link frame)
+// The robot's model errors: what it believes differs from what it is (paper
+// Figs. 7 and 9). Perception and the peripersonal space use the believed body;
+// physics and touch use the true one.                          [belief]
+struct BodyBelief {
+  JointVector joint_offsets = JointVector::Zero();  // rad, believed = true + offset
+                                                    // ([belief.joints] name = degrees)
+  std::map<SkinPartId, Iso3> part_errors;           // believed taxel = link * error * taxel
+                                           // ([belief.parts] part = [dx, dy, dz], m, link frame)
 };
 
 struct ShowerSpec {       // [[showers]]
@@ -106,7 +111,7 @@ struct SceneDescription {
   bool learning = true;                         // [pps] learning = true
   OracleParams perception;                      // [perception]
   PhysicsParams physics;                        // [physics]
-  BeliefSpec belief;                            // [belief]
+  BodyBelief belief;                            // [belief]
   ControlMode control_mode = ControlMode::Off;  // [control] mode = "off" | "avoid" | "reach"
   AvoidReachParams control;                     // [control] (its threshold is [pps] threshold)
   GazeParams gaze;                              // [gaze]

@@ -26,10 +26,7 @@ SkinPps::SkinPps(const SkinModel& skin, const PpsParams& params) : params_(param
 }
 
 bool SkinPps::changes_layout(const PpsParams& a, const PpsParams& b) {
-  if (a.modality != b.modality || a.d_min != b.d_min || a.d_max != b.d_max || a.d_bins != b.d_bins)
-    return true;
-  return a.modality == Modality::D2 &&
-         (a.ttc_min != b.ttc_min || a.ttc_max != b.ttc_max || a.ttc_bins != b.ttc_bins);
+  return !a.same_layout(b);
 }
 
 void SkinPps::set_params(const PpsParams& p) {

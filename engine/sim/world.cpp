@@ -47,11 +47,8 @@ SkinModel skin_for_scene(const RobotModel& robot, const SceneDescription& scene)
 World::World(const SceneDescription& scene) : World(RobotModel::icub_v2(), scene) {}
 
 World::World(const RobotModel& robot, const SceneDescription& scene)
-    : World(robot, skin_for_scene(robot, scene), scene.seed) {
-  // Models first (physics, perception, pps), then the state.
-  physics_ = std::make_unique<PhysicsWorld>(robot_, skin_, scene.physics, link_poses_);
-  perception_ = std::make_unique<OraclePerception>(scene.perception);
-  pps_ = std::make_unique<SkinPps>(skin_, scene.pps);
+    : World(robot, skin_for_scene(robot, scene), scene.seed, scene.physics, scene.perception,
+            scene.pps) {
   if (!scene.pps_file.empty()) {
     const auto path = scene.resolve(scene.pps_file);
     const bool ini = path.extension() == ".ini";
@@ -63,10 +60,7 @@ World::World(const RobotModel& robot, const SceneDescription& scene)
   controller_.set_params(control);
   controller_.set_mode(scene.control_mode);
   gaze_.set_params(scene.gaze);
-  BodyBelief belief;
-  belief.joint_offsets = scene.belief.joint_offsets;
-  belief.part_errors = scene.belief.part_errors;
-  belief_ = belief;
+  belief_ = scene.belief;
 
   JointVector q = robot_.posture(scene.robot.posture);
   for (const auto& [joint, value] : scene.robot.joints) q[joint] = value;
@@ -82,13 +76,18 @@ World::World(const RobotModel& robot, const SceneDescription& scene)
 }
 
 World::World(RobotModel robot, SkinModel skin, std::uint64_t seed)
+    : World(std::move(robot), std::move(skin), seed, PhysicsParams{}, OracleParams{}, PpsParams{}) {
+}
+
+World::World(RobotModel robot, SkinModel skin, std::uint64_t seed, const PhysicsParams& physics,
+             const OracleParams& perception, const PpsParams& pps)
     : robot_(std::move(robot)), skin_(std::move(skin)), rng_(seed) {
   index_skin();
   q_ = robot_.home();
   update_link_poses();
-  physics_ = std::make_unique<PhysicsWorld>(robot_, skin_, PhysicsParams{}, link_poses_);
-  perception_ = std::make_unique<OraclePerception>();
-  pps_ = std::make_unique<SkinPps>(skin_, PpsParams{});
+  physics_ = std::make_unique<PhysicsWorld>(robot_, skin_, physics, link_poses_);
+  perception_ = std::make_unique<OraclePerception>(perception);
+  pps_ = std::make_unique<SkinPps>(skin_, pps);
   update_pps();
 }
 

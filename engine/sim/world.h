@@ -40,15 +40,6 @@
 
 namespace periskin {
 
-// The robot's model errors: what it believes differs from what it is (paper
-// Figs. 7 and 9). Perception and the peripersonal space use the believed body;
-// physics and touch use the true one.
-struct BodyBelief {
-  JointVector joint_offsets = JointVector::Zero();  // rad, believed = true + offset
-  std::map<SkinPartId, Iso3> part_errors;           // believed taxel = link * error * taxel
-  bool operator==(const BodyBelief&) const = default;
-};
-
 // One line of the world's event log (contacts, learning, refusals).
 struct WorldEvent {
   double time = 0;
@@ -196,6 +187,9 @@ class World {
 
  private:
   World(const RobotModel& robot, const SceneDescription& scene);
+  // Builds the models (physics, perception, peripersonal space) once, with these parameters.
+  World(RobotModel robot, SkinModel skin, std::uint64_t seed, const PhysicsParams& physics,
+        const OracleParams& perception, const PpsParams& pps);
   struct Approach;
   void update_link_poses();
   void index_skin();  // part links and per-slot state, after the skin model changed

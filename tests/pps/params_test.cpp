@@ -122,3 +122,30 @@ TEST(PpsParams, EnumNamesRoundTrip) {
 
 }  // namespace
 }  // namespace periskin
+
+namespace periskin {
+namespace {
+
+TEST(PpsParams, LayoutIsTheBinsAndNothingElse) {
+  PpsParams a;
+  PpsParams b = a;
+  b.sigma_bins = 3;
+  b.rf.half_angle = deg2rad(30);
+  b.threshold = 0.2;
+  b.ttc_bins = 9;  // unused in 1D
+  EXPECT_TRUE(a.same_layout(b));
+  b.d_bins = 10;
+  EXPECT_FALSE(a.same_layout(b));
+  EXPECT_FALSE(a.same_layout(PpsParams::two_dimensional()));
+
+  const PpsParams c = b.with_layout_of(PpsParams::two_dimensional());
+  EXPECT_EQ(c.modality, Modality::D2);
+  EXPECT_EQ(c.d_bins, 8);
+  EXPECT_EQ(c.ttc_bins, 4);
+  EXPECT_DOUBLE_EQ(c.sigma_bins, 3);  // everything else is kept
+  EXPECT_DOUBLE_EQ(c.threshold, 0.2);
+  EXPECT_TRUE(c.same_layout(PpsParams::two_dimensional()));
+}
+
+}  // namespace
+}  // namespace periskin
