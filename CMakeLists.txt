@@ -39,7 +39,7 @@ find_package(glfw3 3.3 REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)   # static lib with GLFW+OpenGL3 backends; adds -lstb
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)        # stb_image_write / stb_truetype
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)  # double precision, like the engine
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc calib3d features2d video)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc calib3d features2d video videoio)
 
 # Where run-time data (shaders/, assets/, scenes/) is found when running from the build tree.
 set(PERISKIN_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")

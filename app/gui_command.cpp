@@ -16,7 +16,9 @@
 
 #include <chrono>
 #include <csignal>
+#include <ctime>
 #include <cstdio>
+#include <cctype>
 #include <cstdlib>
 
 #include "app/cli/args.h"
@@ -25,6 +27,8 @@
 #include "app/ui/autosave.h"
 #include "app/ui/frame.h"
 #include "app/ui/imgui_setup.h"
+#include "app/ui/lesson_runner.h"
+#include "app/ui/video_recorder.h"
 #include "core/error.h"
 #include "core/image.h"
 #include "core/resources.h"
@@ -54,6 +58,16 @@ std::shared_ptr<Autosave> make_autosave(const AppState& state, bool restore, dou
   return autosave;
 }
 
+// periskin-YYYYmmdd-HHMMSS.avi in the current directory, as screenshots are.
+std::string video_name() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  localtime_r(&t, &tm);
+  char buf[64];
+  std::strftime(buf, sizeof buf, "periskin-%Y%m%d-%H%M%S.avi", &tm);
+  return buf;
+}
+
 Image read_window_pixels(int width, int height) {
   Image img(width, height);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
@@ -67,14 +81,20 @@ Image read_window_pixels(int width, int height) {
   return img;
 }
 
-int gui_main(const std::vector<std::string>& argv) {
-  Args args(argv,
-            {{"size", true, "window size (default 1280x720)", "WxH"},
+// The window's flags, shared by "periskin [SCENE]" and "periskin lesson NAME".
+std::vector<Args::Spec> window_flags() {
+  return {{"size", true, "window size (default 1280x720)", "WxH"},
+          {"projector", false, "projector mode: larger UI and taxels, a colour-blind safe palette"},
              {"restore", false, "start from this scene's autosaved representation"},
              {"no-autosave", false, "never write the autosave (nor read it)"},
              {"frames", true, "run this many frames, then quit (smoke tests; no autosave)", "N"},
-             {"screenshot", true, "with --frames: save the last frame to this PNG", "PNG"}},
-            /*allow_positional=*/true);
+          {"screenshot", true, "with --frames: save the last frame to this PNG", "PNG"}};
+}
+
+int run_window(const Args& args, AppState state, const std::string& title);
+
+int gui_main(const std::vector<std::string>& argv) {
+  Args args(argv, window_flags(), /*allow_positional=*/true);
   if (args.help()) {
     std::printf(
         "usage: periskin [SCENE.toml] [--size WxH] [--restore] [--no-autosave] [--frames N "
@@ -86,6 +106,54 @@ int gui_main(const std::vector<std::string>& argv) {
   const std::string scene_file = args.positional().empty()
                                      ? resource_file("scenes", "default.toml").string()
                                      : args.positional().front();
+  AppState state = AppState::load(scene_file);
+  const std::string title = "Periskin - " + state.scene.name;
+  return run_window(args, std::move(state), title);
+}
+
+// periskin lesson NAME | --list
+int lesson_main(const std::vector<std::string>& argv) {
+  std::vector<Args::Spec> flags = window_flags();
+  flags.push_back({"list", false, "list the lessons of the path (with your progress) and quit"});
+  Args args(argv, flags, /*allow_positional=*/true);
+  if (args.help()) {
+    std::printf("usage: periskin lesson NAME [--projector] [--size WxH] | --list\n\n"
+                "NAME: a lesson's number (3), name (learning-from-contact) or file.\n\n%s",
+                args.usage().c_str());
+    return kExitOk;
+  }
+  const auto dir = lessons_directory();
+  LessonProgress progress(
+      LessonProgress::default_file(std::getenv("XDG_DATA_HOME"), std::getenv("HOME")));
+  progress.load();
+  if (args.flag("list")) {
+    int i = 0;
+    for (const LessonEntry& e : lesson_catalog(dir)) {
+      const std::string stem = e.file.stem().string();
+      const auto dash = stem.find('-');
+      std::printf("%d  %-26s %-28s %zu steps", ++i,
+                  dash == std::string::npos ? stem.c_str() : stem.substr(dash + 1).c_str(),
+                  e.title.c_str(), e.steps);
+      if (progress.done(e.id) > 0) std::printf(", %zu done", progress.done(e.id));
+      if (!e.error.empty()) std::printf("  (does not load: %s)", e.error.c_str());
+      std::printf("\n");
+    }
+    return kExitOk;
+  }
+  if (args.positional().size() != 1) throw UsageError("name one lesson (periskin lesson --list)");
+  const std::string& name = args.positional().front();
+  auto numbered = name;
+  if (name.size() == 1 && std::isdigit(static_cast<unsigned char>(name[0]))) numbered = "0" + name;
+  const auto file = find_lesson(dir, numbered);
+  if (!file) throw UsageError("no lesson '" + name + "' (periskin lesson --list)");
+  AppState state = AppState::from_scene(SceneDescription{});
+  state.lesson_progress = std::make_shared<LessonProgress>(progress);
+  open_lesson(state, *file, 0.0);
+  const std::string title = "Periskin - " + state.lesson->lesson().title;
+  return run_window(args, std::move(state), title);
+}
+
+int run_window(const Args& args, AppState state, const std::string& title) {
   const auto frames = args.integer("frames", 1, 1000000);
   const auto screenshot = args.value("screenshot");
   if (screenshot && !frames) throw UsageError("--screenshot needs --frames");
@@ -93,8 +161,16 @@ int gui_main(const std::vector<std::string>& argv) {
   if (args.flag("restore") && !autosave_on)
     throw UsageError("--restore needs the autosave (no --frames, no --no-autosave)");
   auto [width, height] = args.size("size").value_or(std::make_pair(1280, 720));
-
-  AppState state = AppState::load(scene_file);
+  state.ui.projector = args.flag("projector");
+  if (!frames && !state.lesson_progress)
+    if (const auto f = LessonProgress::default_file(std::getenv("XDG_DATA_HOME"),
+                                                    std::getenv("HOME"));
+        !f.empty()) {
+      state.lesson_progress = std::make_shared<LessonProgress>(f);
+      if (const std::string e = state.lesson_progress->load(); !e.empty())
+        std::fprintf(stderr, "periskin: %s\n", e.c_str());
+    }
+  if (frames) state.lesson_progress.reset();  // scripted runs keep no progress
   if (autosave_on) {
     state.autosave = make_autosave(state, args.flag("restore"), 0.0);
     if (state.autosave && !args.flag("restore") && state.autosave->available())
@@ -104,7 +180,7 @@ int gui_main(const std::vector<std::string>& argv) {
   }
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
-  Window window(width, height, "Periskin - " + state.scene.name);
+  Window window(width, height, title);
   window.make_current();
   state.ui.renderer = window.description();
 
@@ -114,6 +190,8 @@ int gui_main(const std::vector<std::string>& argv) {
   int exit_code = kExitOk;
   {
     Renderer renderer;
+    std::unique_ptr<VideoRecorder> recorder;
+    double record_start = 0;
     using clock = std::chrono::steady_clock;
     const auto t0 = clock::now();
     auto last = t0;
@@ -141,7 +219,34 @@ int gui_main(const std::vector<std::string>& argv) {
       fs.height = fb_h;
       fs.now = now;
       fs.ignore_mouse = frames.has_value();  // scripted smoke runs: no hover from a stray pointer
+      if (state.ui.record_request) {
+        state.ui.record_request = false;
+        if (recorder) {
+          const int n = recorder->finish();
+          state.message("video saved to " + recorder->file().string() + " (" +
+                            std::to_string(n) + " frames)", now, 6.0);
+          std::printf("%s\n", recorder->file().c_str());
+          recorder.reset();
+        } else {
+          try {
+            recorder = std::make_unique<VideoRecorder>(video_name(), fb_w, fb_h);
+            record_start = now;
+            state.ui.recording_file = recorder->file().string();
+            state.message("recording " + state.ui.recording_file, now);
+          } catch (const Error& e) {
+            state.message(e.what(), now, 10.0);
+          }
+        }
+        state.ui.recording = recorder != nullptr;
+      }
+      if (recorder) {
+        state.ui.recording_seconds = now - record_start;
+        if (state.ui.record_view_only)
+          fs.after_scene = [&] { recorder->add(read_window_pixels(fb_w, fb_h), now - record_start); };
+      }
       const InteractionResult r = draw_frame(state, renderer, fs);
+      if (recorder && !state.ui.record_view_only)
+        recorder->add(read_window_pixels(fb_w, fb_h), now - record_start);
       const bool last_frame = frames && frame + 1 >= *frames;
       if (state.screenshot_request || (last_frame && screenshot)) {
         const std::filesystem::path path = last_frame && screenshot
@@ -184,6 +289,8 @@ int gui_main(const std::vector<std::string>& argv) {
 
 const CommandRegistration kGui({"gui", "the interactive app (the default: periskin [SCENE.toml])",
                                 gui_main});
+const CommandRegistration kLesson({"lesson", "a guided lesson in the app (--list: the path)",
+                                   lesson_main});
 
 }  // namespace
 }  // namespace periskin::app

@@ -39,6 +39,7 @@ AppState AppState::from_scene(SceneDescription scene) {
   s.ui.plots_panel = has("plots");
   s.ui.parameters_panel = has("parameters");
   s.ui.controller_panel = has("controller");
+  s.ui.lesson_panel = has("lesson");
   s.ui.help = has("help");
   s.ui.parameters.edited = s.world->pps().params();
   if (!s.view.selected.empty())

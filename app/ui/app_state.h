@@ -19,6 +19,9 @@
 namespace periskin::app {
 
 class Autosave;
+class LessonRunner;
+class LessonProgress;
+struct LessonEntry;
 
 // An object held by the mouse (Ctrl+left drag): it follows the point where the
 // pointer's ray meets the plane through the object facing the camera.
@@ -77,7 +80,17 @@ struct UiState {
   bool plots_panel = false;
   bool parameters_panel = false;
   bool controller_panel = false;
+  bool lesson_panel = false;
   bool help = false;        // F1
+  // Projector mode (F11, --projector): a larger UI, thicker lines, larger taxels and a
+  // palette readable by red-green colour-blind students.
+  bool projector = false;
+  // Video recording (F12, View panel): the window loop owns the recorder and reports here.
+  bool record_request = false;    // start or stop at the next frame
+  bool record_view_only = false;  // the 3D view without the panels
+  bool recording = false;
+  double recording_seconds = 0;
+  std::string recording_file;
   std::string status;       // last message for the status bar
   double status_until = 0;  // wall time (s) until which the status message shows
   std::string renderer;     // GL context description, for the status bar
@@ -110,6 +123,17 @@ struct AppState {
   // Periodic saves of the learned representation (window runs only: headless runs and
   // tests leave it empty and never read or write autosaves).
   std::shared_ptr<Autosave> autosave;
+  // The lesson under way (periskin lesson NAME, the Lessons menu); null outside lessons.
+  std::shared_ptr<LessonRunner> lesson;
+  // Where lesson progress is kept (window runs only; headless runs and tests keep none).
+  std::shared_ptr<LessonProgress> lesson_progress;
+  // The lessons for the menu, read when it first opens.
+  std::shared_ptr<std::vector<LessonEntry>> lesson_catalog;
+  // Recent files (scenes, lessons, representations), newest first, for File > Recent.
+  std::vector<std::string> recent_files;
+  // A file to open (File > Recent, a file dropped on the window), taken by the frame loop.
+  std::optional<std::string> open_request;
+  bool quit_request = false;  // File > Quit
   // Set by Ctrl+P, taken by the frame loop.
   std::optional<std::filesystem::path> screenshot_request;
 

@@ -5,6 +5,7 @@
 
 #include <cfloat>
 
+#include "app/ui/imgui_setup.h"
 #include "app/ui/panels.h"
 #include "sim/view_builder.h"
 
@@ -49,16 +50,24 @@ InteractionResult draw_frame(AppState& state, Renderer& renderer, const FrameSet
       for (bool& down : io.MouseDown) down = false;
       io.MouseWheel = io.MouseWheelH = 0;
     }
+    apply_ui_mode(state.ui.projector);
     ImGui::NewFrame();
     if (settings.interactive)
       result = handle_interaction(state, settings.width, settings.height, settings.now);
     draw_panels(state, settings.now);
+    if (state.quit_request) result.quit = true;
     ImGui::Render();
   }
   sync_receptive_field(state);
-  SceneView view = build_scene_view(*state.world, state.view);
+  ViewOptions options = state.view;
+  if (state.ui.projector) {  // larger taxels and the colour-blind safe palette
+    options.taxel_radius *= kProjectorTaxelScale;
+    options.high_contrast = true;
+  }
+  SceneView view = build_scene_view(*state.world, options);
   highlight_inspected_cone(state, view);
   renderer.render(view, state.camera, settings.width, settings.height);
+  if (settings.after_scene) settings.after_scene();
   if (settings.ui) ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   return result;
 }

@@ -2,6 +2,8 @@
 // UI logic, then the 3D scene, then the ImGui draw data on top.
 #pragma once
 
+#include <functional>
+
 #include "app/ui/app_state.h"
 #include "app/ui/interaction.h"
 #include "render/renderer.h"
@@ -15,6 +17,8 @@ struct FrameSettings {
   bool ui = true;             // draw the ImGui panels
   bool interactive = true;    // handle mouse and keyboard
   bool ignore_mouse = false;  // scripted runs: the pointer is nowhere (no hover effects)
+  // Called after the 3D view is drawn and before the panels (a recording of the view alone).
+  std::function<void()> after_scene;
 };
 
 // Needs a current GL context, the ImGui context (when ui) with its OpenGL3

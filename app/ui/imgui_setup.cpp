@@ -10,8 +10,34 @@ namespace {
 bool g_dejavu = false;
 // Debian's fonts-dejavu-core (installed by scripts/install-deps).
 constexpr const char* kFontPath = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
-constexpr float kFontSize = 15.0f;
+ImGuiStyle g_base_style;
+
+// Projector mode's colours: opaque panels and brighter text and frames, for a room
+// with the lights on.
+void high_contrast(ImGuiStyle& s) {
+  ImVec4* c = s.Colors;
+  c[ImGuiCol_WindowBg] = ImVec4(0.02f, 0.02f, 0.03f, 0.97f);
+  c[ImGuiCol_Text] = ImVec4(1.0f, 1.0f, 1.0f, 1.0f);
+  c[ImGuiCol_TextDisabled] = ImVec4(0.78f, 0.78f, 0.78f, 1.0f);
+  c[ImGuiCol_FrameBg] = ImVec4(0.22f, 0.24f, 0.30f, 1.0f);
+  c[ImGuiCol_Border] = ImVec4(0.85f, 0.85f, 0.85f, 0.60f);
+  s.WindowBorderSize = 2.0f;
+  s.FrameBorderSize = 1.0f;
+}
 }  // namespace
+
+void apply_ui_mode(bool projector) {
+  ImGuiIO& io = ImGui::GetIO();
+  ImFont* want = io.Fonts->Fonts.Size > 1 && projector ? io.Fonts->Fonts[1] : io.Fonts->Fonts[0];
+  if (io.FontDefault == want) return;
+  io.FontDefault = want;
+  ImGuiStyle& s = ImGui::GetStyle();
+  s = g_base_style;
+  if (projector) {
+    s.ScaleAllSizes(kProjectorScale);
+    high_contrast(s);
+  }
+}
 
 bool using_dejavu_font() {
   return g_dejavu;
@@ -30,10 +56,15 @@ ImGuiContext* create_imgui_context() {
     ImFontConfig cfg;
     cfg.OversampleH = 2;
     cfg.OversampleV = 1;
-    io.Fonts->AddFontFromFileTTF(kFontPath, kFontSize, &cfg);
+    io.Fonts->AddFontFromFileTTF(kFontPath, kUiFontSize, &cfg);
+    io.Fonts->AddFontFromFileTTF(kFontPath, kProjectorFontSize, &cfg);
   } else {
     io.Fonts->AddFontDefault();
+    ImFontConfig big;
+    big.SizePixels = kProjectorFontSize;
+    io.Fonts->AddFontDefault(&big);
   }
+  io.FontDefault = io.Fonts->Fonts[0];
 
   ImGui::StyleColorsDark();
   ImGuiStyle& s = ImGui::GetStyle();
@@ -54,6 +85,7 @@ ImGuiContext* create_imgui_context() {
   c[ImGuiCol_FrameBg] = ImVec4(0.18f, 0.20f, 0.24f, 0.90f);
   c[ImGuiCol_SliderGrab] = ImVec4(0.40f, 0.65f, 0.90f, 1.00f);
   c[ImGuiCol_CheckMark] = ImVec4(0.45f, 0.85f, 0.50f, 1.00f);
+  g_base_style = s;
   return ctx;
 }
 

@@ -7,6 +7,7 @@
 #include <ctime>
 
 #include "app/ui/object_gestures.h"
+#include "app/ui/panels.h"
 #include "app/ui/user_actions.h"
 
 namespace periskin::app {
@@ -38,6 +39,10 @@ const std::vector<Shortcut>& shortcuts() {
       {"H", "robot to the home posture"},
       {"F", "show or hide the receptive fields of the selected taxels"},
       {"Esc", "clear the selection"},
+      {"N, B", "lesson: next step (once its check holds; Shift+N skips) / back"},
+      {"Ctrl+R", "lesson: restart it"},
+      {"F11", "projector mode: larger UI, thicker lines, a colour-blind safe palette"},
+      {"F12", "start or stop a video of the window (View panel: of the 3D view alone)"},
       {"Ctrl+Q", "quit (the learned representation is autosaved)"},
   };
   return list;
@@ -93,6 +98,8 @@ void handle_keys(AppState& s, int width, int height, double now, InteractionResu
   toggle_panels(s);
   if (io.KeyCtrl && pressed(GLFW_KEY_P)) s.screenshot_request = screenshot_name();
   if (io.KeyCtrl && pressed(GLFW_KEY_Q)) r.quit = true;
+  if (pressed(GLFW_KEY_F11)) toggle_projector(s, now);
+  if (pressed(GLFW_KEY_F12)) s.ui.record_request = true;
   if (io.WantTextInput) return;  // typing in a field: plain keys belong to it
   if (pressed(GLFW_KEY_TAB)) s.ui.panels_visible = !s.ui.panels_visible;
   if (io.KeyCtrl && pressed(GLFW_KEY_A)) {
@@ -118,6 +125,9 @@ void handle_keys(AppState& s, int width, int height, double now, InteractionResu
   if (!io.KeyCtrl && pressed(GLFW_KEY_M)) cycle_control_mode(s, now);
   if (!io.KeyCtrl && pressed(GLFW_KEY_A)) approach(s, now);
   if (!io.KeyCtrl && pressed(GLFW_KEY_S)) toggle_shower(s, now);
+  if (!io.KeyCtrl && pressed(GLFW_KEY_N)) lesson_next(s, now, io.KeyShift);
+  if (!io.KeyCtrl && pressed(GLFW_KEY_B)) lesson_back(s, now);
+  if (io.KeyCtrl && pressed(GLFW_KEY_R)) lesson_restart(s, now);
   if (!io.KeyCtrl && pressed(GLFW_KEY_P)) {
     if (const auto t = s.inspected())
       toggle_pin(s, *t, now);
@@ -136,13 +146,12 @@ bool handle_drag(AppState& s, int width, int height) {
   World& world = *s.world;
   if (s.ui.drag) {
     if (!ImGui::IsMouseDown(0) || !world.object(s.ui.drag->object)) {
-      world.release_drag();
-      s.ui.drag.reset();
+      release_drag(s);
       return true;  // the release of a drag is no click
     }
     const Ray ray = s.camera.ray(io.MousePos.x, io.MousePos.y, width, height);
     if (const auto p = intersect({s.ui.drag->plane_point, s.ui.drag->plane_normal}, ray))
-      world.drag_object(s.ui.drag->object, *p);
+      drag_object(s, s.ui.drag->object, *p);
     return true;
   }
   if (io.WantCaptureMouse || !io.KeyCtrl || !ImGui::IsMouseClicked(0)) return false;
@@ -153,7 +162,7 @@ bool handle_drag(AppState& s, int width, int height) {
   if (!o) return false;
   const DragPlane plane = drag_plane(s.camera, o->pose.translation());
   s.ui.drag = ObjectDrag{*id, plane.point, plane.normal};
-  world.drag_object(*id, o->pose.translation());
+  drag_object(s, *id, o->pose.translation());
   return true;
 }
 
@@ -180,10 +189,7 @@ void handle_mouse(AppState& s, int width, int height, double now) {
       const Ray ray = s.camera.ray(io.MousePos.x, io.MousePos.y, width, height);
       const auto hit = pick_taxel(*s.world, s.view, ray.origin, ray.direction);
       if (hit) {
-        if (!io.KeyCtrl) s.view.selected.clear();
-        auto& sel = s.view.selected;
-        if (std::find(sel.begin(), sel.end(), *hit) == sel.end()) sel.push_back(*hit);
-        s.message("selected " + to_string(*hit), now);
+        select_taxel(s, *hit, io.KeyCtrl, now);
       } else if (!io.KeyCtrl) {
         s.view.selected.clear();
       }

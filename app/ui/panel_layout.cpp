@@ -10,7 +10,8 @@ struct ColumnEntry {
   PanelId id;
   float share;  // of the column's height
 };
-constexpr ColumnEntry kLeft[] = {{PanelId::Simulation, 0.48f},
+constexpr ColumnEntry kLeft[] = {{PanelId::Lesson, 0.62f},
+                                 {PanelId::Simulation, 0.48f},
                                  {PanelId::Objects, 0.52f},
                                  {PanelId::Controller, 1.3f},
                                  {PanelId::Robot, 1.0f}};
@@ -27,7 +28,7 @@ bool is_open(const OpenPanels& open, PanelId id) {
 // Stacks the open panels of a column from the top; returns true when any is open.
 template <std::size_t N>
 bool stack(const ColumnEntry (&column)[N], const OpenPanels& open, float x, float width,
-           float avail, PanelRects& out) {
+           float top, float avail, PanelRects& out) {
   std::vector<ColumnEntry> shown;
   float total = 0;
   for (const ColumnEntry& e : column)
@@ -36,7 +37,7 @@ bool stack(const ColumnEntry (&column)[N], const OpenPanels& open, float x, floa
       total += e.share;
     }
   const float scale = total > 1.0f ? 1.0f / total : 1.0f;
-  float y = kPanelMargin;
+  float y = top + kPanelMargin;
   for (std::size_t i = 0; i < shown.size(); ++i) {
     // The first panel of a column takes its share; the next ones give a margin of
     // theirs to the gap above them.
@@ -49,24 +50,26 @@ bool stack(const ColumnEntry (&column)[N], const OpenPanels& open, float x, floa
 }
 }  // namespace
 
-PanelRects layout_panels(ImVec2 display, float status_bar, const OpenPanels& open) {
+PanelRects layout_panels(ImVec2 display, float status_bar, const OpenPanels& open,
+                         float menu_bar, float scale) {
   PanelRects out;
-  const float avail = std::max(display.y - status_bar - 2 * kPanelMargin, 100.0f);
-  const float right_x = display.x - kRightColumnWidth - kPanelMargin;
+  const float avail = std::max(display.y - status_bar - menu_bar - 2 * kPanelMargin, 100.0f);
+  const float left_width = kLeftColumnWidth * scale, right_width = kRightColumnWidth * scale;
+  const float right_x = display.x - right_width - kPanelMargin;
   bool left_open = false, right_open = false;
   for (const ColumnEntry& e : kLeft) left_open |= is_open(open, e.id);
   for (const ColumnEntry& e : kRight) right_open |= is_open(open, e.id);
-  const float x0 = left_open ? 2 * kPanelMargin + kLeftColumnWidth : kPanelMargin;
+  const float x0 = left_open ? 2 * kPanelMargin + left_width : kPanelMargin;
   const float x1 = right_open ? right_x - kPanelMargin : display.x - kPanelMargin;
   // The plots want room between the columns; on a narrow display they join the right column.
   const bool plots_between = is_open(open, PanelId::Plots) && x1 - x0 >= 320.0f;
-  stack(kLeft, open, kPanelMargin, kLeftColumnWidth, avail, out);
+  stack(kLeft, open, kPanelMargin, left_width, menu_bar, avail, out);
   if (is_open(open, PanelId::Plots) && !plots_between) {
     const ColumnEntry with_plots[] = {
         kRight[0], kRight[1], kRight[2], kRight[3], {PanelId::Plots, kPlotsShare}};
-    stack(with_plots, open, right_x, kRightColumnWidth, avail, out);
+    stack(with_plots, open, right_x, right_width, menu_bar, avail, out);
   } else {
-    stack(kRight, open, right_x, kRightColumnWidth, avail, out);
+    stack(kRight, open, right_x, right_width, menu_bar, avail, out);
   }
   if (plots_between) {
     const float h = kPlotsShare * avail;

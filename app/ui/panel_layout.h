@@ -2,7 +2,7 @@
 // window and headless renders of one size show the same thing, and the robot in
 // the middle of the view stays visible.
 //
-//   left column (340 px)   Simulation, Objects, Controller, Robot
+//   left column (340 px)   Lesson, Simulation, Objects, Controller, Robot
 //   right column (330 px)  Skin, Inspector, Parameters, View
 //   bottom, between them   Live plots
 //
@@ -29,9 +29,10 @@ enum class PanelId {
   Parameters,
   View,
   Plots,
-  Controller
+  Controller,
+  Lesson
 };
-inline constexpr std::size_t kPanelCount = 9;
+inline constexpr std::size_t kPanelCount = 10;
 
 struct PanelRect {
   ImVec2 pos, size;
@@ -44,8 +45,10 @@ inline constexpr float kLeftColumnWidth = 340.0f;
 inline constexpr float kRightColumnWidth = 330.0f;
 
 // The rectangles of the open panels on a display of `display` pixels whose bottom
-// `status_bar` pixels are the status bar.
-PanelRects layout_panels(ImVec2 display, float status_bar, const OpenPanels& open);
+// `status_bar` pixels are the status bar and whose top `menu_bar` pixels the menu.
+// `scale` (projector mode) widens the columns.
+PanelRects layout_panels(ImVec2 display, float status_bar, const OpenPanels& open,
+                         float menu_bar = 0.0f, float scale = 1.0f);
 
 // Before ImGui::Begin of a panel: its place from the layout of this frame, forced
 // when `relayout` (see above), only the first time otherwise.

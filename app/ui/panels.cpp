@@ -10,8 +10,11 @@
 #include <cmath>
 #include <cstdio>
 
+#include "app/ui/imgui_setup.h"
 #include "app/ui/interaction.h"
+#include "app/ui/lesson_runner.h"
 #include "app/ui/panel_layout.h"
+#include "app/ui/user_actions.h"
 #include "core/error.h"
 #include "skin/position_file.h"
 
@@ -45,6 +48,7 @@ OpenPanels open_panels(const UiState& ui) {
   set(PanelId::View, ui.view_panel);
   set(PanelId::Plots, ui.plots_panel);
   set(PanelId::Controller, ui.controller_panel);
+  set(PanelId::Lesson, ui.lesson_panel);
   return o;
 }
 
@@ -67,14 +71,19 @@ void place(PanelId id) {
 void draw_panels(AppState& state, double now) {
   const ImVec2 d = ImGui::GetIO().DisplaySize;
   const OpenPanels open = open_panels(state.ui);
-  const unsigned mask = mask_of(open);
+  // Projector mode lays the panels out again too (wider columns).
+  const unsigned mask = mask_of(open) | (state.ui.projector ? 1u << 31 : 0u);
   g_relayout = d.x != state.ui.layout_width || d.y != state.ui.layout_height ||
                mask != state.ui.open_panels_mask;
   state.ui.layout_width = d.x;
   state.ui.layout_height = d.y;
   state.ui.open_panels_mask = mask;
-  g_rects = layout_panels(d, status_bar_height(), open);
+  g_rects = layout_panels(d, status_bar_height(), open, menu_bar_height(),
+                          state.ui.projector ? kProjectorScale : 1.0f);
+  draw_menu_bar(state, now);
+  update_lesson(state);
   if (state.ui.panels_visible) {
+    if (state.ui.lesson_panel) draw_lesson_panel(state, now);
     if (state.ui.simulation_panel) draw_simulation_panel(state, now);
     if (state.ui.objects_panel) draw_objects_panel(state, now);
     if (state.ui.controller_panel) draw_controller_panel(state, now);
@@ -227,6 +236,20 @@ void draw_skin_panel(AppState& state, double now) {
   }
 
   ImGui::Separator();
+  if (ImGui::CollapsingHeader("Model error (what the robot believes)",
+                              state.lesson ? ImGuiTreeNodeFlags_DefaultOpen : 0)) {
+    if (view.selected.empty()) {
+      ImGui::TextDisabled("Select a taxel: its part's skin moves along its normal.");
+    } else {
+      float cm = static_cast<float>(skin_offset(state) * 100.0);
+      ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.55f);
+      if (ImGui::SliderFloat("believed offset", &cm, -8.0f, 8.0f, "%+.1f cm"))
+        set_skin_offset(state, cm / 100.0, now);
+      ImGui::SameLine();
+      if (ImGui::SmallButton("true")) set_belief(state, BodyBelief{}, now);
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("the true calibration: no model error");
+    }
+  }
   if (ImGui::CollapsingHeader("Calibration (skinGui position files)")) {
     const auto& ids = kAllSkinParts;
     ImGui::SetNextItemWidth(120);
@@ -296,6 +319,12 @@ void draw_view_panel(AppState& state, double now) {
   if (ImGui::SliderFloat("taxel size", &r_mm, 1.0f, 5.0f, "%.1f mm"))
     state.view.taxel_radius = r_mm / 1000.0f;
   if (ImGui::Button("Screenshot (Ctrl+P)")) state.screenshot_request = "periskin-screenshot.png";
+  ImGui::SameLine();
+  if (ImGui::Button(state.ui.recording ? "Stop the video (F12)" : "Record a video (F12)"))
+    state.ui.record_request = true;
+  ImGui::BeginDisabled(state.ui.recording);
+  ImGui::Checkbox("video of the 3D view alone", &state.ui.record_view_only);
+  ImGui::EndDisabled();
   if (ImGui::CollapsingHeader("Panels (F2 ... F10)")) {
     UiState& ui = state.ui;
     ImGui::Checkbox("Simulation", &ui.simulation_panel);
@@ -331,6 +360,18 @@ void draw_status_bar(AppState& state, double now) {
     ImGui::SameLine();
     ImGui::TextDisabled("|");
     ImGui::SameLine();
+    if (state.ui.recording) {  // the recording indicator: a red dot and the time
+      const float r = ImGui::GetTextLineHeight() * 0.35f;
+      const ImVec2 p = ImGui::GetCursorScreenPos();
+      ImGui::GetWindowDrawList()->AddCircleFilled(
+          ImVec2(p.x + r, p.y + ImGui::GetTextLineHeight() * 0.5f), r, IM_COL32(235, 40, 40, 255));
+      ImGui::Dummy(ImVec2(2 * r, ImGui::GetTextLineHeight()));
+      ImGui::SameLine();
+      ImGui::TextColored(ImVec4(1.0f, 0.35f, 0.35f, 1), "REC %.1f s", state.ui.recording_seconds);
+      ImGui::SameLine();
+      ImGui::TextDisabled("|");
+      ImGui::SameLine();
+    }
     if (state.ui.headless)
       ImGui::TextUnformatted("headless");
     else

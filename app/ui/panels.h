@@ -28,6 +28,13 @@ void draw_status_bar(AppState& state, double now);
 // after a modal that opened in the same frame.
 void draw_parameter_modals(AppState& state, double now);
 void draw_help(AppState& state);
+// lesson_panel.cpp: the Lesson panel, its actions (the keys N, B, Ctrl+R) and the menu bar.
+void draw_lesson_panel(AppState& state, double now);
+void lesson_next(AppState& state, double now, bool skip);
+void lesson_back(AppState& state, double now);
+void lesson_restart(AppState& state, double now);
+void draw_menu_bar(AppState& state, double now);
+float menu_bar_height();
 
 // Before a panel's ImGui::Begin: puts it where this frame's layout says.
 void place(PanelId id);

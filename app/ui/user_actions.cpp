@@ -212,6 +212,107 @@ void apply_gaze_params(AppState& state, const GazeParams& params, double now) {
   }
 }
 
+void drag_object(AppState& state, int object, const Vec3& target) {
+  state.world->drag_object(object, target);
+}
+
+void release_drag(AppState& state) {
+  state.world->release_drag();
+  state.ui.drag.reset();
+}
+
+void select_taxel(AppState& state, const TaxelRef& taxel, bool add, double now) {
+  auto& sel = state.view.selected;
+  if (!add) sel.clear();
+  // The inspected taxel is the last one: a taxel clicked again becomes it.
+  sel.erase(std::remove(sel.begin(), sel.end(), taxel), sel.end());
+  sel.push_back(taxel);
+  state.message("selected " + to_string(taxel), now);
+}
+
+void toggle_projector(AppState& state, double now) {
+  state.ui.projector = !state.ui.projector;
+  state.message(state.ui.projector ? "projector mode" : "projector mode off", now);
+}
+
+void set_posture(AppState& state, const std::string& name, double now) {
+  state.world->set_posture(name);
+  state.message("posture " + name, now);
+}
+
+void set_belief(AppState& state, const BodyBelief& belief, double now) {
+  try {
+    state.world->set_belief(belief);
+  } catch (const Error& e) {
+    state.message(e.what(), now, 8.0);
+  }
+}
+
+void reset_counts(AppState& state, double now) {
+  state.world->pps().reset_counts();
+  state.message("the learned counts were reset", now);
+}
+
+bool set_skin_offset(AppState& state, double offset, double now) {
+  const auto ref = state.inspected();
+  const Taxel* t = ref ? state.world->find_taxel(*ref) : nullptr;
+  if (!t) {
+    state.message("select a taxel first: the skin moves along its normal", now);
+    return false;
+  }
+  BodyBelief b = state.world->belief();
+  if (offset == 0)
+    b.part_errors.erase(ref->part);
+  else
+    b.part_errors[ref->part] = Iso3(Eigen::Translation3d(t->normal * offset));
+  set_belief(state, b, now);
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "the robot believes its %s skin %+.1f cm along the normal",
+                std::string(skin_part_name(ref->part)).c_str(), offset * 100);
+  state.message(buf, now);
+  return true;
+}
+
+double skin_offset(const AppState& state) {
+  const auto ref = state.inspected();
+  const Taxel* t = ref ? state.world->find_taxel(*ref) : nullptr;
+  if (!t) return 0;
+  const auto& errors = state.world->belief().part_errors;
+  const auto it = errors.find(ref->part);
+  return it == errors.end() ? 0.0 : it->second.translation().dot(t->normal);
+}
+
+void reload_scene(AppState& state, const SceneDescription& scene, double now) {
+  AppState fresh = AppState::from_scene(scene);
+  fresh.ui.renderer = state.ui.renderer;
+  fresh.ui.headless = state.ui.headless;
+  fresh.ui.fps = state.ui.fps;
+  fresh.ui.projector = state.ui.projector;
+  fresh.ui.lesson_panel = state.ui.lesson_panel;
+  fresh.lesson = state.lesson;
+  fresh.lesson_progress = state.lesson_progress;
+  fresh.stepper.set_speed(state.stepper.speed());
+  state = std::move(fresh);
+  state.message("scene " + scene.name, now);
+}
+
+bool open_panel(UiState& ui, const std::string& name) {
+  static const std::pair<const char*, bool UiState::*> kPanels[] = {
+      {"simulation", &UiState::simulation_panel}, {"objects", &UiState::objects_panel},
+      {"inspector", &UiState::inspector_panel},   {"plots", &UiState::plots_panel},
+      {"parameters", &UiState::parameters_panel}, {"robot", &UiState::robot_panel},
+      {"skin", &UiState::skin_panel},             {"view", &UiState::view_panel},
+      {"controller", &UiState::controller_panel}, {"lesson", &UiState::lesson_panel},
+      {"help", &UiState::help}};
+  for (const auto& [n, member] : kPanels)
+    if (name == n) {
+      ui.*member = true;
+      if (name != "help") ui.panels_visible = true;
+      return true;
+    }
+  return false;
+}
+
 bool is_pinned(const AppState& state, const TaxelRef& taxel) {
   const auto& t = state.world->probes().taxels();
   return std::find(t.begin(), t.end(), taxel) != t.end();

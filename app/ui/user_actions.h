@@ -49,6 +49,32 @@ void set_threshold(AppState& state, double threshold, double now);
 void apply_control_params(AppState& state, const AvoidReachParams& params, double now);
 void apply_gaze_params(AppState& state, const GazeParams& params, double now);
 
+// Ctrl+left drag: the object follows `target`; released, it keeps its speed.
+void drag_object(AppState& state, int object, const Vec3& target);
+void release_drag(AppState& state);
+
+// A click on a taxel: selects and inspects it (`add`: Ctrl+click keeps the selection).
+void select_taxel(AppState& state, const TaxelRef& taxel, bool add, double now);
+
+// Projector mode on or off (F11, View > Projector mode).
+void toggle_projector(AppState& state, double now);
+
+// A posture preset (a teleport), the robot's model errors, forgetting what was learned.
+void set_posture(AppState& state, const std::string& name, double now);
+void set_belief(AppState& state, const BodyBelief& belief, double now);
+void reset_counts(AppState& state, double now);
+// The Skin panel's model error: the robot believes the skin of the inspected taxel's part
+// `offset` m out along that taxel's normal (negative: into the body), as a miscalibration
+// would (paper Figs. 7 and 9). False when no taxel is inspected.
+bool set_skin_offset(AppState& state, double offset, double now);
+// The offset along the inspected taxel's normal that the belief holds now (m).
+double skin_offset(const AppState& state);
+// The World afresh from `scene` (a lesson's restart, a dropped scene file); the UI's
+// own choices (projector mode, the lesson) stay.
+void reload_scene(AppState& state, const SceneDescription& scene, double now);
+// Opens a panel by its name in [view] panels ("inspector", "lesson"...); false when unknown.
+bool open_panel(UiState& ui, const std::string& name);
+
 // Adds the taxel to the live plots, or removes it when it is there already.
 void toggle_pin(AppState& state, const TaxelRef& taxel, double now);
 bool is_pinned(const AppState& state, const TaxelRef& taxel);

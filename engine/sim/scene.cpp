@@ -135,7 +135,8 @@ void read_view(TomlTable& root, SceneDescription& d) {
   }
   if (auto v = t->get_strings("panels")) {
     static const char* known[] = {"robot",   "skin",      "view",  "help",      "simulation",
-                                  "objects", "inspector", "plots", "parameters", "controller"};
+                                  "objects", "inspector", "plots", "parameters", "controller",
+                                  "lesson"};
     std::string list;
     for (const char* k : known) list += (list.empty() ? "" : ", ") + std::string(k);
     for (const auto& p : *v)
@@ -378,10 +379,8 @@ void read_run(TomlTable& root, SceneDescription& d) {
 
 }  // namespace
 
-SceneDescription parse_scene(std::string_view text, const std::string& file_name,
-                             const RobotModel& robot) {
-  TomlDocument doc(text, file_name);
-  TomlTable root = doc.root();
+SceneDescription read_scene(TomlTable& root, const std::string& file_name,
+                            const RobotModel& robot) {
   SceneDescription d;
   d.file = file_name;
   d.skin.visible.assign(std::begin(kAllSkinParts), std::end(kAllSkinParts));
@@ -399,6 +398,14 @@ SceneDescription parse_scene(std::string_view text, const std::string& file_name
   read_showers(root, d);
   read_control(root, d);
   read_run(root, d);
+  return d;
+}
+
+SceneDescription parse_scene(std::string_view text, const std::string& file_name,
+                             const RobotModel& robot) {
+  TomlDocument doc(text, file_name);
+  TomlTable root = doc.root();
+  SceneDescription d = read_scene(root, file_name, robot);
   root.finish();
   return d;
 }

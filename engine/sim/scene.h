@@ -125,11 +125,17 @@ struct SceneDescription {
 };
 
 // ---- [SECTION] Loading -------------------------------------------------------------------------
+class TomlTable;
 
 // Parses and validates a scene against the robot model (posture and joint names,
 // joint limits, skin part names). Throws Error (file:line:col: field: what).
 SceneDescription parse_scene(std::string_view text, const std::string& file_name,
                              const RobotModel& robot);
 SceneDescription load_scene(const std::filesystem::path& path, const RobotModel& robot);
+// The scene's tables of a document that holds more (a lesson file is a scene plus
+// [lesson] and [[steps]]): reads and checks them and leaves the other keys of `root`
+// to the caller, who calls root.finish().
+SceneDescription read_scene(TomlTable& root, const std::string& file_name,
+                            const RobotModel& robot);
 
 }  // namespace periskin

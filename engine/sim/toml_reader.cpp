@@ -181,6 +181,12 @@ std::optional<std::vector<std::string>> TomlTable::get_strings(const std::string
   return out;
 }
 
+std::optional<std::vector<std::string>> TomlTable::get_string_or_strings(const std::string& key) {
+  const toml::node* n = node(key);
+  if (n && n->is_string()) return std::vector<std::string>{*get_string(key)};
+  return get_strings(key);
+}
+
 std::optional<TomlTable> TomlTable::get_table(const std::string& key) {
   const toml::node* n = node(key);
   if (!n) return std::nullopt;

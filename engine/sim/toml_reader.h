@@ -40,6 +40,8 @@ class TomlTable {
   std::optional<long long> get_int(const std::string& key, long long min, long long max);
   std::optional<Vec3> get_vec3(const std::string& key);
   std::optional<std::vector<std::string>> get_strings(const std::string& key);
+  // One string or an array of them ("a" reads as ["a"]).
+  std::optional<std::vector<std::string>> get_string_or_strings(const std::string& key);
   std::optional<std::vector<double>> get_numbers(const std::string& key, double min, double max);
   std::optional<TomlTable> get_table(const std::string& key);
   // An array of tables ([[objects]]); empty when absent.

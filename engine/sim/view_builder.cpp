@@ -27,6 +27,18 @@ Vec4f taxel_colour(double activation, double pressure) {
   return idle + (green - idle) * t;
 }
 
+Vec4f taxel_colour_high_contrast(double activation, double pressure) {
+  const Vec4f idle(0.16f, 0.17f, 0.19f, 1.0f);
+  const Vec4f bright_green(0.55f, 1.0f, 0.45f, 1.0f);
+  if (pressure > 0) return Vec4f(0.80f, 0.05f, 0.05f, 1.0f);
+  const float t = static_cast<float>(std::clamp(activation, 0.0, 1.0));
+  return idle + (bright_green - idle) * t;
+}
+
+Vec4f touch_ring_colour() {
+  return Vec4f(1.0f, 1.0f, 1.0f, 1.0f);
+}
+
 Vec4f selection_ring_colour() {
   return Vec4f(1.0f, 0.80f, 0.18f, 1.0f);
 }
@@ -151,9 +163,15 @@ SceneView build_scene_view(const World& world, const ViewOptions& options) {
         ViewTaxel vt;
         vt.position = pos.cast<float>();
         vt.normal = nrm.cast<float>();
-        vt.color = taxel_colour(state[p].activation[slot], state[p].pressure[slot]);
+        const double activation = state[p].activation[slot], pressure = state[p].pressure[slot];
+        vt.color = options.high_contrast ? taxel_colour_high_contrast(activation, pressure)
+                                         : taxel_colour(activation, pressure);
         vt.radius = options.taxel_radius;
         vt.highlighted = selected;
+        if (options.high_contrast && !selected && pressure > 0) {
+          vt.highlighted = true;
+          vt.ring_color = touch_ring_colour();
+        }
         if (!selected && std::binary_search(voters.begin(), voters.end(), t.slot)) {
           vt.highlighted = true;
           vt.ring_color = voter_ring_colour();

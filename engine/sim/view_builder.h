@@ -30,6 +30,9 @@ struct ViewOptions {
   std::vector<TaxelRef> selected;
   ReceptiveFieldShape receptive_field;
   float taxel_radius = 0.0022f;  // m, as drawn
+  // Projector mode's palette (taxel_colour_high_contrast): readable on a projector and by
+  // red-green colour-blind students; touched taxels are also outlined in white.
+  bool high_contrast = false;
   // The avoidance / reaching controller while it is on (World::controller()): its point P
   // and commanded direction as an arrow on the outer side of the skin (reaching: from P
   // along +N; avoiding: along -N, ending at P, so the limb does not hide it), and the
@@ -48,6 +51,13 @@ inline constexpr int kObjectPickBase = 1 << 20;
 
 // skinGui colours: idle grey, green with activation, red with touch (pressure wins).
 Vec4f taxel_colour(double activation, double pressure);
+
+// The same meaning with a second cue besides hue: idle taxels dark, activation from
+// dark to a bright, light green (brightness grows with it), touch a deep red that stays
+// darker than any activation. build_scene_view outlines touched taxels in white
+// (touch_ring_colour), so touch reads apart from activation without telling red from green.
+Vec4f taxel_colour_high_contrast(double activation, double pressure);
+Vec4f touch_ring_colour();
 
 // Outline colours (ViewTaxel::ring_color) and the controller's arrow, distinct from the
 // skin's green and red: the selection yellow, the voters cyan; the arrow magenta when

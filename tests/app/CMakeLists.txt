@@ -72,3 +72,20 @@ add_dependencies(app_gui_command_test periskin)
 periskin_add_test(app_gui_controller_test
   SOURCES gui_controller_test.cpp
   LIBS periskin_app)
+
+# The lessons of the path played by a scripted student (no GL), progress files.
+periskin_add_test(app_lesson_test
+  SOURCES lesson_scripts_test.cpp
+  LIBS periskin_app)
+
+# Video of the window: OpenCV reads back what the recorder wrote.
+periskin_add_test(app_video_test
+  SOURCES video_recorder_test.cpp
+  LIBS periskin_app opencv_videoio opencv_core)
+target_include_directories(app_video_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+
+# The first step of every lesson and projector mode (1920x1080) against goldens.
+periskin_add_test(app_lesson_screenshot_test
+  SOURCES lesson_screenshot_test.cpp
+  LIBS periskin_app periskin_screenshot_check
+  LABELS "gl;screenshot")

@@ -1,0 +1,65 @@
+#include "app/ui/video_recorder.h"
+
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include <cmath>
+
+#include "core/error.h"
+
+namespace periskin::app {
+
+struct VideoRecorder::Impl {
+  cv::VideoWriter writer;
+  cv::Mat last;  // BGR, the video's size
+};
+
+VideoRecorder::VideoRecorder(std::filesystem::path file, int width, int height, double fps)
+    : impl_(std::make_unique<Impl>()), file_(std::move(file)), width_(width), height_(height),
+      fps_(fps) {
+  if (width < 16 || height < 16 || width > 8192 || height > 8192)
+    throw Error("video size " + std::to_string(width) + "x" + std::to_string(height) +
+                    " is outside 16..8192",
+                {file_.string()});
+  if (!(fps >= 1 && fps <= 120)) throw Error("video frame rate outside 1..120", {file_.string()});
+  const bool mp4 = file_.extension() == ".mp4";
+  const int fourcc = mp4 ? cv::VideoWriter::fourcc('m', 'p', '4', 'v')
+                         : cv::VideoWriter::fourcc('M', 'J', 'P', 'G');
+  if (!impl_->writer.open(file_.string(), fourcc, fps, cv::Size(width, height), true))
+    throw Error(std::string("cannot write a video here (") + (mp4 ? "MPEG-4" : "Motion JPEG") + ")",
+                {file_.string()});
+}
+
+VideoRecorder::~VideoRecorder() {
+  finish();
+}
+
+void VideoRecorder::add(const Image& picture, double time) {
+  if (!impl_->writer.isOpened() || picture.width <= 0 || picture.height <= 0) return;
+  cv::Mat rgba(picture.height, picture.width, CV_8UC4,
+               const_cast<std::uint8_t*>(picture.rgba.data()));
+  cv::Mat bgr;
+  cv::cvtColor(rgba, bgr, cv::COLOR_RGBA2BGR);
+  if (bgr.cols != width_ || bgr.rows != height_)
+    cv::resize(bgr, bgr, cv::Size(width_, height_), 0, 0, cv::INTER_AREA);
+  if (start_ < 0) start_ = time;
+  // Frame k shows the picture of [k / fps, (k + 1) / fps): everything before `time`
+  // shows what was on screen until now, then this picture takes over.
+  const int due = static_cast<int>(std::floor((time - start_) * fps_ + 1e-9));
+  while (frames_ < due && !impl_->last.empty()) {
+    impl_->writer.write(impl_->last);
+    ++frames_;
+  }
+  impl_->last = bgr;
+  if (frames_ == 0 && due == 0) {
+    impl_->writer.write(bgr);
+    frames_ = 1;
+  }
+}
+
+int VideoRecorder::finish() {
+  if (impl_ && impl_->writer.isOpened()) impl_->writer.release();
+  return frames_;
+}
+
+}  // namespace periskin::app

@@ -1,0 +1,286 @@
+// The seven lessons of the path, played by a scripted student headless: every step's
+// check passes, in order, once the student does what the task says, and stays false
+// while the student does nothing. The student acts through the same entry points as
+// the keys, buttons and clicks (app/ui/user_actions.h); the checks read the World and
+// the UI only through the LessonContext. Learning lessons use short showers (6-8
+// approaches) so that the suite stays fast.
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <ostream>
+
+#include "app/ui/app_state.h"
+#include "app/ui/lesson_runner.h"
+#include "app/ui/user_actions.h"
+#include "core/file_io.h"
+#include "core/resources.h"
+
+namespace periskin::app {
+namespace {
+
+using Action = std::function<void(AppState&)>;
+
+struct LessonScript {
+  const char* file;
+  std::vector<Action> steps;  // what the student does in each step
+  double max_seconds;         // simulated time any one step may take
+};
+
+// The simulation as the window runs it, 20 ms a frame, with the lesson updated every
+// frame, until the step's check holds or `seconds` have passed.
+bool run_until_done(AppState& s, double seconds) {
+  for (double t = 0; t < seconds; t += 0.02) {
+    s.world->step_for(0.02);
+    update_lesson(s);
+    if (s.lesson->check_holds()) return true;
+  }
+  return false;
+}
+
+bool stays_false(AppState& s, double seconds) {
+  for (double t = 0; t < seconds; t += 0.02) {
+    s.world->step_for(0.02);
+    update_lesson(s);
+    if (s.lesson->check_holds()) return false;
+  }
+  return true;
+}
+
+const Taxel& inspected(const AppState& s) { return *s.world->find_taxel(*s.inspected()); }
+
+// The taxel of `part` with the most negative examples and no positive one: the one a
+// student looking through the inspector would find.
+TaxelRef taxel_with_negatives_only(const AppState& s, SkinPartId part) {
+  const World& w = *s.world;
+  const std::size_t p = *w.part_index(part);
+  const PartRepresentation& rep = w.pps().part(p);
+  int best = -1;
+  std::uint64_t most = 0;
+  for (int i = 0; i < rep.size(); ++i) {
+    std::uint64_t pos = 0, neg = 0;
+    for (auto n : rep.representation(i).positive_counts()) pos += n;
+    for (auto n : rep.representation(i).negative_counts()) neg += n;
+    if (pos == 0 && neg > most) {
+      most = neg;
+      best = rep.ids()[static_cast<std::size_t>(i)];
+    }
+  }
+  return {part, best};
+}
+
+void shower(AppState& s, int count) {
+  s.ui.objects.shower_count = count;  // typed in the Objects panel
+  toggle_shower(s, 0);                // S
+}
+
+const LessonScript kScripts[] = {
+    {"01-skin.toml",
+     {[](AppState& s) { s.ui.skin_panel = true; },  // F8
+      [](AppState& s) { select_taxel(s, {SkinPartId::LeftForearm, 290}, false, 0); },
+      [](AppState& s) {
+        select_taxel(s, {SkinPartId::LeftForearm, inspected(s).representative}, false, 0);
+      },
+      [](AppState& s) {
+        select_taxel(s, {SkinPartId::LeftForearm, 207}, true, 0);  // Ctrl+click
+        select_taxel(s, {SkinPartId::LeftForearm, 3}, true, 0);
+      }},
+     1.0},
+    {"02-receptive-fields.toml",
+     {[](AppState& s) { s.view.show_receptive_fields = true; },  // F
+      [](AppState& s) {  // Ctrl+drag the ball 12 cm above the taxel, then let go
+        const TaxelRef t = *s.inspected();
+        const SkinPart& part = *s.world->skin().find(t.part);
+        const Taxel& tx = *s.world->find_taxel(t);
+        const Vec3 target = s.world->taxel_position(part, tx) + 0.12 * s.world->taxel_normal(part, tx);
+        const int id = s.world->objects().front().id;
+        for (int i = 0; i < 100; ++i) {
+          drag_object(s, id, target);
+          s.world->step_for(0.01);
+        }
+        release_drag(s);
+      },
+      [](AppState& s) {  // closer: 3 cm
+        const TaxelRef t = *s.inspected();
+        const SkinPart& part = *s.world->skin().find(t.part);
+        const Taxel& tx = *s.world->find_taxel(t);
+        const Vec3 target = s.world->taxel_position(part, tx) + 0.03 * s.world->taxel_normal(part, tx);
+        const int id = s.world->objects().front().id;
+        for (int i = 0; i < 100; ++i) {
+          drag_object(s, id, target);
+          s.world->step_for(0.01);
+        }
+      },
+      [](AppState& s) {  // the Parameters panel's angle slider
+        PpsParams p = s.ui.parameters.edited;
+        p.rf.half_angle = deg2rad(60.0);
+        apply_live_parameters(s, p, 0);
+      }},
+     2.0},
+    {"03-learning-from-contact.toml",
+     {[](AppState& s) { approach(s, 0); },  // A
+      [](AppState& s) { approach(s, 0); },
+      [](AppState& s) {
+        select_taxel(s, taxel_with_negatives_only(s, SkinPartId::LeftForearm), false, 0);
+      },
+      [](AppState& s) { shower(s, 6); }},
+     60.0},
+    {"04-bins-and-smoothing.toml",
+     {[](AppState& s) { shower(s, 7); },
+      [](AppState& s) {
+        PpsParams p = s.ui.parameters.edited;
+        p.sigma_bins = 0.25;
+        apply_live_parameters(s, p, 0);
+      },
+      [](AppState& s) {
+        PpsParams p = s.ui.parameters.edited;
+        p.sigma_bins = 4.0f;  // the slider holds a float
+        apply_live_parameters(s, p, 0);
+      },
+      [](AppState& s) {
+        s.ui.parameters.edited.d_bins = 8;
+        ASSERT_EQ(propose_bins(s, 0), BinChange::NeedsConfirmation);
+        confirm_bins(s, 0);  // the modal's "reset the counts"
+      },
+      [](AppState& s) { shower(s, 7); },
+      [](AppState& s) {
+        s.ui.parameters.edited.d_bins = 20;
+        ASSERT_EQ(propose_bins(s, 0), BinChange::NeedsConfirmation);
+        confirm_bins(s, 0);
+        PpsParams p = s.ui.parameters.edited;
+        p.sigma_bins = 1.0;
+        apply_live_parameters(s, p, 0);
+      }},
+     60.0},
+    {"05-model-errors.toml",
+     {[](AppState& s) { ASSERT_TRUE(set_skin_offset(s, 0.05, 0)); },  // the slider
+      [](AppState& s) { shower(s, 9); },
+      [](AppState&) {},  // the task is to look: the learning of step 2 did it
+      [](AppState& s) { set_belief(s, BodyBelief{}, 0); }},  // the "true" button
+     70.0},
+    {"06-margin-of-safety.toml",
+     {[](AppState& s) { approach(s, 0); },
+      [](AppState& s) { cycle_control_mode(s, 0); },  // M
+      [](AppState& s) {
+        for (int i = 0; i < 3; ++i) {
+          approach(s, 0);
+          for (int k = 0; k < 400 && !s.world->objects().empty(); ++k) s.world->step_for(0.02);
+        }
+      },
+      [](AppState& s) { set_threshold(s, 0.7, 0); }},
+     20.0},
+    {"07-magnet-reaching.toml",
+     {[](AppState& s) { cycle_control_mode(s, 0); },  // M: avoid -> reach
+      [](AppState& s) { approach(s, 0); },
+      [](AppState& s) {
+        if (s.world->objects().empty()) approach(s, 0);
+      }},
+     20.0},
+};
+
+void PrintTo(const LessonScript& l, std::ostream* os) { *os << l.file; }
+
+std::string name_of(const ::testing::TestParamInfo<LessonScript>& info) {
+  std::string n = info.param.file;
+  n = n.substr(3, n.size() - 8);
+  for (char& c : n)
+    if (c == '-') c = '_';
+  return n;
+}
+
+AppState lesson_state(const char* file) {
+  AppState s = AppState::from_scene(SceneDescription{});
+  open_lesson(s, resource_file("scenes", "lessons") / file, 0);
+  return s;
+}
+
+class LessonScriptTest : public ::testing::TestWithParam<LessonScript> {};
+
+TEST_P(LessonScriptTest, EveryStepsCheckPassesInOrder) {
+  const LessonScript& script = GetParam();
+  AppState s = lesson_state(script.file);
+  ASSERT_TRUE(s.lesson);
+  ASSERT_EQ(s.lesson->steps(), script.steps.size());
+  ASSERT_TRUE(s.ui.lesson_panel);
+  for (std::size_t i = 0; i < script.steps.size(); ++i) {
+    SCOPED_TRACE("step " + std::to_string(i + 1) + ": " + s.lesson->current().title);
+    ASSERT_EQ(s.lesson->step(), i);
+    script.steps[i](s);
+    update_lesson(s);
+    ASSERT_TRUE(s.lesson->check_holds() || run_until_done(s, script.max_seconds))
+        << s.lesson->current().check.clauses()[0].text << " (now "
+        << s.lesson->clause_results()[0].now << ")";
+    if (i + 1 < script.steps.size()) ASSERT_TRUE(s.lesson->next(s, 0));
+  }
+  EXPECT_TRUE(s.lesson->finished());
+}
+
+// The negative half: at every step, before the student acts, the check stays false for a
+// while of simulation; then the action makes it pass, so the next step can be tried.
+TEST_P(LessonScriptTest, ChecksStayFalseUntilTheStudentActs) {
+  const LessonScript& script = GetParam();
+  AppState s = lesson_state(script.file);
+  for (std::size_t i = 0; i < script.steps.size(); ++i) {
+    SCOPED_TRACE("step " + std::to_string(i + 1) + ": " + s.lesson->current().title);
+    const bool looking_only = i == 2 && std::string(script.file) == "05-model-errors.toml";
+    if (!looking_only) {
+      EXPECT_TRUE(stays_false(s, 1.0)) << "the check passed with nothing done";
+      EXPECT_FALSE(s.lesson->next(s, 0)) << "Next went on before the check held";
+    }
+    script.steps[i](s);
+    update_lesson(s);
+    ASSERT_TRUE(s.lesson->check_holds() || run_until_done(s, script.max_seconds));
+    if (i + 1 < script.steps.size()) ASSERT_TRUE(s.lesson->next(s, 0));
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Path, LessonScriptTest, ::testing::ValuesIn(kScripts), name_of);
+
+// Back and Restart, and Shift+N for a teacher who skips.
+TEST(LessonRunnerTest, BackRestartAndSkip) {
+  AppState s = lesson_state("01-skin.toml");
+  EXPECT_FALSE(s.lesson->back(s, 0));
+  EXPECT_TRUE(s.lesson->next(s, 0, /*skip=*/true));
+  EXPECT_EQ(s.lesson->step(), 1u);
+  EXPECT_TRUE(s.lesson->back(s, 0));
+  EXPECT_EQ(s.lesson->step(), 0u);
+  s.ui.skin_panel = true;
+  update_lesson(s);
+  EXPECT_EQ(s.lesson->done_count(), 1u);
+  s.world->step_for(0.1);
+  s.lesson->restart(s, 0);
+  EXPECT_EQ(s.lesson->done_count(), 0u);
+  EXPECT_DOUBLE_EQ(s.world->time(), 0.0);
+  EXPECT_FALSE(s.ui.skin_panel);  // the lesson's scene afresh
+}
+
+TEST(LessonProgressTest, KeptPerUserAndDamagedFilesStartAfresh) {
+  const auto dir = std::filesystem::temp_directory_path() / "periskin-lesson-progress-test";
+  std::filesystem::remove_all(dir);
+  const auto file = LessonProgress::default_file(dir.c_str(), nullptr);
+  EXPECT_EQ(file, dir / "periskin" / "lessons-progress.txt");
+  {
+    LessonProgress p(file);
+    EXPECT_EQ(p.load(), "");
+    p.set_done("01-skin", 4, 4);
+    p.set_done("03-learning-from-contact", 2, 4);
+    EXPECT_EQ(p.save(), "");
+  }
+  LessonProgress q(file);
+  EXPECT_EQ(q.load(), "");
+  EXPECT_TRUE(q.complete("01-skin"));
+  EXPECT_EQ(q.done("03-learning-from-contact"), 2u);
+  // A lesson opened with progress starts at its first step not done.
+  AppState s = AppState::from_scene(SceneDescription{});
+  s.lesson_progress = std::make_shared<LessonProgress>(q);
+  open_lesson(s, resource_file("scenes", "lessons") / "03-learning-from-contact.toml", 0);
+  EXPECT_EQ(s.lesson->step(), 2u);
+  EXPECT_EQ(s.lesson->path_done_before, 1u);
+  write_file_atomic(file, "01-skin four 4\n");
+  LessonProgress r(file);
+  EXPECT_NE(r.load().find("lessons-progress.txt:1"), std::string::npos);
+  EXPECT_EQ(r.done("01-skin"), 0u);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace periskin::app
