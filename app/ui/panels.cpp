@@ -239,7 +239,9 @@ void draw_skin_panel(AppState& state, double now) {
   if (ImGui::CollapsingHeader("Model error (what the robot believes)",
                               state.lesson ? ImGuiTreeNodeFlags_DefaultOpen : 0)) {
     if (view.selected.empty()) {
-      ImGui::TextDisabled("Select a taxel: its part's skin moves along its normal.");
+      ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+      ImGui::TextWrapped("Select a taxel: its part's skin moves along its normal.");
+      ImGui::PopStyleColor();
     } else {
       float cm = static_cast<float>(skin_offset(state) * 100.0);
       ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.55f);

@@ -68,7 +68,13 @@ TaxelRef taxel_with_negatives_only(const AppState& s, SkinPartId part) {
   return {part, best};
 }
 
+// A student waits for the approach under way to end before the next one.
+void wait_for_objects_gone(AppState& s) {
+  for (int k = 0; k < 3000 && !s.world->objects().empty(); ++k) s.world->step_for(0.02);
+}
+
 void shower(AppState& s, int count) {
+  wait_for_objects_gone(s);
   s.ui.objects.shower_count = count;  // typed in the Objects panel
   toggle_shower(s, 0);                // S
 }
@@ -118,7 +124,10 @@ const LessonScript kScripts[] = {
      2.0},
     {"03-learning-from-contact.toml",
      {[](AppState& s) { approach(s, 0); },  // A
-      [](AppState& s) { approach(s, 0); },
+      [](AppState& s) {
+        wait_for_objects_gone(s);
+        approach(s, 0);
+      },
       [](AppState& s) {
         select_taxel(s, taxel_with_negatives_only(s, SkinPartId::LeftForearm), false, 0);
       },
@@ -167,7 +176,7 @@ const LessonScript kScripts[] = {
         }
       },
       [](AppState& s) { set_threshold(s, 0.7, 0); }},
-     20.0},
+     40.0},
     {"07-magnet-reaching.toml",
      {[](AppState& s) { cycle_control_mode(s, 0); },  // M: avoid -> reach
       [](AppState& s) { approach(s, 0); },
@@ -209,7 +218,9 @@ TEST_P(LessonScriptTest, EveryStepsCheckPassesInOrder) {
     ASSERT_TRUE(s.lesson->check_holds() || run_until_done(s, script.max_seconds))
         << s.lesson->current().check.clauses()[0].text << " (now "
         << s.lesson->clause_results()[0].now << ")";
-    if (i + 1 < script.steps.size()) ASSERT_TRUE(s.lesson->next(s, 0));
+    if (i + 1 < script.steps.size()) {
+      ASSERT_TRUE(s.lesson->next(s, 0));
+    }
   }
   EXPECT_TRUE(s.lesson->finished());
 }
@@ -229,7 +240,9 @@ TEST_P(LessonScriptTest, ChecksStayFalseUntilTheStudentActs) {
     script.steps[i](s);
     update_lesson(s);
     ASSERT_TRUE(s.lesson->check_holds() || run_until_done(s, script.max_seconds));
-    if (i + 1 < script.steps.size()) ASSERT_TRUE(s.lesson->next(s, 0));
+    if (i + 1 < script.steps.size()) {
+      ASSERT_TRUE(s.lesson->next(s, 0));
+    }
   }
 }
 
