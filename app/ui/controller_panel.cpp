@@ -180,7 +180,7 @@ void status(const AppState& state) {
       ImGui::SameLine();
       ImGui::TextDisabled("max a = %.2f", st.max_activation);
     } else {
-      ImGui::TextDisabled("k = 0 (nothing above %.2f)", p.threshold);
+      ImGui::TextDisabled("k = 0 (nothing above %.2f)", world.pps().params().threshold);
     }
 
     key("|v| commanded");

@@ -157,7 +157,7 @@ void reset_modal(AppState& state, double now) {
   ImGui::Text("Every count of every taxel (%llu samples) goes back to zero.",
               static_cast<unsigned long long>(state.world->pps().representation().total_samples()));
   if (ImGui::Button("Reset the counts")) {
-    state.world->pps().reset_counts();
+    state.world->reset_counts();
     state.message("counts reset", now);
     ImGui::CloseCurrentPopup();
   }

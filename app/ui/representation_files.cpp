@@ -21,12 +21,10 @@ std::string samples_text(const BodyRepresentation& body) {
 // Replaces the World's representation; errors from the skin check name the file.
 void install(World& world, const BodyRepresentation& body, const std::filesystem::path& path) {
   try {
-    world.pps().set_representation(body);
+    world.set_representation(body);  // its parameters come with it, the threshold included
   } catch (const Error& e) {
     throw e.with_file(path.string());
   }
-  // The file brought its own parameters (threshold included): the controller follows them.
-  world.set_pps_params(world.pps().params());
 }
 }  // namespace
 

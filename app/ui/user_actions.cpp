@@ -122,7 +122,7 @@ void clear_objects(AppState& state, double now) {
 namespace {
 void apply_params(AppState& state, const PpsParams& p, double now) {
   try {
-    state.world->set_pps_params(p);  // the controller's threshold follows
+    state.world->set_pps_params(p);  // the threshold is the controller's too
   } catch (const Error& e) {
     state.message(e.what(), now, 8.0);
   }
@@ -132,14 +132,8 @@ void apply_params(AppState& state, const PpsParams& p, double now) {
 }  // namespace
 
 void apply_live_parameters(AppState& state, const PpsParams& edited, double now) {
-  PpsParams next = state.world->pps().params();  // the bins stay the World's
-  next.threshold = edited.threshold;
-  next.sigma_bins = edited.sigma_bins;
-  next.normalisation = edited.normalisation;
-  next.rf = edited.rf;
-  next.buffer_length = edited.buffer_length;
-  next.sample_step = edited.sample_step;
-  apply_params(state, next, now);
+  // Everything but the bins, which stay the World's until confirmed (propose_bins).
+  apply_params(state, edited.with_layout_of(state.world->pps().params()), now);
 }
 
 BinChange propose_bins(AppState& state, double now) {

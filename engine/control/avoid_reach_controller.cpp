@@ -64,8 +64,11 @@ std::optional<ControlMode> control_mode_from(std::string_view name) {
   return std::nullopt;
 }
 
-void AvoidReachParams::validate() const {
+void validate_vote_threshold(double threshold) {
   require(in_range(threshold, 0, 0.999), "control.threshold", "threshold must be in [0, 1)");
+}
+
+void AvoidReachParams::validate() const {
   require(in_range(speed, 1e-4, 1.0), "control.speed", "speed must be in (0, 1] m/s");
   require(weighting == VoteWeighting::WeightedMean || weighting == VoteWeighting::Paper,
           "control.weighting", "unknown weighting");
@@ -115,8 +118,10 @@ void AvoidReachController::go_idle() {
 }
 
 const JointVector& AvoidReachController::update(const RobotModel& robot, const JointVector& q,
-                                                std::span<const ControlPart> parts, double dt) {
+                                                std::span<const ControlPart> parts,
+                                                double threshold, double dt) {
   require(std::isfinite(dt) && dt > 0, "control.dt", "the time step must be positive");
+  validate_vote_threshold(threshold);
   command_.setZero();
   AvoidReachStatus& s = status_;
   s.mode = mode_;
@@ -135,7 +140,7 @@ const JointVector& AvoidReachController::update(const RobotModel& robot, const J
   if (voters_.size() < parts.size()) voters_.resize(parts.size());
   s.votes.resize(parts.size());
   for (std::size_t i = 0; i < parts.size(); ++i) {
-    s.votes[i] = vote_part(parts[i].taxels, params_.threshold, params_.weighting, &voters_[i]);
+    s.votes[i] = vote_part(parts[i].taxels, threshold, params_.weighting, &voters_[i]);
     s.ignored_taxels += s.votes[i].ignored;
   }
   s.ignored_total += static_cast<std::uint64_t>(s.ignored_taxels);

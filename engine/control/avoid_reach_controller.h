@@ -42,7 +42,7 @@
 //       parts[i].taxels.push_back({believed_position(i, slot), believed_normal(i, slot),
 //                                  activation(i, slot), slot});
 //   }
-//   JointVector qdot = controller.update(robot, believed_q, parts, dt);
+//   JointVector qdot = controller.update(robot, believed_q, parts, pps_params.threshold, dt);
 //   qdot += gaze.update(robot, believed_q, objects, dt);     // disjoint joints (gaze_controller.h)
 //   world.set_joints(q + qdot * dt);
 //   const AvoidReachStatus& s = controller.status();         // P, N, voters, phase, ...
@@ -78,10 +78,11 @@ std::string_view to_string(ControlPhase p);  // "idle", "moving", "holding", "re
 std::optional<ControlMode> control_mode_from(std::string_view name);
 
 // ---- [SECTION] Parameters ----------------------------------------------------------------------
+// The threshold is not here: taxels whose activation is above the peripersonal
+// space's threshold vote (PpsParams::threshold; paper: 0.4, "a 40% chance of
+// contact"; the later code used 0.2). It is passed to every update, so it can change
+// every tick and has one owner.
 struct AvoidReachParams {
-  // Taxels with activation above this vote (paper: 0.4, "a 40% chance of contact";
-  // the later code used 0.2). Live: can change every tick.
-  double threshold = 0.4;
   double speed = 0.10;  // m/s of P (paper: the Cartesian controller's reference speed)
   VoteWeighting weighting = VoteWeighting::WeightedMean;  // see taxel_vote.h for why
   bool use_torso = false;     // arm parts: the torso joints help (the demo moved the arm only)
@@ -91,11 +92,15 @@ struct AvoidReachParams {
   double max_distance = 0.2;  // m of P from its home position (demo's radius)
   DlsParams dls;
 
-  // Throws Error naming the field: "control.threshold", "control.speed",
+  // Throws Error naming the field: "control.speed",
   // "control.hold_time", "control.return_delay", "control.return_time",
   // "control.max_distance", "control.damping", ...
   void validate() const;
 };
+
+// Throws Error ("control.threshold") unless 0 <= threshold < 1: a threshold of 1 would
+// never let a taxel vote.
+void validate_vote_threshold(double threshold);
 
 // ---- [SECTION] Status --------------------------------------------------------------------------
 struct AvoidReachStatus {
@@ -144,10 +149,11 @@ class AvoidReachController {
   void set_home(const JointVector& q);  // throws Error when q is not finite
   const std::optional<JointVector>& home() const { return home_; }
 
-  // One tick of `dt` seconds (> 0): returns the joint velocity command (rad/s).
-  // Throws Error only on a programming error (dt <= 0, a part on a bad frame).
+  // One tick of `dt` seconds (> 0): returns the joint velocity command (rad/s). Taxels
+  // with an activation above `threshold` vote. Throws Error only on a programming
+  // error (dt <= 0, a threshold validate_vote_threshold refuses, a part on a bad frame).
   const JointVector& update(const RobotModel& robot, const JointVector& q,
-                            std::span<const ControlPart> parts, double dt);
+                            std::span<const ControlPart> parts, double threshold, double dt);
   const AvoidReachStatus& status() const { return status_; }
 
  private:

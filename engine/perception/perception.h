@@ -1,16 +1,23 @@
 // Perception: what the robot believes it sees of the objects around it.
 //
-// The simulation hands the true object states to a Perception every tick; the
-// perception decides when it has a new estimate (camera rate) and what it is
-// (ground truth plus an error model here; the OpenCV stereo pipeline on the
-// rendered eye images later). Everything downstream (peripersonal space,
-// learning, control) reads only perceived objects, never the truth.
+// The simulation hands the true object states to a Perception every tick (none when
+// the body is a real robot: there are no simulated objects then); the perception
+// decides when it has a new estimate (camera rate) and what it is: ground truth
+// through an error model (the oracle), the stereo pipeline on the eye images, or the
+// robot's own visual events. Everything downstream (peripersonal space, learning,
+// control, gaze) reads only perceived objects, never the truth.
+//
+// A perception that looks through the robot's eyes says when it needs the next pair
+// of eye images (images_due); the host that owns GL renders them from the true eye
+// poses at exactly that simulated time and hands them back (take_images).
 #pragma once
 
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "core/image.h"
 #include "core/math.h"
 #include "core/rng.h"
 
@@ -41,6 +48,12 @@ class Perception {
   // The latest estimate of every visible object.
   virtual const std::vector<TrackedObject>& objects() const = 0;
   virtual std::string name() const = 0;
+
+  // The simulated time of the next pair of eye images it needs; none when it does not
+  // look (the oracle).
+  virtual std::optional<double> images_due() const { return std::nullopt; }
+  // The left and right eye images rendered at `stamp` (s).
+  virtual void take_images(double /*stamp*/, const Image& /*left*/, const Image& /*right*/) {}
 };
 
 }  // namespace periskin

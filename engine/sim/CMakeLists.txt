@@ -1,5 +1,6 @@
 periskin_add_layer(sim
-  SOURCES control_trace.cpp object_movers.cpp probes.cpp realtime.cpp scene.cpp skin_pps.cpp toml_reader.cpp view_builder.cpp
-          world.cpp
+  SOURCES believed_body.cpp bullet_body.cpp control_trace.cpp object_movers.cpp probes.cpp realtime.cpp
+          scene.cpp skin_pps.cpp tick.cpp toml_reader.cpp view_builder.cpp world.cpp world_events.cpp
+          world_model.cpp world_state.cpp
   DEPS control physics perception pps skin robot core
   PRIVATE_LIBS tomlplusplus::tomlplusplus)

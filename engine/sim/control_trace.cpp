@@ -32,9 +32,7 @@ void ControlTrace::record(const World& world) {
   const auto index = static_cast<std::uint32_t>(samples_.size());
   samples_.push_back(s);
 
-  std::vector<PerceivedObject> objects;
-  for (const TrackedObject& t : world.perceived_objects())
-    objects.push_back({t.id, t.position, t.velocity, t.radius});
+  const std::vector<PerceivedObject>& objects = world.state().perceived;
   std::vector<float> module_act;
   for (std::size_t p = 0; p < pps.part_count(); ++p) {
     const auto acts = pps.taxel_activations(p);
@@ -43,14 +41,8 @@ void ControlTrace::record(const World& world) {
       if (const int m = module_of_taxel_[p][k]; m >= 0)
         module_act[static_cast<std::size_t>(m)] =
             std::max(module_act[static_cast<std::size_t>(m)], acts[k]);
-    const auto poses = pps.virtual_poses(p);
     for (std::size_t m = 0; m < module_act.size(); ++m) {
-      float d = std::numeric_limits<float>::quiet_NaN();
-      for (const PerceivedObject& o : objects) {
-        const TaxelObservation ob = observe(poses[m], o, pps.params());
-        if (ob.inside && (std::isnan(d) || std::abs(ob.distance) < std::abs(d)))
-          d = static_cast<float>(ob.distance);
-      }
+      const auto d = static_cast<float>(pps.nearest_distance(p, m, objects));
       if (module_act[m] > 0.0f || !std::isnan(d))
         readings_[{p, m}].push_back({index, module_act[m], d});
     }

@@ -1,17 +1,33 @@
-// The ways a user moves objects (issue 4): throw, approach, shower, drag. Each
-// is a small state machine the World ticks; the physics does the rest.
+// The ways a user moves the simulated objects: throw, approach, shower, drag. An
+// approach, a shower and a drag are each a small state machine; ObjectMovers holds
+// them, is the one entry point for every user action on the objects, and is ticked
+// once per tick before the physics (sim/tick.h). The physics does the rest. With a
+// real robot there are no simulated objects and nothing to move.
 //
 // [SECTION] Object kinds   shape, size, mass, colour of what is moved
 // [SECTION] Requests       what the GUI, a scene or a test asks for
 // [SECTION] Status         what the GUI shows
+// [SECTION] Context        what the movers act on and read at one tick
+// [SECTION] Approach       one approach: approaching -> pressing -> withdrawing
+// [SECTION] Shower         a stream of approaches at one part
+// [SECTION] Drag           an object on a spring toward the pointer
+// [SECTION] Movers         all of them, and the user's entry points
 #pragma once
 
+#include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/math.h"
+#include "core/rng.h"
 #include "physics/physics_object.h"
+#include "physics/physics_world.h"
+#include "robot/robot_model.h"
+#include "sim/skin_pps.h"
+#include "sim/world_events.h"
 #include "skin/skin_model.h"
 
 namespace periskin {
@@ -92,5 +108,151 @@ std::string_view to_string(ApproachPhase p);
 
 // The launch velocity of a throw (see ThrowRequest) under gravity g.
 Vec3 throw_velocity(const Vec3& from, const Vec3& target, double speed, const Vec3& gravity);
+
+// ---- [SECTION] Context -------------------------------------------------------------------------
+// The simulated objects and what the movers read of the world; built by the tick (and by
+// the World for a user action) for one moment.
+struct MoverContext {
+  PhysicsWorld& objects;
+  const RobotModel& robot;
+  const SkinModel& skin;
+  std::span<const int> part_links;   // per skin part: its link
+  std::span<const Iso3> link_poses;  // the TRUE body
+  // The candidate targets of an approach that names none: its part's virtual taxels.
+  const SkinPps& pps;
+  double time = 0;
+  std::uint64_t ticks = 0;  // ticks done so far
+  Rng& rng;
+  EventLog& log;
+  WorldCounters& counters;
+
+  std::optional<std::size_t> part_index(SkinPartId id) const;
+  const Iso3& part_pose(std::size_t part) const;  // true
+};
+
+// Adds an object; a refusal (the object cap) is counted and logged.
+AddObjectResult add_object(MoverContext& ctx, const ObjectSpec& spec);
+
+// ---- [SECTION] Approach ------------------------------------------------------------------------
+class Approach {
+ public:
+  // Plans an approach of `request` at its target (the true pose of the taxel at
+  // `target.slot`): the landing point spread about the taxel, the start above it, the
+  // speed. The target is the request's slot, else one of its candidates (or of the part's
+  // virtual taxels) drawn at random. Throws Error naming the field ("approach.speed",
+  // ...) for a bad request.
+  static Approach plan(MoverContext& ctx, const ApproachRequest& request);
+
+  // The object it carries (at the start, gravity off) and the velocity it carries it at.
+  ObjectSpec object_spec() const;
+  Vec3 velocity() const { return direction_ * speed_; }
+  void attach(int object) { object_ = object; }
+
+  // A touch by its object, on the skin (pressed taxels) or off it (a bump).
+  void on_contact(const SkinContact& contact, const RobotModel& robot);
+  // One tick at ctx.time: the phase changes, the closest distance every 5 ticks. True
+  // when it has ended: its object withdrawn and removed, or gone.
+  bool tick(MoverContext& ctx);
+
+  int object() const { return object_; }
+  ApproachPhase phase() const { return phase_; }
+  const ApproachOutcome& outcome() const { return outcome_; }
+  void set_from_shower() { outcome_.from_shower = true; }
+
+ private:
+  void measure(const MoverContext& ctx, const ObjectState& o);
+  void withdraw(MoverContext& ctx);
+  int object_ = -1;
+  ApproachRequest request_;
+  Vec3 start_ = Vec3::Zero(), landing_ = Vec3::Zero(), direction_ = Vec3::UnitX();
+  double speed_ = 0.1;
+  double path_ = 0;  // distance start -> landing
+  ApproachPhase phase_ = ApproachPhase::Approaching;
+  double phase_start_ = 0;
+  ApproachOutcome outcome_;  // filled in as it goes
+};
+
+// ---- [SECTION] Shower --------------------------------------------------------------------------
+class Shower {
+ public:
+  // A shower that starts at `start` (s) unless another one runs then (it waits).
+  void schedule(double start, const ShowerRequest& request);
+  // Throws Error ("shower.count", "shower.part") for a bad request; replaces one under way.
+  void start(MoverContext& ctx, const ShowerRequest& request);
+  void stop(MoverContext& ctx);  // the approach under way finishes; no new one starts
+  // Starts the scheduled showers that are due, then tells whether a new approach is due
+  // (none of its approaches in flight, the gap elapsed, some left).
+  bool approach_due(MoverContext& ctx, bool in_flight);
+  // After an approach was started for it (`added`: an object could be made).
+  void approach_started(const MoverContext& ctx, bool added);
+  // After one of its approaches ended.
+  void approach_ended(MoverContext& ctx, const ApproachOutcome& outcome);
+
+  const ShowerStatus& status() const { return status_; }
+  const ApproachRequest& approach() const { return request_->approach; }
+  // True while one runs or a scheduled one has yet to start.
+  bool pending() const { return status_.active || !scheduled_.empty(); }
+
+ private:
+  std::optional<ShowerRequest> request_;
+  ShowerStatus status_;
+  double next_start_ = 0;
+  std::vector<std::pair<double, ShowerRequest>> scheduled_;  // by start time
+};
+
+// ---- [SECTION] Drag ----------------------------------------------------------------------------
+// The object follows `target` (a spring on its velocity, gravity off) until released,
+// when it keeps its velocity (so it can be flung).
+class Drag {
+ public:
+  // False (nothing changes) for an unknown object or a non-finite target.
+  bool grab(PhysicsWorld& objects, int id, const Vec3& target);
+  void release(PhysicsWorld& objects);
+  void forget() { id_.reset(); }  // its object is gone
+  void tick(PhysicsWorld& objects);
+  std::optional<int> object() const { return id_; }
+
+ private:
+  std::optional<int> id_;
+  Vec3 target_ = Vec3::Zero();
+};
+
+// ---- [SECTION] Movers --------------------------------------------------------------------------
+class ObjectMovers {
+ public:
+  // The user's actions on the objects (with the World's add_object, the only ones).
+  AddObjectResult throw_object(MoverContext& ctx, const ThrowRequest& request);
+  AddObjectResult start_approach(MoverContext& ctx, const ApproachRequest& request);
+  void schedule_shower(double start, const ShowerRequest& request) {
+    shower_.schedule(start, request);
+  }
+  void start_shower(MoverContext& ctx, const ShowerRequest& request) { shower_.start(ctx, request); }
+  void stop_shower(MoverContext& ctx) { shower_.stop(ctx); }
+  // A dragged object is no longer part of an approach.
+  bool drag_object(MoverContext& ctx, int id, const Vec3& target);
+  void release_drag(MoverContext& ctx) { drag_.release(ctx.objects); }
+  bool remove_object(MoverContext& ctx, int id);
+  void clear_objects(MoverContext& ctx);  // also ends approaches and the shower
+
+  // One tick, before the physics: the shower, the drag, every approach.
+  void tick(MoverContext& ctx);
+  // After the physics: what touched what, and the drag of an object that is gone.
+  void on_contact(const SkinContact& contact, const RobotModel& robot);
+  void forget_missing(const PhysicsWorld& objects);
+
+  const ShowerStatus& shower() const { return shower_.status(); }
+  bool showers_pending() const { return shower_.pending(); }
+  std::optional<int> dragged_object() const { return drag_.object(); }
+  std::optional<ApproachPhase> approach_phase(int id) const;
+  // Every approach that has ended, in order.
+  const std::vector<ApproachOutcome>& outcomes() const { return outcomes_; }
+
+ private:
+  void forget_approach(int id);
+  std::vector<Approach> approaches_;
+  std::vector<ApproachOutcome> outcomes_;
+  Shower shower_;
+  Drag drag_;
+};
 
 }  // namespace periskin

@@ -22,6 +22,7 @@
 #include "physics/physics_params.h"
 #include "pps/params.h"
 #include "robot/robot_model.h"
+#include "sim/believed_body.h"
 #include "sim/object_movers.h"
 #include "skin/skin_model.h"
 
@@ -69,16 +70,6 @@ struct ViewSpec {                   // [view]
   std::vector<std::string> panels;  // panels = ["robot", "skin", "view"] open at start
 };
 
-// The robot's model errors: what it believes differs from what it is (paper
-// Figs. 7 and 9). Perception and the peripersonal space use the believed body;
-// physics and touch use the true one.                          [belief]
-struct BodyBelief {
-  JointVector joint_offsets = JointVector::Zero();  // rad, believed = true + offset
-                                                    // ([belief.joints] name = degrees)
-  std::map<SkinPartId, Iso3> part_errors;           // believed taxel = link * error * taxel
-                                           // ([belief.parts] part = [dx, dy, dz], m, link frame)
-};
-
 struct ShowerSpec {       // [[showers]]
   double start = 0;       // start = s
   ShowerRequest request;  // part, count, slot, speed, spread, gap, shape...
@@ -111,7 +102,7 @@ struct SceneDescription {
   bool learning = true;                         // [pps] learning = true
   OracleParams perception;                      // [perception]
   PhysicsParams physics;                        // [physics]
-  BodyBelief belief;                            // [belief]
+  BodyErrors belief;                            // [belief] (believed_body.h)
   ControlMode control_mode = ControlMode::Off;  // [control] mode = "off" | "avoid" | "reach"
   AvoidReachParams control;                     // [control] (its threshold is [pps] threshold)
   GazeParams gaze;                              // [gaze]

@@ -1,5 +1,8 @@
 #include "sim/skin_pps.h"
 
+#include <cmath>
+#include <limits>
+
 #include "core/error.h"
 
 namespace periskin {
@@ -19,10 +22,10 @@ PartRepresentation retuned(const PartRepresentation& old, const PpsParams& param
 }
 }  // namespace
 
-SkinPps::SkinPps(const SkinModel& skin, const PpsParams& params) : params_(params), skin_(skin) {
+SkinPps::SkinPps(const SkinModel& skin, const PpsParams& params) : params_(params) {
   params_.validate();
-  for (const SkinPart& part : skin_.parts()) body_.add(blank_part(part, params_));
-  build_parts();
+  for (const SkinPart& part : skin.parts()) body_.add(blank_part(part, params_));
+  build_parts(skin);
 }
 
 bool SkinPps::changes_layout(const PpsParams& a, const PpsParams& b) {
@@ -42,15 +45,15 @@ void SkinPps::set_params(const PpsParams& p) {
   }
   params_ = p;
   body_ = std::move(next);
-  build_parts();
+  reset_parts();  // the mapping and the geometry stay
 }
 
-void SkinPps::set_representation(const BodyRepresentation& body) {
+void SkinPps::set_representation(const BodyRepresentation& body, const SkinModel& skin) {
   BodyRepresentation next;
   const PpsParams params = body.parts().empty() ? params_ : body.parts().front().params();
   for (const PartRepresentation& part : body.parts()) {
     const auto id = skin_part_from_name(part.name());
-    const SkinPart* skin_part = id ? skin_.find(*id) : nullptr;
+    const SkinPart* skin_part = id ? skin.find(*id) : nullptr;
     if (!skin_part)
       throw Error("the representation has a part '" + part.name() + "' that this skin lacks");
     if (part.slot_count() != skin_part->num_slots)
@@ -61,7 +64,7 @@ void SkinPps::set_representation(const BodyRepresentation& body) {
       throw Error("part " + part.name() +
                   " uses other bins than the first part of the representation");
   }
-  for (const SkinPart& sp : skin_.parts()) {
+  for (const SkinPart& sp : skin.parts()) {
     const PartRepresentation* from_file = body.find(sp.name);
     next.add(from_file ? retuned(*from_file, params) : blank_part(sp, params));
   }
@@ -71,11 +74,11 @@ void SkinPps::set_representation(const BodyRepresentation& body) {
   params_ = params;
   body_ = std::move(next);
   try {
-    build_parts();
+    build_parts(skin);
   } catch (...) {
     params_ = old_params;
     body_ = std::move(old);
-    build_parts();
+    build_parts(skin);
     throw;
   }
 }
@@ -86,9 +89,8 @@ void SkinPps::reset_counts() {
 }
 
 void SkinPps::set_skin(const SkinModel& skin) {
-  skin_ = skin;
   BodyRepresentation next;
-  for (const SkinPart& sp : skin_.parts()) {
+  for (const SkinPart& sp : skin.parts()) {
     const PartRepresentation* old = body_.find(sp.name);
     if (old && old->mapping() == sp.taxel2repr)
       next.add(retuned(*old, params_));
@@ -96,13 +98,12 @@ void SkinPps::set_skin(const SkinModel& skin) {
       next.add(blank_part(sp, params_));
   }
   body_ = std::move(next);
-  build_parts();
+  build_parts(skin);
 }
 
-void SkinPps::build_parts() {
+void SkinPps::build_parts(const SkinModel& skin) {
   std::vector<Part> parts;
-  std::vector<PartLearner> learners;
-  for (const SkinPart& sp : skin_.parts()) {
+  for (const SkinPart& sp : skin.parts()) {
     Part p;
     const PartRepresentation* rep = nullptr;
     for (std::size_t i = 0; i < body_.parts().size(); ++i)
@@ -132,71 +133,60 @@ void SkinPps::build_parts() {
       }
       p.local_positions.push_back(pos);
       p.local_normals.push_back(nrm.normalized());
-      p.poses.push_back({pos, nrm.normalized()});
     }
-    p.batch = TaxelBatch::for_virtual_taxels(*rep, p.poses);
-    p.activation.assign(p.poses.size(), 0.0f);
-    p.best.assign(p.poses.size(), -1);
     for (const Taxel& t : sp.taxels) {
-      const int rep_index = rep->representation_of_slot(t.slot);
       p.taxel_local_positions.push_back(t.position);
       p.taxel_local_normals.push_back(t.normal.normalized());
       p.taxel_slots.push_back(t.slot);
-      p.taxel_poses.push_back({t.position, t.normal.normalized()});
-      p.taxel_batch.add(t.position, t.normal, rep_index);
+      p.taxel_representations.push_back(rep->representation_of_slot(t.slot));
     }
-    p.taxel_activation.assign(sp.taxels.size(), 0.0f);
-    p.taxel_best.assign(sp.taxels.size(), -1);
-    std::size_t count = 0;
-    for (const Vec3& x : p.taxel_local_positions) p.local_centre += x, ++count;
-    for (const Vec3& x : p.local_positions) p.local_centre += x, ++count;
-    if (count > 0) p.local_centre /= static_cast<double>(count);
-    for (const Vec3& x : p.taxel_local_positions)
-      p.radius = std::max(p.radius, (x - p.local_centre).norm());
-    for (const Vec3& x : p.local_positions)
-      p.radius = std::max(p.radius, (x - p.local_centre).norm());
-    learners.emplace_back(*rep);
     parts.push_back(std::move(p));
   }
   parts_ = std::move(parts);
+  reset_parts();
+}
+
+void SkinPps::reset_parts() {
+  std::vector<PartLearner> learners;
+  for (Part& p : parts_) {
+    const PartRepresentation& rep = body_.parts()[p.body_index];
+    p.poses.clear();
+    for (std::size_t k = 0; k < p.local_positions.size(); ++k)
+      p.poses.push_back({p.local_positions[k], p.local_normals[k]});
+    p.batch = TaxelBatch::for_virtual_taxels(rep, p.poses);
+    p.activation.assign(p.poses.size(), 0.0f);
+    p.best.assign(p.poses.size(), -1);
+    p.taxel_poses.clear();
+    p.taxel_batch.clear();
+    for (std::size_t k = 0; k < p.taxel_local_positions.size(); ++k) {
+      p.taxel_poses.push_back({p.taxel_local_positions[k], p.taxel_local_normals[k]});
+      p.taxel_batch.add(p.taxel_local_positions[k], p.taxel_local_normals[k],
+                        p.taxel_representations[k]);
+    }
+    p.taxel_activation.assign(p.taxel_poses.size(), 0.0f);
+    p.taxel_best.assign(p.taxel_poses.size(), -1);
+    learners.emplace_back(rep);
+  }
   learners_ = std::move(learners);
 }
 
-void SkinPps::objects_near(const Part& part, const Iso3& pose,
-                           std::span<const PerceivedObject> objects,
-                           std::vector<PerceivedObject>& near, std::vector<int>& index) const {
-  near.clear();
-  index.clear();
-  // The farthest a receptive field reaches from its taxel (the cone's slant height),
-  // with a margin for the object's size.
-  // Every point of a cone lies within its slant height of the apex, which is
-  // apex_offset below the taxel (the part below the skin is no wider than that).
-  const double slant = (std::max(params_.rf.extent, params_.rf.depth) + params_.rf.apex_offset) /
-                       std::cos(params_.rf.half_angle);
-  const double reach = slant + params_.rf.apex_offset;
-  const Vec3 centre = pose * part.local_centre;
-  for (std::size_t j = 0; j < objects.size(); ++j) {
-    const PerceivedObject& o = objects[j];
-    const double r = o.radius > 0 ? o.radius : 0.0;
-    // Non-finite objects go through: the evaluator rejects and counts them.
-    if (!is_finite(o) || (o.position - centre).norm() <= part.radius + reach + r) {
-      near.push_back(o);
-      index.push_back(static_cast<int>(j));
-    }
+namespace {
+// The believed world-frame poses of a part's taxels (link frame -> `pose`), into `batch` too.
+void place(const Iso3& pose, std::span<const Vec3> local_positions,
+           std::span<const Vec3> local_normals, std::span<TaxelPose> poses, TaxelBatch& batch) {
+  const Mat3 r = pose.linear();
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    poses[k].position = pose * local_positions[k];
+    poses[k].normal = r * local_normals[k];
+    batch.set_pose(k, poses[k]);
   }
 }
+}  // namespace
 
 void SkinPps::update_poses(std::span<const Iso3> part_poses) {
-  last_poses_.assign(part_poses.begin(), part_poses.end());
   for (std::size_t p = 0; p < parts_.size(); ++p) {
     Part& part = parts_[p];
-    const Iso3& pose = part_poses[p];
-    const Mat3 r = pose.linear();
-    for (std::size_t k = 0; k < part.poses.size(); ++k) {
-      part.poses[k].position = pose * part.local_positions[k];
-      part.poses[k].normal = r * part.local_normals[k];
-      part.batch.set_pose(k, part.poses[k]);
-    }
+    place(part_poses[p], part.local_positions, part.local_normals, part.poses, part.batch);
   }
 }
 
@@ -228,13 +218,8 @@ void SkinPps::evaluate_taxels(std::span<const Iso3> part_poses,
                               std::span<const PerceivedObject> objects) {
   for (std::size_t p = 0; p < parts_.size(); ++p) {
     Part& part = parts_[p];
-    const Iso3& pose = part_poses[p];
-    const Mat3 r = pose.linear();
-    for (std::size_t k = 0; k < part.taxel_poses.size(); ++k) {
-      part.taxel_poses[k].position = pose * part.taxel_local_positions[k];
-      part.taxel_poses[k].normal = r * part.taxel_local_normals[k];
-      part.taxel_batch.set_pose(k, part.taxel_poses[k]);
-    }
+    place(part_poses[p], part.taxel_local_positions, part.taxel_local_normals, part.taxel_poses,
+          part.taxel_batch);
     evaluate_activations(this->part(p), part.taxel_batch, objects, part.taxel_activation,
                          part.taxel_best);
   }
@@ -247,6 +232,42 @@ void SkinPps::slot_activations(std::size_t p, std::span<double> out) const {
     const auto slot = static_cast<std::size_t>(part.taxel_slots[k]);
     if (slot < out.size()) out[slot] = part.taxel_activation[k];
   }
+}
+
+std::vector<SkinPps::TaxelView> SkinPps::observe_slot(
+    std::size_t p, int slot, std::span<const PerceivedObject> objects) const {
+  std::vector<TaxelView> out;
+  const PartRepresentation& rep = part(p);
+  const int index = rep.representation_of_slot(slot);
+  if (index < 0) return out;
+  for (const PerceivedObject& o : objects) {
+    TaxelView v;
+    v.object = o.id;
+    v.observation = observe_virtual(p, static_cast<std::size_t>(index), o);
+    if (v.observation.inside)
+      v.activation =
+          rep.representation(index).activation(v.observation.distance, v.observation.ttc);
+    out.push_back(v);
+  }
+  return out;
+}
+
+double SkinPps::nearest_distance(std::size_t p, std::size_t index,
+                                 std::span<const PerceivedObject> objects) const {
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const PerceivedObject& o : objects) {
+    const TaxelObservation ob = observe_virtual(p, index, o);
+    if (ob.inside && std::abs(ob.distance) < std::abs(nearest)) nearest = ob.distance;
+  }
+  return std::isfinite(nearest) ? nearest : std::numeric_limits<double>::quiet_NaN();
+}
+
+double SkinPps::probe_distance(std::size_t p, std::size_t index,
+                               std::span<const PerceivedObject> objects) const {
+  const int best = parts_[p].best[index];
+  if (best >= 0 && static_cast<std::size_t>(best) < objects.size())
+    return observe_virtual(p, index, objects[static_cast<std::size_t>(best)]).distance;
+  return nearest_distance(p, index, objects);
 }
 
 std::uint64_t SkinPps::learned_events() const {

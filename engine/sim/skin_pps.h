@@ -1,6 +1,6 @@
 // The peripersonal space of the whole skin: one representation and one
-// learner per skin part, evaluated on the BELIEVED body. The World feeds it
-// every tick; the GUI reads and tunes it.
+// learner per skin part, evaluated on the BELIEVED body. The tick feeds it
+// (sim/tick.h); the GUI reads and tunes it through the World.
 //
 // Virtual taxels are the representative taxels of each part (the ids of
 // taxel2Repr): they learn (one representation each) and are what the learners
@@ -10,6 +10,11 @@
 // narrow (3 cm wide at the skin), so the triangle centres alone leave gaps where
 // an object a centimetre away is in nobody's field; the per-taxel activations
 // close them. They are what the skin shows and what the controller votes with.
+//
+// D and TTC of one object at one virtual taxel are measured here and nowhere else
+// in the sim (observe_virtual): the inspector, the probes and the control trace
+// read them from SkinPps. It keeps no copy of the skin model: the calls that
+// (re)build the geometry take it.
 #pragma once
 
 #include <span>
@@ -39,9 +44,9 @@ class SkinPps {
 
   const BodyRepresentation& representation() const { return body_; }
   // Replaces the learned state (a loaded file). Every part of `body` must match a
-  // skin part by name and slot count; parts the file lacks start blank. Throws
-  // Error naming the part otherwise; on error nothing changes.
-  void set_representation(const BodyRepresentation& body);
+  // part of `skin` (the one this was built on) by name and slot count; parts the file
+  // lacks start blank. Throws Error naming the part otherwise; on error nothing changes.
+  void set_representation(const BodyRepresentation& body, const SkinModel& skin);
   void reset_counts();
   // After the skin model changed (a part recalibrated): the virtual taxel geometry
   // is recomputed, the counts are kept when the mapping is unchanged.
@@ -84,6 +89,31 @@ class SkinPps {
   // slots without a taxel read 0.
   void slot_activations(std::size_t p, std::span<double> out) const;
 
+  // ---- one taxel, as the inspector, the probes and the traces read it -----------------
+  // D, TTC and inside-the-RF of `object` at virtual taxel `index` of part p (believed pose).
+  TaxelObservation observe_virtual(std::size_t p, std::size_t index,
+                                   const PerceivedObject& object) const {
+    return periskin::observe(parts_[p].poses[index], object, params_);
+  }
+  // Every object seen from the virtual taxel that slot `slot` of part p reads, with the
+  // activation it gives there; empty when the slot has no virtual taxel.
+  struct TaxelView {
+    int object = -1;
+    TaxelObservation observation;
+    double activation = 0;
+  };
+  std::vector<TaxelView> observe_slot(std::size_t p, int slot,
+                                      std::span<const PerceivedObject> objects) const;
+  // D at virtual taxel `index` of the nearest object (smallest |D|) inside its RF; NaN
+  // when none.
+  double nearest_distance(std::size_t p, std::size_t index,
+                          std::span<const PerceivedObject> objects) const;
+  // What a probe of the virtual taxel records: D of `objects[best]`, best being the most
+  // activating object of the last evaluate() (an index, applied to `objects`), else the
+  // nearest one inside its RF; NaN when none.
+  double probe_distance(std::size_t p, std::size_t index,
+                        std::span<const PerceivedObject> objects) const;
+
   std::uint64_t learned_events() const;
   std::uint64_t rejected_non_finite() const;
   // Objects ignored by the last evaluate() because of NaN/Inf.
@@ -100,22 +130,18 @@ class SkinPps {
     // Every taxel of the part.
     std::vector<Vec3> taxel_local_positions, taxel_local_normals;
     std::vector<int> taxel_slots;
+    std::vector<int> taxel_representations;  // the representation each taxel reads (-1: none)
     std::vector<TaxelPose> taxel_poses;
     TaxelBatch taxel_batch;
     std::vector<float> taxel_activation;
     std::vector<int> taxel_best;
-    // A sphere (link frame) holding every taxel and virtual taxel of the part: objects
-    // farther than its radius plus the receptive field's reach cannot activate the part.
-    Vec3 local_centre = Vec3::Zero();
-    double radius = 0;
   };
-  void build_parts();
-  // The objects that can reach part p's receptive fields (indices kept by the caller's order).
-  void objects_near(const Part& part, const Iso3& pose, std::span<const PerceivedObject> objects,
-                    std::vector<PerceivedObject>& near, std::vector<int>& index) const;
-  std::vector<Iso3> last_poses_;  // believed part poses of the last update_poses()
+  // The link-frame geometry of every part (throws Error when a virtual taxel has no
+  // taxel on the skin), then reset_parts().
+  void build_parts(const SkinModel& skin);
+  // World-frame poses back to the link frame's, activations to 0, learners restarted.
+  void reset_parts();
   PpsParams params_;
-  SkinModel skin_;  // the geometry the virtual taxels were placed on
   BodyRepresentation body_;
   std::vector<Part> parts_;
   std::vector<PartLearner> learners_;

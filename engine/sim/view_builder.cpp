@@ -161,10 +161,14 @@ SceneView build_scene_view(const World& world, const ViewOptions& options) {
         view.taxels.push_back(vt);
       }
       if (selected && options.show_receptive_fields) {
+        // The field is where the robot believes the taxel is (the peripersonal space's).
+        const Iso3& believed = world.believed().part_pose(p);
+        const Vec3 rf_pos = believed * t.position;
+        const Vec3 rf_nrm = (believed.linear() * t.normal).normalized();
         const auto& rf = options.receptive_field;
         ViewCone c;
-        c.apex = (pos - nrm * rf.apex_offset).cast<float>();
-        c.axis = nrm.cast<float>();
+        c.apex = (rf_pos - rf_nrm * rf.apex_offset).cast<float>();
+        c.axis = rf_nrm.cast<float>();
         c.start = static_cast<float>(rf.apex_offset);
         c.length = static_cast<float>(rf.apex_offset + rf.extent);
         c.half_angle = static_cast<float>(rf.half_angle);

@@ -1,6 +1,8 @@
-// Fills a SceneView from a World: body shapes, taxels in skinGui colours,
-// receptive fields of the selected taxels. Also picks taxels under a ray, so
-// the window and headless runs share the same logic (MuJoCo's mjv_* layer).
+// Fills a SceneView from a World: body shapes and taxels where they are (the true
+// body), in skinGui colours; the receptive fields of the selected taxels where the
+// robot believes they are (the BelievedBody the peripersonal space uses). Also
+// picks taxels under a ray, so the window and headless runs share the same logic
+// (MuJoCo's mjv_* layer).
 #pragma once
 
 #include <optional>

@@ -20,7 +20,7 @@ constexpr const char* kScene = "[scene]\nname = \"autosave\"\n";
 void learn(World& w, double d) {
   BodyRepresentation body = w.pps().representation();
   body.parts().front().representation(0).add_sample(d, 0.0, true);
-  w.pps().set_representation(body);
+  w.set_representation(body);
 }
 
 TEST(AutosaveDirectoryTest, FollowsXdgDataHomeThenHome) {

@@ -41,7 +41,6 @@ TEST(GuiControllerTest, OneThresholdForThePeripersonalSpaceAndTheController) {
   AppState s = testing::app_state("[scene]\nname = \"t\"\n");
   set_threshold(s, 0.25, 0.0);
   EXPECT_DOUBLE_EQ(s.world->pps().params().threshold, 0.25);
-  EXPECT_DOUBLE_EQ(s.world->controller().params().threshold, 0.25);
   EXPECT_DOUBLE_EQ(s.ui.parameters.edited.threshold, 0.25);
   // A change of bins awaiting confirmation stays pending, with the new threshold.
   s.ui.parameters.edited.d_bins = 8;
@@ -51,7 +50,6 @@ TEST(GuiControllerTest, OneThresholdForThePeripersonalSpaceAndTheController) {
   EXPECT_EQ(s.ui.parameters.edited.d_bins, 8);
   EXPECT_DOUBLE_EQ(s.ui.parameters.edited.threshold, 0.6);
   EXPECT_EQ(s.world->pps().params().d_bins, 20);
-  EXPECT_DOUBLE_EQ(s.world->controller().params().threshold, 0.6);
 }
 
 TEST(GuiControllerTest, ParametersApplyLiveAndTheThresholdStaysThePeripersonalSpaces) {
@@ -64,7 +62,6 @@ TEST(GuiControllerTest, ParametersApplyLiveAndTheThresholdStaysThePeripersonalSp
   p.return_delay = 0.2;
   p.return_time = 2.5;
   p.max_distance = 0.12;
-  p.threshold = 0.9;  // not the controller's to change: the panel's threshold is the PPS one
   apply_control_params(s, p, 0.0);
   const AvoidReachParams& got = s.world->controller().params();
   EXPECT_DOUBLE_EQ(got.speed, 0.05);
@@ -74,7 +71,6 @@ TEST(GuiControllerTest, ParametersApplyLiveAndTheThresholdStaysThePeripersonalSp
   EXPECT_DOUBLE_EQ(got.return_delay, 0.2);
   EXPECT_DOUBLE_EQ(got.return_time, 2.5);
   EXPECT_DOUBLE_EQ(got.max_distance, 0.12);
-  EXPECT_DOUBLE_EQ(got.threshold, s.world->pps().params().threshold);
 
   GazeParams g = s.world->gaze().params();
   g.enabled = false;

@@ -71,7 +71,7 @@ TEST(PanelsTest, TheBinsConfirmationIsAModalThatCancelKeepsTheCounts) {
   AppState s = testing::app_state(kScene);
   BodyRepresentation body = s.world->pps().representation();  // something learned
   body.parts().front().representation(0).add_sample(0.05, 0.0, true);
-  s.world->pps().set_representation(body);
+  s.world->set_representation(body);
   const auto learned = s.world->pps().representation().total_samples();
   ASSERT_GT(learned, 0u);
   s.ui.parameters.edited.d_bins = 8;
@@ -97,7 +97,7 @@ TEST(PanelsTest, PanelsOpenWhileTheConfirmationIsUp) {
   AppState s = testing::app_state("[scene]\nname = \"p\"\n[view]\npanels = [\"parameters\"]\n");
   BodyRepresentation body = s.world->pps().representation();
   body.parts().front().representation(0).add_sample(0.05, 0.0, true);
-  s.world->pps().set_representation(body);
+  s.world->set_representation(body);
   s.ui.parameters.edited.d_bins = 8;
   ASSERT_EQ(propose_bins(s, 0.0), BinChange::NeedsConfirmation);
   s.ui.inspector_panel = s.ui.plots_panel = true;  // first drawn in the modal's first frame

@@ -21,7 +21,7 @@ void learn(World& w) {
   r.add_sample(0.03, 0.0, true);
   r.add_sample(0.03, 0.0, true);
   r.add_sample(0.12, 0.0, false);
-  w.pps().set_representation(body);
+  w.set_representation(body);
 }
 
 TEST(RepresentationFilesTest, SaveAndLoadGiveBackTheCounts) {

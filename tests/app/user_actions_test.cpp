@@ -27,7 +27,7 @@ void learn_something(AppState& s) {
   ASSERT_NE(target, nullptr);
   target->representation(0).add_sample(0.05, 0.0, true);
   target->representation(0).add_sample(0.15, 0.0, false);
-  s.world->pps().set_representation(body);
+  s.world->set_representation(body);
   ASSERT_EQ(s.world->pps().representation().total_samples(), 2u);
 }
 
@@ -108,7 +108,6 @@ TEST(UserActionsTest, LiveParametersApplyAtOnceAndKeepTheCounts) {
   EXPECT_NEAR(now.rf.half_angle, deg2rad(30), 1e-12);
   EXPECT_EQ(now.d_bins, 20);
   EXPECT_EQ(s.world->pps().representation().total_samples(), 2u);
-  EXPECT_DOUBLE_EQ(s.world->controller().params().threshold, 0.25);  // the controller follows
 }
 
 TEST(UserActionsTest, AnInvalidLiveValueIsReportedAndTheWorldKeepsItsParameters) {

@@ -8,6 +8,7 @@ function(periskin_add_bench name)
   cmake_parse_arguments(B "" "" "LIBS" ${ARGN})
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE ${B_LIBS} benchmark::benchmark periskin_warnings)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # support/icub.h
 endfunction()
 
 # robot: forward kinematics of all chains, one arm Jacobian

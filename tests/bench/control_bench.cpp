@@ -57,7 +57,7 @@ void BM_ControllerUpdate(benchmark::State& state) {
   AvoidReachController c;
   c.set_mode(ControlMode::Avoid);
   for (auto _ : state) {
-    const JointVector& qdot = c.update(icub(), q, parts, 1e-3);
+    const JointVector& qdot = c.update(icub(), q, parts, 0.4, 1e-3);
     benchmark::DoNotOptimize(qdot.data());
   }
   if (c.status().phase != ControlPhase::Moving) state.SkipWithError("not moving");

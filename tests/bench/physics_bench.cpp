@@ -20,19 +20,13 @@
 #include "physics/physics_world.h"
 #include "robot/robot_model.h"
 #include "skin/procedural_skin.h"
+#include "support/icub.h"
 
 namespace periskin {
 namespace {
 
-const RobotModel& icub() {
-  static const RobotModel m = RobotModel::icub_v2();
-  return m;
-}
-
-const SkinModel& skin() {
-  static const SkinModel s = make_procedural_skin(icub());
-  return s;
-}
+using testing::icub;
+const SkinModel& skin() { return testing::icub_skin(); }
 
 // Two seconds of body motion (arms waving, torso turning), computed before timing so
 // that the forward kinematics are not counted.

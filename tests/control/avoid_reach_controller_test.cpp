@@ -78,6 +78,7 @@ struct Loop {
   AvoidReachController controller;
   JointVector q = icub().home();
   double dt = 1e-3;
+  double threshold = 0.4;  // the peripersonal space's (the paper's)
   std::vector<ControlPart> parts;
 
   const JointVector& tick(std::vector<Skin*> skins) {
@@ -86,7 +87,7 @@ struct Loop {
       s->refresh(robot, q);
       parts.push_back(s->part);
     }
-    const JointVector& qdot = controller.update(robot, q, parts, dt);
+    const JointVector& qdot = controller.update(robot, q, parts, threshold, dt);
     q = robot.clamp(q + qdot * dt);
     return qdot;
   }
@@ -365,7 +366,7 @@ TEST(AvoidReachController, HomeIsTakenWhenSwitchedOnOrWhenSet) {
   c.set_home(icub().posture("hands_up"));
   c.set_mode(ControlMode::Avoid);
   std::vector<ControlPart> none;
-  c.update(icub(), icub().home(), none, 1e-3);
+  c.update(icub(), icub().home(), none, 0.4, 1e-3);
   EXPECT_TRUE(c.home()->isApprox(icub().posture("hands_up")));
 }
 
@@ -388,7 +389,7 @@ TEST(AvoidReachController, BadTaxelsAreCountedAndABadStateGivesAZeroCommand) {
 
   JointVector bad = loop.q;
   bad[kLeftElbow] = nan;
-  const JointVector& zero = loop.controller.update(icub(), bad, loop.parts, loop.dt);
+  const JointVector& zero = loop.controller.update(icub(), bad, loop.parts, loop.threshold, loop.dt);
   EXPECT_EQ(zero, JointVector::Zero());
   EXPECT_TRUE(loop.controller.status().state_rejected);
 }
@@ -411,8 +412,6 @@ TEST(AvoidReachController, AbsurdParametersAreRejectedNamingTheField) {
   EXPECT_EQ(rejected_field([](auto& p) { p.speed = -0.1; }), "control.speed");
   EXPECT_EQ(rejected_field([&](auto& p) { p.speed = nan; }), "control.speed");
   EXPECT_EQ(rejected_field([](auto& p) { p.speed = 50; }), "control.speed");
-  EXPECT_EQ(rejected_field([](auto& p) { p.threshold = 1.5; }), "control.threshold");
-  EXPECT_EQ(rejected_field([&](auto& p) { p.threshold = nan; }), "control.threshold");
   EXPECT_EQ(rejected_field([](auto& p) { p.hold_time = -1; }), "control.hold_time");
   EXPECT_EQ(rejected_field([](auto& p) { p.return_delay = 1e9; }), "control.return_delay");
   EXPECT_EQ(rejected_field([](auto& p) { p.return_time = 0; }), "control.return_time");
@@ -420,12 +419,23 @@ TEST(AvoidReachController, AbsurdParametersAreRejectedNamingTheField) {
   EXPECT_EQ(rejected_field([&](auto& p) { p.dls.damping = nan; }), "control.damping");
   EXPECT_EQ(rejected_field([](auto& p) { p.weighting = static_cast<VoteWeighting>(7); }),
             "control.weighting");
-  EXPECT_EQ(rejected_field([](auto& p) { p.threshold = 0.2; }), "(accepted)");
+  EXPECT_EQ(rejected_field([](auto& p) { p.speed = 0.2; }), "(accepted)");
+  auto rejected_threshold = [](double t) {
+    try {
+      validate_vote_threshold(t);
+    } catch (const Error& e) {
+      return e.where().field;
+    }
+    return std::string("(accepted)");
+  };
+  EXPECT_EQ(rejected_threshold(1.5), "control.threshold");
+  EXPECT_EQ(rejected_threshold(nan), "control.threshold");
+  EXPECT_EQ(rejected_threshold(0.2), "(accepted)");
 
   AvoidReachController c;
   std::vector<ControlPart> none;
   try {
-    c.update(icub(), icub().home(), none, 0.0);
+    c.update(icub(), icub().home(), none, 0.4, 0.0);
     ADD_FAILURE() << "dt 0 accepted";
   } catch (const Error& e) {
     EXPECT_EQ(e.where().field, "control.dt");
@@ -440,13 +450,13 @@ TEST(AvoidReachController, WeightingAndThresholdAreLive) {
   arm.activation[0] = 0.9;  // one stronger taxel
   loop.tick({&arm});
   const PartVote mean =
-      vote_part(loop.parts[0].taxels, AvoidReachParams{}.threshold, VoteWeighting::WeightedMean);
+      vote_part(loop.parts[0].taxels, loop.threshold, VoteWeighting::WeightedMean);
   EXPECT_TRUE(loop.controller.status().point.isApprox(mean.point, 1e-12));
   EXPECT_EQ(loop.controller.status().voters, 9);
 
   AvoidReachParams p;
   p.weighting = VoteWeighting::Paper;
-  p.threshold = 0.7;  // only the strong taxel votes now
+  loop.threshold = 0.7;  // only the strong taxel votes now
   loop.controller.set_params(p);
   loop.tick({&arm});
   const AvoidReachStatus& s = loop.controller.status();

@@ -3,11 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <string>
 
 #include "core/error.h"
 #include "core/rng.h"
+#include "support/test_support.h"
 
 namespace periskin {
 namespace {
@@ -228,13 +230,8 @@ TEST(PointVelocityIk, ZeroVelocityGivesZeroCommand) {
   EXPECT_EQ(s.qdot, JointVector::Zero());
 }
 
-std::string field_of(const auto& call) {
-  try {
-    call();
-  } catch (const Error& e) {
-    return e.where().field;
-  }
-  return "(no error)";
+std::string field_of(const std::function<void()>& call) {
+  return testing::error_field(call);
 }
 
 TEST(PointVelocityIk, BadInputIsAnErrorNamingTheField) {

@@ -6,6 +6,7 @@
 #include <functional>
 
 #include "core/error.h"
+#include "support/test_support.h"
 
 namespace periskin {
 namespace {
@@ -80,12 +81,7 @@ TEST(PhysicsObject, ToyIsADumbbellAlongX) {
 }
 
 std::string field_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.where().field;
-  }
-  return "(valid)";
+  return testing::error_field(f, "(valid)");
 }
 
 TEST(PhysicsObject, ValidationNamesTheField) {

@@ -13,21 +13,15 @@
 #include "core/rng.h"
 #include "skin/position_file.h"
 #include "skin/procedural_skin.h"
+#include "support/icub.h"
 #include "support/test_support.h"
 
 namespace periskin {
 namespace {
 
 // ---- Fixtures: the procedural iCub and its skin -----------------------------------------------
-const RobotModel& icub() {
-  static const RobotModel m = RobotModel::icub_v2();
-  return m;
-}
-
-const SkinModel& skin() {
-  static const SkinModel s = make_procedural_skin(icub());
-  return s;
-}
+using testing::icub;
+const SkinModel& skin() { return testing::icub_skin(); }
 
 std::size_t link(const std::string& name) {
   const auto i = icub().link_index(name);
@@ -100,12 +94,7 @@ std::vector<unsigned char> snapshot(const PhysicsWorld& w) {
 }
 
 std::string field_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.where().field;
-  }
-  return "(no error)";
+  return testing::error_field(f);
 }
 
 // ---- Construction -----------------------------------------------------------------------------

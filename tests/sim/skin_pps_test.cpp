@@ -71,7 +71,7 @@ TEST(SkinPps, RetuningKeepsCountsUnlessTheBinsChange) {
   const std::size_t p = index_of(SkinPartId::LeftForearm);
   BodyRepresentation body = pps.representation();
   body.find("l_forearm")->representation(0).add_sample(0.02, 0, true);
-  pps.set_representation(body);
+  pps.set_representation(body, skin());
   EXPECT_EQ(pps.part(p).total_samples(), 1u);
 
   PpsParams q = pps.params();
@@ -94,14 +94,14 @@ TEST(SkinPps, AMismatchedRepresentationIsRefusedAndNothingChanges) {
   SkinPps pps(skin(), PpsParams{});
   BodyRepresentation body = pps.representation();
   body.find("torso")->representation(0).add_sample(0.02, 0, true);
-  pps.set_representation(body);
+  pps.set_representation(body, skin());
 
   BodyRepresentation wrong;
   wrong.add(PartRepresentation::from_mapping("l_forearm", PpsParams{}, std::vector<int>(100, -1)));
-  EXPECT_THROW(pps.set_representation(wrong), Error);
+  EXPECT_THROW(pps.set_representation(wrong, skin()), Error);
   BodyRepresentation alien;
   alien.add(PartRepresentation::from_mapping("l_foot", PpsParams{}, std::vector<int>(384, -1)));
-  EXPECT_THROW(pps.set_representation(alien), Error);
+  EXPECT_THROW(pps.set_representation(alien, skin()), Error);
   EXPECT_EQ(pps.representation().find("torso")->total_samples(), 1u);
 }
 

@@ -174,16 +174,15 @@ namespace {
 TEST(World, OneThresholdForThePeripersonalSpaceAndTheController) {
   World w(parse_scene("[pps]\nthreshold = 0.3\n[control]\nmode = \"avoid\"\n", "t.toml",
                       RobotModel::icub_v2()));
-  EXPECT_DOUBLE_EQ(w.controller().params().threshold, 0.3);
+  EXPECT_DOUBLE_EQ(w.pps().params().threshold, 0.3);
   PpsParams p = w.pps().params();
   p.threshold = 0.5;
   w.set_pps_params(p);
-  EXPECT_DOUBLE_EQ(w.controller().params().threshold, 0.5);
+  EXPECT_DOUBLE_EQ(w.pps().params().threshold, 0.5);
   // A threshold the controller refuses changes neither.
   p.threshold = 1.0;
   EXPECT_THROW(w.set_pps_params(p), Error);
   EXPECT_DOUBLE_EQ(w.pps().params().threshold, 0.5);
-  EXPECT_DOUBLE_EQ(w.controller().params().threshold, 0.5);
 }
 
 }  // namespace

@@ -10,20 +10,14 @@
 #include "robot/icub_body.h"
 #include "skin/position_file.h"
 #include "skin/triangle_module.h"
+#include "support/icub.h"
 #include "support/test_support.h"
 
 namespace periskin {
 namespace {
 
-const RobotModel& icub() {
-  static const RobotModel m = RobotModel::icub_v2();
-  return m;
-}
-
-const SkinModel& skin() {
-  static const SkinModel s = make_procedural_skin(icub());
-  return s;
-}
+using testing::icub;
+const SkinModel& skin() { return testing::icub_skin(); }
 
 const SkinPart& part(SkinPartId id) {
   const SkinPart* p = skin().find(id);

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cstdio>
 
+#include "core/error.h"
 #include "core/resources.h"
 
 namespace periskin::testing {
@@ -47,6 +48,15 @@ fs::path shared_data(const std::string& relative) {
   const fs::path p = shared / "data" / relative;
   std::error_code ec;
   return fs::exists(p, ec) ? p : fs::path();
+}
+
+std::string error_field(const std::function<void()>& f, const std::string& none) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.where().field;
+  }
+  return none;
 }
 
 }  // namespace periskin::testing

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <functional>
 #include <string>
 
 namespace periskin::testing {
@@ -29,6 +30,10 @@ struct CommandResult {
   std::string output;
 };
 CommandResult run_command(const std::string& command);
+
+// The field (SourceLocation::field) of the periskin::Error that `f` throws, or
+// `none` when it throws nothing.
+std::string error_field(const std::function<void()>& f, const std::string& none = "(no error)");
 
 // Path of a file under ../shared/data (e.g. "icub-skin-positions/torso.txt"),
 // or empty when the shared data is absent.

@@ -1,0 +1,100 @@
+// One tick (WorldModel::kTimeStep = 1 ms): step() calls the stages below in this
+// order. Each reads the model and the state and writes only what its comment says;
+// none knows which body source or perception is plugged in. Deterministic for a
+// scene and seed.
+//
+//   1 move_objects           showers, drag, approaches          (simulated objects only)
+//   2 advance_body           the body to the joints, 1 ms        BodySource
+//   3 perceive               perceived objects                   Perception
+//   4 sense_touch            contacts -> outcomes, learning
+//   5 update_peripersonal_space   activations on the BELIEVED body
+//   6 update_control         avoidance / reaching, gaze -> joints
+//   7 record_probes          the probes' samples
+//
+// [SECTION] Sources   what the stages read the world from
+// [SECTION] Step      the whole tick
+// [SECTION] Stages    in tick order
+// [SECTION] Between ticks   helpers the World's entry points share with the stages
+#pragma once
+
+#include "perception/perception.h"
+#include "sim/body_source.h"
+#include "sim/object_movers.h"
+#include "sim/world_model.h"
+#include "sim/world_state.h"
+
+namespace periskin {
+
+// ---- [SECTION] Sources -------------------------------------------------------------------------
+struct WorldSources {
+  BodySource& body;
+  Perception& perception;
+};
+
+// ---- [SECTION] Step ----------------------------------------------------------------------------
+void step(const WorldModel& model, WorldState& state, WorldSources sources);
+
+// ---- [SECTION] Stages --------------------------------------------------------------------------
+// 1. The movers, before the physics: a due shower starts an approach, the dragged
+//    object is pulled toward its target, every approach changes phase (and its closest
+//    distance is measured every 5 ticks). Nothing when the body has no simulated objects.
+//    Reads  model.robot, model.skin, model.part_links; state.time, ticks, link_poses
+//           (true), pps.virtual_ids (targets); the objects' states.
+//    Writes state.movers, rng (new approaches), counters, log; the objects (added,
+//           carried, removed).
+void move_objects(const WorldModel& model, WorldState& state, BodySource& body);
+
+// 2. The body goes to the commanded joints (moving, or jumping after a teleport) and
+//    advances 1 ms; the time advances with it.
+//    Reads  state.joints, link_poses, teleport_pending.
+//    Writes state.time, ticks, teleport_pending, skin[].pressure (the body's tactile
+//           values), movers (a dragged object the physics removed is let go); with a
+//           body that measures its joints, joints, link_poses and believed.
+void advance_body(const WorldModel& model, WorldState& state, BodySource& body);
+
+// 3. The perception sees the simulated objects (none with a real body) at its own rate.
+//    Reads  state.time; the objects' true states.
+//    Writes the perception's objects, state.perceived, rng (its noise).
+void perceive(const WorldModel& model, WorldState& state, Perception& perception,
+              const BodySource& body);
+
+// 4. The body's contacts: approaches learn they touched (or bumped), and each new
+//    contact of an object with a part (its onset) is counted, logged and, with
+//    learning on, turned into examples for that part.
+//    Reads  model.robot, model.skin, model.learning; the body's contacts; state.touching.
+//    Writes state.movers (outcomes), touching, counters, log, pps (counts, learners).
+void sense_touch(const WorldModel& model, WorldState& state, const BodySource& body);
+
+// 5. The peripersonal space on the believed body: the virtual taxels move with it,
+//    the learners buffer what they see (learning on), and every kTaxelPeriod the
+//    activations of the virtual taxels and of every taxel are evaluated.
+//    Reads  model.learning; state.believed, perceived, time.
+//    Writes state.pps (poses, buffers, activations), next_taxel_update, skin[].activation,
+//           control_parts.
+void update_peripersonal_space(const WorldModel& model, WorldState& state);
+
+// 6. Avoidance / reaching on the believed body with the PPS threshold, and the gaze at
+//    the perceived objects (every kGazePeriod, its command held in between); the sum of
+//    their commands moves the joints.
+//    Reads  model.robot; state.believed, control_parts, perceived, pps.params().threshold,
+//           time.
+//    Writes state.controller, gaze, gaze_command, next_gaze_update, joint_velocities;
+//           joints, link_poses and believed when anything moved.
+void update_control(const WorldModel& model, WorldState& state);
+
+// 7. The probes, when a record is due: activation, pressure and D of each probed taxel.
+//    Reads  model.skin; state.time, skin, pps, perceived.
+//    Writes state.probes.
+void record_probes(const WorldModel& model, WorldState& state);
+
+// ---- [SECTION] Between ticks -------------------------------------------------------------------
+// Sets the true joints (clamped into the limits) and updates the true and believed
+// poses; a teleport makes the body jump there at the next tick.
+void set_joints(const WorldModel& model, WorldState& state, const JointVector& q,
+                BodyMotion motion);
+// The believed body again, after the joints, the errors or the skin changed.
+void update_believed_body(const WorldModel& model, WorldState& state);
+// What the movers act on now: the body's simulated objects (which it must have).
+MoverContext mover_context(const WorldModel& model, WorldState& state, PhysicsWorld& objects);
+
+}  // namespace periskin
