@@ -1,4 +1,5 @@
 periskin_add_test(sim_test
   SOURCES scene_test.cpp world_test.cpp view_builder_test.cpp scenario_test.cpp skin_pps_test.cpp realtime_test.cpp control_scenario_test.cpp
           tick_test.cpp object_movers_test.cpp probes_test.cpp control_trace_test.cpp
+          believed_body_test.cpp world_model_test.cpp
   LIBS periskin_sim)
