@@ -59,6 +59,14 @@ World::~World() = default;
 World::World(World&&) noexcept = default;
 World& World::operator=(World&&) noexcept = default;
 
+void World::set_body(std::unique_ptr<BodySource> body) {
+  if (!body) throw Error("a World needs a body");
+  clear_objects();
+  body_ = std::move(body);
+  body_->set_skin(model_.skin);
+  state_.teleport_pending = true;
+}
+
 // ---- [SECTION] Robot state and belief ----------------------------------------------------------
 void World::set_joints(const JointVector& q, Motion motion) {
   periskin::set_joints(model_, state_, q, motion);

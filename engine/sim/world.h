@@ -59,6 +59,10 @@ class World {
   const RobotModel& robot() const { return model_.robot; }
   const SkinModel& skin() const { return model_.skin; }
   const BodySource& body() const { return *body_; }
+  // Plugs in another body (a robot, a replayed log): the simulated objects go with the old
+  // one (the approaches and the shower end; the outcomes stay), and the new body is
+  // commanded to the current joints.
+  void set_body(std::unique_ptr<BodySource> body);
 
   // ---- [SECTION] Robot state -----------------------------------------------------------------
   const JointVector& joints() const { return state_.joints; }

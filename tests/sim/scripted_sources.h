@@ -3,6 +3,7 @@
 // them from the simulated body and the oracle.
 #pragma once
 
+#include <algorithm>
 #include <map>
 #include <optional>
 #include <utility>

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "sim/scripted_sources.h"
 #include "skin/position_file.h"
 #include "skin/procedural_skin.h"
 #include "support/test_support.h"
@@ -183,6 +184,39 @@ TEST(World, OneThresholdForThePeripersonalSpaceAndTheController) {
   p.threshold = 1.0;
   EXPECT_THROW(w.set_pps_params(p), Error);
   EXPECT_DOUBLE_EQ(w.pps().params().threshold, 0.5);
+}
+
+}  // namespace
+}  // namespace periskin
+
+namespace periskin {
+namespace {
+
+// Another body than Bullet (a robot's, a log's): the same World learns from its touches,
+// and has no simulated objects to add or move.
+TEST(World, RunsOnABodyThatIsNotSimulated) {
+  World w(parse_scene("", "b.toml", RobotModel::icub_v2()));
+  ASSERT_TRUE(w.add_object(ObjectSpec{}).added());
+  auto body = std::make_unique<testing::ScriptedBody>(w.skin());
+  body->part_of = testing::part_indices(w.skin());
+  SkinContact c;
+  c.object = 3;
+  c.part = SkinPartId::Torso;
+  c.slots = {w.skin().find(SkinPartId::Torso)->taxels[0].slot};
+  body->script[2] = {c};
+  const testing::ScriptedBody& scripted = *body;
+  w.set_body(std::move(body));
+  EXPECT_EQ(w.body().name(), "scripted");
+  EXPECT_TRUE(w.objects().empty()) << "the simulated objects went with the simulated body";
+  EXPECT_FALSE(w.add_object(ObjectSpec{}).added());
+  EXPECT_FALSE(w.start_approach(ApproachRequest{}).added());
+  w.step();
+  EXPECT_EQ(scripted.last_motion, BodyMotion::Teleport) << "it starts where the joints are";
+  w.step();
+  EXPECT_EQ(w.counters().contacts, 1u);
+  EXPECT_EQ(w.counters().part_contacts.at(SkinPartId::Torso), 1u);
+  const std::size_t torso = *w.part_index(SkinPartId::Torso);
+  EXPECT_GT(w.skin_state()[torso].pressure[static_cast<std::size_t>(c.slots[0])], 0.0);
 }
 
 }  // namespace
