@@ -27,6 +27,7 @@
 #include "app/command.h"
 #include "core/error.h"
 #include "core/file_io.h"
+#include "core/limits.h"
 #include "plot/figure.h"
 #include "pps/single_taxel_model.h"
 
@@ -202,7 +203,7 @@ int run_single_taxel(const std::vector<std::string>& argv) {
   SingleTaxelConfig c;
   if (auto v = args.integer("events", 1, 10'000'000)) c.events = static_cast<int>(*v);
   if (auto v = args.integer("trials", 1, 10'000)) c.trials = static_cast<int>(*v);
-  if (auto v = args.integer("bins", 1, 4096)) c.bins = static_cast<int>(*v);
+  if (auto v = args.integer("bins", 1, limits::kMaxDBins1D)) c.bins = static_cast<int>(*v);
   // Ranges of the real-valued flags are checked by SingleTaxelConfig::validate below.
   constexpr double kAny = 1e300;
   if (auto v = args.number("sigma", -kAny, kAny)) c.sigma_bins = *v;

@@ -20,6 +20,7 @@
 #include <cstdlib>
 
 #include "app/cli/args.h"
+#include "app/cli/scene_messages.h"
 #include "app/command.h"
 #include "app/ui/app_state.h"
 #include "app/ui/autosave.h"
@@ -95,6 +96,7 @@ int gui_main(const std::vector<std::string>& argv) {
   auto [width, height] = args.size("size").value_or(std::make_pair(1280, 720));
 
   AppState state = AppState::load(scene_file);
+  print_scene_messages("gui", state.scene);
   if (autosave_on) {
     state.autosave = make_autosave(state, args.flag("restore"), 0.0);
     if (state.autosave && !args.flag("restore") && state.autosave->available())

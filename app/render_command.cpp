@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "app/cli/args.h"
+#include "app/cli/scene_messages.h"
 #include "app/command.h"
 #include "app/ui/app_state.h"
 #include "app/ui/headless.h"
@@ -39,6 +40,7 @@ int render_main(const std::vector<std::string>& argv) {
   if (!out) throw UsageError("--out PNG is required");
 
   AppState state = AppState::load(scene_file);
+  print_scene_messages("render", state.scene);
   if (auto cam = args.value("camera")) {
     if (!camera_preset(*cam)) {
       std::string names;

@@ -9,7 +9,13 @@
 //   shot-<t>.png         screenshots at the scene's [run] screenshots times
 //   control.png          with a controller on: the paper's Fig. 10/11 (distance and
 //                        activation of the voting taxels, commanded motion, touches)
-//   summary.md           what ran, how fast, what was learned, how each approach ended
+//   summary.md           what ran, how fast, what was learned, how each approach ended;
+//                        written last and removed first, so that a directory with a
+//                        summary.md holds one complete run ("Run completed" ends it)
+//
+// Every output is written to a temporary file with a unique name and renamed into place
+// when complete: two runs into the same directory never collide, and a killed run
+// leaves the earlier files whole (but no summary.md: the set is not complete).
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -21,10 +27,12 @@
 #include "app/cli/args.h"
 #include "app/cli/control_figure.h"
 #include "app/cli/progress.h"
+#include "app/cli/scene_messages.h"
 #include "app/command.h"
 #include "app/ui/app_state.h"
 #include "app/ui/headless.h"
 #include "core/file_io.h"
+#include "core/limits.h"
 #include "core/resources.h"
 #include "pps/ini_format.h"
 #include "pps/pps_file.h"
@@ -71,7 +79,8 @@ int run_main(const std::vector<std::string>& argv) {
   if (scene_file.empty()) throw UsageError("--scene FILE is required");
 
   SceneDescription scene = load_scene(scene_file, RobotModel::icub_v2());
-  if (auto d = args.number("duration", 0, 1e6)) scene.run.duration = *d;
+  print_scene_messages("run", scene);
+  if (auto d = args.number("duration", 0, limits::kMaxRunDuration)) scene.run.duration = *d;
   if (auto s = args.integer("seed", 0, (1LL << 62))) scene.seed = static_cast<std::uint64_t>(*s);
   if (auto list = args.value("log")) {
     std::stringstream ss(*list);
@@ -83,18 +92,24 @@ int run_main(const std::vector<std::string>& argv) {
                          "' is not a taxel (write PART:SLOT, e.g. l_forearm:3)");
       scene.probes.push_back(*ref);
     }
+    if (scene.probes.size() > static_cast<std::size_t>(limits::kMaxLoggedTaxels))
+      throw UsageError("--log: more than " + std::to_string(limits::kMaxLoggedTaxels) +
+                       " logged taxels");
   }
   int width = scene.view.width, height = scene.view.height;
   if (auto sz = args.size("size")) std::tie(width, height) = *sz;
   const std::filesystem::path out = args.value("out").value_or(
       (std::filesystem::path("out") / std::filesystem::path(scene_file).stem()).string());
-  std::filesystem::create_directories(out);
-
   AppState state = AppState::from_scene(scene);
   World& world = *state.world;
   for (const TaxelRef& t : scene.probes)
     if (!world.find_taxel(t))
       throw UsageError("logged taxel " + to_string(t) + " does not exist on this skin");
+
+  std::filesystem::create_directories(out);
+  // The marker of a complete set goes first: until this run's summary.md, the directory
+  // holds no complete run.
+  std::filesystem::remove(out / "summary.md");
 
   std::vector<double> shots = scene.run.screenshots;
   std::sort(shots.begin(), shots.end());
@@ -104,14 +119,16 @@ int run_main(const std::vector<std::string>& argv) {
   const bool controlled = scene.control_mode != ControlMode::Off;
   ControlTrace trace(scene.run.log_period);
 
-  std::ofstream taxels_csv(out / "taxels.csv.tmp");
+  AtomicFileStream taxels_file(out / "taxels.csv");
+  AtomicFileStream events_file(out / "events.csv");
+  std::ostream& taxels_csv = taxels_file.stream();
+  std::ostream& events_csv = events_file.stream();
   taxels_csv << "time";
   for (const TaxelRef& t : world.probes().taxels()) {
     const std::string n = to_string(t);
     taxels_csv << "," << n << "_distance," << n << "_activation," << n << "_pressure";
   }
   taxels_csv << "\n";
-  std::ofstream events_csv(out / "events.csv.tmp");
   events_csv << "time,event\n";
 
   std::fprintf(stderr, "periskin run: %s, %.1f s simulated, seed %llu -> %s\n", scene_file.c_str(),
@@ -178,10 +195,8 @@ int run_main(const std::vector<std::string>& argv) {
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
 
-  taxels_csv.close();
-  events_csv.close();
-  std::filesystem::rename(out / "taxels.csv.tmp", out / "taxels.csv");
-  std::filesystem::rename(out / "events.csv.tmp", out / "events.csv");
+  taxels_file.commit();
+  events_file.commit();
   save_representation(out / "representation.pps", world.pps().representation());
   if (controlled) {
     control_figure(world, trace, scene.name, scene.run.figure_window).save_png(out / "control.png");
@@ -235,6 +250,7 @@ int run_main(const std::vector<std::string>& argv) {
     md << ".\n";
   }
   if (controlled) md << "\n![control](control.png)\n";
+  md << "\nRun completed: every output this run writes is in place.\n";
   write_file_atomic(out / "summary.md", md.str());
   std::fprintf(stderr,
                "periskin run: %.1f s simulated in %.1f s (%.1fx real time), %llu learned events\n",

@@ -19,7 +19,7 @@ endfunction()
 
 add_subdirectory(support)
 
-foreach(layer core plot robot skin pps physics perception control net sim render app)
+foreach(layer core plot robot skin pps physics perception control net sim render app layering fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/limits.h"
+
 namespace periskin::app {
 
 Args::Args(const std::vector<std::string>& argv, std::vector<Spec> specs, bool allow_positional)
@@ -101,8 +103,11 @@ std::optional<std::pair<int, int>> Args::size(const std::string& name) const {
   }
   if (!ok)
     throw UsageError("--" + name + ": '" + *v + "' is not a size WIDTHxHEIGHT, e.g. 1280x720");
-  if (w < 16 || h < 16 || w > 8192 || h > 8192)
-    throw UsageError("--" + name + ": " + *v + " is out of range (16 to 8192 pixels each way)");
+  if (w < limits::kMinImageSide || h < limits::kMinImageSide || w > limits::kMaxImageSide ||
+      h > limits::kMaxImageSide)
+    throw UsageError("--" + name + ": " + *v + " is out of range (" +
+                     std::to_string(limits::kMinImageSide) + " to " +
+                     std::to_string(limits::kMaxImageSide) + " pixels each way)");
   return std::make_pair(w, h);
 }
 

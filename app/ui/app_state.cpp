@@ -11,6 +11,43 @@ AppState AppState::load(const std::filesystem::path& scene_file) {
   return from_scene(load_scene(scene_file, robot));
 }
 
+namespace {
+// The names a scene's [view] panels may use, and the switch each opens.
+struct PanelName {
+  const char* name;
+  bool UiState::*open;
+};
+constexpr PanelName kPanelNames[] = {
+    {"robot", &UiState::robot_panel},
+    {"skin", &UiState::skin_panel},
+    {"view", &UiState::view_panel},
+    {"help", &UiState::help},
+    {"simulation", &UiState::simulation_panel},
+    {"objects", &UiState::objects_panel},
+    {"inspector", &UiState::inspector_panel},
+    {"plots", &UiState::plots_panel},
+    {"parameters", &UiState::parameters_panel},
+    {"controller", &UiState::controller_panel},
+};
+}  // namespace
+
+void open_scene_panels(const SceneDescription& scene, UiState& ui) {
+  for (const PanelName& p : kPanelNames) ui.*p.open = false;
+  for (std::size_t i = 0; i < scene.view.panels.size(); ++i) {
+    const std::string& name = scene.view.panels[i];
+    const auto it = std::find_if(std::begin(kPanelNames), std::end(kPanelNames),
+                                 [&](const PanelName& p) { return name == p.name; });
+    if (it == std::end(kPanelNames)) {
+      std::string known;
+      for (const PanelName& p : kPanelNames)
+        known += (known.empty() ? "" : ", ") + std::string(p.name);
+      throw Error("unknown panel '" + name + "' (known: " + known + ")",
+                  scene.location_of("view.panels[" + std::to_string(i) + "]"));
+    }
+    ui.*it->open = true;
+  }
+}
+
 AppState AppState::from_scene(SceneDescription scene) {
   AppState s;
   if (!periskin::camera_preset(scene.camera.preset)) {
@@ -21,31 +58,20 @@ AppState AppState::from_scene(SceneDescription scene) {
     throw Error("unknown camera preset '" + scene.camera.preset + "' (known: " + names + ")",
                 where);
   }
+  open_scene_panels(scene, s.ui);
   s.scene = std::move(scene);
   s.world = std::make_unique<World>(s.scene);
   s.view = ViewOptions::from_scene(s.scene);
   s.camera_preset = s.scene.camera.preset;
   s.camera = s.scene_camera();
-  const auto& panels = s.scene.view.panels;
-  auto has = [&](const char* p) {
-    return std::find(panels.begin(), panels.end(), p) != panels.end();
-  };
-  s.ui.robot_panel = has("robot");
-  s.ui.skin_panel = has("skin");
-  s.ui.view_panel = has("view");
-  s.ui.simulation_panel = has("simulation");
-  s.ui.objects_panel = has("objects");
-  s.ui.inspector_panel = has("inspector");
-  s.ui.plots_panel = has("plots");
-  s.ui.parameters_panel = has("parameters");
-  s.ui.controller_panel = has("controller");
-  s.ui.help = has("help");
   s.ui.parameters.edited = s.world->pps().params();
   if (!s.view.selected.empty())
     s.ui.objects.part = static_cast<int>(
         std::find(std::begin(kAllSkinParts), std::end(kAllSkinParts), s.view.selected.back().part) -
         std::begin(kAllSkinParts));
   s.ui.panels_visible = s.scene.view.ui;
+  // A quirk of a file the scene reads stays readable for a while.
+  if (!s.scene.warnings.empty()) s.message(s.scene.warnings.front().text(), 0.0, 10.0);
   return s;
 }
 

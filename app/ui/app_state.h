@@ -98,6 +98,10 @@ struct UiState {
   std::optional<ObjectDrag> drag;
 };
 
+// Opens the panels a scene's [view] panels names (and closes the others). An unknown
+// name is an Error at its place in the scene file.
+void open_scene_panels(const SceneDescription& scene, UiState& ui);
+
 struct AppState {
   SceneDescription scene;
   std::unique_ptr<World> world;

@@ -8,13 +8,16 @@
 // headless runs and tests never read or write the user's autosaves.
 //
 // An autosave left by an earlier session is not overwritten by a new session that
-// did not restore it: before the first save it is kept as "<stem>.previous.pps".
+// did not restore it: before the first save it joins the history as
+// "<stem>.<date>.pps" (the date of its last save, "2026-12-18_09-15-02"). The history
+// keeps the last kAutosaveHistory generations; the Parameters panel restores any.
 #pragma once
 
 #include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "sim/world.h"
 
@@ -28,6 +31,14 @@ std::filesystem::path autosave_directory(const char* xdg_data_home, const char* 
 // (letters, digits, '-', '_') when it came from no file.
 std::filesystem::path autosave_file(const std::filesystem::path& directory,
                                     const SceneDescription& scene);
+
+// Older sessions' autosaves kept beside the current one.
+inline constexpr std::size_t kAutosaveHistory = 5;
+
+struct AutosaveGeneration {
+  std::filesystem::path file;
+  std::string date;  // "2026-12-18 09:15:02", local time of its last save
+};
 
 class Autosave {
  public:
@@ -49,6 +60,11 @@ class Autosave {
   // Loads the autosave into the World (throws Error, the World untouched on error).
   // Returns the status line.
   std::string restore(World& world);
+  // The older generations, newest first (at most kAutosaveHistory).
+  const std::vector<AutosaveGeneration>& history() const { return history_; }
+  // Loads one of them into the World (throws Error, the World untouched on error). The
+  // current autosave stays as it is until the next save.
+  std::string restore(World& world, const AutosaveGeneration& generation);
 
   std::optional<double> last_save() const { return last_save_; }  // wall time
   const std::string& last_error() const { return last_error_; }
@@ -57,6 +73,10 @@ class Autosave {
  private:
   // Saves when the representation's text differs from what was saved last.
   bool save_if_changed(const World& world, double now);
+  // Moves the earlier session's file into the history and drops the oldest beyond
+  // kAutosaveHistory.
+  void rotate();
+  void read_history();
 
   std::filesystem::path file_;
   double period_;
@@ -66,6 +86,7 @@ class Autosave {
   bool keep_previous_ = false;  // an earlier session's file is still to be set aside
   std::string last_error_;
   std::uint64_t saves_ = 0;
+  std::vector<AutosaveGeneration> history_;
 };
 
 }  // namespace periskin::app

@@ -16,22 +16,20 @@
 #include <limits>
 
 #include "app/ui/panels.h"
+#include "app/ui/row_label.h"
 #include "app/ui/user_actions.h"
 #include "sim/view_builder.h"
 
 namespace periskin::app {
 
 namespace {
-constexpr float kLabelColumn = 108.0f;
+constexpr RowLabelStyle kLabels{108.0f, true, true};
 const ImVec4 kWarn(0.98f, 0.70f, 0.30f, 1.0f);
 const ImVec4 kGood(0.45f, 0.85f, 0.50f, 1.0f);
 const ImVec4 kBad(1.0f, 0.45f, 0.40f, 1.0f);
 
 void label(const char* text) {
-  ImGui::AlignTextToFramePadding();
-  ImGui::TextDisabled("%s", text);
-  ImGui::SameLine(kLabelColumn);
-  ImGui::SetNextItemWidth(-1);
+  row_label(text, kLabels);
 }
 
 ImVec4 imvec(const Vec4f& c) {
@@ -302,11 +300,7 @@ void approaches(AppState& state) {
 }  // namespace
 
 void draw_controller_panel(AppState& state, double now) {
-  place(PanelId::Controller);
-  if (!ImGui::Begin("Controller", &state.ui.controller_panel, ImGuiWindowFlags_NoSavedSettings)) {
-    ImGui::End();
-    return;
-  }
+  if (!begin_panel(PanelId::Controller, "Controller", &state.ui.controller_panel)) return;
   settings(state, now);
   ImGui::Separator();
   status(state);

@@ -9,17 +9,17 @@
 #include <cstdio>
 
 #include "app/ui/panels.h"
+#include "app/ui/row_label.h"
 #include "app/ui/user_actions.h"
 
 namespace periskin::app {
 
 namespace {
-constexpr float kLabelColumn = 76.0f;
+constexpr RowLabelStyle kLabels{76.0f, true, false};
+constexpr float kLabelColumn = kLabels.column;
 
 void label(const char* text) {
-  ImGui::AlignTextToFramePadding();
-  ImGui::TextDisabled("%s", text);
-  ImGui::SameLine(kLabelColumn);
+  row_label(text, kLabels);
 }
 
 // Two widgets sharing the rest of a row.
@@ -144,11 +144,7 @@ void approach_controls(AppState& state, double now) {
 }  // namespace
 
 void draw_objects_panel(AppState& state, double now) {
-  place(PanelId::Objects);
-  if (!ImGui::Begin("Objects", &state.ui.objects_panel, ImGuiWindowFlags_NoSavedSettings)) {
-    ImGui::End();
-    return;
-  }
+  if (!begin_panel(PanelId::Objects, "Objects", &state.ui.objects_panel)) return;
   object_kind(state.ui.objects);
   ImGui::Separator();
   throw_controls(state, now);

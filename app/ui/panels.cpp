@@ -20,7 +20,6 @@ namespace periskin::app {
 // ---- [SECTION] Layout --------------------------------------------------------------------------
 namespace {
 constexpr float kLeftWidth = kLeftColumnWidth;
-constexpr ImGuiWindowFlags kPanelFlags = ImGuiWindowFlags_NoSavedSettings;
 PanelRects g_rects;
 bool g_relayout = true;
 
@@ -64,6 +63,13 @@ void place(PanelId id) {
   place_panel(g_rects, id, g_relayout);
 }
 
+bool begin_panel(PanelId id, const char* title, bool* open) {
+  place(id);
+  if (ImGui::Begin(title, open, ImGuiWindowFlags_NoSavedSettings)) return true;
+  ImGui::End();
+  return false;
+}
+
 void draw_panels(AppState& state, double now) {
   const ImVec2 d = ImGui::GetIO().DisplaySize;
   const OpenPanels open = open_panels(state.ui);
@@ -105,11 +111,7 @@ constexpr JointGroup kGroups[] = {
 }  // namespace
 
 void draw_robot_panel(AppState& state, double now) {
-  place(PanelId::Robot);
-  if (!ImGui::Begin("Robot", &state.ui.robot_panel, kPanelFlags)) {
-    ImGui::End();
-    return;
-  }
+  if (!begin_panel(PanelId::Robot, "Robot", &state.ui.robot_panel)) return;
   World& world = *state.world;
   const RobotModel& robot = world.robot();
 
@@ -177,11 +179,7 @@ void selected_taxel_details(const AppState& state, const TaxelRef& ref) {
 }  // namespace
 
 void draw_skin_panel(AppState& state, double now) {
-  place(PanelId::Skin);
-  if (!ImGui::Begin("Skin", &state.ui.skin_panel, kPanelFlags)) {
-    ImGui::End();
-    return;
-  }
+  if (!begin_panel(PanelId::Skin, "Skin", &state.ui.skin_panel)) return;
   World& world = *state.world;
   ViewOptions& view = state.view;
 
@@ -265,11 +263,7 @@ void draw_skin_panel(AppState& state, double now) {
 
 // ---- [SECTION] View panel ----------------------------------------------------------------------
 void draw_view_panel(AppState& state, double now) {
-  place(PanelId::View);
-  if (!ImGui::Begin("View", &state.ui.view_panel, kPanelFlags)) {
-    ImGui::End();
-    return;
-  }
+  if (!begin_panel(PanelId::View, "View", &state.ui.view_panel)) return;
   ImGui::SetNextItemWidth(150);
   if (ImGui::BeginCombo("camera", state.camera_preset.c_str())) {
     for (const auto& name : camera_preset_names())

@@ -31,6 +31,9 @@ void draw_help(AppState& state);
 
 // Before a panel's ImGui::Begin: puts it where this frame's layout says.
 void place(PanelId id);
+// place(id), then ImGui::Begin. False when the panel is collapsed: nothing to draw, and
+// ImGui::End was called; true: draw the panel, then call ImGui::End.
+bool begin_panel(PanelId id, const char* title, bool* open);
 
 // Height of the status bar in pixels (the 3D view is not covered by it).
 float status_bar_height();

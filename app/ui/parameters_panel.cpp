@@ -14,19 +14,17 @@
 #include "app/ui/autosave.h"
 #include "app/ui/panels.h"
 #include "app/ui/representation_files.h"
+#include "app/ui/row_label.h"
 #include "app/ui/user_actions.h"
 #include "core/error.h"
 
 namespace periskin::app {
 
 namespace {
-constexpr float kLabelColumn = 128.0f;
+constexpr RowLabelStyle kLabels{128.0f, false, true};
 
 void label(const char* text) {
-  ImGui::AlignTextToFramePadding();
-  ImGui::TextUnformatted(text);
-  ImGui::SameLine(kLabelColumn);
-  ImGui::SetNextItemWidth(-1);
+  row_label(text, kLabels);
 }
 
 // ---- [SECTION] Live parameters -----------------------------------------------------------------
@@ -221,15 +219,22 @@ void files(AppState& state, double now) {
   if (ImGui::Button("Restore the autosave"))
     file_action(state, now, [&] { return a.restore(world); });
   ImGui::EndDisabled();
+  if (a.history().empty()) return;
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(-1);
+  if (ImGui::BeginCombo("##history", "or an older one...")) {
+    for (const AutosaveGeneration& g : a.history()) {
+      if (ImGui::Selectable(g.date.c_str()))
+        file_action(state, now, [&] { return a.restore(world, g); });
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", g.file.c_str());
+    }
+    ImGui::EndCombo();
+  }
 }
 }  // namespace
 
 void draw_parameters_panel(AppState& state, double now) {
-  place(PanelId::Parameters);
-  if (!ImGui::Begin("Parameters", &state.ui.parameters_panel, ImGuiWindowFlags_NoSavedSettings)) {
-    ImGui::End();
-    return;
-  }
+  if (!begin_panel(PanelId::Parameters, "Parameters", &state.ui.parameters_panel)) return;
   ParameterControls& pc = state.ui.parameters;
   // The panel shows the World's parameters unless a change of bins awaits confirmation.
   if (!pc.layout_pending) pc.edited = state.world->pps().params();

@@ -5,6 +5,7 @@
 #include "core/error.h"
 #include "pps/ini_format.h"
 #include "pps/pps_file.h"
+#include "sim/scene_check.h"
 
 namespace periskin::app {
 
@@ -18,15 +19,23 @@ std::string samples_text(const BodyRepresentation& body) {
          std::to_string(body.parts().size()) + " parts";
 }
 
-// Replaces the World's representation; errors from the skin check name the file.
-void install(World& world, const BodyRepresentation& body, const std::filesystem::path& path) {
+// Reads the file for the World's skin (errors name the file's line), then replaces the
+// World's representation. Returns what the file brought and its quirks, for the status.
+std::string install(World& world, const std::filesystem::path& path, RepresentationFormat format,
+                    const char* verb) {
+  const LoadedRepresentation loaded =
+      read_representation_for(path, format, world.skin(), world.pps().params());
   try {
-    world.pps().set_representation(body);
+    world.pps().set_representation(loaded.body);
   } catch (const Error& e) {
     throw e.with_file(path.string());
   }
   // The file brought its own parameters (threshold included): the controller follows them.
   world.set_pps_params(world.pps().params());
+  std::string text = std::string(verb) + " " + samples_text(loaded.body) + " (" + loaded.summary +
+                     ") from " + path.string();
+  for (const Warning& w : loaded.warnings) text += "; warning: " + w.text();
+  return text;
 }
 }  // namespace
 
@@ -38,16 +47,12 @@ std::string save_representation_file(const World& world, const std::filesystem::
 
 std::string load_representation_file(World& world, const std::filesystem::path& path) {
   require_name(path);
-  const BodyRepresentation body = load_representation(path);
-  install(world, body, path);
-  return "loaded " + samples_text(body) + " from " + path.string();
+  return install(world, path, RepresentationFormat::Pps, "loaded");
 }
 
 std::string import_ini_representation(World& world, const std::filesystem::path& path) {
   require_name(path);
-  const BodyRepresentation body = import_ini_file(path, world.pps().params());
-  install(world, body, path);
-  return "imported " + samples_text(body) + " from " + path.string();
+  return install(world, path, RepresentationFormat::Ini, "imported");
 }
 
 std::string export_ini_representation(const World& world, const std::filesystem::path& path) {

@@ -27,11 +27,7 @@ void speed_drag(AppState& state) {
 }  // namespace
 
 void draw_simulation_panel(AppState& state, double now) {
-  place(PanelId::Simulation);
-  if (!ImGui::Begin("Simulation", &state.ui.simulation_panel, ImGuiWindowFlags_NoSavedSettings)) {
-    ImGui::End();
-    return;
-  }
+  if (!begin_panel(PanelId::Simulation, "Simulation", &state.ui.simulation_panel)) return;
   World& world = *state.world;
   RealtimeStepper& stepper = state.stepper;
 

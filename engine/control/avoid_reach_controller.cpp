@@ -5,17 +5,12 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/validation.h"
 
 namespace periskin {
 namespace {
 
-void require(bool ok, const char* field, const std::string& what) {
-  if (!ok) throw Error(what, SourceLocation({}, 0, 0, field));
-}
-
-bool in_range(double v, double lo, double hi) {
-  return std::isfinite(v) && v >= lo && v <= hi;
-}
+const FieldCheck kControl("control");
 
 // Feedback gain of the return on the error to the reference trajectory (1/s): a
 // joint that lags (e.g. clamped by the simulation) catches up in ~0.1 s.
@@ -65,17 +60,14 @@ std::optional<ControlMode> control_mode_from(std::string_view name) {
 }
 
 void AvoidReachParams::validate() const {
-  require(in_range(threshold, 0, 0.999), "control.threshold", "threshold must be in [0, 1)");
-  require(in_range(speed, 1e-4, 1.0), "control.speed", "speed must be in (0, 1] m/s");
-  require(weighting == VoteWeighting::WeightedMean || weighting == VoteWeighting::Paper,
-          "control.weighting", "unknown weighting");
-  require(in_range(hold_time, 0, 10), "control.hold_time", "hold_time must be in [0, 10] s");
-  require(in_range(return_delay, 0, 60), "control.return_delay",
-          "return_delay must be in [0, 60] s");
-  require(in_range(return_time, 0.01, 60), "control.return_time",
-          "return_time must be in [0.01, 60] s");
-  require(in_range(max_distance, 1e-3, 1.0), "control.max_distance",
-          "max_distance must be in (0, 1] m");
+  kControl.in_range("threshold", threshold, Interval::closed(0, 0.999));
+  kControl.in_range("speed", speed, Interval::closed(1e-4, 1.0), "m/s");
+  kControl.require(weighting == VoteWeighting::WeightedMean || weighting == VoteWeighting::Paper,
+                   "weighting", "unknown weighting");
+  kControl.in_range("hold_time", hold_time, Interval::closed(0, 10), "s");
+  kControl.in_range("return_delay", return_delay, Interval::closed(0, 60), "s");
+  kControl.in_range("return_time", return_time, Interval::closed(0.01, 60), "s");
+  kControl.in_range("max_distance", max_distance, Interval::closed(1e-3, 1.0), "m");
   dls.validate();
 }
 
@@ -103,7 +95,7 @@ void AvoidReachController::set_mode(ControlMode mode) {
 }
 
 void AvoidReachController::set_home(const JointVector& q) {
-  require(all_finite(q), "control.home", "the home joint vector is not finite");
+  kControl.require(all_finite(q), "home", "the home joint vector is not finite");
   home_ = q;
   home_from_user_ = true;
 }
@@ -116,7 +108,7 @@ void AvoidReachController::go_idle() {
 
 const JointVector& AvoidReachController::update(const RobotModel& robot, const JointVector& q,
                                                 std::span<const ControlPart> parts, double dt) {
-  require(std::isfinite(dt) && dt > 0, "control.dt", "the time step must be positive");
+  kControl.require(std::isfinite(dt) && dt > 0, "dt", "the time step must be positive");
   command_.setZero();
   AvoidReachStatus& s = status_;
   s.mode = mode_;

@@ -7,17 +7,13 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/validation.h"
 
 namespace periskin {
 namespace {
 
-void require(bool ok, const char* field, const std::string& what) {
-  if (!ok) throw Error(what, SourceLocation({}, 0, 0, field));
-}
-
-bool in_range(double v, double lo, double hi) {
-  return std::isfinite(v) && v >= lo && v <= hi;
-}
+const FieldCheck kControl("control");
+const FieldCheck kGaze = kControl.nested("gaze");
 
 // Links of the eye chains: 0-5 (torso pitch, roll, yaw, neck pitch, roll, yaw) are the
 // same on both; 6 is the tilt (its d differs), 7 the pan.
@@ -176,20 +172,13 @@ Vec3 solve_eyes(const RobotModel& robot, const HeadKinematics& kin, const Iso3& 
 }  // namespace
 
 void GazeParams::validate() const {
-  require(in_range(reach_radius, 0.05, 5), "control.gaze.reach_radius",
-          "reach_radius must be in [0.05, 5] m");
-  require(in_range(switch_margin, 0, 1), "control.gaze.switch_margin",
-          "switch_margin must be in [0, 1] m");
-  require(in_range(neck_time, 0.005, 10), "control.gaze.neck_time",
-          "neck_time must be in [0.005, 10] s");
-  require(in_range(eye_time, 0.005, 10), "control.gaze.eye_time",
-          "eye_time must be in [0.005, 10] s");
-  require(in_range(speed_fraction, 0.01, 1), "control.gaze.speed_fraction",
-          "speed_fraction must be in [0.01, 1]");
-  require(in_range(neck_acceleration, 0.1, 1e4), "control.gaze.neck_acceleration",
-          "neck_acceleration must be in [0.1, 1e4] rad/s^2");
-  require(in_range(eye_acceleration, 0.1, 1e5), "control.gaze.eye_acceleration",
-          "eye_acceleration must be in [0.1, 1e5] rad/s^2");
+  kGaze.in_range("reach_radius", reach_radius, Interval::closed(0.05, 5), "m");
+  kGaze.in_range("switch_margin", switch_margin, Interval::closed(0, 1), "m");
+  kGaze.in_range("neck_time", neck_time, Interval::closed(0.005, 10), "s");
+  kGaze.in_range("eye_time", eye_time, Interval::closed(0.005, 10), "s");
+  kGaze.in_range("speed_fraction", speed_fraction, Interval::closed(0.01, 1));
+  kGaze.in_range("neck_acceleration", neck_acceleration, Interval::closed(0.1, 1e4), "rad/s^2");
+  kGaze.in_range("eye_acceleration", eye_acceleration, Interval::closed(0.1, 1e5), "rad/s^2");
 }
 
 double optical_axis_distance(const RobotModel& robot, const JointVector& q, Side eye,
@@ -238,7 +227,7 @@ void GazeController::set_params(const GazeParams& params) {
 
 const JointVector& GazeController::update(const RobotModel& robot, const JointVector& q,
                                           std::span<const GazeObject> objects, double dt) {
-  require(std::isfinite(dt) && dt > 0, "control.dt", "the time step must be positive");
+  kControl.require(std::isfinite(dt) && dt > 0, "dt", "the time step must be positive");
   command_.setZero();
   GazeStatus& s = status_;
   s.ignored_objects = 0;

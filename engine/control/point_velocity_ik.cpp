@@ -9,6 +9,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/validation.h"
 
 namespace periskin {
 namespace {
@@ -17,17 +18,16 @@ constexpr int kMax = DhChain::kMaxLinks;
 using Jacobian6 = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMax>;
 using Jacobian3 = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMax>;
 
-void check_limit(bool ok, const char* field, const std::string& what) {
-  if (!ok) throw Error(what, SourceLocation({}, 0, 0, field));
-}
+const FieldCheck kControl("control");
 
 void check_chain(const RobotModel& robot, ChainId chain, int frame) {
-  check_limit(chain == ChainId::LeftArm || chain == ChainId::RightArm || chain == ChainId::Torso,
-              "control.chain", "the controller moves arm and torso chains only");
+  kControl.require(
+      chain == ChainId::LeftArm || chain == ChainId::RightArm || chain == ChainId::Torso, "chain",
+      "the controller moves arm and torso chains only");
   const int n = robot.chain(chain).size();
-  check_limit(frame >= 0 && frame < n, "control.frame",
-              "frame " + std::to_string(frame) + " is outside the chain (0.." +
-                  std::to_string(n - 1) + ")");
+  kControl.require(frame >= 0 && frame < n, "frame",
+                   "frame " + std::to_string(frame) + " is outside the chain (0.." +
+                       std::to_string(n - 1) + ")");
 }
 
 // Frames of an arm or torso chain at q (no eye coupling on these chains).
@@ -41,12 +41,9 @@ void compute_frames(const RobotModel& robot, const JointVector& q, ChainId chain
 }  // namespace
 
 void DlsParams::validate() const {
-  check_limit(std::isfinite(damping) && damping >= 1e-4 && damping <= 1, "control.damping",
-              "damping must be in [1e-4, 1] m");
-  check_limit(std::isfinite(damping_region) && damping_region > 0 && damping_region <= 1,
-              "control.damping_region", "damping_region must be in (0, 1] m");
-  check_limit(std::isfinite(limit_margin) && limit_margin >= 0 && limit_margin <= deg2rad(10),
-              "control.limit_margin", "limit_margin must be in [0, 10] deg");
+  kControl.in_range("damping", damping, Interval::closed(1e-4, 1), "m");
+  kControl.in_range("damping_region", damping_region, Interval::above(0, 1), "m");
+  kControl.in_range("limit_margin", limit_margin, Interval::closed(0, deg2rad(10)), "rad");
 }
 
 Iso3 chain_frame(const RobotModel& robot, const JointVector& q, ChainId chain, int frame) {
@@ -65,10 +62,10 @@ PointVelocitySolution solve_point_velocity(const RobotModel& robot, const JointV
                                            const PointVelocityTask& task, const DlsParams& params,
                                            double dt) {
   check_chain(robot, task.chain, task.frame);
-  check_limit(std::isfinite(dt) && dt > 0, "control.dt", "the time step must be positive");
-  check_limit(all_finite(q), "control.q", "the joint angles are not finite");
-  check_limit(all_finite(task.point), "control.point", "the control point is not finite");
-  check_limit(all_finite(task.velocity), "control.velocity", "the velocity is not finite");
+  kControl.require(std::isfinite(dt) && dt > 0, "dt", "the time step must be positive");
+  kControl.require(all_finite(q), "q", "the joint angles are not finite");
+  kControl.require(all_finite(task.point), "point", "the control point is not finite");
+  kControl.require(all_finite(task.velocity), "velocity", "the velocity is not finite");
 
   PointVelocitySolution out;
   std::array<Iso3, kMax> frames;

@@ -16,9 +16,11 @@ std::string SourceLocation::to_string() const {
 }
 
 Error::Error(const std::string& message, SourceLocation where)
-    : std::runtime_error(format(message, where)), message_(message), where_(std::move(where)) {}
+    : std::runtime_error(located_message(message, where)),
+      message_(message),
+      where_(std::move(where)) {}
 
-std::string Error::format(const std::string& message, const SourceLocation& where) {
+std::string located_message(const std::string& message, const SourceLocation& where) {
   std::string s = where.to_string();
   if (!s.empty()) s += ": ";
   if (!where.field.empty()) s += where.field + ": ";

@@ -25,6 +25,16 @@ struct SourceLocation {
   std::string to_string() const;
 };
 
+// "file:line:col: field: message", the parts that are unknown left out.
+std::string located_message(const std::string& message, const SourceLocation& where);
+
+// A problem that does not stop a load (a quirk of a real file), located like an Error.
+struct Warning {
+  std::string message;
+  SourceLocation where;
+  std::string text() const { return located_message(message, where); }
+};
+
 class Error : public std::runtime_error {
  public:
   explicit Error(const std::string& message, SourceLocation where = {});
@@ -38,7 +48,6 @@ class Error : public std::runtime_error {
   Error with_file(const std::string& file) const;
 
  private:
-  static std::string format(const std::string& message, const SourceLocation& where);
   std::string message_;
   SourceLocation where_;
 };

@@ -4,6 +4,8 @@
 #include <charconv>
 #include <cmath>
 
+#include "core/line_record.h"
+
 namespace periskin {
 
 std::optional<double> TextScanner::parse_number(std::string_view s) {
@@ -80,23 +82,7 @@ TextScanner::TextScanner(std::string_view text, std::string file_name)
 
 std::vector<double> read_number_list(const TextScanner& sc, const TextLine& line, std::size_t& i,
                                      const std::string& field) {
-  const auto& tk = line.tokens;
-  if (i >= tk.size() || tk[i].kind != Token::Kind::Open) {
-    SourceLocation where = i < tk.size() ? sc.location(tk[i], field) : sc.location(line, field);
-    throw Error("expected '(' to open a list", where);
-  }
-  const Token& open = tk[i];
-  ++i;
-  std::vector<double> out;
-  while (i < tk.size() && tk[i].kind != Token::Kind::Close) {
-    if (tk[i].kind != Token::Kind::Number)
-      throw Error("expected a number in the list, got '" + tk[i].text + "'", sc.location(tk[i], field));
-    out.push_back(tk[i].number);
-    ++i;
-  }
-  if (i >= tk.size()) throw Error("list opened here is never closed", sc.location(open, field));
-  ++i;  // past ')'
-  return out;
+  return LineRecord(sc, line, field).numbers(i, field);
 }
 
 }  // namespace periskin

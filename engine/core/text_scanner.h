@@ -48,6 +48,10 @@ class TextScanner {
   SourceLocation location(const TextLine& l, std::string field = {}) const {
     return {file_, l.number, 0, std::move(field)};
   }
+  // The last line: where something the file lacks (a truncated file) would have been.
+  SourceLocation end_location(std::string field = {}) const {
+    return {file_, static_cast<int>(lines_.size()), 0, std::move(field)};
+  }
 
   // Parses a number the way the formats write them ("1", "-0.5", "1e-3", "nan" is rejected).
   static std::optional<double> parse_number(std::string_view s);

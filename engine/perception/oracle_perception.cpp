@@ -2,22 +2,18 @@
 
 #include <cmath>
 
-#include "core/error.h"
+#include "core/validation.h"
 
 namespace periskin {
 
 void OracleParams::validate() const {
-  auto check = [](bool ok, const char* field, const std::string& what) {
-    if (!ok) throw Error(what, {"", 0, 0, std::string("perception.") + field});
-  };
-  check(std::isfinite(rate) && rate >= 1 && rate <= 1000, "rate", "must be in [1, 1000] Hz");
-  check(std::isfinite(position_noise) && position_noise >= 0 && position_noise <= 1,
-        "position_noise", "must be in [0, 1] m");
-  check(std::isfinite(velocity_noise) && velocity_noise >= 0 && velocity_noise <= 10,
-        "velocity_noise", "must be in [0, 10] m/s");
-  check(offset.allFinite() && offset.norm() <= 1, "offset", "must be finite and at most 1 m long");
-  check(std::isfinite(max_range) && max_range > 0 && max_range <= 100, "max_range",
-        "must be in (0, 100] m");
+  const FieldCheck check("perception");
+  check.in_range("rate", rate, Interval::closed(1, 1000), "Hz");
+  check.in_range("position_noise", position_noise, Interval::closed(0, 1), "m");
+  check.in_range("velocity_noise", velocity_noise, Interval::closed(0, 10), "m/s");
+  check.finite("offset", offset);
+  check.require(offset.norm() <= 1, "offset", "must be at most 1 m long");
+  check.in_range("max_range", max_range, Interval::above(0, 100), "m");
 }
 
 OraclePerception::OraclePerception(const OracleParams& params) : params_(params) {

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/validation.h"
 
 namespace periskin {
 
@@ -127,47 +128,35 @@ double object_curvature_radius(ObjectShape shape, double size) {
 }
 
 // ---- [SECTION] Spec -----------------------------------------------------------------------------
-namespace {
-
-[[noreturn]] void fail(const std::string& field, const std::string& what) {
-  throw Error(what, SourceLocation("", 0, 0, field));
-}
-
-void check_range(const std::string& field, double v, double lo, double hi) {
-  if (!std::isfinite(v)) fail(field, "must be a finite number");
-  if (v < lo || v > hi)
-    fail(field, std::to_string(v) + " is outside [" + std::to_string(lo) + ", " +
-                    std::to_string(hi) + "]");
-}
-
-}  // namespace
-
 void validate_pose(const Iso3& pose, const std::string& field) {
-  if (!all_finite(pose.matrix())) fail(field, "must be finite (NaN or Inf in the pose)");
+  const FieldCheck check;
+  check.require(all_finite(pose.matrix()), field, "must be finite (NaN or Inf in the pose)");
   const Mat3 r = pose.linear();
   const double off = ((r.transpose() * r) - Mat3::Identity()).cwiseAbs().maxCoeff();
-  if (!(off < 1e-6) || r.determinant() < 0)
-    fail(field, "the rotation is not a rotation (not orthonormal or a reflection)");
-  if (pose.translation().norm() > 1e5) fail(field, "is absurdly far away (more than 100 km)");
+  check.require(off < 1e-6 && r.determinant() >= 0, field,
+                "the rotation is not a rotation (not orthonormal or a reflection)");
+  check.require(pose.translation().norm() <= 1e5, field, "is absurdly far away (more than 100 km)");
 }
 
 void validate_velocity(const Vec3& v, double max_norm, const std::string& field) {
-  if (!all_finite(v)) fail(field, "must be finite (NaN or Inf)");
-  if (v.norm() > max_norm)
-    fail(field, "|v| = " + std::to_string(v.norm()) + " exceeds " + std::to_string(max_norm));
+  const FieldCheck check;
+  check.finite(field, v);
+  check.require(v.norm() <= max_norm, field,
+                "|v| = " + format_number(v.norm()) + " exceeds " + format_number(max_norm));
 }
 
 void validate_object_spec(const ObjectSpec& spec) {
-  if (object_shape_name(spec.shape) == "unknown") fail("object.shape", "unknown shape");
-  check_range("object.size", spec.size, kMinObjectSize, kMaxObjectSize);
-  check_range("object.mass", spec.mass, kMinObjectMass, kMaxObjectMass);
-  for (int i = 0; i < 4; ++i) check_range("object.color", spec.color[i], 0.0, 1.0);
+  const FieldCheck check("object");
+  check.require(object_shape_name(spec.shape) != "unknown", "shape", "unknown shape");
+  check.in_range("size", spec.size, Interval::closed(kMinObjectSize, kMaxObjectSize), "m");
+  check.in_range("mass", spec.mass, Interval::closed(kMinObjectMass, kMaxObjectMass), "kg");
+  for (int i = 0; i < 4; ++i) check.in_range("color", spec.color[i], Interval::closed(0.0, 1.0));
   validate_pose(spec.pose, "object.pose");
   validate_velocity(spec.linear_velocity, kMaxObjectSpeed, "object.linear_velocity");
   validate_velocity(spec.angular_velocity, kMaxObjectSpin, "object.angular_velocity");
-  check_range("object.friction", spec.friction, 0.0, 10.0);
-  check_range("object.restitution", spec.restitution, 0.0, 1.0);
-  check_range("object.rolling_friction", spec.rolling_friction, 0.0, 0.1);
+  check.in_range("friction", spec.friction, Interval::closed(0.0, 10.0));
+  check.in_range("restitution", spec.restitution, Interval::closed(0.0, 1.0));
+  check.in_range("rolling_friction", spec.rolling_friction, Interval::closed(0.0, 0.1));
 }
 
 }  // namespace periskin

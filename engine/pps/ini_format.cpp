@@ -1,37 +1,29 @@
 #include "pps/ini_format.h"
 
-#include <map>
 #include <optional>
 
 #include "core/error.h"
 #include "core/file_io.h"
-#include "core/text_scanner.h"
+#include "core/limits.h"
+#include "core/line_record.h"
 #include "pps/text_support.h"
 
 namespace periskin {
 
 namespace {
 
-struct IniTaxel {
-  const TextLine* line = nullptr;
-  int id = 0;
-  std::vector<std::uint32_t> pos, neg;
-};
-
 struct IniGroup {
-  const TextLine* header = nullptr;
+  explicit IniGroup(const TextLine& h, std::string n)
+      : header(&h), name(std::move(n)), keys("group") {}
+  const TextLine* header;
   std::string name;
+  KeyLines keys;
   std::optional<Modality> modality;
-  const TextLine* modality_line = nullptr;
-  std::optional<int> size, n_taxels;
-  const TextLine* size_line = nullptr;
-  const TextLine* ntaxels_line = nullptr;
-  std::vector<double> ext, bins;
-  const TextLine* ext_line = nullptr;
-  const TextLine* bins_line = nullptr;
-  std::optional<std::vector<int>> mapping;
-  const TextLine* mapping_line = nullptr;
-  std::vector<IniTaxel> taxels;
+  int size = 0, n_taxels = 0;
+  std::vector<double> ext;
+  std::vector<long long> bins;
+  std::vector<int> mapping;
+  std::vector<pps_text::TaxelCounts> taxels;
 };
 
 // "[name]" with optional spaces inside the brackets; nullopt when the line is not a header.
@@ -48,8 +40,9 @@ std::optional<std::string> group_name(std::string_view raw) {
 
 class IniParser {
  public:
-  IniParser(std::string_view text, const std::string& file, const PpsParams& base)
-      : sc_(text, file), base_(base) {}
+  IniParser(std::string_view text, const std::string& file, const PpsParams& base,
+            std::vector<Warning>* warnings)
+      : sc_(text, file), base_(base), warnings_(warnings) {}
 
   BodyRepresentation run() {
     BodyRepresentation body;
@@ -61,9 +54,7 @@ class IniParser {
         if (name->empty()) throw Error("empty group name", sc_.location(line, "group"));
         if (body.find(*name))
           throw Error("group [" + *name + "] appears twice", sc_.location(line, *name));
-        group.emplace();
-        group->header = &line;
-        group->name = *name;
+        group.emplace(line, *name);
         continue;
       }
       if (!group)
@@ -71,97 +62,71 @@ class IniParser {
       group_line(*group, line);
     }
     if (group) body.add(finish(*group));
-    if (body.parts().empty()) throw Error("no [group] in the file", {sc_.file_name()});
+    if (body.parts().empty()) throw Error("no [group] in the file", sc_.end_location());
     return body;
   }
 
  private:
-  static void once(const TextLine*& seen, const TextLine& line, const TextScanner& sc,
-                   const std::string& field) {
-    if (seen)
-      throw Error("given twice in this group (first on line " + std::to_string(seen->number) + ")",
-                  sc.location(line.tokens[0], field));
-    seen = &line;
-  }
-
-  int single_integer(const TextLine& line, const std::string& field, long long lo,
-                     long long hi) const {
-    if (line.tokens.size() != 2)
-      throw Error("expected one whole number", sc_.location(line.tokens[0], field));
-    return static_cast<int>(pps_text::read_integer(sc_, line.tokens[1], field, lo, hi));
-  }
-
-  std::vector<double> list(const TextLine& line, const std::string& field) const {
+  // The one list after the key.
+  template <typename Read>
+  auto only_list(const LineRecord& r, Read read) const {
     std::size_t i = 1;
-    auto v = read_number_list(sc_, line, i, field);
-    if (i != line.tokens.size())
-      throw Error("unexpected text after the list", sc_.location(line.tokens[i], field));
+    auto v = read(i);
+    r.expect_end(i, "the list");
     return v;
   }
 
   void group_line(IniGroup& g, const TextLine& line) {
     const Token& key = line.tokens[0];
-    const std::string field = g.name + "." + key.text;
+    const LineRecord r(sc_, line, g.name + "." + key.text);
     if (key.kind == Token::Kind::Number) {  // a taxel line: id (pos...) (neg...)
-      IniTaxel t;
-      t.line = &line;
-      t.id =
-          static_cast<int>(pps_text::read_integer(sc_, key, g.name + ".taxel", 0, (1 << 20) - 1));
-      std::size_t i = 1;
-      const std::string tf = g.name + ".taxel " + key.text;
-      t.pos = pps_text::read_count_list(sc_, line, i, tf + ".posHist");
-      t.neg = pps_text::read_count_list(sc_, line, i, tf + ".negHist");
-      if (i != line.tokens.size())
-        throw Error("unexpected text after the two histograms", sc_.location(line.tokens[i], tf));
-      g.taxels.push_back(std::move(t));
+      g.taxels.push_back(pps_text::read_taxel_counts(r, 0, g.name));
       return;
     }
     if (key.kind != Token::Kind::Word)
       throw Error("expected a key or a taxel id, got '" + key.text + "'",
                   sc_.location(key, g.name));
+    const std::string& field = r.field();
     if (key.text == "modality") {
-      once(g.modality_line, line, sc_, field);
-      if (line.tokens.size() != 2) throw Error("expected 1D or 2D", sc_.location(key, field));
-      g.modality = modality_from_string(line.tokens[1].text);
-      if (!g.modality)
-        throw Error("expected 1D or 2D, got '" + line.tokens[1].text + "'",
-                    sc_.location(line.tokens[1], field));
-    } else if (key.text == "size") {
-      once(g.size_line, line, sc_, field);
-      g.size = single_integer(line, field, 0, 1 << 20);
-    } else if (key.text == "nTaxels") {
-      once(g.ntaxels_line, line, sc_, field);
-      g.n_taxels = single_integer(line, field, 0, 1 << 20);
+      g.keys.add(r);
+      if (r.size() != 2) r.fail("expected 1D or 2D");
+      g.modality = modality_from_string(r.token(1).text);
+      if (!g.modality) r.fail_at(1, "expected 1D or 2D, got '" + r.token(1).text + "'");
+    } else if (key.text == "size" || key.text == "nTaxels") {
+      g.keys.add(r);
+      if (r.size() != 2) r.fail("expected one whole number");
+      const int v = static_cast<int>(r.integer_at(1, 0, limits::kMaxSlots, field));
+      (key.text == "size" ? g.size : g.n_taxels) = v;
     } else if (key.text == "ext") {
-      once(g.ext_line, line, sc_, field);
-      g.ext = list(line, field);
+      g.keys.add(r);
+      g.ext = only_list(r, [&](std::size_t& i) { return r.numbers(i, field); });
     } else if (key.text == "binsNum") {
-      once(g.bins_line, line, sc_, field);
-      g.bins = list(line, field);
+      g.keys.add(r);
+      g.bins = only_list(r, [&](std::size_t& i) { return r.integers(i, 1, 65536, field); });
     } else if (key.text == "Mapping") {
-      once(g.mapping_line, line, sc_, field);
-      const auto v = list(line, field);
-      std::vector<int> m;
-      for (std::size_t k = 0; k < v.size(); ++k)
-        m.push_back(static_cast<int>(
-            pps_text::read_integer(sc_, line.tokens[2 + k], field, -1000000, 1 << 20)));
-      g.mapping = std::move(m);
+      g.keys.add(r);
+      const auto v = only_list(
+          r, [&](std::size_t& i) { return r.integers(i, -1000000, limits::kMaxSlots, field); });
+      g.mapping.assign(v.begin(), v.end());
     } else {
-      throw Error("unknown key '" + key.text + "'", sc_.location(key, field));
+      r.fail("unknown key '" + key.text + "'");
     }
   }
 
-  PartRepresentation finish(const IniGroup& g) {
-    const auto missing = [&](const char* what) {
-      throw Error(std::string("group has no '") + what + "' line",
-                  sc_.location(*g.header, g.name + "." + what));
-    };
-    if (!g.modality) missing("modality");
-    if (!g.size) missing("size");
-    if (!g.n_taxels) missing("nTaxels");
-    if (!g.ext_line) missing("ext");
-    if (!g.bins_line) missing("binsNum");
-    if (!g.mapping) missing("Mapping");
+  const TextLine& key_line(const IniGroup& g, const char* key) const {
+    const TextLine* line = g.keys.line(key);
+    if (!line)
+      throw Error(std::string("group has no '") + key + "' line",
+                  sc_.location(*g.header, g.name + "." + key));
+    return *line;
+  }
+
+  PartRepresentation finish(IniGroup& g) {
+    for (const char* key : {"modality", "size", "nTaxels", "ext", "binsNum", "Mapping"})
+      key_line(g, key);
+    const TextLine& ext_line = key_line(g, "ext");
+    const TextLine& bins_line = key_line(g, "binsNum");
+    const TextLine& mapping_line = key_line(g, "Mapping");
 
     PpsParams p = base_;
     p.modality = *g.modality;
@@ -169,79 +134,79 @@ class IniParser {
     if (g.ext.size() != (two_d ? 4u : 2u))
       throw Error(std::string("expected ") + (two_d ? "(dmin dmax ttcmin ttcmax)" : "(dmin dmax)") +
                       " for modality " + std::string(to_string(p.modality)),
-                  sc_.location(g.ext_line->tokens[0], g.name + ".ext"));
+                  sc_.location(ext_line.tokens[0], g.name + ".ext"));
     p.d_min = g.ext[0];
     p.d_max = g.ext[1];
     if (two_d) {
       p.ttc_min = g.ext[2];
       p.ttc_max = g.ext[3];
     }
-    const Token& bins_key = g.bins_line->tokens[0];
+    const Token& bins_key = bins_line.tokens[0];
     if (g.bins.empty() || g.bins.size() > 2)
       throw Error("expected (dBins ttcBins)", sc_.location(bins_key, g.name + ".binsNum"));
-    // Whole numbers: the list tokens start at index 2.
-    std::vector<int> bins;
-    for (std::size_t k = 0; k < g.bins.size(); ++k)
-      bins.push_back(static_cast<int>(
-          pps_text::read_integer(sc_, g.bins_line->tokens[2 + k], g.name + ".binsNum", 1, 65536)));
-    p.d_bins = bins[0];
+    p.d_bins = static_cast<int>(g.bins[0]);
     if (two_d) {
-      if (bins.size() != 2)
+      if (g.bins.size() != 2)
         throw Error("2D needs (dBins ttcBins)", sc_.location(bins_key, g.name + ".binsNum"));
-      p.ttc_bins = bins[1];
-    } else if (bins.size() == 2 && bins[1] != 1) {
-      throw Error("1D takes (dBins 1), got a second value of " + std::to_string(bins[1]),
-                  sc_.location(g.bins_line->tokens[3], g.name + ".binsNum"));
+      p.ttc_bins = static_cast<int>(g.bins[1]);
+    } else if (g.bins.size() == 2 && g.bins[1] != 1) {
+      throw Error("1D takes (dBins 1), got a second value of " + std::to_string(g.bins[1]),
+                  sc_.location(bins_line.tokens[3], g.name + ".binsNum"));
     }
     try {
-      p.validate(sc_.location(*g.ext_line));
+      p.validate();
     } catch (const Error& e) {
-      throw Error(e.message(), sc_.location(*g.ext_line, g.name + "." + e.where().field));
+      // The ranges come from ext, the bin counts from binsNum.
+      const bool bins = e.where().field.find("bins") != std::string::npos;
+      throw Error(e.message(),
+                  sc_.location(bins ? bins_line : ext_line, g.name + "." + e.where().field));
     }
-    if (static_cast<int>(g.mapping->size()) != *g.size)
-      throw Error("size says " + std::to_string(*g.size) + " slots but Mapping has " +
-                      std::to_string(g.mapping->size()) + " values",
-                  sc_.location(g.mapping_line->tokens[0], g.name + ".Mapping"));
-    if (static_cast<int>(g.taxels.size()) != *g.n_taxels)
-      throw Error("nTaxels says " + std::to_string(*g.n_taxels) + " but " +
+    const int mapped = static_cast<int>(g.mapping.size());
+    if (mapped > g.size)
+      throw Error("size says " + std::to_string(g.size) + " slots but Mapping has " +
+                      std::to_string(mapped) + " values",
+                  sc_.location(mapping_line.tokens[0], g.name + ".Mapping"));
+    if (mapped < g.size) {
+      // Real files of the original code do this; it reads them the same way: the slots the
+      // list leaves out have no representation.
+      if (warnings_)
+        warnings_->push_back({"Mapping lists " + std::to_string(mapped) + " of the " +
+                                  std::to_string(g.size) + " slots that size says; slots " +
+                                  std::to_string(mapped) + " to " + std::to_string(g.size - 1) +
+                                  " get no representation",
+                              sc_.location(mapping_line.tokens[0], g.name + ".Mapping")});
+      g.mapping.resize(static_cast<std::size_t>(g.size), -1);
+    }
+    if (static_cast<int>(g.taxels.size()) != g.n_taxels)
+      throw Error("nTaxels says " + std::to_string(g.n_taxels) + " but " +
                       std::to_string(g.taxels.size()) + " taxel lines follow (truncated file?)",
-                  sc_.location(*g.ntaxels_line, g.name + ".nTaxels"));
+                  sc_.location(key_line(g, "nTaxels"), g.name + ".nTaxels"));
 
-    std::vector<int> ids;
-    std::map<int, int> first;
-    for (const auto& t : g.taxels) {
-      if (auto [it, fresh] = first.emplace(t.id, t.line->number); !fresh)
-        throw Error("taxel " + std::to_string(t.id) + " appears twice (first on line " +
-                        std::to_string(it->second) + ")",
-                    sc_.location(t.line->tokens[0], g.name + ".taxel"));
-      ids.push_back(t.id);
-    }
-    PartRepresentation part(g.name, p, *g.mapping, ids);
-    const std::size_t n = static_cast<std::size_t>(p.bin_count());
-    for (std::size_t k = 0; k < g.taxels.size(); ++k) {
-      const IniTaxel& t = g.taxels[k];
-      if (t.pos.size() != n || t.neg.size() != n)
-        throw Error("expected " + std::to_string(n) + " counts per histogram, got " +
-                        std::to_string(t.pos.size()) + " and " + std::to_string(t.neg.size()),
-                    sc_.location(t.line->tokens[0], g.name + ".taxel " + std::to_string(t.id)));
-      part.representation(static_cast<int>(k)).set_counts(t.pos, t.neg);
-    }
+    PartRepresentation part(g.name, p, g.mapping, pps_text::taxel_ids(sc_, g.taxels, g.name));
+    part.set_origin(sc_.location(*g.header, g.name));
+    pps_text::check_bin_counts(sc_, g.taxels, static_cast<std::size_t>(p.bin_count()), g.name,
+                               "histogram");
+    for (std::size_t k = 0; k < g.taxels.size(); ++k)
+      part.representation(static_cast<int>(k))
+          .set_counts(std::move(g.taxels[k].positive), std::move(g.taxels[k].negative));
     return part;
   }
 
   TextScanner sc_;
   PpsParams base_;
+  std::vector<Warning>* warnings_;
 };
 
 }  // namespace
 
 BodyRepresentation import_ini(std::string_view text, const std::string& file_name,
-                              const PpsParams& base) {
-  return IniParser(text, file_name, base).run();
+                              const PpsParams& base, std::vector<Warning>* warnings) {
+  return IniParser(text, file_name, base, warnings).run();
 }
 
-BodyRepresentation import_ini_file(const std::filesystem::path& path, const PpsParams& base) {
-  return import_ini(read_text_file(path), path.string(), base);
+BodyRepresentation import_ini_file(const std::filesystem::path& path, const PpsParams& base,
+                                   std::vector<Warning>* warnings) {
+  return import_ini(read_text_file(path), path.string(), base, warnings);
 }
 
 std::string export_ini(const BodyRepresentation& body) {

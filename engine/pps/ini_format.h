@@ -14,21 +14,28 @@
 // comes from `base`. Real files mix tabs and spaces and may end lines with CR; both
 // are accepted. Anything malformed (unknown key, wrong list length, nTaxels or size
 // that disagree with what follows, a truncated line) throws an Error naming the
-// file, line, column and field. Exporting an imported file gives back the same
-// groups, ids, mappings and counts.
+// file, line, column and field. One quirk of the real files is read as the original
+// reads it: a Mapping shorter than `size` leaves the last slots without a representation,
+// with a Warning (in `warnings`, when given). Exporting an imported file gives back the
+// same groups, ids, mappings and counts. The format has no end marker, so a file cut at a
+// group boundary reads as fewer groups: callers report BodyRepresentation::part_list().
 #pragma once
 
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <vector>
+
+#include "core/error.h"
 
 #include "pps/part_representation.h"
 
 namespace periskin {
 
 BodyRepresentation import_ini(std::string_view text, const std::string& file_name,
-                              const PpsParams& base = {});
-BodyRepresentation import_ini_file(const std::filesystem::path& path, const PpsParams& base = {});
+                              const PpsParams& base = {}, std::vector<Warning>* warnings = nullptr);
+BodyRepresentation import_ini_file(const std::filesystem::path& path, const PpsParams& base = {},
+                                   std::vector<Warning>* warnings = nullptr);
 
 std::string export_ini(const BodyRepresentation& body);
 void export_ini_file(const std::filesystem::path& path, const BodyRepresentation& body);  // atomic

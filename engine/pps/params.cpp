@@ -2,7 +2,8 @@
 
 #include <cmath>
 
-#include "pps/text_support.h"
+#include "core/limits.h"
+#include "core/validation.h"
 
 namespace periskin {
 
@@ -70,84 +71,61 @@ PpsParams PpsParams::with_layout_of(const PpsParams& layout) const {
 }
 
 namespace {
-
 // Limits beyond which a value is certainly a mistake (a unit slip, a typo).
-constexpr int kMaxBins = 4096;
-constexpr double kMaxLength = 10.0;  // m
-constexpr double kMaxTime = 600.0;   // s
-
-[[noreturn]] void reject(const SourceLocation& where, const std::string& field,
-                         const std::string& what) {
-  SourceLocation w = where;
-  w.field = "pps." + field;
-  throw Error(what, w);
-}
-
-void require_finite(const SourceLocation& where, const std::string& field, double v) {
-  if (!std::isfinite(v)) reject(where, field, "must be a finite number");
-}
-
+constexpr double kMaxLength = 10.0;    // m
+constexpr double kMaxTime = 600.0;     // s
+constexpr double kMinBinWidth = 1e-6;  // m or s: narrower bins are a typo (or denormal)
 }  // namespace
 
 void PpsParams::validate(const SourceLocation& where) const {
-  const auto finite = [&](const char* f, double v) { require_finite(where, f, v); };
-  finite("rf.half_angle", rf.half_angle);
-  finite("rf.apex_offset", rf.apex_offset);
-  finite("rf.extent", rf.extent);
-  finite("rf.depth", rf.depth);
-  finite("d_min", d_min);
-  finite("d_max", d_max);
-  finite("ttc_min", ttc_min);
-  finite("ttc_max", ttc_max);
-  finite("sigma_bins", sigma_bins);
-  finite("buffer_length", buffer_length);
-  finite("sample_step", sample_step);
-  finite("idle_clear", idle_clear);
-  finite("threshold", threshold);
+  const FieldCheck check("pps", where);
+  check.finite("rf.half_angle", rf.half_angle);
+  check.finite("rf.apex_offset", rf.apex_offset);
+  check.finite("rf.extent", rf.extent);
+  check.finite("rf.depth", rf.depth);
+  check.finite("d_min", d_min);
+  check.finite("d_max", d_max);
+  check.finite("ttc_min", ttc_min);
+  check.finite("ttc_max", ttc_max);
+  check.finite("sigma_bins", sigma_bins);
+  check.finite("buffer_length", buffer_length);
+  check.finite("sample_step", sample_step);
+  check.finite("idle_clear", idle_clear);
+  check.finite("threshold", threshold);
 
   if (!(rf.half_angle > 0.0 && rf.half_angle < deg2rad(90.0)))
-    reject(where, "rf.half_angle",
-           "must be in (0, 90) degrees, got " + pps_text::format_number(rad2deg(rf.half_angle)) +
-               " degrees");
-  if (rf.apex_offset < 0.0 || rf.apex_offset > 1.0)
-    reject(where, "rf.apex_offset",
-           "must be in [0, 1] m, got " + pps_text::format_number(rf.apex_offset));
-  if (!(rf.extent > 0.0) || rf.extent > kMaxLength)
-    reject(where, "rf.extent", "must be in (0, 10] m, got " + pps_text::format_number(rf.extent));
-  if (rf.depth < 0.0 || rf.depth > kMaxLength)
-    reject(where, "rf.depth", "must be in [0, 10] m, got " + pps_text::format_number(rf.depth));
+    check.fail("rf.half_angle", "must be in (0, 90) degrees, got " +
+                                    format_number(rad2deg(rf.half_angle)) + " degrees");
+  check.in_range("rf.apex_offset", rf.apex_offset, Interval::closed(0, 1), "m");
+  check.in_range("rf.extent", rf.extent, Interval::above(0, kMaxLength), "m");
+  check.in_range("rf.depth", rf.depth, Interval::closed(0, kMaxLength), "m");
 
-  if (!(d_min < d_max)) reject(where, "d_min", "d_min must be below d_max");
-  if (d_max - d_min > 2 * kMaxLength) reject(where, "d_max", "the D range exceeds 20 m");
-  if (d_bins < 1 || d_bins > kMaxBins)
-    reject(where, "d_bins", "must be in [1, 4096], got " + std::to_string(d_bins));
-  if (modality == Modality::D2) {
-    if (!(ttc_min < ttc_max)) reject(where, "ttc_min", "ttc_min must be below ttc_max");
-    if (ttc_max - ttc_min > kMaxTime) reject(where, "ttc_max", "the TTC range exceeds 600 s");
-    if (ttc_bins < 1 || ttc_bins > kMaxBins)
-      reject(where, "ttc_bins", "must be in [1, 4096], got " + std::to_string(ttc_bins));
-    if (static_cast<long>(d_bins) * ttc_bins > 65536)
-      reject(where, "ttc_bins", "d_bins x ttc_bins exceeds 65536 bins");
+  const bool two_d = modality == Modality::D2;
+  check.require(d_min < d_max, "d_min", "d_min must be below d_max");
+  check.require(d_max - d_min <= 2 * kMaxLength, "d_max", "the D range exceeds 20 m");
+  check.count("d_bins", d_bins, 1, two_d ? limits::kMaxBinsPerAxis2D : limits::kMaxDBins1D);
+  check.require(d_bin_width() >= kMinBinWidth, "d_bins",
+                "the D bins are " + format_number(d_bin_width()) +
+                    " m wide (less than 1 um: the range is too narrow)");
+  if (two_d) {
+    check.require(ttc_min < ttc_max, "ttc_min", "ttc_min must be below ttc_max");
+    check.require(ttc_max - ttc_min <= kMaxTime, "ttc_max", "the TTC range exceeds 600 s");
+    check.count("ttc_bins", ttc_bins, 1, limits::kMaxBinsPerAxis2D);
+    check.require(ttc_bin_width() >= kMinBinWidth, "ttc_bins",
+                  "the TTC bins are " + format_number(ttc_bin_width()) +
+                      " s wide (less than 1 us: the range is too narrow)");
   }
-  if (!(sigma_bins > 0.0) || sigma_bins > 100.0)
-    reject(where, "sigma_bins",
-           "must be in (0, 100] bin widths, got " + pps_text::format_number(sigma_bins));
-  if (min_bin_samples < 0) reject(where, "min_bin_samples", "must not be negative");
+  check.in_range("sigma_bins", sigma_bins, Interval::above(0, 100), "bin widths");
+  check.require(min_bin_samples >= 0, "min_bin_samples", "must not be negative");
 
-  if (!(buffer_length > 0.0) || buffer_length > kMaxTime)
-    reject(where, "buffer_length",
-           "must be in (0, 600] s, got " + pps_text::format_number(buffer_length));
-  if (!(sample_step > 0.0) || sample_step > buffer_length)
-    reject(
-        where, "sample_step",
-        "must be positive and at most buffer_length, got " + pps_text::format_number(sample_step));
-  if (buffer_length / sample_step > 100000.0)
-    reject(where, "sample_step", "buffer_length / sample_step exceeds 100000 samples");
-  if (!(idle_clear > 0.0) || idle_clear > kMaxTime)
-    reject(where, "idle_clear",
-           "must be in (0, 600] s, got " + pps_text::format_number(idle_clear));
-  if (threshold < 0.0 || threshold > 1.0)
-    reject(where, "threshold", "must be in [0, 1], got " + pps_text::format_number(threshold));
+  check.in_range("buffer_length", buffer_length, Interval::above(0, kMaxTime), "s");
+  check.require(sample_step > 0.0 && sample_step <= buffer_length, "sample_step",
+                "must be positive and at most buffer_length, got " + format_number(sample_step));
+  check.require(buffer_length / sample_step <= limits::kMaxBufferSamples, "sample_step",
+                "buffer_length / sample_step exceeds " + std::to_string(limits::kMaxBufferSamples) +
+                    " samples");
+  check.in_range("idle_clear", idle_clear, Interval::above(0, kMaxTime), "s");
+  check.in_range("threshold", threshold, Interval::closed(0, 1));
 }
 
 }  // namespace periskin

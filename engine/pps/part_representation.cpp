@@ -88,6 +88,33 @@ void PartRepresentation::clear_counts() {
   for (auto& r : reps_) r.clear();
 }
 
+PartRepresentation PartRepresentation::with_slot_count(int slots) const {
+  if (slots < slot_count())
+    throw Error("cannot shrink part " + name_ + " from " + std::to_string(slot_count()) + " to " +
+                    std::to_string(slots) + " slots",
+                {"", 0, 0, name_ + ".slots"});
+  PartRepresentation r = *this;
+  r.mapping_.resize(static_cast<std::size_t>(slots), -1);
+  return r;
+}
+
+PartRepresentation PartRepresentation::without_ids(const std::vector<int>& ids) const {
+  const auto dropped = [&](int id) { return std::find(ids.begin(), ids.end(), id) != ids.end(); };
+  std::vector<int> mapping = mapping_;
+  for (int& m : mapping)
+    if (dropped(m)) m = -1;
+  std::vector<int> kept;
+  for (int id : ids_)
+    if (!dropped(id)) kept.push_back(id);
+  PartRepresentation r(name_, params_, std::move(mapping), kept);
+  r.origin_ = origin_;
+  for (std::size_t k = 0; k < kept.size(); ++k) {
+    const Representation& from = by_id(kept[k]);
+    r.reps_[k].set_counts(from.positive_counts(), from.negative_counts());
+  }
+  return r;
+}
+
 PartRepresentation* BodyRepresentation::find(std::string_view name) {
   for (auto& p : parts_)
     if (p.name() == name) return &p;
@@ -110,6 +137,12 @@ PartRepresentation& BodyRepresentation::add(PartRepresentation part) {
 std::uint64_t BodyRepresentation::total_samples() const {
   std::uint64_t s = 0;
   for (const auto& p : parts_) s += p.total_samples();
+  return s;
+}
+
+std::string BodyRepresentation::part_list() const {
+  std::string s = std::to_string(parts_.size()) + (parts_.size() == 1 ? " part" : " parts");
+  for (std::size_t i = 0; i < parts_.size(); ++i) s += (i ? ", " : ": ") + parts_[i].name();
   return s;
 }
 

@@ -61,7 +61,20 @@ class PartRepresentation {
   std::uint64_t total_samples() const;
   void clear_counts();
 
+  // A copy with `slots` slots: the mapping gets -1 (no representation) for the slots
+  // it lacks. `slots` must not be below slot_count().
+  PartRepresentation with_slot_count(int slots) const;
+  // A copy without the representations of `ids`; the slots that reported to them report
+  // to none (-1). The others keep their counts.
+  PartRepresentation without_ids(const std::vector<int>& ids) const;
+
+  // Where the part was read from (its header line in a file); empty when it was not.
+  // Checks made later (against the skin) name this line.
+  const SourceLocation& origin() const { return origin_; }
+  void set_origin(SourceLocation where) { origin_ = std::move(where); }
+
  private:
+  SourceLocation origin_;
   std::string name_;
   PpsParams params_;
   std::vector<int> mapping_;
@@ -79,6 +92,8 @@ class BodyRepresentation {
   // Adds `part`, replacing a part of the same name. Returns the stored part.
   PartRepresentation& add(PartRepresentation part);
   std::uint64_t total_samples() const;
+  // "4 parts: l_hand, l_forearm, r_hand, r_forearm" (what a file brought).
+  std::string part_list() const;
 
  private:
   std::vector<PartRepresentation> parts_;

@@ -1,3 +1,6 @@
+// [SECTION] Writing
+// [SECTION] The checksum
+// [SECTION] Reading      version 1 and version 2
 #include "pps/pps_file.h"
 
 #include <functional>
@@ -6,6 +9,8 @@
 
 #include "core/error.h"
 #include "core/file_io.h"
+#include "core/limits.h"
+#include "core/line_record.h"
 #include "core/text_scanner.h"
 #include "pps/text_support.h"
 
@@ -13,10 +18,57 @@ namespace periskin {
 
 using pps_text::format_number;
 
+namespace {
+
+// Every parameter key, in the order they are written. Version 2 requires them all.
+constexpr const char* kParameterKeys[] = {
+    "modality",    "rf_shape",      "rf_half_angle_deg", "rf_apex_offset",   "rf_extent",
+    "rf_depth",    "rf_below_skin", "d_range",           "d_bins",           "ttc_range",
+    "ttc_bins",    "sigma_bins",    "normalisation",     "min_bin_samples",  "buffer_length",
+    "sample_step", "idle_clear",    "threshold",         "use_object_radius"};
+
+// ---- [SECTION] The checksum --------------------------------------------------------------------
+// FNV-1a over the tokens of a line, a unit separator between tokens and a newline after
+// the line: the text as written, whatever the spacing.
+class Checksum {
+ public:
+  void add(const TextLine& line) {
+    for (const Token& t : line.tokens) {
+      if (t.kind == Token::Kind::String) byte('"');
+      for (char c : t.text) byte(static_cast<unsigned char>(c));
+      byte(0x1f);
+    }
+    byte('\n');
+  }
+  std::string hex() const {
+    static const char* digits = "0123456789abcdef";
+    std::string s(16, '0');
+    for (int i = 0; i < 16; ++i) s[15 - i] = digits[(hash_ >> (4 * i)) & 0xf];
+    return s;
+  }
+
+ private:
+  void byte(unsigned char c) {
+    hash_ ^= c;
+    hash_ *= 0x100000001b3ULL;
+  }
+  std::uint64_t hash_ = 0xcbf29ce484222325ULL;
+};
+
+// The checksum of the lines of `text` (as the reader will see them).
+std::string checksum_of(const std::string& text) {
+  const TextScanner sc(text, "");
+  Checksum c;
+  for (const TextLine& line : sc.lines())
+    if (!line.empty()) c.add(line);
+  return c.hex();
+}
+
+}  // namespace
+
+// ---- [SECTION] Writing -------------------------------------------------------------------------
 std::string format_representation(const BodyRepresentation& body) {
-  std::string s;
-  s += "# Periskin peripersonal-space representation: parameters and counts per skin part.\n";
-  s += "periskin_pps " + std::to_string(kPpsFileVersion) + "\n";
+  std::string s = "parts " + std::to_string(body.parts().size()) + "\n";
   for (const PartRepresentation& part : body.parts()) {
     const PpsParams& p = part.params();
     s += "part " + part.name() + "\n";
@@ -39,7 +91,9 @@ std::string format_representation(const BodyRepresentation& body) {
     s += "idle_clear " + format_number(p.idle_clear) + "\n";
     s += "threshold " + format_number(p.threshold) + "\n";
     s += std::string("use_object_radius ") + (p.use_object_radius ? "true" : "false") + "\n";
+    s += "slots " + std::to_string(part.slot_count()) + "\n";
     s += "mapping " + pps_text::format_ints(part.mapping()) + "\n";
+    s += "taxels " + std::to_string(part.size()) + "\n";
     for (int k = 0; k < part.size(); ++k) {
       const Representation& r = part.representation(k);
       s += "taxel " + std::to_string(part.ids()[k]) + " " +
@@ -48,25 +102,23 @@ std::string format_representation(const BodyRepresentation& body) {
     }
     s += "end_part\n";
   }
-  s += "end\n";
-  return s;
+  return "# Periskin peripersonal-space representation: parameters and counts per skin part.\n"
+         "periskin_pps " +
+         std::to_string(kPpsFileVersion) + "\n" + s + "checksum " + checksum_of(s) + "\nend\n";
 }
 
+// ---- [SECTION] Reading -------------------------------------------------------------------------
 namespace {
 
-struct TaxelLine {
-  const TextLine* line = nullptr;
-  int id = 0;
-  std::vector<std::uint32_t> pos, neg;
-};
-
 struct PartBlock {
-  const TextLine* header = nullptr;
+  explicit PartBlock(const TextLine& h, std::string n)
+      : header(&h), name(std::move(n)), keys("part") {}
+  const TextLine* header;
   std::string name;
+  KeyLines keys;
   PpsParams params;
   std::vector<int> mapping;
-  std::vector<TaxelLine> taxels;
-  std::map<std::string, int> seen;  // key -> line, to reject duplicates
+  std::vector<pps_text::TaxelCounts> taxels;
 };
 
 class Parser {
@@ -75,226 +127,234 @@ class Parser {
 
   BodyRepresentation run() {
     BodyRepresentation body;
-    bool have_header = false, ended = false;
+    const TextLine* header = nullptr;
+    const TextLine* parts_line = nullptr;
+    const TextLine* checksum_line = nullptr;
+    bool ended = false;
     std::optional<PartBlock> part;
+    Checksum checksum;
     for (const TextLine& line : sc_.lines()) {
       if (line.empty()) continue;
-      const Token& key = line.tokens[0];
-      if (ended) throw Error("text after 'end'", sc_.location(key));
-      if (!have_header) {
+      const LineRecord r(sc_, line, line.tokens[0].text);
+      const Token& key = r.key();
+      if (ended) r.fail("text after 'end'");
+      if (!header) {
         if (!key.is_word("periskin_pps"))
           throw Error("not a Periskin representation file (expected 'periskin_pps <version>')",
                       sc_.location(key));
-        expect_tokens(line, 2, "periskin_pps");
-        const long long v = pps_text::read_integer(sc_, line.tokens[1], "version", 0, 1 << 20);
-        if (v != kPpsFileVersion)
-          throw Error("unsupported version " + std::to_string(v) + " (this build reads version " +
-                          std::to_string(kPpsFileVersion) + ")",
-                      sc_.location(line.tokens[1], "version"));
-        have_header = true;
+        r.expect_values(1);
+        version_ = static_cast<int>(r.integer_at(1, 0, 1 << 20, "version"));
+        if (version_ != 1 && version_ != kPpsFileVersion)
+          r.fail_at(1, "unsupported version " + std::to_string(version_) +
+                           " (this build reads versions 1 and " + std::to_string(kPpsFileVersion) +
+                           ")");
+        header = &line;
         continue;
+      }
+      if (checksum_line) {
+        if (!key.is_word("end")) r.fail("expected 'end' after the checksum");
+      } else if (v2() && !key.is_word("checksum") && !key.is_word("end")) {
+        checksum.add(line);
       }
       if (!part) {
         if (key.is_word("end")) {
-          expect_tokens(line, 1, "end");
+          r.expect_values(0);
+          if (v2() && !checksum_line)
+            r.fail("missing the 'checksum' line before 'end' (version 2 files have one)");
           ended = true;
           continue;
         }
-        if (!key.is_word("part")) throw Error("expected 'part <name>' or 'end'", sc_.location(key));
-        expect_tokens(line, 2, "part");
-        if (line.tokens[1].kind != Token::Kind::Word)
-          throw Error("a part name is a word, got '" + line.tokens[1].text + "'",
-                      sc_.location(line.tokens[1], "part"));
-        if (body.find(line.tokens[1].text))
-          throw Error("part '" + line.tokens[1].text + "' appears twice",
-                      sc_.location(line.tokens[1], "part"));
-        part.emplace();
-        part->header = &line;
-        part->name = line.tokens[1].text;
+        if (v2() && key.is_word("parts")) {
+          if (parts_line || !body.parts().empty())
+            r.fail("'parts' comes once, before the first part");
+          r.expect_values(1);
+          r.integer_at(1, 0, 1 << 20, "parts");
+          parts_line = &line;
+          continue;
+        }
+        if (v2() && key.is_word("checksum")) {
+          r.expect_values(1);
+          check_parts(parts_line, header, body);
+          const std::string expected = checksum.hex();
+          if (r.token(1).text != expected)
+            r.fail_at(1,
+                      "the checksum does not match the lines above: the file was changed "
+                      "after it was written (a deleted or edited line?); if the edit was on "
+                      "purpose, write checksum " +
+                          expected);
+          checksum_line = &line;
+          continue;
+        }
+        if (!key.is_word("part"))
+          r.fail(v2() ? "expected 'part <name>', 'checksum' or 'end'"
+                      : "expected 'part <name>' or 'end'");
+        if (v2() && !parts_line) r.fail("expected 'parts <count>' before the first part");
+        r.expect_values(1);
+        if (r.token(1).kind != Token::Kind::Word)
+          r.fail_at(1, "a part name is a word, got '" + r.token(1).text + "'");
+        if (body.find(r.token(1).text))
+          r.fail_at(1, "part '" + r.token(1).text + "' appears twice");
+        part.emplace(line, r.token(1).text);
         continue;
       }
       if (key.is_word("end"))
         throw Error("'end' inside part '" + part->name + "' (missing 'end_part')",
                     sc_.location(key));
       if (key.is_word("end_part")) {
-        expect_tokens(line, 1, "end_part");
+        r.expect_values(0);
         body.add(finish(*part));
         part.reset();
         continue;
       }
       part_line(*part, line);
     }
-    if (!have_header)
-      throw Error("empty file (expected 'periskin_pps <version>')", {sc_.file_name()});
+    if (!header) throw Error("empty file (expected 'periskin_pps <version>')", sc_.end_location());
     if (part)
       throw Error("part '" + part->name + "' is never closed with 'end_part' (truncated file?)",
                   sc_.location(*part->header, part->name));
-    if (!ended) throw Error("missing the final 'end' line (truncated file?)", {sc_.file_name()});
+    if (!ended) throw Error("missing the final 'end' line (truncated file?)", sc_.end_location());
     return body;
   }
 
  private:
-  void expect_tokens(const TextLine& line, std::size_t n, const std::string& field) const {
-    if (line.tokens.size() != n)
-      throw Error("'" + field + "' takes " + std::to_string(n - 1) + " value(s), got " +
-                      std::to_string(line.tokens.size() - 1),
-                  sc_.location(line.tokens.size() > n ? line.tokens[n] : line.tokens[0], field));
+  bool v2() const { return version_ >= 2; }
+
+  void check_parts(const TextLine* parts_line, const TextLine* header,
+                   const BodyRepresentation& body) const {
+    if (!parts_line)
+      throw Error("missing the 'parts <count>' line", sc_.location(*header, "parts"));
+    const auto stated = static_cast<std::size_t>(parts_line->tokens[1].number);
+    if (stated != body.parts().size())
+      throw Error("parts says " + std::to_string(stated) + " but " +
+                      std::to_string(body.parts().size()) +
+                      " part blocks follow (a part was deleted?)",
+                  sc_.location(parts_line->tokens[1], "parts"));
   }
 
-  double number(const TextLine& line, const std::string& field) const {
-    expect_tokens(line, 2, field);
-    const Token& t = line.tokens[1];
-    if (t.kind != Token::Kind::Number)
-      throw Error("expected a number, got '" + t.text + "'", sc_.location(t, field));
-    return t.number;
-  }
-
-  std::string word(const TextLine& line, const std::string& field) const {
-    expect_tokens(line, 2, field);
-    const Token& t = line.tokens[1];
-    if (t.kind != Token::Kind::Word)
-      throw Error("expected a word, got '" + t.text + "'", sc_.location(t, field));
-    return t.text;
-  }
-
-  std::pair<double, double> range(const TextLine& line, const std::string& field) const {
+  std::pair<double, double> range(const LineRecord& r) const {
     std::size_t i = 1;
-    const auto v = read_number_list(sc_, line, i, field);
-    if (v.size() != 2 || i != line.tokens.size())
-      throw Error("expected '(min max)'", sc_.location(line.tokens[0], field));
+    const auto v = r.numbers(i, r.field());
+    if (v.size() != 2 || i != r.size()) r.fail("expected '(min max)'");
     return {v[0], v[1]};
+  }
+
+  template <typename T, typename Parse>
+  T named(const LineRecord& r, Parse parse, const char* expected) const {
+    const auto v = parse(r.word());
+    if (!v) r.fail_at(1, std::string("expected ") + expected);
+    return *v;
   }
 
   void part_line(PartBlock& part, const TextLine& line) {
     const Token& key = line.tokens[0];
     if (key.kind != Token::Kind::Word)
       throw Error("expected a key, got '" + key.text + "'", sc_.location(key));
-    const std::string field = part.name + "." + key.text;
+    const LineRecord r(sc_, line, part.name + "." + key.text);
     PpsParams& p = part.params;
     if (key.text == "taxel") {
-      TaxelLine t;
-      t.line = &line;
-      if (line.tokens.size() < 2)
-        throw Error("'taxel' needs an id and two lists", sc_.location(key, field));
-      t.id = static_cast<int>(pps_text::read_integer(sc_, line.tokens[1], field, 0, (1 << 20) - 1));
-      std::size_t i = 2;
-      t.pos = pps_text::read_count_list(sc_, line, i, field + ".positive");
-      t.neg = pps_text::read_count_list(sc_, line, i, field + ".negative");
-      if (i != line.tokens.size())
-        throw Error("unexpected text after the counts", sc_.location(line.tokens[i], field));
-      part.taxels.push_back(std::move(t));
+      part.taxels.push_back(pps_text::read_taxel_counts(r, 1, part.name));
       return;
     }
-    if (auto [it, fresh] = part.seen.emplace(key.text, line.number); !fresh)
-      throw Error("'" + key.text + "' is given twice in this part (first on line " +
-                      std::to_string(it->second) + ")",
-                  sc_.location(key, field));
+    part.keys.add(r);
+    const auto integer = [&] { return static_cast<int>(r.integer(-(1LL << 31), (1LL << 31) - 1)); };
     const std::map<std::string, std::function<void()>> setters = {
-        {"modality",
-         [&] {
-           const auto m = modality_from_string(word(line, field));
-           if (!m) throw Error("expected 1D or 2D", sc_.location(line.tokens[1], field));
-           p.modality = *m;
-         }},
+        {"modality", [&] { p.modality = named<Modality>(r, modality_from_string, "1D or 2D"); }},
         {"rf_shape",
-         [&] {
-           const auto s = rf_shape_from_string(word(line, field));
-           if (!s)
-             throw Error("expected cone or spherical_sector", sc_.location(line.tokens[1], field));
-           p.rf.shape = *s;
-         }},
-        {"rf_half_angle_deg", [&] { p.rf.half_angle = deg2rad(number(line, field)); }},
-        {"rf_apex_offset", [&] { p.rf.apex_offset = number(line, field); }},
-        {"rf_extent", [&] { p.rf.extent = number(line, field); }},
-        {"rf_depth", [&] { p.rf.depth = number(line, field); }},
+         [&] { p.rf.shape = named<RfShape>(r, rf_shape_from_string, "cone or spherical_sector"); }},
+        {"rf_half_angle_deg", [&] { p.rf.half_angle = deg2rad(r.number()); }},
+        {"rf_apex_offset", [&] { p.rf.apex_offset = r.number(); }},
+        {"rf_extent", [&] { p.rf.extent = r.number(); }},
+        {"rf_depth", [&] { p.rf.depth = r.number(); }},
         {"rf_below_skin",
          [&] {
-           const auto b = below_skin_from_string(word(line, field));
-           if (!b)
-             throw Error("expected cylinder or mirrored", sc_.location(line.tokens[1], field));
-           p.rf.below_skin = *b;
+           p.rf.below_skin = named<BelowSkin>(r, below_skin_from_string, "cylinder or mirrored");
          }},
-        {"d_range", [&] { std::tie(p.d_min, p.d_max) = range(line, field); }},
-        {"d_bins", [&] { p.d_bins = static_cast<int>(integer(line, field)); }},
-        {"ttc_range", [&] { std::tie(p.ttc_min, p.ttc_max) = range(line, field); }},
-        {"ttc_bins", [&] { p.ttc_bins = static_cast<int>(integer(line, field)); }},
-        {"sigma_bins", [&] { p.sigma_bins = number(line, field); }},
+        {"d_range", [&] { std::tie(p.d_min, p.d_max) = range(r); }},
+        {"d_bins", [&] { p.d_bins = integer(); }},
+        {"ttc_range", [&] { std::tie(p.ttc_min, p.ttc_max) = range(r); }},
+        {"ttc_bins", [&] { p.ttc_bins = integer(); }},
+        {"sigma_bins", [&] { p.sigma_bins = r.number(); }},
         {"normalisation",
          [&] {
-           const auto n = normalisation_from_string(word(line, field));
-           if (!n)
-             throw Error("expected probability or peak_one", sc_.location(line.tokens[1], field));
-           p.normalisation = *n;
+           p.normalisation =
+               named<Normalisation>(r, normalisation_from_string, "probability or peak_one");
          }},
-        {"min_bin_samples", [&] { p.min_bin_samples = static_cast<int>(integer(line, field)); }},
-        {"buffer_length", [&] { p.buffer_length = number(line, field); }},
-        {"sample_step", [&] { p.sample_step = number(line, field); }},
-        {"idle_clear", [&] { p.idle_clear = number(line, field); }},
-        {"threshold", [&] { p.threshold = number(line, field); }},
+        {"min_bin_samples", [&] { p.min_bin_samples = integer(); }},
+        {"buffer_length", [&] { p.buffer_length = r.number(); }},
+        {"sample_step", [&] { p.sample_step = r.number(); }},
+        {"idle_clear", [&] { p.idle_clear = r.number(); }},
+        {"threshold", [&] { p.threshold = r.number(); }},
         {"use_object_radius",
          [&] {
-           const std::string w = word(line, field);
-           if (w != "true" && w != "false")
-             throw Error("expected true or false", sc_.location(line.tokens[1], field));
+           const std::string w = r.word();
+           if (w != "true" && w != "false") r.fail_at(1, "expected true or false");
            p.use_object_radius = w == "true";
          }},
         {"mapping",
          [&] {
            std::size_t i = 1;
-           const auto v = read_number_list(sc_, line, i, field);
-           if (i != line.tokens.size())
-             throw Error("unexpected text after the mapping", sc_.location(line.tokens[i], field));
-           part.mapping.clear();
-           for (std::size_t k = 0; k < v.size(); ++k) {
-             const Token& t = line.tokens[2 + k];
-             part.mapping.push_back(
-                 static_cast<int>(pps_text::read_integer(sc_, t, field, -1000000, 1 << 20)));
-           }
+           const auto v = r.integers(i, -1000000, 1 << 20, r.field());
+           r.expect_end(i, "the mapping");
+           if (v.size() > static_cast<std::size_t>(limits::kMaxSlots))
+             r.fail("more than " + std::to_string(limits::kMaxSlots) + " slots");
+           part.mapping.assign(v.begin(), v.end());
          }},
+        {"slots", [&] { r.integer(0, limits::kMaxSlots); }},
+        {"taxels", [&] { r.integer(0, limits::kMaxSlots); }},
     };
     const auto it = setters.find(key.text);
-    if (it == setters.end())
-      throw Error("unknown key '" + key.text + "'", sc_.location(key, field));
+    if (it == setters.end() || (!v2() && (key.text == "slots" || key.text == "taxels")))
+      r.fail("unknown key '" + key.text + "'");
     it->second();
   }
 
-  long long integer(const TextLine& line, const std::string& field) const {
-    expect_tokens(line, 2, field);
-    return pps_text::read_integer(sc_, line.tokens[1], field, -(1LL << 31), (1LL << 31) - 1);
+  // Version 2: every key given, and the stated counts match what follows.
+  void check_complete(const PartBlock& b) const {
+    const auto missing = [&](const char* key) {
+      throw Error(std::string("missing '") + key + "' (a version 2 file gives every key)",
+                  sc_.location(*b.header, b.name + "." + key));
+    };
+    for (const char* key : kParameterKeys)
+      if (!b.keys.has(key)) missing(key);
+    for (const char* key : {"slots", "mapping", "taxels"})
+      if (!b.keys.has(key)) missing(key);
+    const auto stated = [&](const char* key) {
+      return static_cast<std::size_t>(b.keys.line(key)->tokens[1].number);
+    };
+    const TextLine& slots = *b.keys.line("slots");
+    if (stated("slots") != b.mapping.size())
+      throw Error("slots says " + std::to_string(stated("slots")) + " but the mapping has " +
+                      std::to_string(b.mapping.size()) + " values",
+                  sc_.location(slots.tokens[1], b.name + ".slots"));
+    const TextLine& taxels = *b.keys.line("taxels");
+    if (stated("taxels") != b.taxels.size())
+      throw Error("taxels says " + std::to_string(stated("taxels")) + " but " +
+                      std::to_string(b.taxels.size()) +
+                      " taxel lines follow (a taxel line was deleted?)",
+                  sc_.location(taxels.tokens[1], b.name + ".taxels"));
   }
 
   PartRepresentation finish(PartBlock& b) {
+    if (v2()) check_complete(b);
     b.params.validate(sc_.location(*b.header));
-    std::vector<int> ids;
-    std::map<int, int> first_line;
-    for (const auto& t : b.taxels) {
-      if (auto [it, fresh] = first_line.emplace(t.id, t.line->number); !fresh)
-        throw Error("virtual taxel " + std::to_string(t.id) + " appears twice (first on line " +
-                        std::to_string(it->second) + ")",
-                    sc_.location(t.line->tokens[1], b.name + ".taxel"));
-      ids.push_back(t.id);
-    }
+    const std::vector<int> ids = pps_text::taxel_ids(sc_, b.taxels, b.name);
     std::optional<PartRepresentation> part;
     try {
       part.emplace(b.name, b.params, b.mapping, ids);
     } catch (const Error& e) {
-      SourceLocation w = sc_.location(*b.header, e.where().field);
-      throw Error(e.message(), w);
+      throw Error(e.message(), sc_.location(*b.header, e.where().field));
     }
-    const std::size_t bins = static_cast<std::size_t>(b.params.bin_count());
-    for (std::size_t k = 0; k < b.taxels.size(); ++k) {
-      const TaxelLine& t = b.taxels[k];
-      if (t.pos.size() != bins || t.neg.size() != bins)
-        throw Error("expected " + std::to_string(bins) +
-                        " counts per list (d_bins x ttc_bins), got " +
-                        std::to_string(t.pos.size()) + " and " + std::to_string(t.neg.size()),
-                    sc_.location(*t.line, b.name + ".taxel " + std::to_string(t.id)));
-      part->representation(static_cast<int>(k)).set_counts(t.pos, t.neg);
-    }
+    part->set_origin(sc_.location(*b.header, b.name));
+    pps_text::check_bin_counts(sc_, b.taxels, static_cast<std::size_t>(b.params.bin_count()),
+                               b.name, "list (d_bins x ttc_bins)");
+    for (std::size_t k = 0; k < b.taxels.size(); ++k)
+      part->representation(static_cast<int>(k))
+          .set_counts(std::move(b.taxels[k].positive), std::move(b.taxels[k].negative));
     return std::move(*part);
   }
 
   TextScanner sc_;
+  int version_ = 0;
 };
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/error.h"
+#include "core/limits.h"
 
 namespace periskin {
 
@@ -80,9 +81,19 @@ Representation::Representation(const PpsParams& params) : params_(params) {
   negative_.assign(n, 0);
 
   const bool two_d = params_.modality == Modality::D2;
-  const int dp =
-      table_points(d_axis_.bins, params_.sigma_bins, two_d ? 4 : 8, two_d ? 2048 : 1 << 16);
-  const int tp = two_d ? table_points(ttc_axis_.bins, params_.sigma_bins, 4, 512) : 1;
+  int dp = table_points(d_axis_.bins, params_.sigma_bins, two_d ? 4 : 8, two_d ? 2048 : 1 << 16);
+  int tp = two_d ? table_points(ttc_axis_.bins, params_.sigma_bins, 4, 512) : 1;
+  // The grid's size bounds the memory of every representation and the time of every
+  // refresh: past the cap, the finer axis gets fewer points per bin.
+  while (static_cast<long>(dp) * tp > limits::kMaxTablePoints2D) {
+    const int d_per_bin = (dp - 1) / d_axis_.bins, t_per_bin = (tp - 1) / ttc_axis_.bins;
+    if (d_per_bin >= t_per_bin && d_per_bin > 2)
+      dp = d_axis_.bins * (d_per_bin - 1) + 1;
+    else if (t_per_bin > 2)
+      tp = ttc_axis_.bins * (t_per_bin - 1) + 1;
+    else
+      break;
+  }
   d_kernels_ =
       std::make_shared<detail::AxisKernels>(d_axis_, dp, params_.sigma_bins * d_axis_.width());
   ttc_kernels_ =

@@ -5,7 +5,9 @@
 #include <limits>
 
 #include "core/error.h"
+#include "core/limits.h"
 #include "core/rng.h"
+#include "core/validation.h"
 #include "pps/event_learner.h"
 #include "pps/part_representation.h"
 #include "pps/text_support.h"
@@ -20,36 +22,25 @@ PpsParams SingleTaxelConfig::effective_params() const {
   return p;
 }
 
-namespace {
-[[noreturn]] void bad(const std::string& field, const std::string& what) {
-  throw Error(what, {"", 0, 0, "experiment." + field});
-}
-void check_range(const std::string& field, double v, double lo, double hi) {
-  if (!std::isfinite(v) || v < lo || v > hi)
-    bad(field, "must be in [" + pps_text::format_number(lo) + ", " + pps_text::format_number(hi) +
-                   "], got " + pps_text::format_number(v));
-}
-}  // namespace
-
 void SingleTaxelConfig::validate() const {
-  if (events < 1 || events > 10'000'000) bad("events", "must be in [1, 10000000]");
-  if (trials < 1 || trials > 10'000) bad("trials", "must be in [1, 10000]");
-  if (bins < 1 || bins > 4096) bad("bins", "must be in [1, 4096]");
-  check_range("sigma", sigma_bins, 1e-3, 100.0);
-  if (!(sigma_bins > 0)) bad("sigma", "must be positive");
-  check_range("offset", offset, -1.0, 1.0);
-  check_range("pos_noise", position_noise, 0.0, 1.0);
-  check_range("vel_noise", velocity_noise, 0.0, 10.0);
-  check_range("taxel_radius", taxel_radius, 0.0, 1.0);
-  check_range("positive_radius", positive_radius, 1e-6, 1.0);
-  if (neighbours < 0 || neighbours > 12) bad("neighbours", "must be in [0, 12]");
-  check_range("neighbour_distance", neighbour_distance, 0.0, 2.0);
-  check_range("landing_sigma", landing_sigma, 0.0, 2.0);
-  check_range("speed_min", speed_min, 1e-4, 100.0);
-  check_range("speed_max", speed_max, speed_min, 100.0);
-  check_range("start_half_width", start_half_width, 0.0, 10.0);
-  check_range("start_z_min", start_z_min, 1e-3, 10.0);
-  check_range("start_z_max", start_z_max, start_z_min, 10.0);
+  const FieldCheck check("experiment");
+  check.count("events", events, 1, 10'000'000);
+  check.count("trials", trials, 1, 10'000);
+  check.count("bins", bins, 1, limits::kMaxDBins1D);
+  check.in_range("sigma", sigma_bins, Interval::closed(1e-3, 100.0), "bin widths");
+  check.in_range("offset", offset, Interval::closed(-1.0, 1.0), "m");
+  check.in_range("pos_noise", position_noise, Interval::closed(0.0, 1.0), "m");
+  check.in_range("vel_noise", velocity_noise, Interval::closed(0.0, 10.0), "m/s");
+  check.in_range("taxel_radius", taxel_radius, Interval::closed(0.0, 1.0), "m");
+  check.in_range("positive_radius", positive_radius, Interval::closed(1e-6, 1.0), "m");
+  check.count("neighbours", neighbours, 0, 12);
+  check.in_range("neighbour_distance", neighbour_distance, Interval::closed(0.0, 2.0), "m");
+  check.in_range("landing_sigma", landing_sigma, Interval::closed(0.0, 2.0), "m");
+  check.in_range("speed_min", speed_min, Interval::closed(1e-4, 100.0), "m/s");
+  check.in_range("speed_max", speed_max, Interval::closed(speed_min, 100.0), "m/s");
+  check.in_range("start_half_width", start_half_width, Interval::closed(0.0, 10.0), "m");
+  check.in_range("start_z_min", start_z_min, Interval::closed(1e-3, 10.0), "m");
+  check.in_range("start_z_max", start_z_max, Interval::closed(start_z_min, 10.0), "m");
   effective_params().validate({"", 0, 0, ""});
 }
 

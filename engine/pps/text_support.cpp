@@ -1,50 +1,63 @@
 #include "pps/text_support.h"
 
-#include <charconv>
-#include <cmath>
-#include <limits>
+#include <map>
 
 #include "core/error.h"
 
 namespace periskin::pps_text {
 
-std::string format_number(double v) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
-
 long long read_integer(const TextScanner& sc, const Token& t, const std::string& field,
                        long long lo, long long hi) {
-  if (t.kind != Token::Kind::Number)
-    throw Error("expected a whole number, got '" + t.text + "'", sc.location(t, field));
-  if (std::floor(t.number) != t.number)
-    throw Error("expected a whole number, got " + t.text, sc.location(t, field));
-  if (t.number < static_cast<double>(lo) || t.number > static_cast<double>(hi))
-    throw Error(t.text + " is out of [" + std::to_string(lo) + ", " + std::to_string(hi) + "]",
-                sc.location(t, field));
-  return static_cast<long long>(t.number);
+  const TextLine line{t.line, {}, {t}};
+  return LineRecord(sc, line, field).integer_at(0, lo, hi, field);
 }
 
 std::vector<std::uint32_t> read_count_list(const TextScanner& sc, const TextLine& line,
                                            std::size_t& i, const std::string& field) {
-  const auto& tk = line.tokens;
-  if (i >= tk.size() || tk[i].kind != Token::Kind::Open) {
-    const SourceLocation where =
-        i < tk.size() ? sc.location(tk[i], field) : sc.location(line, field);
-    throw Error("expected '(' to open a list of counts", where);
+  return LineRecord(sc, line, field).counts(i, field);
+}
+
+namespace {
+// Virtual taxel ids are slot numbers.
+constexpr long long kMaxTaxelId = (1 << 20) - 1;
+}  // namespace
+
+TaxelCounts read_taxel_counts(const LineRecord& r, std::size_t id_token, const std::string& part) {
+  TaxelCounts t;
+  t.line = &r.line();
+  t.id_token = id_token;
+  if (r.size() <= id_token) r.fail("'" + r.key().text + "' needs an id and two lists");
+  t.id = static_cast<int>(r.integer_at(id_token, 0, kMaxTaxelId, part + ".taxel"));
+  const std::string field = part + ".taxel " + std::to_string(t.id);
+  std::size_t i = id_token + 1;
+  t.positive = r.counts(i, field + ".positive");
+  t.negative = r.counts(i, field + ".negative");
+  if (i < r.size()) throw Error("unexpected text after the two histograms", r.location(i, field));
+  return t;
+}
+
+std::vector<int> taxel_ids(const TextScanner& sc, const std::vector<TaxelCounts>& taxels,
+                           const std::string& part) {
+  std::vector<int> ids;
+  std::map<int, int> first_line;
+  for (const TaxelCounts& t : taxels) {
+    if (auto [it, fresh] = first_line.emplace(t.id, t.line->number); !fresh)
+      throw Error("virtual taxel " + std::to_string(t.id) + " appears twice (first on line " +
+                      std::to_string(it->second) + ")",
+                  sc.location(t.line->tokens[t.id_token], part + ".taxel"));
+    ids.push_back(t.id);
   }
-  const Token& open = tk[i];
-  ++i;
-  std::vector<std::uint32_t> out;
-  while (i < tk.size() && tk[i].kind != Token::Kind::Close) {
-    out.push_back(static_cast<std::uint32_t>(
-        read_integer(sc, tk[i], field, 0, std::numeric_limits<std::uint32_t>::max())));
-    ++i;
-  }
-  if (i >= tk.size()) throw Error("list opened here is never closed", sc.location(open, field));
-  ++i;
-  return out;
+  return ids;
+}
+
+void check_bin_counts(const TextScanner& sc, const std::vector<TaxelCounts>& taxels,
+                      std::size_t bins, const std::string& part, const std::string& what) {
+  for (const TaxelCounts& t : taxels)
+    if (t.positive.size() != bins || t.negative.size() != bins)
+      throw Error("expected " + std::to_string(bins) + " counts per " + what + ", got " +
+                      std::to_string(t.positive.size()) + " and " +
+                      std::to_string(t.negative.size()),
+                  sc.location(t.line->tokens[t.id_token], part + ".taxel " + std::to_string(t.id)));
 }
 
 namespace {

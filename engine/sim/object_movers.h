@@ -1,4 +1,4 @@
-// The ways a user moves objects (issue 4): throw, approach, shower, drag. Each
+// The ways a user moves objects: throw, approach, shower, drag. Each
 // is a small state machine the World ticks; the physics does the rest.
 //
 // [SECTION] Object kinds   shape, size, mass, colour of what is moved

@@ -5,6 +5,9 @@
 #include <cmath>
 
 #include "core/file_io.h"
+#include "core/limits.h"
+#include "core/validation.h"
+#include "sim/scene_check.h"
 #include "sim/toml_reader.h"
 
 namespace periskin {
@@ -30,6 +33,12 @@ std::optional<TaxelRef> parse_taxel_ref(const std::string& s) {
 std::filesystem::path SceneDescription::resolve(const std::filesystem::path& p) const {
   if (p.is_absolute() || file.empty()) return p;
   return file.parent_path() / p;
+}
+
+SourceLocation SceneDescription::location_of(const std::string& field) const {
+  const auto it = locations.find(field);
+  if (it != locations.end()) return it->second;
+  return {file.string(), 0, 0, field};
 }
 
 namespace {
@@ -88,6 +97,9 @@ void read_skin(TomlTable& root, SceneDescription& d) {
   }
   if (auto v = t->get_bool("receptive_fields")) d.skin.show_receptive_fields = *v;
   if (auto sel = t->get_strings("selected")) {
+    if (sel->size() > static_cast<std::size_t>(limits::kMaxSelectedTaxels))
+      throw t->error("selected", "more than " + std::to_string(limits::kMaxSelectedTaxels) +
+                                     " selected taxels");
     for (const auto& s : *sel) {
       const auto ref = parse_taxel_ref(s);
       if (!ref)
@@ -128,21 +140,14 @@ void read_view(TomlTable& root, SceneDescription& d) {
   if (!t) return;
   if (auto v = t->get_bool("floor")) d.view.floor = *v;
   if (auto v = t->get_bool("ui")) d.view.ui = *v;
-  if (auto v = t->get_numbers("size", 16, 8192)) {
+  if (auto v = t->get_numbers("size", limits::kMinImageSide, limits::kMaxImageSide)) {
     if (v->size() != 2) throw t->error("size", "expected [width, height]");
+    if ((*v)[0] != std::floor((*v)[0]) || (*v)[1] != std::floor((*v)[1]))
+      throw t->error("size", "expected whole numbers of pixels");
     d.view.width = static_cast<int>((*v)[0]);
     d.view.height = static_cast<int>((*v)[1]);
   }
-  if (auto v = t->get_strings("panels")) {
-    static const char* known[] = {"robot",   "skin",      "view",  "help",      "simulation",
-                                  "objects", "inspector", "plots", "parameters", "controller"};
-    std::string list;
-    for (const char* k : known) list += (list.empty() ? "" : ", ") + std::string(k);
-    for (const auto& p : *v)
-      if (std::find(std::begin(known), std::end(known), p) == std::end(known))
-        throw t->error("panels", "unknown panel '" + p + "' (known: " + list + ")");
-    d.view.panels = *v;
-  }
+  if (auto v = t->get_strings("panels")) d.view.panels = *v;
   t->finish();
 }
 
@@ -209,9 +214,10 @@ void read_pps(TomlTable& root, SceneDescription& d) {
   if (auto v = t->get_number("rf_extent", 0.01, 1.0)) p.rf.extent = *v;
   if (auto v = t->get_number("rf_apex_offset", 0, 0.2)) p.rf.apex_offset = *v;
   if (auto v = read_range(*t, "d_range", -1, 2)) std::tie(p.d_min, p.d_max) = *v;
-  if (auto v = t->get_int("d_bins", 1, 1000)) p.d_bins = static_cast<int>(*v);
+  if (auto v = t->get_int("d_bins", 1, limits::kMaxDBins1D)) p.d_bins = static_cast<int>(*v);
   if (auto v = read_range(*t, "ttc_range", 0, 60)) std::tie(p.ttc_min, p.ttc_max) = *v;
-  if (auto v = t->get_int("ttc_bins", 1, 1000)) p.ttc_bins = static_cast<int>(*v);
+  if (auto v = t->get_int("ttc_bins", 1, limits::kMaxBinsPerAxis2D))
+    p.ttc_bins = static_cast<int>(*v);
   if (auto v = t->get_number("buffer_length", 0.1, 60)) p.buffer_length = *v;
   if (auto v = t->get_number("sample_step", 0.001, 1)) p.sample_step = *v;
   if (auto v = t->get_bool("use_object_radius")) p.use_object_radius = *v;
@@ -220,6 +226,24 @@ void read_pps(TomlTable& root, SceneDescription& d) {
   try {
     p.validate();
   } catch (const Error& e) {
+    // The scene's key for the parameter, where the file gives it.
+    static const std::pair<const char*, const char*> keys[] = {
+        {"pps.d_bins", "d_bins"},
+        {"pps.ttc_bins", "ttc_bins"},
+        {"pps.d_min", "d_range"},
+        {"pps.d_max", "d_range"},
+        {"pps.ttc_min", "ttc_range"},
+        {"pps.ttc_max", "ttc_range"},
+        {"pps.sigma_bins", "sigma"},
+        {"pps.buffer_length", "buffer_length"},
+        {"pps.sample_step", "sample_step"},
+        {"pps.threshold", "threshold"},
+        {"pps.rf.half_angle", "rf_angle"},
+        {"pps.rf.extent", "rf_extent"},
+        {"pps.rf.apex_offset", "rf_apex_offset"}};
+    for (const auto& [field, key] : keys)
+      if (e.where().field == field && t->has(key))
+        throw t->error(key, e.message() + " (" + field + ")");
     throw t->error("", e.message() + " (" + e.where().field + ")");
   }
   d.pps = p;
@@ -250,7 +274,8 @@ void read_physics(TomlTable& root, SceneDescription& d) {
     p.gravity = *v;
   }
   if (auto v = t->get_bool("floor")) p.floor = *v;
-  if (auto v = t->get_int("max_objects", 1, 1000)) p.max_objects = static_cast<int>(*v);
+  if (auto v = t->get_int("max_objects", 1, limits::kMaxObjects))
+    p.max_objects = static_cast<int>(*v);
   t->finish();
 }
 
@@ -282,9 +307,18 @@ void read_belief(TomlTable& root, const RobotModel& robot, SceneDescription& d) 
 
 void read_objects(TomlTable& root, SceneDescription& d) {
   for (TomlTable& t : root.get_tables("objects")) {
+    if (static_cast<int>(d.objects.size()) >= d.physics.max_objects)
+      throw t.error(
+          "", "more objects than [physics] max_objects = " + std::to_string(d.physics.max_objects));
     ObjectSpec o;
     read_object_kind(t, o.shape, o.size, o.mass, o.color);
-    if (auto v = t.get_vec3("position")) o.pose = Iso3(Eigen::Translation3d(*v));
+    if (auto v = t.get_vec3("position")) {
+      if (v->norm() > d.physics.world_radius)
+        throw t.error("position", "is " + format_number(v->norm()) +
+                                      " m from the robot, beyond the world's " +
+                                      format_number(d.physics.world_radius) + " m");
+      o.pose = Iso3(Eigen::Translation3d(*v));
+    }
     if (auto v = t.get_vec3("velocity")) {
       if (v->norm() > kMaxObjectSpeed)
         throw t.error("velocity", "faster than the simulation allows");
@@ -298,6 +332,8 @@ void read_objects(TomlTable& root, SceneDescription& d) {
 
 void read_showers(TomlTable& root, SceneDescription& d) {
   for (TomlTable& t : root.get_tables("showers")) {
+    if (d.showers.size() >= static_cast<std::size_t>(limits::kMaxShowers))
+      throw t.error("", "more than " + std::to_string(limits::kMaxShowers) + " showers");
     ShowerSpec s;
     ApproachRequest& a = s.request.approach;
     const auto part = read_part(t, "part");
@@ -311,7 +347,8 @@ void read_showers(TomlTable& root, SceneDescription& d) {
       }
       if (a.slots.empty()) throw t.error("slots", "give at least one slot, or leave slots out");
     }
-    if (auto v = t.get_int("count", 1, 100000)) s.request.count = static_cast<int>(*v);
+    if (auto v = t.get_int("count", 1, limits::kMaxShowerCount))
+      s.request.count = static_cast<int>(*v);
     if (auto v = t.get_number("start", 0, 1e6)) s.start = *v;
     if (auto v = read_range(t, "speed", 0.001, 2)) std::tie(a.speed_min, a.speed_max) = *v;
     if (auto v = t.get_number("spread", 0, 0.5)) a.landing_sigma = *v;
@@ -351,12 +388,27 @@ void read_control(TomlTable& root, SceneDescription& d) {
   }
 }
 
+// Screenshot times, ascending, one per 0.1 s (the resolution of their file names).
+std::vector<double> distinct_shot_times(std::vector<double> times) {
+  std::sort(times.begin(), times.end());
+  std::vector<double> out;
+  for (double t : times)
+    if (out.empty() || std::llround(t * 10) != std::llround(out.back() * 10)) out.push_back(t);
+  return out;
+}
+
 void read_run(TomlTable& root, SceneDescription& d) {
   auto t = root.get_table("run");
   if (!t) return;
-  if (auto v = t->get_number("duration", 0, 1e6)) d.run.duration = *v;
+  if (auto v = t->get_number("duration", 0, limits::kMaxRunDuration)) d.run.duration = *v;
   if (auto v = t->get_number("log_period", 0.001, 10)) d.run.log_period = *v;
-  if (auto v = t->get_numbers("screenshots", 0, 1e6)) d.run.screenshots = *v;
+  if (auto v = t->get_numbers("screenshots", 0, limits::kMaxRunDuration)) {
+    d.run.screenshots = distinct_shot_times(*v);
+    if (d.run.screenshots.size() > static_cast<std::size_t>(limits::kMaxScreenshots))
+      throw t->error("screenshots", std::to_string(d.run.screenshots.size()) +
+                                        " distinct times, more than " +
+                                        std::to_string(limits::kMaxScreenshots));
+  }
   if (auto v = t->get_bool("screenshot_ui")) d.run.screenshot_ui = *v;
   if (auto v = read_range(*t, "figure", 0, 1e6)) d.run.figure_window = *v;
   if (auto v = t->get_string("stop")) {
@@ -365,6 +417,9 @@ void read_run(TomlTable& root, SceneDescription& d) {
     d.run.stop_after_showers = *v == "showers";
   }
   if (auto sel = t->get_strings("log")) {
+    if (sel->size() > static_cast<std::size_t>(limits::kMaxLoggedTaxels))
+      throw t->error("log",
+                     "more than " + std::to_string(limits::kMaxLoggedTaxels) + " logged taxels");
     for (const auto& s : *sel) {
       const auto ref = parse_taxel_ref(s);
       if (!ref)
@@ -400,11 +455,14 @@ SceneDescription parse_scene(std::string_view text, const std::string& file_name
   read_control(root, d);
   read_run(root, d);
   root.finish();
+  d.locations = doc.locations();
   return d;
 }
 
 SceneDescription load_scene(const std::filesystem::path& path, const RobotModel& robot) {
-  return parse_scene(read_text_file(path), path.string(), robot);
+  SceneDescription d = parse_scene(read_text_file(path), path.string(), robot);
+  check_scene(d, robot);
+  return d;
 }
 
 }  // namespace periskin

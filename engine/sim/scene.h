@@ -66,7 +66,9 @@ struct ViewSpec {                   // [view]
   bool floor = true;                // floor = true
   int width = 1280, height = 720;   // size = [1280, 720] (headless default)
   bool ui = true;                   // ui = true (panels shown)
-  std::vector<std::string> panels;  // panels = ["robot", "skin", "view"] open at start
+  // panels = ["robot", "skin", "view"] open at start. The names are the app's: the app
+  // checks them (SceneDescription::location_of("view.panels[i]") says where each stands).
+  std::vector<std::string> panels;
 };
 
 // The robot's model errors: what it believes differs from what it is (paper
@@ -87,7 +89,7 @@ struct ShowerSpec {       // [[showers]]
 struct RunSpec {                    // [run] (periskin run)
   double duration = 10;             // duration = s
   double log_period = 0.01;         // log_period = s between CSV rows
-  std::vector<double> screenshots;  // screenshots = [s, ...]
+  std::vector<double> screenshots;  // screenshots = [s, ...]: distinct to 0.1 s, ascending
   bool screenshot_ui = false;       // screenshot_ui = false
   // figure = [from, to]: the time span (s) of control.png (the whole run also goes to
   // control-full.png); the whole run when absent.
@@ -120,8 +122,19 @@ struct SceneDescription {
   std::vector<TaxelRef> probes;                 // [run] log = ["l_forearm:3"]
   RunSpec run;                                  // [run]
 
+  // Where each value read from the file stands, by dotted field ("showers[0].slot",
+  // "skin.selected[2]"): checks made after parsing name the scene's line.
+  std::map<std::string, SourceLocation> locations;
+  // What load_scene found in the files the scene names, each located: what they brought
+  // (notes), and the quirks of real files it reads the way the original code does
+  // (warnings). The commands print both; the window's status bar shows the warnings.
+  std::vector<Warning> notes;
+  std::vector<Warning> warnings;
+
   // A path from the scene file resolved against the file's directory.
   std::filesystem::path resolve(const std::filesystem::path& p) const;
+  // The location of `field` (the file with no line when the field was not read from it).
+  SourceLocation location_of(const std::string& field) const;
 };
 
 // ---- [SECTION] Loading -------------------------------------------------------------------------
@@ -130,6 +143,9 @@ struct SceneDescription {
 // joint limits, skin part names). Throws Error (file:line:col: field: what).
 SceneDescription parse_scene(std::string_view text, const std::string& file_name,
                              const RobotModel& robot);
+// parse_scene, then check_scene (sim/scene_check.h): the files the scene names and the
+// taxels it names are checked against the skin it makes, so every command finds a
+// mistake when the scene loads. `path` must be a file (a directory is an Error).
 SceneDescription load_scene(const std::filesystem::path& path, const RobotModel& robot);
 
 }  // namespace periskin

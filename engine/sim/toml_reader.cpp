@@ -41,8 +41,25 @@ std::string fmt(double v) {
 }  // namespace
 
 TomlTable::TomlTable(const toml::table& table, std::string path,
-                     std::shared_ptr<const std::string> file)
-    : table_(&table), path_(std::move(path)), file_(std::move(file)) {}
+                     std::shared_ptr<const std::string> file,
+                     std::shared_ptr<FieldLocations> locations)
+    : table_(&table),
+      path_(std::move(path)),
+      file_(std::move(file)),
+      locations_(locations ? std::move(locations) : std::make_shared<FieldLocations>()) {}
+
+void TomlTable::use(const std::string& key, const toml::node& n) {
+  used_.insert(key);
+  const std::string field = join(path_, key);
+  const auto at = [&](const toml::node& x, const std::string& f) {
+    const auto& b = x.source().begin;
+    (*locations_)[f] = {*file_, static_cast<int>(b.line), static_cast<int>(b.column), f};
+  };
+  at(n, field);
+  if (const toml::array* a = n.as_array(); a && !a->is_array_of_tables())
+    for (std::size_t i = 0; i < a->size(); ++i)
+      at(*a->get(i), field + "[" + std::to_string(i) + "]");
+}
 
 const toml::node* TomlTable::node(const std::string& key) const {
   return table_->get(key);
@@ -80,7 +97,7 @@ Error TomlTable::error(const std::string& key, const std::string& message) const
 std::optional<std::string> TomlTable::get_string(const std::string& key) {
   const toml::node* n = node(key);
   if (!n) return std::nullopt;
-  used_.insert(key);
+  use(key, *n);
   if (!n->is_string()) throw error(key, "expected a string, found " + type_name(*n));
   return std::string(n->as_string()->get());
 }
@@ -88,7 +105,7 @@ std::optional<std::string> TomlTable::get_string(const std::string& key) {
 std::optional<bool> TomlTable::get_bool(const std::string& key) {
   const toml::node* n = node(key);
   if (!n) return std::nullopt;
-  used_.insert(key);
+  use(key, *n);
   if (!n->is_boolean()) throw error(key, "expected true or false, found " + type_name(*n));
   return n->as_boolean()->get();
 }
@@ -96,7 +113,7 @@ std::optional<bool> TomlTable::get_bool(const std::string& key) {
 std::optional<double> TomlTable::get_number(const std::string& key, double min, double max) {
   const toml::node* n = node(key);
   if (!n) return std::nullopt;
-  used_.insert(key);
+  use(key, *n);
   double v = 0;
   if (n->is_integer()) {
     v = static_cast<double>(n->as_integer()->get());
@@ -114,7 +131,7 @@ std::optional<double> TomlTable::get_number(const std::string& key, double min, 
 std::optional<long long> TomlTable::get_int(const std::string& key, long long min, long long max) {
   const toml::node* n = node(key);
   if (!n) return std::nullopt;
-  used_.insert(key);
+  use(key, *n);
   if (!n->is_integer()) throw error(key, "expected an integer, found " + type_name(*n));
   const long long v = n->as_integer()->get();
   if (v < min || v > max)
@@ -127,7 +144,7 @@ std::optional<std::vector<double>> TomlTable::get_numbers(const std::string& key
                                                           double max) {
   const toml::node* n = node(key);
   if (!n) return std::nullopt;
-  used_.insert(key);
+  use(key, *n);
   const toml::array* a = n->as_array();
   if (!a) throw error(key, "expected an array of numbers, found " + type_name(*n));
   std::vector<double> out;
@@ -165,7 +182,7 @@ std::optional<Vec3> TomlTable::get_vec3(const std::string& key) {
 std::optional<std::vector<std::string>> TomlTable::get_strings(const std::string& key) {
   const toml::node* n = node(key);
   if (!n) return std::nullopt;
-  used_.insert(key);
+  use(key, *n);
   const toml::array* a = n->as_array();
   if (!a) throw error(key, "expected an array of strings, found " + type_name(*n));
   std::vector<std::string> out;
@@ -184,22 +201,22 @@ std::optional<std::vector<std::string>> TomlTable::get_strings(const std::string
 std::optional<TomlTable> TomlTable::get_table(const std::string& key) {
   const toml::node* n = node(key);
   if (!n) return std::nullopt;
-  used_.insert(key);
+  use(key, *n);
   if (!n->is_table()) throw error(key, "expected a table, found " + type_name(*n));
-  return TomlTable(*n->as_table(), join(path_, key), file_);
+  return TomlTable(*n->as_table(), join(path_, key), file_, locations_);
 }
 
 std::vector<TomlTable> TomlTable::get_tables(const std::string& key) {
   std::vector<TomlTable> out;
   const toml::node* n = node(key);
   if (!n) return out;
-  used_.insert(key);
+  use(key, *n);
   const toml::array* a = n->as_array();
   if (!a || !a->is_array_of_tables())
     throw error(key, "expected an array of tables ([[" + join(path_, key) + "]])");
   for (std::size_t i = 0; i < a->size(); ++i)
     out.emplace_back(*a->get(i)->as_table(), join(path_, key) + "[" + std::to_string(i) + "]",
-                     file_);
+                     file_, locations_);
   return out;
 }
 
@@ -209,7 +226,8 @@ void TomlTable::finish() const {
 }
 
 TomlDocument::TomlDocument(std::string_view text, const std::string& file_name)
-    : file_(std::make_shared<const std::string>(file_name)) {
+    : file_(std::make_shared<const std::string>(file_name)),
+      locations_(std::make_shared<FieldLocations>()) {
   try {
     doc_ = std::make_unique<toml::table>(toml::parse(text, file_name));
   } catch (const toml::parse_error& e) {
@@ -227,7 +245,7 @@ TomlDocument::~TomlDocument() = default;
 TomlDocument::TomlDocument(TomlDocument&&) noexcept = default;
 
 TomlTable TomlDocument::root() const {
-  return TomlTable(*doc_, "", file_);
+  return TomlTable(*doc_, "", file_, locations_);
 }
 
 }  // namespace periskin

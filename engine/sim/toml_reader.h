@@ -6,6 +6,7 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
 #include <set>
@@ -24,11 +25,17 @@ class node;
 
 namespace periskin {
 
+// Where each value that was read stands in the file, by dotted field: "pps.load",
+// "showers[0].slot", and for the elements of an array "skin.selected[2]". Checks
+// made after parsing (against the skin, the files a scene names) report these.
+using FieldLocations = std::map<std::string, SourceLocation>;
+
 // One TOML table being read. Keys are marked as used by the getters; finish()
 // throws for any key left unread (a typo in a scene file must not pass silently).
 class TomlTable {
  public:
-  TomlTable(const toml::table& table, std::string path, std::shared_ptr<const std::string> file);
+  TomlTable(const toml::table& table, std::string path, std::shared_ptr<const std::string> file,
+            std::shared_ptr<FieldLocations> locations = nullptr);
 
   bool has(const std::string& key) const;
   std::vector<std::string> keys() const;  // in file order
@@ -57,9 +64,12 @@ class TomlTable {
 
  private:
   const toml::node* node(const std::string& key) const;
+  // Marks `key` as read and records where it (and its elements, for an array) stands.
+  void use(const std::string& key, const toml::node& n);
   const toml::table* table_;
   std::string path_;  // dotted path of this table ("" for the root)
   std::shared_ptr<const std::string> file_;
+  std::shared_ptr<FieldLocations> locations_;
   std::set<std::string> used_;
 };
 
@@ -72,10 +82,13 @@ class TomlDocument {
   ~TomlDocument();
   TomlDocument(TomlDocument&&) noexcept;
   TomlTable root() const;
+  // Where the values read so far through root() and its tables stand.
+  const FieldLocations& locations() const { return *locations_; }
 
  private:
   std::unique_ptr<toml::table> doc_;
   std::shared_ptr<const std::string> file_;
+  std::shared_ptr<FieldLocations> locations_;
 };
 
 }  // namespace periskin

@@ -12,10 +12,7 @@
 #include <sstream>
 
 #include "core/error.h"
-#include "pps/ini_format.h"
-#include "pps/pps_file.h"
-#include "skin/position_file.h"
-#include "skin/procedural_skin.h"
+#include "sim/scene_check.h"
 
 namespace periskin {
 
@@ -36,24 +33,14 @@ struct World::Approach {
 namespace {
 constexpr std::size_t kMaxEvents = 200;
 
-SkinModel skin_for_scene(const RobotModel& robot, const SceneDescription& scene) {
-  SkinModel skin = make_procedural_skin(robot);
-  for (const auto& [id, file] : scene.skin.calibration)
-    skin.replace(read_skin_position_file(scene.resolve(file), id));
-  return skin;
-}
 }  // namespace
 
 World::World(const SceneDescription& scene) : World(RobotModel::icub_v2(), scene) {}
 
 World::World(const RobotModel& robot, const SceneDescription& scene)
-    : World(robot, skin_for_scene(robot, scene), scene.seed, scene.physics, scene.perception,
+    : World(robot, scene_skin(robot, scene), scene.seed, scene.physics, scene.perception,
             scene.pps) {
-  if (!scene.pps_file.empty()) {
-    const auto path = scene.resolve(scene.pps_file);
-    const bool ini = path.extension() == ".ini";
-    pps_->set_representation(ini ? import_ini_file(path, scene.pps) : load_representation(path));
-  }
+  if (!scene.pps_file.empty()) pps_->set_representation(scene_representation(scene, skin_).body);
   learning_ = scene.learning;
   AvoidReachParams control = scene.control;
   control.threshold = scene.pps.threshold;

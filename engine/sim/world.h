@@ -12,7 +12,7 @@
 // [SECTION] Skin           taxels in the world frame, per-slot state
 // [SECTION] Objects        add, throw, approach, shower, drag, clear
 // [SECTION] Perception and peripersonal space
-// [SECTION] Control        avoidance / reaching and gaze (issue 5)
+// [SECTION] Control        avoidance / reaching and gaze
 // [SECTION] Time           fixed-step ticks, deterministic for a scene and seed
 #pragma once
 

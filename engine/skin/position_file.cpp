@@ -205,7 +205,7 @@ SkinPart parse_skin_position_file(std::string_view text, const std::string& file
   const TextScanner sc(text, file_name);
   std::size_t li = 0;
   const Header h = read_header(sc, li);
-  const SourceLocation end_of_file(file_name, static_cast<int>(sc.lines().size()), 0);
+  const SourceLocation end_of_file = sc.end_location();
   if (!id) {
     if (!h.name)
       throw Error("missing 'name' (the skin part: " + known_part_names() + ")", end_of_file);

@@ -28,12 +28,12 @@ if(XVFB_RUN)
                        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endif()
 
-# ---- GUI (issue 4): the plot widget (no GL: ImGui's core alone)
+# ---- GUI: the plot widget (no GL: ImGui's core alone)
 periskin_add_test(app_plot_widget_test
   SOURCES plot_widget_test.cpp
   LIBS periskin_app)
 
-# ---- GUI (issue 4): panels after scripted runs against goldens screenshots/gui_*.png
+# ---- GUI: panels after scripted runs against goldens screenshots/gui_*.png
 periskin_add_test(app_gui_screenshot_test
   SOURCES gui_screenshot_test.cpp
   LIBS periskin_app periskin_screenshot_check
@@ -54,20 +54,20 @@ periskin_add_test(app_experiment_test
 target_compile_definitions(app_experiment_test PRIVATE PERISKIN_BIN="$<TARGET_FILE:periskin>")
 add_dependencies(app_experiment_test periskin)
 
-# ---- GUI (issue 4): layout, gestures, actions, shortcuts, panels, files, autosave (no GL)
+# ---- GUI: layout, gestures, actions, shortcuts, panels, files, autosave (no GL)
 periskin_add_test(app_gui_test
   SOURCES panel_layout_test.cpp object_gestures_test.cpp user_actions_test.cpp interaction_test.cpp
-          panels_test.cpp representation_files_test.cpp autosave_test.cpp
+          panels_test.cpp representation_files_test.cpp autosave_test.cpp app_state_test.cpp
   LIBS periskin_app)
 
-# ---- GUI (issue 4): the window command's autosave flags (no display needed)
+# ---- GUI: the window command's autosave flags (no display needed)
 periskin_add_test(app_gui_command_test
   SOURCES gui_command_test.cpp
   LIBS periskin_app)
 target_compile_definitions(app_gui_command_test PRIVATE PERISKIN_BIN="$<TARGET_FILE:periskin>")
 add_dependencies(app_gui_command_test periskin)
 
-# ---- GUI (issue 5): the Controller panel's actions, the panel in every mode, the arrow and
+# ---- GUI: the Controller panel's actions, the panel in every mode, the arrow and
 # the voters in the 3D view (no GL; the shipped scenes/gui-avoidance.toml)
 periskin_add_test(app_gui_controller_test
   SOURCES gui_controller_test.cpp

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+
 #include "app_test_support.h"
 #include "core/file_io.h"
 #include "pps/pps_file.h"
@@ -74,22 +76,81 @@ TEST(AutosaveTest, FlushSavesAtOnceWhenChanged) {
   EXPECT_FALSE(a.flush(*s.world, 2.0));
 }
 
-TEST(AutosaveTest, AnEarlierSessionsFileIsKeptAsPreviousNotOverwritten) {
+// One session: learns `samples` samples and saves them on quit.
+void session(const fs::path& file, int samples) {
+  AppState s = testing::app_state(kScene);
+  Autosave a(file, *s.world, 0.0);
+  for (int k = 0; k < samples; ++k) learn(*s.world, 0.01 * (k + 1));
+  ASSERT_TRUE(a.flush(*s.world, 1.0));
+}
+
+// Gives the file the write time of `seconds_ago`: the history is named by that date.
+void age(const fs::path& file, int seconds_ago) {
+  fs::last_write_time(file, fs::file_time_type::clock::now() - std::chrono::seconds(seconds_ago));
+}
+
+TEST(AutosaveTest, AnEarlierSessionsFileJoinsTheHistoryNotOverwritten) {
   testing::TempDir dir;
   const fs::path file = dir / "scene.pps";
-  {
-    AppState old_session = testing::app_state(kScene);
-    Autosave a(file, *old_session.world, 0.0);
-    for (double d : {0.01, 0.02, 0.03}) learn(*old_session.world, d);
-    ASSERT_TRUE(a.flush(*old_session.world, 1.0));
-  }
+  session(file, 3);
   AppState s = testing::app_state(kScene);
   Autosave a(file, *s.world, 0.0);
   EXPECT_TRUE(a.available());
+  EXPECT_TRUE(a.history().empty());  // nothing set aside before the first save
   learn(*s.world, 0.1);
   ASSERT_TRUE(a.flush(*s.world, 1.0));
   EXPECT_EQ(load_representation(file).total_samples(), 1u);
-  EXPECT_EQ(load_representation(dir / "scene.previous.pps").total_samples(), 3u);
+  ASSERT_EQ(a.history().size(), 1u);
+  EXPECT_EQ(load_representation(a.history()[0].file).total_samples(), 3u);
+  // Named and dated by its last save: "scene.2026-12-18_09-15-02.pps", "2026-12-18 09:15:02".
+  const std::string name = a.history()[0].file.filename().string();
+  EXPECT_EQ(name.size(), std::string("scene.2026-12-18_09-15-02.pps").size()) << name;
+  EXPECT_EQ(a.history()[0].date.size(), 19u);
+  EXPECT_EQ(a.history()[0].date[10], ' ');
+}
+
+TEST(AutosaveTest, TheHistoryKeepsTheLastFiveSessionsNewestFirst) {
+  testing::TempDir dir;
+  const fs::path file = dir / "scene.pps";
+  // Eight sessions, one more sample each, a minute apart; none restores the last.
+  for (int k = 1; k <= 8; ++k) {
+    session(file, k);
+    age(file, 60 * (10 - k));
+  }
+  AppState s = testing::app_state(kScene);
+  Autosave a(file, *s.world, 0.0);
+  ASSERT_EQ(a.history().size(), kAutosaveHistory);
+  for (std::size_t i = 0; i < a.history().size(); ++i) {
+    // The newest older session (the 7th) first, the 3rd last: the 1st and 2nd are gone.
+    EXPECT_EQ(load_representation(a.history()[i].file).total_samples(), 7u - i) << i;
+    if (i) EXPECT_GT(a.history()[i - 1].date, a.history()[i].date);
+  }
+  EXPECT_EQ(load_representation(file).total_samples(), 8u);  // the last session's own file
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(dir.path())) files += e.is_regular_file();
+  EXPECT_EQ(files, 1 + static_cast<int>(kAutosaveHistory));
+}
+
+TEST(AutosaveTest, AnyGenerationOfTheHistoryCanBeRestored) {
+  testing::TempDir dir;
+  const fs::path file = dir / "scene.pps";
+  for (int k = 1; k <= 3; ++k) {
+    session(file, k);
+    age(file, 60 * (5 - k));
+  }
+  AppState s = testing::app_state(kScene);
+  Autosave a(file, *s.world, 0.0);
+  ASSERT_EQ(a.history().size(), 2u);
+  const std::string line = a.restore(*s.world, a.history()[1]);  // the first session
+  EXPECT_NE(line.find(a.history()[1].date), std::string::npos) << line;
+  EXPECT_EQ(s.world->pps().representation().total_samples(), 1u);
+  EXPECT_FALSE(a.flush(*s.world, 2.0));  // nothing new: nothing written
+  // Learning on from it sets the third session's file aside, as always.
+  learn(*s.world, 0.15);
+  ASSERT_TRUE(a.flush(*s.world, 3.0));
+  EXPECT_EQ(load_representation(file).total_samples(), 2u);
+  ASSERT_EQ(a.history().size(), 3u);
+  EXPECT_EQ(load_representation(a.history()[0].file).total_samples(), 3u);
 }
 
 TEST(AutosaveTest, RestoreLoadsTheFileIntoTheWorld) {
@@ -108,7 +169,7 @@ TEST(AutosaveTest, RestoreLoadsTheFileIntoTheWorld) {
   EXPECT_NE(line.find("restored"), std::string::npos);
   EXPECT_EQ(s.world->pps().representation().total_samples(), 2u);
   EXPECT_FALSE(a.flush(*s.world, 2.0));                  // what was restored is saved already
-  EXPECT_FALSE(fs::exists(dir / "scene.previous.pps"));  // and was adopted, not set aside
+  EXPECT_TRUE(a.history().empty());                      // and was adopted, not set aside
 }
 
 TEST(AutosaveTest, ABadAutosaveIsAnErrorAndTheWorldIsUntouched) {

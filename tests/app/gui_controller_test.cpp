@@ -1,4 +1,4 @@
-// The GUI of the avoidance / reaching controller (issue 5) without GL: the Controller
+// The GUI of the avoidance / reaching controller without GL: the Controller
 // panel's actions (one threshold for the peripersonal space and the controller, live
 // parameters, bad values refused), the panel drawn in every mode, and what the 3D view
 // gets from the controller: the arrow at P along -N (avoid) or +N (reach) and the

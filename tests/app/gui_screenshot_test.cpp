@@ -1,4 +1,4 @@
-// Screenshot tests of the GUI of issue 4 after a scripted run: a scene is
+// Screenshot tests of the GUI after a scripted run: a scene is
 // loaded, the World is stepped a fixed number of simulated seconds headless
 // (deterministic for the scene and seed), and the window's panels are rendered
 // through app::HeadlessRenderer and compared with goldens in screenshots/gui_*.png.
@@ -8,7 +8,7 @@
 //                    pinned taxels, touches shaded) during a shower on the left forearm
 //   gui_learning_2d  the same with the D x TTC representation: the inspector's heat map
 //   gui_controls     Simulation, Objects and Parameters panels with a shower under way
-//   gui_avoidance    the Controller panel (issue 5) while the left forearm avoids a cube:
+//   gui_avoidance    the Controller panel while the left forearm avoids a cube:
 //                    the arrow from P along -N and the voting taxels outlined in 3D
 #include <gtest/gtest.h>
 
@@ -80,7 +80,7 @@ TEST(GuiScreenshotDeterminismGLTest, SameRunSamePixels) {
   EXPECT_EQ(ia.rgba, ib.rgba);
 }
 
-// The Controller panel of issue 5 on the avoidance demo, 15.3 s in: two approaches have
+// The Controller panel on the avoidance demo, 15.3 s in: two approaches have
 // ended (kept clear), the cube of the third has entered the receptive fields, ten taxels
 // vote and the forearm moves away at 10 cm/s. The picture must show what the status says: the panel
 // open, the arrow (from P along -N) and the voters outlined.

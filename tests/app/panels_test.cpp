@@ -6,8 +6,13 @@
 #include <gtest/gtest.h>
 #include <imgui_internal.h>  // FindWindowByName: which windows a frame drew
 
+#include <chrono>
+#include <filesystem>
+
+#include "app/ui/autosave.h"
 #include "app/ui/user_actions.h"
 #include "app_test_support.h"
+#include "support/test_support.h"
 
 namespace periskin::app {
 namespace {
@@ -122,6 +127,27 @@ TEST(PanelsTest, OpeningAPanelLaysThePanelsOutAgain) {
   s.ui.inspector_panel = true;  // shares the right column with Skin now
   draw_some_frames(s, frames);
   EXPECT_LT(skin->Size.y, skin_height);
+}
+
+TEST(PanelsTest, TheParametersPanelOffersTheAutosaveHistory) {
+  testing::TempDir dir;
+  const std::filesystem::path file = dir / "panels.pps";
+  for (int k = 0; k < 2; ++k) {  // two earlier sessions
+    AppState old = testing::app_state(kScene);
+    Autosave a(file, *old.world, 0.0);
+    BodyRepresentation body = old.world->pps().representation();
+    body.parts().front().representation(0).add_sample(0.01 * (k + 1), 0.0, true);
+    old.world->pps().set_representation(body);
+    ASSERT_TRUE(a.flush(*old.world, 1.0));
+    std::filesystem::last_write_time(
+        file, std::filesystem::file_time_type::clock::now() - std::chrono::minutes(10 - k));
+  }
+  testing::ImGuiFrames frames;
+  AppState s = testing::app_state(kScene);
+  s.autosave = std::make_shared<Autosave>(file, *s.world, 0.0);
+  ASSERT_EQ(s.autosave->history().size(), 1u);
+  EXPECT_NO_FATAL_FAILURE(draw_some_frames(s, frames));
+  EXPECT_NE(ImGui::FindWindowByName("Parameters"), nullptr);
 }
 
 }  // namespace

@@ -56,10 +56,13 @@ TEST(RepresentationFilesTest, AMalformedFileNamesFileAndLineAndChangesNothing) {
 
 TEST(RepresentationFilesTest, AFileForAnotherSkinIsRefusedWithItsName) {
   testing::TempDir dir;
-  // A valid .ini whose l_forearm has 12 slots: not this skin's 384.
-  write_file_atomic(dir / "small.ini",
-                    "[l_forearm]\nmodality 1D\nsize 12\nnTaxels 1\next (-0.1 0.2)\nbinsNum (4 1)\n"
-                    "Mapping (3 3 3 -1 -1 -1 -1 -1 -1 -1 -1 -1)\n3 (5 4 1 0) (0 2 3 7)\n");
+  // A valid .ini whose l_forearm has 400 slots: more than this skin's 384.
+  std::string mapping = "Mapping (3 3 3";
+  for (int k = 3; k < 400; ++k) mapping += " -1";
+  write_file_atomic(
+      dir / "small.ini",
+      "[l_forearm]\nmodality 1D\nsize 400\nnTaxels 1\next (-0.1 0.2)\nbinsNum (4 1)\n" + mapping +
+          ")\n3 (5 4 1 0) (0 2 3 7)\n");
   AppState s = testing::app_state(kScene);
   learn(*s.world);
   try {

@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cstdio>
+#include <filesystem>
 #include <sstream>
 #include <string>
 
@@ -118,6 +119,86 @@ TEST(RunCommand, BadInputExitsWith2AndNamesTheProblem) {
   write_file_atomic(dir / "bad.toml", "[[showers]]\npart = \"l_forearm\"\ncount = 0\n");
   EXPECT_EQ(run("--scene " + (dir / "bad.toml").string(), &out), 2);
   EXPECT_NE(out.find("bad.toml:3:9: showers[0].count"), std::string::npos) << out;
+}
+
+TEST(RunCommand, TwoRunsIntoOneDirectoryDoNotCollide) {
+  testing::TempDir dir;
+  const auto scene = write_scene(dir);
+  const std::string one = std::string("env -u DISPLAY ") + PERISKIN_BIN + " run --scene " +
+                          scene.string() + " --duration 2 --out " + (dir / "same").string();
+  // Both at once, as two terminals would.
+  const testing::CommandResult r =
+      testing::run_command("(" + one + " > " + (dir / "1.log").string() + " 2>&1 & " + one + " > " +
+                           (dir / "2.log").string() + " 2>&1; wait $!; a=$?; wait; " + "exit $a)");
+  EXPECT_EQ(r.exit_code, 0) << read_text_file(dir / "1.log") << read_text_file(dir / "2.log");
+  EXPECT_EQ(read_text_file(dir / "2.log").find("cannot rename"), std::string::npos);
+  EXPECT_NE(read_text_file(dir / "same/summary.md").find("Run completed"), std::string::npos);
+  // The set is one run's: both runs write the same for the same seed.
+  ASSERT_EQ(run("--scene " + scene.string() + " --duration 2 --out " + (dir / "alone").string()),
+            0);
+  EXPECT_EQ(read_text_file(dir / "same/taxels.csv"), read_text_file(dir / "alone/taxels.csv"));
+  // No temporary file is left behind.
+  for (const auto& e : std::filesystem::directory_iterator(dir / "same"))
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+}
+
+TEST(RunCommand, AKilledRunLeavesNoCompletionMarker) {
+  testing::TempDir dir;
+  const auto scene = write_scene(dir);
+  const std::string out = (dir / "o").string();
+  ASSERT_EQ(run("--scene " + scene.string() + " --duration 1 --out " + out), 0);
+  const std::string summary = read_text_file(dir / "o/summary.md");
+  EXPECT_EQ(summary.substr(summary.size() - 14), "is in place.\n");
+  const std::string earlier = read_text_file(dir / "o/taxels.csv");
+  // A second, long run into the same directory, killed once it has started writing (its
+  // banner comes after it set up its outputs).
+  const std::string log = (dir / "long.log").string();
+  write_file_atomic(dir / "long.toml", "[run]\nstop = \"duration\"\nlog = [\"r_hand:101\"]\n");
+  const testing::CommandResult r = testing::run_command(
+      std::string("env -u DISPLAY ") + PERISKIN_BIN + " run --scene " +
+      (dir / "long.toml").string() + " --duration 100000 --out " + out + " 2> " + log +
+      " & pid=$!; until grep -q ' -> ' " + log + "; do :; done; kill -9 $pid; wait $pid; exit 0");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "o/summary.md"));  // not a complete set
+  EXPECT_EQ(read_text_file(dir / "o/taxels.csv"), earlier);     // the earlier files are whole
+}
+
+TEST(RunCommand, RepeatedScreenshotTimesMakeOnePicture) {
+  testing::TempDir dir;
+  std::string times;
+  for (int i = 0; i < 1000; ++i) times += (i ? ", " : "") + std::string("0.5");
+  write_file_atomic(dir / "shots.toml", "[run]\nduration = 1\nscreenshots = [" + times +
+                                            ", 0.52]\n[view]\nsize = [64, 48]\n");
+  std::string out;
+  ASSERT_EQ(
+      run("--scene " + (dir / "shots.toml").string() + " --out " + (dir / "o").string(), &out), 0)
+      << out;
+  int shots = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir / "o"))
+    shots += e.path().extension() == ".png";
+  EXPECT_EQ(shots, 1);
+  EXPECT_TRUE(std::filesystem::exists(dir / "o/shot-0.5.png"));
+}
+
+TEST(RunCommand, TheScenesFilesAreReported) {
+  testing::TempDir dir;
+  write_file_atomic(dir / "hand.ini",
+                    "[l_hand]\nmodality 1D\nsize 191\nnTaxels 0\next (-0.1 0.2)\nbinsNum (2 1)\n"
+                    "Mapping ()\n");
+  write_file_atomic(dir / "s.toml", "[pps]\nload = \"hand.ini\"\n");
+  std::string out;
+  ASSERT_EQ(
+      run("--scene " + (dir / "s.toml").string() + " --duration 0 --out " + (dir / "o").string(),
+          &out),
+      0)
+      << out;
+  EXPECT_NE(out.find("note: " + (dir / "s.toml").string() + ":2:8: pps.load: read 1 part: l_hand"),
+            std::string::npos)
+      << out;
+  EXPECT_NE(out.find("warning: " + (dir / "hand.ini").string() + ":7:1: l_hand.Mapping"),
+            std::string::npos)
+      << out;
+  EXPECT_NE(out.find("l_hand.slots: has 191 of the 192 slots"), std::string::npos) << out;
 }
 
 }  // namespace

@@ -10,7 +10,7 @@
 //                               paper's approach / the GUI's shower), restarted on contact
 //   BM_PhysicsResting/N         N objects dropped on the arms, hands and floor, settled
 //
-// The whole simulation's target (issue 4) is 20x real time with 10 objects on one core,
+// The whole simulation's target is 20x real time with 10 objects on one core,
 // i.e. 50 us per tick for everything: physics, touch, perception, PPS and learning.
 #include <benchmark/benchmark.h>
 

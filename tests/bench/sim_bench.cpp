@@ -8,7 +8,7 @@
 //                          approaching, touching, teaching
 //   BM_WorldIdle           the robot alone (the floor of the cost)
 //
-// Target (issue 4): at least 20x real time with 10 objects.
+// Target: at least 20x real time with 10 objects.
 #include <benchmark/benchmark.h>
 
 #include "sim/world.h"

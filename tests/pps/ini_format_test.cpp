@@ -112,8 +112,8 @@ TEST(IniFormat, MalformedFilesNameTheLine) {
       {"short histogram", head + "3 (1) (3 4)\n", 8, "expected 2 counts"},
       {"trailing text", head + "3 (1 2) (3 4) extra\n", 8, "unexpected text"},
       {"mapping length",
-       "[p]\nmodality 1D\nsize 4\nnTaxels 0\next (-0.1 0.2)\nbinsNum (2 1)\nMapping (3 3 -1)\n", 7,
-       "size says 4"},
+       "[p]\nmodality 1D\nsize 2\nnTaxels 0\next (-0.1 0.2)\nbinsNum (2 1)\nMapping (3 3 -1)\n", 7,
+       "size says 2"},
       {"unknown key", head + "colour blue\n", 8, "unknown key"},
       {"no modality", "[p]\nsize 0\nnTaxels 0\next (-0.1 0.2)\nbinsNum (2 1)\nMapping ()\n", 1,
        "modality"},
@@ -194,6 +194,59 @@ TEST(IniFormat, RealLearnedFileHasTheExpectedShape) {
   const PartRepresentation* forearm = body.find("l_forearm");
   ASSERT_NE(forearm, nullptr);
   EXPECT_EQ(forearm->slot_count(), 384);
+}
+
+TEST(IniFormat, AMappingShorterThanSizeLoadsWithAWarning) {
+  // Real files of the original code do this; the slots the list leaves out have no
+  // representation, as the original reads them.
+  std::vector<Warning> warnings;
+  const BodyRepresentation body = import_ini(
+      "[l_hand]\nmodality 1D\nsize 6\nnTaxels 1\next (-0.1 0.2)\nbinsNum (2 1)\n"
+      "Mapping (3 3 3 3)\n3 (1 2) (3 4)\n",
+      "short.ini", {}, &warnings);
+  const PartRepresentation& hand = body.parts().front();
+  EXPECT_EQ(hand.slot_count(), 6);
+  EXPECT_EQ(hand.mapping(), (std::vector<int>{3, 3, 3, 3, -1, -1}));
+  EXPECT_EQ(hand.representation_of_slot(5), -1);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_EQ(warnings[0].where.line, 7);
+  EXPECT_EQ(warnings[0].where.field, "l_hand.Mapping");
+  EXPECT_NE(warnings[0].text().find("short.ini:7:1: l_hand.Mapping: Mapping lists 4 of the 6"),
+            std::string::npos)
+      << warnings[0].text();
+  EXPECT_NO_THROW(import_ini(export_ini(body), "again.ini"));  // the export is complete
+}
+
+TEST(IniFormat, PartsKnowTheirGroupLine) {
+  const BodyRepresentation body = import_ini(
+      "[a]\nmodality 1D\nsize 0\nnTaxels 0\next (-0.1 0.2)\nbinsNum (2 1)\nMapping ()\n"
+      "[b]\nmodality 1D\nsize 0\nnTaxels 0\next (-0.1 0.2)\nbinsNum (2 1)\nMapping ()\n",
+      "two.ini");
+  EXPECT_EQ(body.part_list(), "2 parts: a, b");
+  EXPECT_EQ(body.parts()[1].origin().line, 8);
+  EXPECT_EQ(body.parts()[1].origin().file, "two.ini");
+}
+
+TEST(IniFormat, BinsBeyondTheCapsAreRefusedAtBinsNum) {
+  // 4,096 bins once took 6 GB and more than a minute to load.
+  try {
+    import_ini(
+        "[p]\nmodality 1D\nsize 0\nnTaxels 0\next (-0.1 0.2)\nbinsNum (4096 1)\n"
+        "Mapping ()\n",
+        "big.ini");
+    FAIL() << "accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.where().line, 6);
+    EXPECT_EQ(e.where().field, "p.pps.d_bins");
+    EXPECT_NE(e.message().find("[1, 200]"), std::string::npos) << e.what();
+  }
+}
+
+TEST(IniFormat, ZeroWidthBinsAreRefused) {
+  EXPECT_THROW(import_ini("[p]\nmodality 1D\nsize 0\nnTaxels 0\next (0 4.9e-324)\n"
+                          "binsNum (2 1)\nMapping ()\n",
+                          "narrow.ini"),
+               Error);
 }
 
 }  // namespace

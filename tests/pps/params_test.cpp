@@ -147,5 +147,39 @@ TEST(PpsParams, LayoutIsTheBinsAndNothingElse) {
   EXPECT_TRUE(c.same_layout(PpsParams::two_dimensional()));
 }
 
+TEST(PpsParams, CountsThatDriveMemoryAndTimeAreCapped) {
+  // A scene with 1,000 D bins and a small sigma once took 3.5 GB and hung.
+  PpsParams p;
+  p.d_bins = 200;
+  EXPECT_NO_THROW(p.validate());
+  p.d_bins = 201;
+  EXPECT_THROW(p.validate(), Error);
+  PpsParams q = PpsParams::two_dimensional();
+  q.d_bins = 64;
+  q.ttc_bins = 64;
+  EXPECT_NO_THROW(q.validate());
+  q.ttc_bins = 65;
+  EXPECT_THROW(q.validate(), Error);
+  PpsParams r;
+  r.sample_step = 0.0001;  // 30,000 samples per buffer
+  EXPECT_THROW(r.validate(), Error);
+}
+
+TEST(PpsParams, ZeroWidthBinsAreRefused) {
+  PpsParams p;
+  p.d_min = 0.0;
+  p.d_max = 4.9e-324;
+  try {
+    p.validate();
+    FAIL() << "accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.where().field, "pps.d_bins");
+    EXPECT_NE(e.message().find("wide"), std::string::npos) << e.what();
+  }
+  PpsParams q = PpsParams::two_dimensional();
+  q.ttc_max = q.ttc_min + 1e-9;
+  EXPECT_THROW(q.validate(), Error);
+}
+
 }  // namespace
 }  // namespace periskin

@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "core/file_io.h"
 #include "core/resources.h"
@@ -147,7 +150,7 @@ TEST(PpsFile, MalformedFilesNameTheLine) {
   const std::vector<BadFile> cases = {
       {"empty", "", 0, "empty file"},
       {"not ours", "[l_hand]\nmodality 1D\n", 1, "not a Periskin"},
-      {"version", "periskin_pps 2\nend\n", 1, "unsupported version"},
+      {"version", "periskin_pps 3\nend\n", 1, "unsupported version"},
       {"no end", head + "taxel 3 (1 2) (3 4)\nend_part\n", 0, "truncated"},
       {"no end_part", head + "taxel 3 (1 2) (3 4)\nend\n", 5, "'end_part'"},
       {"cut in a part", head + "taxel 3 (1 2) (3 4)\n", 2, "never closed"},
@@ -188,6 +191,130 @@ TEST(PpsFile, BadParametersNameTheField) {
     EXPECT_EQ(e.where().field, "pps.sigma_bins");
     EXPECT_EQ(e.where().line, 2);
   }
+}
+
+// ---- version 2: what a deleted or edited line can no longer hide -------------------------------
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  for (std::size_t end; (end = text.find('\n', start)) != std::string::npos; start = end + 1)
+    out.push_back(text.substr(start, end - start));
+  return out;
+}
+
+std::string joined(const std::vector<std::string>& lines) {
+  std::string s;
+  for (const auto& l : lines) s += l + "\n";
+  return s;
+}
+
+Error load_error(const std::string& text) {
+  try {
+    parse_representation(text, "edited.pps");
+  } catch (const Error& e) {
+    return e;
+  }
+  ADD_FAILURE() << "accepted:\n" << text;
+  return Error("none");
+}
+
+TEST(PpsFileVersion2, StatesItsCountsAndAChecksum) {
+  const std::string text = format_representation(sample_body());
+  EXPECT_NE(text.find("periskin_pps 2\nparts 2\n"), std::string::npos);
+  EXPECT_NE(text.find("slots 5\nmapping (3 3 -1 15 -2)\ntaxels 2\n"), std::string::npos);
+  EXPECT_NE(text.find("\nchecksum "), std::string::npos);
+  EXPECT_EQ(text.substr(text.size() - 5), "\nend\n");
+}
+
+TEST(PpsFileVersion2, EveryDeletedLineIsFound) {
+  const std::vector<std::string> lines = lines_of(format_representation(sample_body()));
+  for (std::size_t k = 0; k < lines.size(); ++k) {
+    if (lines[k].rfind("#", 0) == 0) continue;  // a comment is not data
+    std::vector<std::string> cut = lines;
+    cut.erase(cut.begin() + static_cast<long>(k));
+    const Error e = load_error(joined(cut));
+    EXPECT_EQ(e.where().file, "edited.pps") << "line " << k + 1 << " (" << lines[k] << ")";
+    EXPECT_GT(e.where().line, 0) << "line " << k + 1 << ": " << e.what();
+  }
+}
+
+TEST(PpsFileVersion2, ADeletedTaxelLineNamesTheCount) {
+  std::vector<std::string> lines = lines_of(format_representation(sample_body()));
+  const auto taxel = std::find_if(lines.begin(), lines.end(),
+                                  [](const std::string& l) { return l.rfind("taxel ", 0) == 0; });
+  lines.erase(taxel);
+  const Error e = load_error(joined(lines));
+  EXPECT_EQ(e.where().field, "l_forearm.taxels");
+  EXPECT_NE(e.message().find("taxels says 2 but 1 taxel lines follow"), std::string::npos)
+      << e.what();
+}
+
+TEST(PpsFileVersion2, ADeletedParameterLineIsMissingNotDefaulted) {
+  std::vector<std::string> lines = lines_of(format_representation(sample_body()));
+  lines.erase(std::find(lines.begin(), lines.end(), "sigma_bins 0.75"));
+  const Error e = load_error(joined(lines));
+  EXPECT_EQ(e.where().field, "l_forearm.sigma_bins");
+  EXPECT_NE(e.message().find("missing 'sigma_bins'"), std::string::npos) << e.what();
+}
+
+TEST(PpsFileVersion2, AnEditedCountFailsTheChecksum) {
+  std::string text = format_representation(sample_body());
+  const auto at = text.find("taxel 15 (") + 10;
+  text[at] = text[at] == '9' ? '8' : '9';  // one digit of one count
+  const Error e = load_error(text);
+  EXPECT_NE(e.message().find("checksum does not match"), std::string::npos) << e.what();
+  EXPECT_EQ(e.where().line, static_cast<int>(lines_of(text).size()) - 1);
+}
+
+TEST(PpsFileVersion2, SpacingAndLineEndsAreNotEdits) {
+  const BodyRepresentation body = sample_body();
+  std::string text = format_representation(body);
+  std::string crlf;
+  for (char c : text) {
+    if (c == ' ')
+      crlf += "\t ";
+    else if (c == '\n')
+      crlf += "   \r\n";
+    else
+      crlf += c;
+  }
+  expect_same(body, parse_representation(crlf, "reindented.pps"));
+  // Comments may be added anywhere.
+  expect_same(body, parse_representation("# mine\n" + text + "# after\n", "commented.pps"));
+}
+
+TEST(PpsFileVersion2, APartCountThatDisagreesIsFound) {
+  std::string text = format_representation(sample_body());
+  text.replace(text.find("parts 2"), 7, "parts 3");
+  const Error e = load_error(text);
+  EXPECT_EQ(e.where().field, "parts");
+  EXPECT_NE(e.message().find("parts says 3 but 2"), std::string::npos) << e.what();
+}
+
+TEST(PpsFileVersion1, IsStillReadWithItsDefaults) {
+  const BodyRepresentation body = parse_representation(
+      "periskin_pps 1\npart l_hand\nd_bins 2\nmapping (3 3)\ntaxel 3 (1 2) (3 4)\nend_part\nend\n",
+      "old.pps");
+  ASSERT_EQ(body.parts().size(), 1u);
+  EXPECT_EQ(body.parts()[0].params().sigma_bins, PpsParams{}.sigma_bins);
+  EXPECT_EQ(body.parts()[0].representation(0).negative_counts(),
+            (std::vector<std::uint32_t>{3, 4}));
+  // Saving it again writes version 2.
+  EXPECT_NE(format_representation(body).find("periskin_pps 2"), std::string::npos);
+}
+
+TEST(PpsFile, PartsRememberTheirLineForLaterChecks) {
+  const BodyRepresentation body =
+      parse_representation(format_representation(sample_body()), "o.pps");
+  EXPECT_EQ(body.parts()[0].origin().file, "o.pps");
+  EXPECT_EQ(body.parts()[0].origin().line, 4);  // "part l_forearm" after the comment, header, parts
+  EXPECT_GT(body.parts()[1].origin().line, body.parts()[0].origin().line);
+}
+
+TEST(PpsFile, BinCountsBeyondTheCapsAreRefusedAtTheirLine) {
+  const Error e = load_error("periskin_pps 1\npart p\nd_bins 4096\nend_part\nend\n");
+  EXPECT_EQ(e.where().field, "pps.d_bins");
+  EXPECT_NE(e.message().find("must be in [1, 200], got 4096"), std::string::npos) << e.what();
 }
 
 }  // namespace

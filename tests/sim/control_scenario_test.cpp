@@ -1,4 +1,4 @@
-// The margin of safety and reaching, headless and deterministic (issue 5): the
+// The margin of safety and reaching, headless and deterministic: the
 // shipped demo scenes, each starting from a representation the project learned
 // itself (assets/representations, scripts/train-demo-representations), run their
 // test session of 20 approaches at 5-15 cm/s.

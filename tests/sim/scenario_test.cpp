@@ -1,4 +1,4 @@
-// Scenarios of the whole learning loop, headless and deterministic (issue 4).
+// Scenarios of the whole learning loop, headless and deterministic.
 #include <gtest/gtest.h>
 
 #include "sim/world.h"

@@ -110,7 +110,6 @@ TEST(Scene, WrongTypesAndRangesAreErrors) {
   EXPECT_EQ(parse_error("[view]\nsize = [640, 1e9]\n").where().field, "view.size");
   EXPECT_EQ(parse_error("[camera]\nelevation = nan\n").where().field, "camera.elevation");
   EXPECT_EQ(parse_error("[camera]\ntarget = [1, 2]\n").where().field, "camera.target");
-  EXPECT_EQ(parse_error("[view]\npanels = [\"robots\"]\n").where().field, "view.panels");
   EXPECT_EQ(parse_error("scene = 3\n").where().field, "scene");
 }
 
@@ -230,6 +229,51 @@ TEST(TaxelRef, ParsesAndPrints) {
   EXPECT_FALSE(parse_taxel_ref("torso:-1"));
   EXPECT_FALSE(parse_taxel_ref("torso:1x"));
   EXPECT_FALSE(parse_taxel_ref("l_hand:192"));
+}
+
+TEST(Scene, PanelNamesAreTheAppsToCheck) {
+  // The engine knows no GUI: it keeps the names and where they stand.
+  const SceneDescription d =
+      parse_scene("[view]\npanels = [\"skin\", \"robots\"]\n", "p.toml", robot());
+  EXPECT_EQ(d.view.panels, (std::vector<std::string>{"skin", "robots"}));
+  const SourceLocation at = d.location_of("view.panels[1]");
+  EXPECT_EQ(at.line, 2);
+  EXPECT_EQ(at.column, 19);
+}
+
+TEST(Scene, CountsThatDriveMemoryOrTimeAreCappedAtTheirLine) {
+  EXPECT_EQ(parse_error("[pps]\nd_bins = 1000\n").where().field, "pps.d_bins");
+  const Error two_d = parse_error("[pps]\nmodality = \"2D\"\nd_bins = 100\n");
+  EXPECT_EQ(two_d.where().field, "pps.d_bins");  // 64 per axis in 2D
+  EXPECT_EQ(two_d.where().line, 3);
+  EXPECT_EQ(parse_error("[pps]\nbuffer_length = 60\nsample_step = 0.001\n").where().field,
+            "pps.sample_step");
+  EXPECT_EQ(parse_error("[view]\nsize = [8192, 720]\n").where().field, "view.size");
+  EXPECT_EQ(parse_error("[physics]\nmax_objects = 5000\n").where().field, "physics.max_objects");
+  std::string objects = "[physics]\nmax_objects = 2\n";
+  for (int i = 0; i < 3; ++i) objects += "[[objects]]\nposition = [0.5, 0, 0]\n";
+  EXPECT_EQ(parse_error(objects).where().field, "objects[2]");
+  std::string showers;
+  for (int i = 0; i < 101; ++i) showers += "[[showers]]\npart = \"l_forearm\"\n";
+  EXPECT_EQ(parse_error(showers).where().field, "showers[100]");
+  std::string many = "[run]\nscreenshots = [";
+  for (int i = 0; i < 101; ++i) many += (i ? ", " : "") + std::to_string(i);
+  EXPECT_EQ(parse_error(many + "]\n").where().field, "run.screenshots");
+}
+
+TEST(Scene, ScreenshotTimesAreDistinctAndInOrder) {
+  std::string text = "[run]\nscreenshots = [";
+  for (int i = 0; i < 1000; ++i) text += (i ? ", " : "") + std::string("1.0");
+  text += ", 0.5, 1.02, 2]\n";  // 1.02 s makes the same file as 1.0 s (shot-1.0.png)
+  const SceneDescription d = parse_scene(text, "s.toml", robot());
+  EXPECT_EQ(d.run.screenshots, (std::vector<double>{0.5, 1.0, 2.0}));
+}
+
+TEST(Scene, AnObjectAbsurdlyFarAwayIsRefusedAtItsLine) {
+  const Error e = parse_error("[[objects]]\nposition = [1e5, 0, 0]\n");
+  EXPECT_EQ(e.where().field, "objects[0].position");
+  EXPECT_EQ(e.where().line, 2);
+  EXPECT_NE(e.message().find("beyond the world"), std::string::npos) << e.what();
 }
 
 }  // namespace

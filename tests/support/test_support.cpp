@@ -49,4 +49,14 @@ fs::path shared_data(const std::string& relative) {
   return fs::exists(p, ec) ? p : fs::path();
 }
 
+Error error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no Error was thrown";
+  return Error("none");
+}
+
 }  // namespace periskin::testing

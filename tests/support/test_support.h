@@ -4,7 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <functional>
 #include <string>
+
+#include "core/error.h"
 
 namespace periskin::testing {
 
@@ -29,6 +32,9 @@ struct CommandResult {
   std::string output;
 };
 CommandResult run_command(const std::string& command);
+
+// The Error `f` throws; a test failure (and an empty Error) when it throws none.
+Error error_of(const std::function<void()>& f);
 
 // Path of a file under ../shared/data (e.g. "icub-skin-positions/torso.txt"),
 // or empty when the shared data is absent.
