@@ -226,24 +226,26 @@ void read_pps(TomlTable& root, SceneDescription& d) {
   try {
     p.validate();
   } catch (const Error& e) {
-    // The scene's key for the parameter, where the file gives it.
-    static const std::pair<const char*, const char*> keys[] = {
-        {"pps.d_bins", "d_bins"},
-        {"pps.ttc_bins", "ttc_bins"},
-        {"pps.d_min", "d_range"},
-        {"pps.d_max", "d_range"},
-        {"pps.ttc_min", "ttc_range"},
-        {"pps.ttc_max", "ttc_range"},
-        {"pps.sigma_bins", "sigma"},
-        {"pps.buffer_length", "buffer_length"},
-        {"pps.sample_step", "sample_step"},
-        {"pps.threshold", "threshold"},
-        {"pps.rf.half_angle", "rf_angle"},
-        {"pps.rf.extent", "rf_extent"},
-        {"pps.rf.apex_offset", "rf_apex_offset"}};
-    for (const auto& [field, key] : keys)
-      if (e.where().field == field && t->has(key))
-        throw t->error(key, e.message() + " (" + field + ")");
+    // The scene's key for the parameter (the first of them the file gives): the bins of
+    // a range are too narrow because of d_bins or of d_range.
+    static const std::pair<const char*, std::vector<const char*>> keys[] = {
+        {"pps.d_bins", {"d_bins", "d_range"}},
+        {"pps.ttc_bins", {"ttc_bins", "ttc_range"}},
+        {"pps.d_min", {"d_range"}},
+        {"pps.d_max", {"d_range"}},
+        {"pps.ttc_min", {"ttc_range"}},
+        {"pps.ttc_max", {"ttc_range"}},
+        {"pps.sigma_bins", {"sigma"}},
+        {"pps.buffer_length", {"buffer_length"}},
+        {"pps.sample_step", {"sample_step", "buffer_length"}},
+        {"pps.threshold", {"threshold"}},
+        {"pps.rf.half_angle", {"rf_angle"}},
+        {"pps.rf.extent", {"rf_extent"}},
+        {"pps.rf.apex_offset", {"rf_apex_offset"}}};
+    for (const auto& [field, candidates] : keys)
+      if (e.where().field == field)
+        for (const char* key : candidates)
+          if (t->has(key)) throw t->error(key, e.message() + " (" + field + ")");
     throw t->error("", e.message() + " (" + e.where().field + ")");
   }
   d.pps = p;

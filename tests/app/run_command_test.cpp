@@ -148,7 +148,9 @@ TEST(RunCommand, AKilledRunLeavesNoCompletionMarker) {
   const std::string out = (dir / "o").string();
   ASSERT_EQ(run("--scene " + scene.string() + " --duration 1 --out " + out), 0);
   const std::string summary = read_text_file(dir / "o/summary.md");
-  EXPECT_EQ(summary.substr(summary.size() - 14), "is in place.\n");
+  const std::string marker = "Run completed: every output this run writes is in place.\n";
+  ASSERT_GE(summary.size(), marker.size());
+  EXPECT_EQ(summary.substr(summary.size() - marker.size()), marker);
   const std::string earlier = read_text_file(dir / "o/taxels.csv");
   // A second, long run into the same directory, killed once it has started writing (its
   // banner comes after it set up its outputs).

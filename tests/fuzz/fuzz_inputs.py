@@ -151,12 +151,18 @@ def handcrafted(source, shared):
     they stood in scenes/ of the source tree (the runner links assets/ there)."""
     cases = []
     lf = read(os.path.join(source, "assets", "representations", "left-forearm.pps")).split(b"\n")
-    # sed '57d': one taxel line (or another line) of the shipped representation deleted.
-    for n in (57, 40, 20, 25):
+    # sed '57d': one line of the shipped representation deleted (a taxel line in the
+    # version 1 file), and the first taxel line of each part.
+    lines = [57, 40, 20, 25]
+    lines += [i + 1 for i, l in enumerate(lf) if l.startswith(b"taxel ") and
+              (i == 0 or not lf[i - 1].startswith(b"taxel "))]
+    for n in lines:
         if n <= len(lf):
             cut = list(lf)
             del cut[n - 1]
-            cases.append(("pps", "left-forearm.pps with line %d deleted" % n, b"\n".join(cut)))
+            what = lf[n - 1].split(b" (")[0].decode("utf-8", "replace")[:30]
+            cases.append(("pps", "left-forearm.pps with line %d (%s) deleted" % (n, what),
+                          b"\n".join(cut)))
     cut = [l for l in lf if not l.startswith(b"sigma_bins")]
     cases.append(("pps", "left-forearm.pps without its sigma_bins lines", b"\n".join(cut)))
     cases.append(("pps", "a part the skin lacks",

@@ -39,12 +39,16 @@ Error load_error(const testing::TempDir& dir, const std::string& text) {
   return error_of([&] { load(dir, text); });
 }
 
-// An .ini group for a skin part: `slots` slots reporting to virtual taxel 3.
-std::string ini_group(const std::string& name, int slots, const std::string& bins = "(2 1)") {
+// An .ini group for a skin part: `slots` slots reporting to virtual taxel 3, `bins` D bins.
+std::string ini_group(const std::string& name, int slots, int bins = 2) {
   std::string mapping = "Mapping (";
   for (int k = 0; k < slots; ++k) mapping += (k ? " " : "") + std::string(k < 12 ? "3" : "-1");
+  std::string counts = "(";
+  for (int k = 0; k < bins; ++k) counts += (k ? " " : "") + std::to_string(k + 1);
+  counts += ")";
   return "[" + name + "]\nmodality 1D\nsize " + std::to_string(slots) +
-         "\nnTaxels 1\next (-0.1 0.2)\nbinsNum " + bins + "\n" + mapping + ")\n3 (1 2) (3 4)\n";
+         "\nnTaxels 1\next (-0.1 0.2)\nbinsNum (" + std::to_string(bins) + " 1)\n" + mapping +
+         ")\n3 " + counts + " " + counts + "\n";
 }
 
 TEST(SceneCheck, ADirectoryIsNotAScene) {
@@ -144,7 +148,7 @@ TEST(SceneCheck, LayoutMistakesOfARepresentationNameItsLine) {
   EXPECT_EQ(e.where().field, "r_hand.slots");
   EXPECT_NE(e.message().find("200 slots in the representation, 192 on the skin"), std::string::npos)
       << e.what();
-  write_file_atomic(dir / "bins.ini", ini_group("l_hand", 192) + ini_group("r_hand", 192, "(4 1)"));
+  write_file_atomic(dir / "bins.ini", ini_group("l_hand", 192) + ini_group("r_hand", 192, 4));
   e = load_error(dir, "[pps]\nload = \"bins.ini\"\n");
   EXPECT_EQ(e.where().line, 9);
   EXPECT_NE(e.message().find("other bins"), std::string::npos) << e.what();
