@@ -32,8 +32,8 @@ std::string install(World& world, const std::filesystem::path& path, Representat
   }
   // The file brought its own parameters (threshold included): the controller follows them.
   world.set_pps_params(world.pps().params());
-  std::string text = std::string(verb) + " " + samples_text(loaded.body) + " (" + loaded.summary +
-                     ") from " + path.string();
+  std::string text = std::string(verb) + " " + std::to_string(loaded.body.total_samples()) +
+                     " samples (" + loaded.summary + ") from " + path.string();
   for (const Warning& w : loaded.warnings) text += "; warning: " + w.text();
   return text;
 }
