@@ -30,11 +30,34 @@ std::filesystem::path named_file(const SceneDescription& scene, const std::files
 }  // namespace
 
 // ---- [SECTION] Files ---------------------------------------------------------------------------
+namespace {
+// The peripersonal space gives every representative of taxel2Repr a virtual taxel, placed
+// on its own taxel or at the centre of the taxels that report to it: one with neither
+// cannot be placed.
+void require_placeable_representatives(const SkinPart& part, const SourceLocation& where) {
+  std::set<int> representatives(part.taxel2repr.begin(), part.taxel2repr.end());
+  for (int v : representatives) {
+    if (v < 0 || part.taxel_at_slot(v)) continue;
+    const bool reported = std::any_of(part.taxels.begin(), part.taxels.end(), [&](const Taxel& t) {
+      return part.taxel2repr[static_cast<std::size_t>(t.slot)] == v;
+    });
+    if (!reported)
+      throw Error(part.source + ": taxel2Repr names " + std::to_string(v) +
+                      " as a representative, but neither slot " + std::to_string(v) +
+                      " nor any slot reporting to it has a taxel (rows of zeros): its virtual "
+                      "taxel has nowhere to be",
+                  where);
+  }
+}
+}  // namespace
+
 SkinModel scene_skin(const RobotModel& robot, const SceneDescription& scene) {
   SkinModel skin = make_procedural_skin(robot);
   for (const auto& [id, file] : scene.skin.calibration) {
     const std::string field = "skin.calibration." + std::string(skin_part_name(id));
-    skin.replace(read_skin_position_file(named_file(scene, file, field), id));
+    SkinPart part = read_skin_position_file(named_file(scene, file, field), id);
+    require_placeable_representatives(part, scene.location_of(field));
+    skin.replace(std::move(part));
   }
   return skin;
 }

@@ -266,20 +266,6 @@ SkinPart parse_skin_position_file(std::string_view text, const std::string& file
   }
   estimate_missing_normals(part.taxels, missing_normal);
   part.reindex();
-  // Every representative the list names needs a taxel to stand on: its own, or one of
-  // the taxels reporting to it (a virtual taxel is placed at their centre).
-  for (std::size_t k = 0; k < h.taxel2repr.size(); ++k) {
-    const int v = part.taxel2repr[k];
-    if (v < 0 || part.taxel_at_slot(v)) continue;
-    const bool reported = std::any_of(part.taxels.begin(), part.taxels.end(), [&](const Taxel& t) {
-      return part.taxel2repr[static_cast<std::size_t>(t.slot)] == v;
-    });
-    if (!reported)
-      throw Error("slot " + std::to_string(k) + " reports to " + std::to_string(v) +
-                      ", but neither slot " + std::to_string(v) +
-                      " nor any slot reporting to it has a taxel (a row of zeros)",
-                  sc.location(h.taxel2repr[k], "taxel2Repr"));
-  }
   return part;
 }
 

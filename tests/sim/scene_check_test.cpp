@@ -5,11 +5,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <functional>
 
 #include "core/file_io.h"
 #include "pps/ini_format.h"
 #include "pps/pps_file.h"
+#include "skin/position_file.h"
 #include "sim/world.h"
 #include "skin/procedural_skin.h"
 #include "support/test_support.h"
@@ -211,6 +213,21 @@ TEST(SceneCheck, TheRealBlankTemplateLoads) {
   for (const PartRepresentation& p : r.body.parts())
     EXPECT_EQ(p.slot_count(), skin().find(*skin_part_from_name(p.name()))->num_slots) << p.name();
   EXPECT_FALSE(r.warnings.empty());
+}
+
+
+TEST(SceneCheck, ACalibrationWhoseRepresentativeHasNowhereToBeNamesTheSceneLine) {
+  testing::TempDir dir;
+  // The first module's taxels gone: slots 0-11 still report to 3, and nothing is there.
+  SkinPart part = make_procedural_part(robot(), SkinPartId::LeftForearm);
+  part.taxels.erase(std::remove_if(part.taxels.begin(), part.taxels.end(),
+                                   [](const Taxel& t) { return t.slot < 12; }),
+                    part.taxels.end());
+  write_skin_position_file(dir / "lf.txt", part);
+  const Error e = load_error(dir, "[skin.calibration]\nl_forearm = \"lf.txt\"\n");
+  EXPECT_EQ(e.where().field, "skin.calibration.l_forearm");
+  EXPECT_EQ(e.where().line, 2);
+  EXPECT_NE(e.message().find("taxel2Repr names 3"), std::string::npos) << e.what();
 }
 
 }  // namespace

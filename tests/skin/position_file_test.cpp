@@ -356,15 +356,5 @@ TEST(PositionFileReal, ReplacesOneProceduralPart) {
 }
 
 
-TEST(PositionFileErrors, ARepresentativeWithNoTaxelToStandOnIsLocated) {
-  // The first module's rows all zeros: slots 0-11 still report to 3, and nothing is there.
-  std::string text = valid_text();
-  for (int row = 0; row < 12; ++row) text = replace_line(text, kFirstRow + row, "0 0 0 0 0 0");
-  const Error e = parse_error(text);
-  EXPECT_EQ(e.where().line, 3);
-  EXPECT_EQ(e.where().field, "taxel2Repr");
-  EXPECT_NE(e.message().find("slot 0 reports to 3"), std::string::npos) << e.what();
-}
-
 }  // namespace
 }  // namespace periskin
