@@ -31,32 +31,59 @@ std::filesystem::path named_file(const SceneDescription& scene, const std::files
 
 // ---- [SECTION] Files ---------------------------------------------------------------------------
 namespace {
+// "0-59, 96, 98-99"
+std::string slot_ranges(const std::vector<int>& slots) {
+  std::string out;
+  for (std::size_t i = 0; i < slots.size();) {
+    std::size_t j = i;
+    while (j + 1 < slots.size() && slots[j + 1] == slots[j] + 1) ++j;
+    out += (out.empty() ? "" : ", ") + std::to_string(slots[i]) +
+           (j > i ? "-" + std::to_string(slots[j]) : "");
+    i = j + 1;
+  }
+  return out;
+}
+
 // The peripersonal space gives every representative of taxel2Repr a virtual taxel, placed
-// on its own taxel or at the centre of the taxels that report to it: one with neither
-// cannot be placed.
-void require_placeable_representatives(const SkinPart& part, const SourceLocation& where) {
-  std::set<int> representatives(part.taxel2repr.begin(), part.taxel2repr.end());
-  for (int v : representatives) {
+// on its own taxel or at the centre of the taxels that report to it. The real palm files
+// name fingertip representatives whose rows are all zeros; the original makes
+// representatives only of the taxels it finds, and so does this: the slots that report to
+// a representative with nowhere to be report to none, with a Warning.
+void drop_unplaceable_representatives(SkinPart& part, const SourceLocation& where,
+                                      std::vector<Warning>* warnings) {
+  std::set<int> unplaceable;
+  for (int v : std::set<int>(part.taxel2repr.begin(), part.taxel2repr.end())) {
     if (v < 0 || part.taxel_at_slot(v)) continue;
     const bool reported = std::any_of(part.taxels.begin(), part.taxels.end(), [&](const Taxel& t) {
       return part.taxel2repr[static_cast<std::size_t>(t.slot)] == v;
     });
-    if (!reported)
-      throw Error(part.source + ": taxel2Repr names " + std::to_string(v) +
-                      " as a representative, but neither slot " + std::to_string(v) +
-                      " nor any slot reporting to it has a taxel (rows of zeros): its virtual "
-                      "taxel has nowhere to be",
-                  where);
+    if (!reported) unplaceable.insert(v);
   }
+  if (unplaceable.empty()) return;
+  std::vector<int> slots;
+  for (std::size_t k = 0; k < part.taxel2repr.size(); ++k)
+    if (unplaceable.count(part.taxel2repr[k])) {
+      slots.push_back(static_cast<int>(k));
+      part.taxel2repr[k] = -1;
+    }
+  part.reindex();
+  if (warnings)
+    warnings->push_back(
+        {part.source + ": slots " + slot_ranges(slots) + " report to representatives without a " +
+             "taxel (" + slot_ranges({unplaceable.begin(), unplaceable.end()}) +
+             "): ignored, as the original code does",
+         where});
 }
 }  // namespace
 
-SkinModel scene_skin(const RobotModel& robot, const SceneDescription& scene) {
+// ---- [SECTION] Files ---------------------------------------------------------------------------
+SkinModel scene_skin(const RobotModel& robot, const SceneDescription& scene,
+                     std::vector<Warning>* warnings) {
   SkinModel skin = make_procedural_skin(robot);
   for (const auto& [id, file] : scene.skin.calibration) {
     const std::string field = "skin.calibration." + std::string(skin_part_name(id));
     SkinPart part = read_skin_position_file(named_file(scene, file, field), id);
-    require_placeable_representatives(part, scene.location_of(field));
+    drop_unplaceable_representatives(part, scene.location_of(field), warnings);
     skin.replace(std::move(part));
   }
   return skin;
@@ -180,7 +207,7 @@ void require_taxel(const SkinModel& skin, const TaxelRef& ref, const SourceLocat
 }  // namespace
 
 void check_scene(SceneDescription& scene, const RobotModel& robot) {
-  const SkinModel skin = scene_skin(robot, scene);
+  const SkinModel skin = scene_skin(robot, scene, &scene.warnings);
   for (const auto& [id, file] : scene.skin.calibration) {
     const SkinPart* part = skin.find(id);
     scene.notes.push_back(

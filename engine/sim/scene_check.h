@@ -23,7 +23,10 @@ namespace periskin {
 // ---- [SECTION] Files ---------------------------------------------------------------------------
 // The procedural skin with the scene's [skin.calibration] files in place. A missing or
 // unreadable file is an Error at the scene's line; a malformed one names its own line.
-SkinModel scene_skin(const RobotModel& robot, const SceneDescription& scene);
+// Slots that report to a representative with no taxel to stand on (the real palm files'
+// fingertips) report to none, with a Warning at the scene's line (in `warnings`).
+SkinModel scene_skin(const RobotModel& robot, const SceneDescription& scene,
+                     std::vector<Warning>* warnings = nullptr);
 
 // A representation read for a skin: the parts, fitted to it, and what the reader and the
 // fit had to say.

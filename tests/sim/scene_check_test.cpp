@@ -216,18 +216,36 @@ TEST(SceneCheck, TheRealBlankTemplateLoads) {
 }
 
 
-TEST(SceneCheck, ACalibrationWhoseRepresentativeHasNowhereToBeNamesTheSceneLine) {
+TEST(SceneCheck, ACalibrationWhoseRepresentativeHasNowhereToBeLoadsWithAWarning) {
   testing::TempDir dir;
-  // The first module's taxels gone: slots 0-11 still report to 3, and nothing is there.
+  // The first module's taxels gone: its slots (not the thermal pads 6 and 10) still report
+  // to 3, and nothing is there (the real palm files' fingertips are like this).
   SkinPart part = make_procedural_part(robot(), SkinPartId::LeftForearm);
   part.taxels.erase(std::remove_if(part.taxels.begin(), part.taxels.end(),
                                    [](const Taxel& t) { return t.slot < 12; }),
                     part.taxels.end());
   write_skin_position_file(dir / "lf.txt", part);
-  const Error e = load_error(dir, "[skin.calibration]\nl_forearm = \"lf.txt\"\n");
-  EXPECT_EQ(e.where().field, "skin.calibration.l_forearm");
-  EXPECT_EQ(e.where().line, 2);
-  EXPECT_NE(e.message().find("taxel2Repr names 3"), std::string::npos) << e.what();
+  const SceneDescription d = load(dir, "[skin.calibration]\nl_forearm = \"lf.txt\"\n");
+  ASSERT_EQ(d.warnings.size(), 1u);
+  EXPECT_EQ(d.warnings[0].where.field, "skin.calibration.l_forearm");
+  EXPECT_EQ(d.warnings[0].where.line, 2);
+  EXPECT_NE(d.warnings[0].message.find("slots 0-5, 7-9, 11 report to representatives without a taxel (3)"),
+            std::string::npos)
+      << d.warnings[0].text();
+  World world(d);  // the skin gets its representation
+  const PartRepresentation* forearm = world.pps().representation().find("l_forearm");
+  EXPECT_EQ(forearm->representation_of_slot(0), -1);
+  EXPECT_EQ(forearm->index_of(3), -1);
+}
+
+TEST(SceneCheck, TheRealPalmFilesLoadAsCalibrations) {
+  PERISKIN_REQUIRE_SHARED(left, "icub-skin-positions/left_hand_V2_1.txt");
+  PERISKIN_REQUIRE_SHARED(right, "icub-skin-positions/right_hand_V2_1.txt");
+  testing::TempDir dir;
+  const SceneDescription d = load(dir, "[skin.calibration]\nl_hand = \"" + left.string() +
+                                           "\"\nr_hand = \"" + right.string() + "\"\n");
+  EXPECT_EQ(d.warnings.size(), 2u);  // the fingertips, located at each line
+  EXPECT_NO_THROW(World{d});
 }
 
 }  // namespace
