@@ -11,6 +11,7 @@
 #include <limits>
 
 #include "core/error.h"
+#include "core/limits.h"
 
 namespace periskin {
 
@@ -202,8 +203,9 @@ void Shower::schedule(double start, const ShowerRequest& request) {
 }
 
 void Shower::start(MoverContext& ctx, const ShowerRequest& request) {
-  if (request.count < 1 || request.count > 100000)
-    throw Error("must be in [1, 100000]", {"", 0, 0, "shower.count"});
+  if (request.count < 1 || request.count > limits::kMaxShowerCount)
+    throw Error("must be in [1, " + std::to_string(limits::kMaxShowerCount) + "]",
+                {"", 0, 0, "shower.count"});
   if (!ctx.part_index(request.approach.part))
     throw Error("the skin has no such part", {"", 0, 0, "shower.part"});
   request_ = request;

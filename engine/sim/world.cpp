@@ -11,9 +11,8 @@
 #include <limits>
 
 #include "core/error.h"
-#include "pps/ini_format.h"
-#include "pps/pps_file.h"
 #include "sim/bullet_body.h"
+#include "sim/scene_check.h"
 #include "sim/tick.h"
 
 namespace periskin {
@@ -22,11 +21,7 @@ namespace periskin {
 World::World(const SceneDescription& scene)
     : World(model_from_scene(RobotModel::icub_v2(), scene), scene.seed, scene.physics,
             scene.perception, scene.pps) {
-  if (!scene.pps_file.empty()) {
-    const auto path = scene.resolve(scene.pps_file);
-    const bool ini = path.extension() == ".ini";
-    set_representation(ini ? import_ini_file(path, scene.pps) : load_representation(path));
-  }
+  if (!scene.pps_file.empty()) set_representation(scene_representation(scene, model_.skin).body);
   validate_vote_threshold(scene.pps.threshold);
   state_.controller.set_params(scene.control);
   state_.controller.set_mode(scene.control_mode);

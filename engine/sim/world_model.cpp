@@ -1,8 +1,7 @@
 #include "sim/world_model.h"
 
 #include "core/error.h"
-#include "skin/position_file.h"
-#include "skin/procedural_skin.h"
+#include "sim/scene_check.h"
 
 namespace periskin {
 
@@ -29,10 +28,7 @@ std::optional<std::size_t> WorldModel::part_index(SkinPartId id) const {
 }
 
 WorldModel model_from_scene(const RobotModel& robot, const SceneDescription& scene) {
-  SkinModel skin = make_procedural_skin(robot);
-  for (const auto& [id, file] : scene.skin.calibration)
-    skin.replace(read_skin_position_file(scene.resolve(file), id));
-  WorldModel model(robot, std::move(skin));
+  WorldModel model(robot, scene_skin(robot, scene));
   model.errors = scene.belief;
   model.learning = scene.learning;
   return model;

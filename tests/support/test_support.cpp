@@ -59,4 +59,14 @@ std::string error_field(const std::function<void()>& f, const std::string& none)
   return none;
 }
 
+Error error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no Error was thrown";
+  return Error("none");
+}
+
 }  // namespace periskin::testing

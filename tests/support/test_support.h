@@ -7,6 +7,8 @@
 #include <functional>
 #include <string>
 
+#include "core/error.h"
+
 namespace periskin::testing {
 
 // A fresh directory under the build tree, removed when the object dies.
@@ -34,6 +36,9 @@ CommandResult run_command(const std::string& command);
 // The field (SourceLocation::field) of the periskin::Error that `f` throws, or
 // `none` when it throws nothing.
 std::string error_field(const std::function<void()>& f, const std::string& none = "(no error)");
+
+// The Error `f` throws; a test failure (and an empty Error) when it throws none.
+Error error_of(const std::function<void()>& f);
 
 // Path of a file under ../shared/data (e.g. "icub-skin-positions/torso.txt"),
 // or empty when the shared data is absent.
