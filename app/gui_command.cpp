@@ -22,6 +22,7 @@
 #include <cstdlib>
 
 #include "app/cli/args.h"
+#include "app/cli/scene_messages.h"
 #include "app/command.h"
 #include "app/ui/app_state.h"
 #include "app/ui/autosave.h"
@@ -85,9 +86,9 @@ Image read_window_pixels(int width, int height) {
 std::vector<Args::Spec> window_flags() {
   return {{"size", true, "window size (default 1280x720)", "WxH"},
           {"projector", false, "projector mode: larger UI and taxels, a colour-blind safe palette"},
-             {"restore", false, "start from this scene's autosaved representation"},
-             {"no-autosave", false, "never write the autosave (nor read it)"},
-             {"frames", true, "run this many frames, then quit (smoke tests; no autosave)", "N"},
+          {"restore", false, "start from this scene's autosaved representation"},
+          {"no-autosave", false, "never write the autosave (nor read it)"},
+          {"frames", true, "run this many frames, then quit (smoke tests; no autosave)", "N"},
           {"screenshot", true, "with --frames: save the last frame to this PNG", "PNG"}};
 }
 
@@ -107,6 +108,7 @@ int gui_main(const std::vector<std::string>& argv) {
                                      ? resource_file("scenes", "default.toml").string()
                                      : args.positional().front();
   AppState state = AppState::load(scene_file);
+  print_scene_messages("gui", state.scene);
   const std::string title = "Periskin - " + state.scene.name;
   return run_window(args, std::move(state), title);
 }

@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "pps/params.h"
 #include "render/camera.h"
@@ -110,6 +111,14 @@ struct UiState {
   ControllerControls controller;
   std::optional<ObjectDrag> drag;
 };
+
+// The switch of the panel called `name` in a scene's [view] panels, a lesson step's panels
+// and a check's panel(NAME); null when there is none. panel_names(): "robot, skin, ...".
+bool UiState::*panel_switch(std::string_view name);
+std::string panel_names();
+// Opens the panels a scene's [view] panels names (and closes the others). An unknown
+// name is an Error at its place in the scene file.
+void open_scene_panels(const SceneDescription& scene, UiState& ui);
 
 struct AppState {
   SceneDescription scene;

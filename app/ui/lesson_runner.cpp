@@ -171,7 +171,7 @@ void LessonRunner::run_action(AppState& state, const LessonAction& a, double now
   } else if (v == "reset_counts") {
     reset_counts(state, now);
   } else if (v == "reset_belief") {
-    set_belief(state, BodyBelief{}, now);
+    set_belief(state, BodyErrors{}, now);
   }
 }
 

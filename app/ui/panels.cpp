@@ -23,7 +23,6 @@ namespace periskin::app {
 // ---- [SECTION] Layout --------------------------------------------------------------------------
 namespace {
 constexpr float kLeftWidth = kLeftColumnWidth;
-constexpr ImGuiWindowFlags kPanelFlags = ImGuiWindowFlags_NoSavedSettings;
 PanelRects g_rects;
 bool g_relayout = true;
 
@@ -66,6 +65,13 @@ float status_bar_height() {
 
 void place(PanelId id) {
   place_panel(g_rects, id, g_relayout);
+}
+
+bool begin_panel(PanelId id, const char* title, bool* open) {
+  place(id);
+  if (ImGui::Begin(title, open, ImGuiWindowFlags_NoSavedSettings)) return true;
+  ImGui::End();
+  return false;
 }
 
 void draw_panels(AppState& state, double now) {
@@ -114,11 +120,7 @@ constexpr JointGroup kGroups[] = {
 }  // namespace
 
 void draw_robot_panel(AppState& state, double now) {
-  place(PanelId::Robot);
-  if (!ImGui::Begin("Robot", &state.ui.robot_panel, kPanelFlags)) {
-    ImGui::End();
-    return;
-  }
+  if (!begin_panel(PanelId::Robot, "Robot", &state.ui.robot_panel)) return;
   World& world = *state.world;
   const RobotModel& robot = world.robot();
 
@@ -186,11 +188,7 @@ void selected_taxel_details(const AppState& state, const TaxelRef& ref) {
 }  // namespace
 
 void draw_skin_panel(AppState& state, double now) {
-  place(PanelId::Skin);
-  if (!ImGui::Begin("Skin", &state.ui.skin_panel, kPanelFlags)) {
-    ImGui::End();
-    return;
-  }
+  if (!begin_panel(PanelId::Skin, "Skin", &state.ui.skin_panel)) return;
   World& world = *state.world;
   ViewOptions& view = state.view;
 
@@ -248,7 +246,7 @@ void draw_skin_panel(AppState& state, double now) {
       if (ImGui::SliderFloat("believed offset", &cm, -8.0f, 8.0f, "%+.1f cm"))
         set_skin_offset(state, cm / 100.0, now);
       ImGui::SameLine();
-      if (ImGui::SmallButton("true")) set_belief(state, BodyBelief{}, now);
+      if (ImGui::SmallButton("true")) set_belief(state, BodyErrors{}, now);
       if (ImGui::IsItemHovered()) ImGui::SetTooltip("the true calibration: no model error");
     }
   }
@@ -290,11 +288,7 @@ void draw_skin_panel(AppState& state, double now) {
 
 // ---- [SECTION] View panel ----------------------------------------------------------------------
 void draw_view_panel(AppState& state, double now) {
-  place(PanelId::View);
-  if (!ImGui::Begin("View", &state.ui.view_panel, kPanelFlags)) {
-    ImGui::End();
-    return;
-  }
+  if (!begin_panel(PanelId::View, "View", &state.ui.view_panel)) return;
   ImGui::SetNextItemWidth(150);
   if (ImGui::BeginCombo("camera", state.camera_preset.c_str())) {
     for (const auto& name : camera_preset_names())

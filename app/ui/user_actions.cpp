@@ -122,7 +122,7 @@ void clear_objects(AppState& state, double now) {
 namespace {
 void apply_params(AppState& state, const PpsParams& p, double now) {
   try {
-    state.world->set_pps_params(p);  // the controller's threshold follows
+    state.world->set_pps_params(p);  // the threshold is the controller's too
   } catch (const Error& e) {
     state.message(e.what(), now, 8.0);
   }
@@ -132,14 +132,8 @@ void apply_params(AppState& state, const PpsParams& p, double now) {
 }  // namespace
 
 void apply_live_parameters(AppState& state, const PpsParams& edited, double now) {
-  PpsParams next = state.world->pps().params();  // the bins stay the World's
-  next.threshold = edited.threshold;
-  next.sigma_bins = edited.sigma_bins;
-  next.normalisation = edited.normalisation;
-  next.rf = edited.rf;
-  next.buffer_length = edited.buffer_length;
-  next.sample_step = edited.sample_step;
-  apply_params(state, next, now);
+  // Everything but the bins, which stay the World's until confirmed (propose_bins).
+  apply_params(state, edited.with_layout_of(state.world->pps().params()), now);
 }
 
 BinChange propose_bins(AppState& state, double now) {
@@ -240,7 +234,7 @@ void set_posture(AppState& state, const std::string& name, double now) {
   state.message("posture " + name, now);
 }
 
-void set_belief(AppState& state, const BodyBelief& belief, double now) {
+void set_belief(AppState& state, const BodyErrors& belief, double now) {
   try {
     state.world->set_belief(belief);
   } catch (const Error& e) {
@@ -249,7 +243,7 @@ void set_belief(AppState& state, const BodyBelief& belief, double now) {
 }
 
 void reset_counts(AppState& state, double now) {
-  state.world->pps().reset_counts();
+  state.world->reset_counts();
   state.message("the learned counts were reset", now);
 }
 
@@ -260,7 +254,7 @@ bool set_skin_offset(AppState& state, double offset, double now) {
     state.message("select a taxel first: the skin moves along its normal", now);
     return false;
   }
-  BodyBelief b = state.world->belief();
+  BodyErrors b = state.world->belief();
   if (offset == 0)
     b.part_errors.erase(ref->part);
   else
@@ -297,20 +291,11 @@ void reload_scene(AppState& state, const SceneDescription& scene, double now) {
 }
 
 bool open_panel(UiState& ui, const std::string& name) {
-  static const std::pair<const char*, bool UiState::*> kPanels[] = {
-      {"simulation", &UiState::simulation_panel}, {"objects", &UiState::objects_panel},
-      {"inspector", &UiState::inspector_panel},   {"plots", &UiState::plots_panel},
-      {"parameters", &UiState::parameters_panel}, {"robot", &UiState::robot_panel},
-      {"skin", &UiState::skin_panel},             {"view", &UiState::view_panel},
-      {"controller", &UiState::controller_panel}, {"lesson", &UiState::lesson_panel},
-      {"help", &UiState::help}};
-  for (const auto& [n, member] : kPanels)
-    if (name == n) {
-      ui.*member = true;
-      if (name != "help") ui.panels_visible = true;
-      return true;
-    }
-  return false;
+  const auto open = panel_switch(name);
+  if (!open) return false;
+  ui.*open = true;
+  if (name != "help") ui.panels_visible = true;
+  return true;
 }
 
 bool is_pinned(const AppState& state, const TaxelRef& taxel) {

@@ -61,7 +61,7 @@ void toggle_projector(AppState& state, double now);
 
 // A posture preset (a teleport), the robot's model errors, forgetting what was learned.
 void set_posture(AppState& state, const std::string& name, double now);
-void set_belief(AppState& state, const BodyBelief& belief, double now);
+void set_belief(AppState& state, const BodyErrors& belief, double now);
 void reset_counts(AppState& state, double now);
 // The Skin panel's model error: the robot believes the skin of the inspected taxel's part
 // `offset` m out along that taxel's normal (negative: into the body), as a miscalibration

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/file_io.h"
+#include "sim/scene_check.h"
 #include "sim/toml_reader.h"
 
 namespace periskin {
@@ -189,11 +190,14 @@ Lesson parse_lesson(std::string_view text, const std::string& file_name, const R
   lesson.scene = read_scene(root, file_name, robot);
   if (lesson.scene.name == "Untitled") lesson.scene.name = lesson.title;
   root.finish();
+  lesson.scene.locations = doc.locations();
   return lesson;
 }
 
 Lesson load_lesson(const std::filesystem::path& path, const RobotModel& robot) {
-  return parse_lesson(read_text_file(path), path.string(), robot);
+  Lesson lesson = parse_lesson(read_text_file(path), path.string(), robot);
+  check_scene(lesson.scene, robot);
+  return lesson;
 }
 
 std::vector<std::filesystem::path> lesson_files(const std::filesystem::path& directory) {

@@ -15,7 +15,8 @@
 //   panels = ["skin"]                          optional: panels opened at the start
 //   actions = ["select l_forearm:291"]         optional: run when the step starts
 //
-// Errors name file:line:col and the field, like scenes. The number of steps, of
+// Errors name file:line:col and the field, like scenes; the lesson's scene gets the checks of
+// load_scene (check_scene). The number of steps (limits::kMaxLessonSteps), of
 // actions per step and the length of the texts are capped (kMax*): a lesson is
 // read whole and drives the panel, so a file cannot make it grow without bound.
 //
@@ -28,6 +29,7 @@
 #include <string>
 #include <vector>
 
+#include "core/limits.h"
 #include "sim/lesson_check.h"
 #include "sim/scene.h"
 
@@ -65,7 +67,7 @@ struct LessonStep {
 };
 
 struct Lesson {
-  static constexpr std::size_t kMaxSteps = 24;
+  static constexpr std::size_t kMaxSteps = limits::kMaxLessonSteps;
   static constexpr std::size_t kMaxActions = 8;
   static constexpr std::size_t kMaxTextLength = 1200;  // characters of a step's text
   static constexpr int kMinSentences = 2, kMaxSentences = 6;

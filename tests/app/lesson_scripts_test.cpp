@@ -164,7 +164,7 @@ const LessonScript kScripts[] = {
      {[](AppState& s) { ASSERT_TRUE(set_skin_offset(s, 0.05, 0)); },  // the slider
       [](AppState& s) { shower(s, 9); },
       [](AppState&) {},  // the task is to look: the learning of step 2 did it
-      [](AppState& s) { set_belief(s, BodyBelief{}, 0); }},  // the "true" button
+      [](AppState& s) { set_belief(s, BodyErrors{}, 0); }},  // the "true" button
      70.0},
     {"06-margin-of-safety.toml",
      {[](AppState& s) { approach(s, 0); },
