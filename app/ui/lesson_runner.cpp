@@ -56,6 +56,16 @@ double peak_of(const Representation& r) {
   return at;
 }
 
+// The centre of the lowest D bin holding a positive example (NaN when none).
+double lowest_positive_d(const Representation& r) {
+  const int columns = r.ttc_axis().bins;
+  const auto& positives = r.positive_counts();
+  for (int d = 0; d < r.d_axis().bins; ++d)
+    for (int t = 0; t < columns; ++t)
+      if (positives[static_cast<std::size_t>(d * columns + t)] > 0) return r.d_axis().centre(d);
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
 void fill_inspected(const AppState& state, LessonContext& c) {
   const auto ref = state.inspected();
   if (!ref) return;
@@ -72,6 +82,7 @@ void fill_inspected(const AppState& state, LessonContext& c) {
     for (auto n : r.positive_counts()) c.inspected_positives += n;
     for (auto n : r.negative_counts()) c.inspected_negatives += n;
     if (r.total_samples() > 0) c.inspected_peak = peak_of(r);
+    c.inspected_contact_d = lowest_positive_d(r);
   }
   for (const World::TaxelView& v : world.observe_taxel(*ref)) {
     if (!v.observation.inside) continue;
@@ -206,8 +217,14 @@ bool LessonRunner::back(AppState& state, double now) {
   return true;
 }
 
-void LessonRunner::restart(AppState& state, double now) {
+void LessonRunner::load_scene(AppState& state, double now) const {
   reload_scene(state, lesson_.scene, now);
+  state.ui.lesson_panel = true;
+  if (lesson_.approach_spread) state.ui.objects.spread = static_cast<float>(*lesson_.approach_spread);
+}
+
+void LessonRunner::restart(AppState& state, double now) {
+  load_scene(state, now);
   std::fill(done_.begin(), done_.end(), false);
   start(state, 0, now);
 }
@@ -333,9 +350,7 @@ void open_lesson(AppState& state, const std::filesystem::path& file, double now)
     }
   }
   state.lesson = runner;
-  state.ui.lesson_panel = true;
-  reload_scene(state, runner->lesson().scene, now);
-  state.ui.lesson_panel = true;
+  runner->load_scene(state, now);
   std::size_t first = 0;
   while (first < runner->steps() && runner->done()[first]) ++first;
   runner->start(state, first < runner->steps() ? first : 0, now);

@@ -44,6 +44,8 @@ class LessonRunner {
   // Next: only once the check held (a teacher can still skip with Shift); Back: always.
   bool next(AppState& state, double now, bool skip = false);
   bool back(AppState& state, double now);
+  // The lesson's scene afresh (a new World), with the lesson's own settings ([lesson] spread).
+  void load_scene(AppState& state, double now) const;
   // The lesson's scene afresh, from the first step.
   void restart(AppState& state, double now);
 

@@ -180,6 +180,7 @@ Lesson parse_lesson(std::string_view text, const std::string& file_name, const R
   if (!title || title->empty()) throw info->error("", "the lesson needs a title");
   lesson.title = *title;
   if (auto v = info->get_string("summary")) lesson.summary = *v;
+  lesson.approach_spread = info->get_number("spread", 0, 0.15);
   info->finish();
   auto steps = root.get_tables("steps");
   if (steps.empty()) throw Error("a lesson needs at least one [[steps]]", {file_name, 1, 1, "steps"});

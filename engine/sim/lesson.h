@@ -5,6 +5,8 @@
 //   [lesson]
 //   title = "The skin"
 //   summary = "parts, triangle modules, taxels and virtual taxels"
+//   spread = 0.01          optional: the Objects panel's landing spread (m, 0 to 0.15), so
+//                          that the approaches of a lesson land on the taxel it is about
 //
 //   [[steps]]
 //   title = "A taxel"
@@ -75,6 +77,7 @@ struct Lesson {
   std::string id;  // the file's stem ("01-skin")
   std::string title;
   std::string summary;
+  std::optional<double> approach_spread;  // m, [lesson] spread
   SceneDescription scene;
   std::vector<LessonStep> steps;
 };

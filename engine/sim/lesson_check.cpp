@@ -28,6 +28,8 @@ const std::vector<LessonQuantity>& lesson_quantities() {
       {"positives", A::None, false, "", "positive examples of the inspected taxel"},
       {"negatives", A::None, false, "", "negative examples of the inspected taxel"},
       {"peak", A::None, false, "cm", "D where the inspected taxel's smoothed curve peaks"},
+      {"contact_d", A::None, false, "cm",
+       "the lowest D (bin centre) where the inspected taxel has positive examples"},
       {"sees_object", A::None, false, "", "1 when an object is inside the inspected taxel's field"},
       {"distance", A::None, false, "cm", "D of the nearest object seen by the inspected taxel"},
       {"activation", A::None, false, "", "the inspected taxel's activation now"},
@@ -138,6 +140,7 @@ Value read(const LessonContext& c, const CheckClause& k) {
   if (q == "positives") return num(static_cast<double>(c.inspected_positives));
   if (q == "negatives") return num(static_cast<double>(c.inspected_negatives));
   if (q == "peak") return num(c.inspected_peak * kCm);
+  if (q == "contact_d") return num(c.inspected_contact_d * kCm);
   if (q == "sees_object") return num(c.inspected_sees_object);
   if (q == "distance") return num(c.inspected_distance * kCm);
   if (q == "activation") return num(c.inspected_activation);

@@ -54,6 +54,9 @@ struct LessonContext {
   bool has_inspected = false;
   std::uint64_t inspected_positives = 0, inspected_negatives = 0;
   double inspected_peak = std::numeric_limits<double>::quiet_NaN();  // m, D where f smoothed peaks
+  // m, centre of the lowest D bin with a positive example: where contacts happen, as the
+  // robot sees them (NaN when it has none)
+  double inspected_contact_d = std::numeric_limits<double>::quiet_NaN();
   bool inspected_sees_object = false;  // an object is inside its receptive field
   double inspected_distance = std::numeric_limits<double>::quiet_NaN();  // m, D of the nearest
   double inspected_activation = 0;

@@ -46,6 +46,24 @@ bool stays_false(AppState& s, double seconds) {
   return true;
 }
 
+// The check's clauses with the values they read, for a failure's message.
+std::string clauses_now(const AppState& s) {
+  std::string out;
+  const auto& clauses = s.lesson->current().check.clauses();
+  for (std::size_t i = 0; i < clauses.size(); ++i)
+    out += clauses[i].text + " (now " + s.lesson->clause_results()[i].now + ")  ";
+  return out;
+}
+
+// The World's last events, for a failure's message.
+std::string recent_events(const AppState& s) {
+  std::string out;
+  const auto& e = s.world->events();
+  for (std::size_t i = e.size() > 12 ? e.size() - 12 : 0; i < e.size(); ++i)
+    out += "\n  " + std::to_string(e[i].time) + " " + e[i].text;
+  return out;
+}
+
 const Taxel& inspected(const AppState& s) { return *s.world->find_taxel(*s.inspected()); }
 
 // The taxel of `part` with the most negative examples and no positive one: the one a
@@ -73,7 +91,21 @@ void wait_for_objects_gone(AppState& s) {
   for (int k = 0; k < 3000 && !s.world->objects().empty(); ++k) s.world->step_for(0.02);
 }
 
+// A is pressed again while the ball passes by without touching (at most `tries` times).
+void approach_until_it_touches(AppState& s, int tries) {
+  for (int i = 0; i < tries; ++i) {
+    wait_for_objects_gone(s);
+    const std::size_t before = s.world->approach_outcomes().size();
+    approach(s, 0);  // A
+    wait_for_objects_gone(s);
+    const auto& outcomes = s.world->approach_outcomes();
+    if (outcomes.size() > before && outcomes.back().touched) return;
+  }
+}
+
+// S once the shower under way (if any) has ended: pressing S during one stops it.
 void shower(AppState& s, int count) {
+  for (int k = 0; k < 6000 && s.world->shower().active; ++k) s.world->step_for(0.02);
   wait_for_objects_gone(s);
   s.ui.objects.shower_count = count;  // typed in the Objects panel
   toggle_shower(s, 0);                // S
@@ -123,18 +155,15 @@ const LessonScript kScripts[] = {
       }},
      2.0},
     {"03-learning-from-contact.toml",
-     {[](AppState& s) { approach(s, 0); },  // A
-      [](AppState& s) {
-        wait_for_objects_gone(s);
-        approach(s, 0);
-      },
+     {[](AppState& s) { approach_until_it_touches(s, 3); },
+      [](AppState& s) { approach_until_it_touches(s, 3); },
       [](AppState& s) {
         select_taxel(s, taxel_with_negatives_only(s, SkinPartId::LeftForearm), false, 0);
       },
       [](AppState& s) { shower(s, 6); }},
      60.0},
     {"04-bins-and-smoothing.toml",
-     {[](AppState& s) { shower(s, 7); },
+     {[](AppState& s) { shower(s, 6); },
       [](AppState& s) {
         PpsParams p = s.ui.parameters.edited;
         p.sigma_bins = 0.25;
@@ -150,7 +179,7 @@ const LessonScript kScripts[] = {
         ASSERT_EQ(propose_bins(s, 0), BinChange::NeedsConfirmation);
         confirm_bins(s, 0);  // the modal's "reset the counts"
       },
-      [](AppState& s) { shower(s, 7); },
+      [](AppState& s) { shower(s, 6); },
       [](AppState& s) {
         s.ui.parameters.edited.d_bins = 20;
         ASSERT_EQ(propose_bins(s, 0), BinChange::NeedsConfirmation);
@@ -167,7 +196,7 @@ const LessonScript kScripts[] = {
       [](AppState& s) { set_belief(s, BodyErrors{}, 0); }},  // the "true" button
      70.0},
     {"06-margin-of-safety.toml",
-     {[](AppState& s) { approach(s, 0); },
+     {[](AppState& s) { approach_until_it_touches(s, 3); },
       [](AppState& s) { cycle_control_mode(s, 0); },  // M
       [](AppState& s) {
         for (int i = 0; i < 3; ++i) {
@@ -216,8 +245,7 @@ TEST_P(LessonScriptTest, EveryStepsCheckPassesInOrder) {
     script.steps[i](s);
     update_lesson(s);
     ASSERT_TRUE(s.lesson->check_holds() || run_until_done(s, script.max_seconds))
-        << s.lesson->current().check.clauses()[0].text << " (now "
-        << s.lesson->clause_results()[0].now << ")";
+        << clauses_now(s) << recent_events(s);
     if (i + 1 < script.steps.size()) {
       ASSERT_TRUE(s.lesson->next(s, 0));
     }
@@ -297,3 +325,4 @@ TEST(LessonProgressTest, KeptPerUserAndDamagedFilesStartAfresh) {
 
 }  // namespace
 }  // namespace periskin::app
+

@@ -77,7 +77,7 @@ TEST(LessonTest, TheNumberOfStepsAndClausesIsCapped) {
   std::string text = "[lesson]\ntitle = \"T\"\n";
   for (std::size_t i = 0; i <= Lesson::kMaxSteps; ++i)
     text += "[[steps]]\ntitle = \"S\"\ntext = \"A. B.\"\ntask = \"t\"\ncheck = \"paused == 1\"\n";
-  EXPECT_NE(error_of(text).find("at most 24 steps"), std::string::npos) << error_of(text);
+  EXPECT_NE(error_of(text).find("at most " + std::to_string(Lesson::kMaxSteps) + " steps"), std::string::npos) << error_of(text);
   std::string clauses = "paused == 1";
   for (std::size_t i = 0; i < LessonCheck::kMaxClauses; ++i) clauses += " and paused == 1";
   std::string many = kMinimal;
