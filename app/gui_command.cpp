@@ -29,6 +29,7 @@
 #include "app/ui/frame.h"
 #include "app/ui/imgui_setup.h"
 #include "app/ui/lesson_runner.h"
+#include "app/ui/session_record.h"
 #include "app/ui/video_recorder.h"
 #include "core/error.h"
 #include "core/image.h"
@@ -89,7 +90,9 @@ std::vector<Args::Spec> window_flags() {
           {"restore", false, "start from this scene's autosaved representation"},
           {"no-autosave", false, "never write the autosave (nor read it)"},
           {"frames", true, "run this many frames, then quit (smoke tests; no autosave)", "N"},
-          {"screenshot", true, "with --frames: save the last frame to this PNG", "PNG"}};
+          {"screenshot", true, "with --frames: save the last frame to this PNG", "PNG"},
+          {"record", true,
+           "record the session into DIR (session.txt; replay: periskin run --replay)", "DIR"}};
 }
 
 int run_window(const Args& args, AppState state, const std::string& title);
@@ -180,8 +183,13 @@ int run_window(const Args& args, AppState state, const std::string& title) {
           "an autosave of this scene exists: Parameters > Restore the autosave (or --restore)", 0.0,
           10.0);
   }
+  const auto record_dir = args.value("record");
+  if (record_dir)
+    state.recorder = std::make_shared<SessionRecorder>(state.scene.file.string(),
+                                                       state.lesson != nullptr, state.scene.seed);
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
+  const auto session_start = std::chrono::steady_clock::now();
   Window window(width, height, title);
   window.make_current();
   state.ui.renderer = window.description();
@@ -274,6 +282,13 @@ int run_window(const Args& args, AppState state, const std::string& title) {
       }
       if (r.quit || last_frame || g_stop_requested) break;
     }
+  }
+  if (record_dir) {
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                                      session_start).count();
+    write_recorded_session(state, *record_dir, wall);
+    std::printf("session recorded in %s (replay: periskin run --replay %s)\n", record_dir->c_str(),
+                (std::filesystem::path(*record_dir) / "session.txt").c_str());
   }
   if (state.autosave) {
     const double now =

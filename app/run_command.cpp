@@ -1,4 +1,10 @@
 // periskin run --scene FILE [--duration S] [--out DIR] [--seed N] [--log PART:SLOT]...
+// periskin run --replay SESSION [--out DIR] [--log PART:SLOT]...
+//
+// A replay runs the session's scene with its seed to the tick the recording ended,
+// making the World requests the user's actions made at their ticks (session_record.h):
+// the same representation.pps and summary.md (but its wall-clock figures) as the
+// recording; it takes no screenshots and does not stop early.
 //
 // Runs a scene headless as fast as the machine allows (deterministic for the
 // scene and seed) and writes, in DIR:
@@ -27,10 +33,12 @@
 #include "app/cli/args.h"
 #include "app/cli/control_figure.h"
 #include "app/cli/progress.h"
+#include "app/cli/run_summary.h"
 #include "app/cli/scene_messages.h"
 #include "app/command.h"
 #include "app/ui/app_state.h"
 #include "app/ui/headless.h"
+#include "app/ui/session_record.h"
 #include "core/file_io.h"
 #include "core/limits.h"
 #include "core/resources.h"
@@ -61,12 +69,14 @@ int run_main(const std::vector<std::string>& argv) {
        {"out", true, "output directory (default: out/<scene name>)", "DIR"},
        {"seed", true, "random seed (default: the scene's)", "N"},
        {"log", true, "also log this taxel, e.g. l_forearm:3 (comma-separated list)", "PART:SLOT"},
-       {"size", true, "screenshot size (default: the scene's [view] size)", "WxH"}},
+       {"size", true, "screenshot size (default: the scene's [view] size)", "WxH"},
+       {"replay", true, "replay a recorded session (periskin --record DIR: DIR/session.txt)",
+        "SESSION"}},
       /*allow_positional=*/true);
   if (args.help()) {
     std::printf(
         "usage: periskin run --scene FILE [--duration S] [--out DIR] [--seed N] [--log "
-        "PART:SLOT]\n\n%s",
+        "PART:SLOT]\n       periskin run --replay SESSION [--out DIR] [--log PART:SLOT]\n\n%s",
         args.usage().c_str());
     return kExitOk;
   }
@@ -76,12 +86,31 @@ int run_main(const std::vector<std::string>& argv) {
       throw UsageError("unexpected argument '" + args.positional().back() + "'");
     scene_file = args.positional().front();
   }
+  std::optional<Session> session;
+  if (const auto replay = args.value("replay")) {
+    if (!scene_file.empty()) throw UsageError("--replay takes its scene from the session");
+    if (args.value("duration") || args.value("seed"))
+      throw UsageError("--replay takes its duration and seed from the session");
+    session = load_session(*replay);
+    for (const auto& [tick, what] : session->unrecorded)
+      std::fprintf(stderr,
+                   "periskin run: warning: the session changed %s at %.3f s, which it could not "
+                   "record: the replay differs from there on\n",
+                   what.c_str(), static_cast<double>(tick) * World::kTimeStep);
+    scene_file = session->scene_file;
+  }
   if (scene_file.empty()) throw UsageError("--scene FILE is required");
 
-  SceneDescription scene = load_scene(scene_file, RobotModel::icub_v2());
+  SceneDescription scene =
+      session ? session_scene(*session) : load_scene(scene_file, RobotModel::icub_v2());
   print_scene_messages("run", scene);
   if (auto d = args.number("duration", 0, limits::kMaxRunDuration)) scene.run.duration = *d;
   if (auto s = args.integer("seed", 0, (1LL << 62))) scene.seed = static_cast<std::uint64_t>(*s);
+  if (session) {
+    scene.run.duration = static_cast<double>(session->end_tick) * World::kTimeStep;
+    scene.run.screenshots.clear();
+    scene.run.stop_after_showers = false;
+  }
   if (auto list = args.value("log")) {
     std::stringstream ss(*list);
     std::string item;
@@ -136,7 +165,10 @@ int run_main(const std::vector<std::string>& argv) {
   Progress progress("periskin run", scene.run.duration, "s simulated");
   const auto wall0 = std::chrono::steady_clock::now();
   const auto total_ticks =
-      static_cast<long long>(std::llround(scene.run.duration / World::kTimeStep));
+      session ? static_cast<long long>(session->end_tick)
+              : static_cast<long long>(std::llround(scene.run.duration / World::kTimeStep));
+  std::optional<SessionPlayer> player;
+  if (session) player.emplace(*session);
   double written_until = -1;  // time of the last CSV row
   std::uint64_t events_done = 0;
   std::size_t next_shot = 0;
@@ -173,6 +205,7 @@ int run_main(const std::vector<std::string>& argv) {
       write_png(out / name.str(), renderer->render(state, width, height));
       ++next_shot;
     }
+    if (player) player->apply_due(state);
     world.step();
     if (controlled) trace.record(world);
     if (tick % 500 == 499) {
@@ -190,6 +223,7 @@ int run_main(const std::vector<std::string>& argv) {
     write_png(out / name.str(), renderer->render(state, width, height));
     ++next_shot;
   }
+  if (player) player->apply_due(state);  // what the user did after the last tick
   flush_logs();
   progress.update(scene.run.duration);  // 100% also when the run ended early
   const double wall =
@@ -205,57 +239,12 @@ int run_main(const std::vector<std::string>& argv) {
   }
   export_ini_file(out / "representation.ini", world.pps().representation());
 
-  const World::Counters& c = world.counters();
-  std::ostringstream md;
-  md << "# periskin run: " << scene.name << "\n\n"
-     << "- scene: `" << scene_file << "`, seed " << scene.seed << "\n"
-     << "- simulated: " << world.time() << " s (" << world.ticks() << " ticks of 1 ms) in "
-     << std::setprecision(3) << wall << " s wall: " << std::setprecision(3)
-     << (wall > 0 ? world.time() / wall : 0) << "x real time\n"
-     << "- approaches: " << c.approaches << " (" << c.approach_touches << " pressed the skin, "
-     << c.approach_misses << " did not); throws: " << c.throws << "; refusals: " << c.refusals
-     << "\n"
-     << "- contact onsets: " << c.contacts << "; learned events: " << c.learned_events << "\n\n"
-     << "| part | virtual taxels | samples learned | contacts |\n|---|---|---|---|\n";
-  for (std::size_t p = 0; p < world.skin().parts().size(); ++p) {
-    const SkinPart& part = world.skin().parts()[p];
-    const auto it = c.part_contacts.find(part.id);
-    md << "| " << part.name << " | " << world.pps().part(p).size() << " | "
-       << world.pps().part(p).total_samples() << " | "
-       << (it == c.part_contacts.end() ? 0 : it->second) << " |\n";
-  }
-  if (!world.approach_outcomes().empty()) {
-    int touched = 0, bumped = 0;
-    double closest = std::numeric_limits<double>::infinity();
-    md << "\n## Approaches\n\n| # | target | start [s] | end [s] | pressed the skin | hit the body "
-          "| closest [cm] |\n"
-       << "|---|---|---|---|---|---|---|\n";
-    int i = 0;
-    for (const ApproachOutcome& a : world.approach_outcomes()) {
-      touched += a.touched;
-      bumped += a.bumped;
-      if (!a.touched && !a.bumped) closest = std::min(closest, a.min_distance);
-      md << "| " << ++i << " | " << skin_part_name(a.part) << ":" << a.slot << " | "
-         << std::setprecision(4) << a.start << " | " << a.end << " | "
-         << (a.touched ? std::string(skin_part_name(*a.touched_part)) : std::string("no")) << " | "
-         << (a.bumped ? a.bumped_link : std::string("no")) << " | " << std::setprecision(3)
-         << 100 * a.min_distance << " |\n";
-    }
-    md << "\n"
-       << touched << " of " << i << " approaches pressed the skin, " << bumped
-       << " hit the body elsewhere";
-    if (std::isfinite(closest))
-      md << "; the smallest distance kept by the others: " << std::setprecision(3) << 100 * closest
-         << " cm";
-    md << ".\n";
-  }
-  if (controlled) md << "\n![control](control.png)\n";
-  md << "\nRun completed: every output this run writes is in place.\n";
-  write_file_atomic(out / "summary.md", md.str());
+  write_file_atomic(out / "summary.md",
+                    run_summary(world, {scene.name, scene_file, scene.seed, wall, controlled}));
   std::fprintf(stderr,
                "periskin run: %.1f s simulated in %.1f s (%.1fx real time), %llu learned events\n",
                world.time(), wall, wall > 0 ? world.time() / wall : 0.0,
-               static_cast<unsigned long long>(c.learned_events));
+               static_cast<unsigned long long>(world.counters().learned_events));
   std::printf("%s\n", out.c_str());
   return kExitOk;
 }

@@ -120,6 +120,8 @@ std::string panel_names();
 // name is an Error at its place in the scene file.
 void open_scene_panels(const SceneDescription& scene, UiState& ui);
 
+class SessionRecorder;
+
 struct AppState {
   SceneDescription scene;
   std::unique_ptr<World> world;
@@ -136,6 +138,9 @@ struct AppState {
   std::shared_ptr<LessonRunner> lesson;
   // Where lesson progress is kept (window runs only; headless runs and tests keep none).
   std::shared_ptr<LessonProgress> lesson_progress;
+  // Set while a session is recorded (--record): the actions of user_actions.h note
+  // what they ask of the World (session_record.h).
+  std::shared_ptr<SessionRecorder> recorder;
   // The lessons for the menu, read when it first opens.
   std::shared_ptr<std::vector<LessonEntry>> lesson_catalog;
   // Recent files (scenes, lessons, representations), newest first, for File > Recent.

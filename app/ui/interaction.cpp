@@ -109,8 +109,7 @@ void handle_keys(AppState& s, int width, int height, double now, InteractionResu
   if (pressed(GLFW_KEY_LEFT_BRACKET)) cycle_preset(s, -1);
   if (pressed(GLFW_KEY_RIGHT_BRACKET)) cycle_preset(s, +1);
   if (!io.KeyCtrl && pressed(GLFW_KEY_H)) {
-    s.world->set_posture("home");
-    s.message("home posture", now);
+    set_posture(s, "home", now);
   }
   if (!io.KeyCtrl && pressed(GLFW_KEY_F))
     s.view.show_receptive_fields = !s.view.show_receptive_fields;

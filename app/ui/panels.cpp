@@ -129,8 +129,7 @@ void draw_robot_panel(AppState& state, double now) {
   for (const auto& [name, q] : robot.postures()) {
     if (n++ % 3 != 0) ImGui::SameLine();
     if (ImGui::Button(name.c_str(), ImVec2((kLeftWidth - 40) / 3, 0))) {
-      world.set_posture(name);
-      state.message("posture " + name, now);
+      set_posture(state, name, now);
     }
   }
   ImGui::Separator();
@@ -152,7 +151,7 @@ void draw_robot_panel(AppState& state, double now) {
     }
     ImGui::PopID();
   }
-  if (changed) world.set_joints(q);
+  if (changed) set_joints(state, q);
   ImGui::End();
 }
 
@@ -266,6 +265,7 @@ void draw_skin_panel(AppState& state, double now) {
     const SkinPartId id = ids[static_cast<std::size_t>(state.ui.position_file_part)];
     if (ImGui::Button("Import")) {
       try {
+        note_unrecorded(state, "a skin position file");
         world.replace_skin_part(read_skin_position_file(state.ui.position_file, id));
         state.message("imported " + std::string(state.ui.position_file), now);
       } catch (const Error& e) {

@@ -155,8 +155,7 @@ void reset_modal(AppState& state, double now) {
   ImGui::Text("Every count of every taxel (%llu samples) goes back to zero.",
               static_cast<unsigned long long>(state.world->pps().representation().total_samples()));
   if (ImGui::Button("Reset the counts")) {
-    state.world->reset_counts();
-    state.message("counts reset", now);
+    reset_counts(state, now);
     ImGui::CloseCurrentPopup();
   }
   ImGui::SameLine();
@@ -188,13 +187,19 @@ void files(AppState& state, double now) {
   ImGui::SameLine();
   if (ImGui::Button("Load"))
     file_action(state, now,
-                [&] { return load_representation_file(world, pc.representation_file); });
+                [&] {
+                  note_unrecorded(state, "a representation file");
+                  return load_representation_file(world, pc.representation_file);
+                });
   ImGui::SameLine();
   if (ImGui::Button("Reset the counts...")) pc.ask_reset = true;
   ImGui::SetNextItemWidth(-1);
   ImGui::InputTextWithHint("##ini", "taxels1D_learned.ini", pc.ini_file, sizeof pc.ini_file);
   if (ImGui::Button("Import .ini"))
-    file_action(state, now, [&] { return import_ini_representation(world, pc.ini_file); });
+    file_action(state, now, [&] {
+      note_unrecorded(state, "a representation file");
+      return import_ini_representation(world, pc.ini_file);
+    });
   ImGui::SameLine();
   if (ImGui::Button("Export .ini"))
     file_action(state, now, [&] { return export_ini_representation(world, pc.ini_file); });
@@ -217,7 +222,10 @@ void files(AppState& state, double now) {
     ImGui::TextColored(ImVec4(1, 0.5f, 0.4f, 1), "%s", a.last_error().c_str());
   ImGui::BeginDisabled(!a.available());
   if (ImGui::Button("Restore the autosave"))
-    file_action(state, now, [&] { return a.restore(world); });
+    file_action(state, now, [&] {
+      note_unrecorded(state, "the autosave");
+      return a.restore(world);
+    });
   ImGui::EndDisabled();
   if (a.history().empty()) return;
   ImGui::SameLine();
@@ -225,7 +233,10 @@ void files(AppState& state, double now) {
   if (ImGui::BeginCombo("##history", "or an older one...")) {
     for (const AutosaveGeneration& g : a.history()) {
       if (ImGui::Selectable(g.date.c_str()))
-        file_action(state, now, [&] { return a.restore(world, g); });
+        file_action(state, now, [&] {
+          note_unrecorded(state, "the autosave");
+          return a.restore(world, g);
+        });
       if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", g.file.c_str());
     }
     ImGui::EndCombo();

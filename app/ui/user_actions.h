@@ -3,6 +3,7 @@
 #pragma once
 
 #include "app/ui/app_state.h"
+#include "app/ui/session_record.h"
 
 namespace periskin::app {
 
@@ -58,6 +59,14 @@ void select_taxel(AppState& state, const TaxelRef& taxel, bool add, double now);
 
 // Projector mode on or off (F11, View > Projector mode).
 void toggle_projector(AppState& state, double now);
+
+// The Robot panel's joint sliders: the body moves there (World::set_joints, Move).
+void set_joints(AppState& state, const JointVector& q);
+// A change of the World that a session record cannot repeat (a file loaded...).
+void note_unrecorded(AppState& state, const std::string& what);
+// Makes the World request a recorded action made (session_record.h), at `where` in the
+// session file for errors. Every action above that changes the World records one.
+void replay_action(AppState& state, const SessionEvent& event, const SourceLocation& where);
 
 // A posture preset (a teleport), the robot's model errors, forgetting what was learned.
 void set_posture(AppState& state, const std::string& name, double now);

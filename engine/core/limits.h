@@ -33,6 +33,7 @@ inline constexpr int kMaxSelectedTaxels = 256;  // [skin] selected (each may dra
 inline constexpr int kMaxLoggedTaxels = 100;    // [run] log and --log
 inline constexpr int kMaxScreenshots = 100;     // [run] screenshots (distinct times)
 inline constexpr int kMaxLessonSteps = 200;     // steps of one lesson
+inline constexpr int kMaxSessionEvents = 1000000;  // user actions of one recorded session
 inline constexpr double kMaxRunDuration = 1e6;  // s simulated by one periskin run
 
 // Images: rendered and screenshot sizes, each side (an RGBA image of 4096 x 4096 is 64 MiB).

@@ -41,7 +41,7 @@ periskin_add_test(app_gui_screenshot_test
 
 # periskin run: outputs, determinism, bad input (runs the real binary; screenshots need EGL).
 periskin_add_test(app_run_test
-  SOURCES run_command_test.cpp
+  SOURCES run_command_test.cpp session_replay_test.cpp
   LIBS periskin_app
   LABELS gl)
 target_compile_definitions(app_run_test PRIVATE PERISKIN_BIN="$<TARGET_FILE:periskin>")
