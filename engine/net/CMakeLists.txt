@@ -1,0 +1,16 @@
+# engine/net: YARP's wire protocol spoken without the YARP library, on core only. The only layer
+# that opens sockets (ARCHITECTURE.md). Threads: readers and port servers run their own.
+periskin_add_layer(net
+  SOURCES
+    bottle.cpp
+    bottle_text.cpp
+    wire.cpp
+    socket.cpp
+    name_client.cpp
+    name_server.cpp
+    connection.cpp
+    port.cpp
+    remote_reader.cpp
+    dumper_log.cpp
+  DEPS core
+  PUBLIC_LIBS Threads::Threads)
