@@ -1,8 +1,11 @@
 // A bounded, thread-safe FIFO between a network thread and its consumer (the tick, a writer).
 // When full, push drops the oldest item and counts it: a slow consumer loses old frames, it never
 // blocks the network thread nor grows memory (the iCub publishes state, the newest is what counts).
+// push_wait instead waits for room (a recorder that must lose nothing): the network thread then
+// stops reading and TCP's flow control slows the sender down.
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <cstddef>
@@ -37,11 +40,27 @@ class BoundedQueue {
     return !dropped;
   }
 
+  // Waits until there is room (or `stop` becomes true, or the queue is closed); false then.
+  bool push_wait(T item, const std::atomic<bool>& stop) {
+    {
+      std::unique_lock lock(mutex_);
+      while (items_.size() >= capacity_ && !closed_ && !stop) {
+        room_.wait_for(lock, std::chrono::milliseconds(50));
+      }
+      if (closed_ || stop) return false;
+      items_.push_back(std::move(item));
+      ++pushed_;
+    }
+    ready_.notify_one();
+    return true;
+  }
+
   std::optional<T> try_pop() {
     std::lock_guard lock(mutex_);
     if (items_.empty()) return std::nullopt;
     T v = std::move(items_.front());
     items_.pop_front();
+    room_.notify_one();
     return v;
   }
 
@@ -53,6 +72,7 @@ class BoundedQueue {
     if (items_.empty()) return std::nullopt;
     T v = std::move(items_.front());
     items_.pop_front();
+    room_.notify_one();
     return v;
   }
 
@@ -63,6 +83,7 @@ class BoundedQueue {
     out.reserve(items_.size());
     for (auto& v : items_) out.push_back(std::move(v));
     items_.clear();
+    room_.notify_all();
     return out;
   }
 
@@ -72,6 +93,7 @@ class BoundedQueue {
       closed_ = true;
     }
     ready_.notify_all();
+    room_.notify_all();
   }
 
   std::size_t size() const {
@@ -92,6 +114,7 @@ class BoundedQueue {
   const std::size_t capacity_;
   mutable std::mutex mutex_;
   std::condition_variable ready_;
+  std::condition_variable room_;
   std::deque<T> items_;
   std::uint64_t dropped_ = 0;
   std::uint64_t pushed_ = 0;

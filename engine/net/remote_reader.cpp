@@ -139,7 +139,11 @@ void RemoteReader::read_from(Connection& c) {
     const std::size_t size = m->content.size();
     r.content = std::move(m->content);
     std::string last_content = r.content;
-    queue_.push(std::move(r));
+    if (options_.lossless) {
+      if (!queue_.push_wait(std::move(r), stopping_)) return;
+    } else {
+      queue_.push(std::move(r));
+    }
     {
       std::lock_guard lock(mutex_);
       ++status_.messages;

@@ -68,6 +68,7 @@ struct RemoteReaderOptions {
   Duration timeout{2000};             // connect and header steps
   Duration silence{3000};             // no message for this long: the link is reported lost
   std::size_t capacity = 64;          // messages kept for the consumer
+  bool lossless = false;              // full queue: wait (slowing the sender) instead of dropping
   Duration first_backoff{100};
   Duration max_backoff{2000};
   WireLimits limits;
