@@ -33,3 +33,6 @@ periskin_add_bench(control_bench LIBS periskin_control)
 
 # app: frame times at 1280x720 (default scene, GUI learning scene, panels, the avoidance demo)
 periskin_add_bench(gui_bench LIBS periskin_app)
+
+# net: decoding 384-double skin frames (frame decoder + fast path) against a memcpy of the same bytes
+periskin_add_bench(net_bench LIBS periskin_net)
