@@ -12,5 +12,6 @@ periskin_add_layer(net
     port.cpp
     remote_reader.cpp
     dumper_log.cpp
+    log_playback.cpp
   DEPS core
   PUBLIC_LIBS Threads::Threads)

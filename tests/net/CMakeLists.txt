@@ -14,6 +14,7 @@ periskin_add_test(net_test
     port_test.cpp
     remote_reader_test.cpp
     dumper_log_test.cpp
+    log_playback_test.cpp
     trace_replay_test.cpp
     loopback_test.cpp
   LIBS periskin_net periskin_trace_replay)
