@@ -1,6 +1,7 @@
-# The YARP traces as test vectors: parser and in-process peer (tests only).
-add_library(periskin_trace_replay STATIC trace_replay.cpp)
-target_link_libraries(periskin_trace_replay PUBLIC periskin_net GTest::gtest PRIVATE periskin_warnings)
+# YARP peers for tests: the traces' parser and in-process peer, and a fake iCub.
+add_library(periskin_trace_replay STATIC trace_replay.cpp fake_icub.cpp)
+target_link_libraries(periskin_trace_replay PUBLIC periskin_net periskin_core GTest::gtest PRIVATE periskin_warnings)
+target_include_directories(periskin_trace_replay PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 periskin_add_test(net_test
   SOURCES
