@@ -2,6 +2,7 @@
 // sought. Driven by the tick's time step, never by the wall clock, so a replay is deterministic.
 #pragma once
 
+#include <optional>
 #include <span>
 
 #include "net/dumper_log.h"
@@ -10,10 +11,13 @@ namespace periskin::net {
 
 class LogPlayback {
  public:
-  explicit LogPlayback(DumperLog log);
+  // Positions count from `origin` (a time in the log's clock; default: its first record), so
+  // that several logs recorded together play in step from the same origin.
+  explicit LogPlayback(DumperLog log, std::optional<double> origin = std::nullopt);
 
   const DumperLog& log() const { return log_; }
-  double duration() const;  // s from the first record to the last
+  double duration() const;  // s from the origin to the last record
+  double origin() const { return origin_; }
   double position() const { return position_; }  // s since the first record
   bool finished() const { return next_ >= log_.records.size(); }
 
@@ -35,6 +39,7 @@ class LogPlayback {
 
  private:
   DumperLog log_;
+  double origin_ = 0;
   double position_ = 0;
   double speed_ = 1;
   bool paused_ = false;

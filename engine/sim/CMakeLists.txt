@@ -1,5 +1,5 @@
 periskin_add_layer(sim
   SOURCES control_trace.cpp object_movers.cpp probes.cpp realtime.cpp scene.cpp skin_pps.cpp toml_reader.cpp view_builder.cpp
-          world.cpp robot_ports.cpp
+          world.cpp robot_ports.cpp robot_link.cpp log_replay.cpp
   DEPS control physics perception pps skin robot net core
   PRIVATE_LIBS tomlplusplus::tomlplusplus)
