@@ -1,4 +1,5 @@
 periskin_add_test(sim_test
   SOURCES scene_test.cpp world_test.cpp view_builder_test.cpp scenario_test.cpp skin_pps_test.cpp realtime_test.cpp control_scenario_test.cpp
           robot_ports_test.cpp robot_link_test.cpp log_replay_test.cpp
+          robot_outputs_test.cpp
   LIBS periskin_sim periskin_trace_replay)
