@@ -9,6 +9,7 @@ periskin_add_layer(net
     name_client.cpp
     name_server.cpp
     connection.cpp
+    inbound_connections.cpp
     port.cpp
     remote_reader.cpp
     dumper_log.cpp

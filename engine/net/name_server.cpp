@@ -154,47 +154,18 @@ std::string NameRegistry::handle_binary(const Bottle& command, std::string& bott
 // ---- [SECTION] NameServer: connections (one-shot, text session, binary) --------------------
 
 NameServer::NameServer(const std::string& host, int port)
-    : listener_(Listener::listen(host, port)), registry_(Endpoint{host, listener_.port()}) {
-  acceptor_ = std::thread([this] { accept_loop(); });
+    : listener_(Listener::listen(host, port)),
+      registry_(Endpoint{host, listener_.port()}),
+      inbound_(listener_, kMaxConnections,
+               [this](Socket s) { serve_name_connection(std::move(s), registry_, listener_.port(), Duration(10000)); }) {
+  inbound_.start();
 }
 
 NameServer::~NameServer() { stop(); }
 
-void NameServer::stop() {
-  if (stopping_.exchange(true)) return;
-  listener_.interrupt();
-  if (acceptor_.joinable()) acceptor_.join();
-  std::list<Served> threads;
-  {
-    std::lock_guard lock(threads_mutex_);
-    for (int fd : live_) Socket::interrupt_descriptor(fd);
-    threads.swap(threads_);
-  }
-  for (auto& t : threads) t.thread.join();
-}
+void NameServer::stop() { inbound_.stop(); }
 
-void NameServer::accept_loop() {
-  while (!stopping_) {
-    auto s = listener_.accept(Duration(200));
-    if (!s) continue;
-    std::lock_guard lock(threads_mutex_);
-    // Reap the connections that ended, then refuse past the cap (the socket closes here).
-    for (auto it = threads_.begin(); it != threads_.end();) {
-      if (it->done) {
-        it->thread.join();
-        it = threads_.erase(it);
-      } else {
-        ++it;
-      }
-    }
-    if (threads_.size() >= kMaxConnections) continue;
-    Served& w = threads_.emplace_back();
-    w.thread = std::thread([this, &w, sock = std::move(*s)]() mutable {
-      serve(std::move(sock));
-      w.done = true;
-    });
-  }
-}
+void NameServer::serve(Socket socket) { inbound_.serve_here(std::move(socket)); }
 
 void serve_name_connection(Socket socket, NameRegistry& registry, std::int32_t own_port, Duration idle) {
   const std::string peer = socket.peer_address();
@@ -242,17 +213,6 @@ void serve_name_connection(Socket socket, NameRegistry& registry, std::int32_t o
   } catch (const Error&) {
     // A peer that misbehaves or goes silent loses its connection; the server goes on.
   }
-}
-
-void NameServer::serve(Socket socket, Duration idle) {
-  const int fd = socket.descriptor();
-  {
-    std::lock_guard lock(threads_mutex_);
-    live_.push_back(fd);
-  }
-  serve_name_connection(std::move(socket), registry_, listener_.port(), idle);
-  std::lock_guard lock(threads_mutex_);
-  live_.erase(std::find(live_.begin(), live_.end(), fd));
 }
 
 }  // namespace periskin::net

@@ -11,15 +11,14 @@
 #pragma once
 
 #include <atomic>
-#include <list>
 #include <map>
 #include <mutex>
 #include <string>
 #include <string_view>
-#include <thread>
 #include <vector>
 
 #include "net/bottle.h"
+#include "net/inbound_connections.h"
 #include "net/socket.h"
 
 namespace periskin::net {
@@ -76,24 +75,15 @@ class NameServer {
   Endpoint endpoint() const { return {listener_.host(), listener_.port()}; }
   NameRegistry& registry() { return registry_; }
 
-  // Serves one connection until the peer closes (also used by the trace tests on a socket they
-  // made). `idle` is how long a silent peer is waited for.
-  void serve(Socket s, Duration idle = Duration(10000));
+  // Serves one connection until the peer closes or stays silent for 10 s (on the caller's
+  // thread; stop() wakes it like the others).
+  void serve(Socket s);
   void stop();
 
  private:
-  void accept_loop();
   Listener listener_;
   NameRegistry registry_;
-  std::atomic<bool> stopping_{false};
-  std::thread acceptor_;
-  struct Served {
-    std::thread thread;
-    std::atomic<bool> done{false};
-  };
-  std::mutex threads_mutex_;
-  std::list<Served> threads_;
-  std::vector<int> live_;  // descriptors being served, so that stop() can wake them
+  InboundConnections inbound_;
 };
 
 }  // namespace periskin::net

@@ -7,7 +7,6 @@
 #include "net/port.h"
 
 #include <algorithm>
-#include <set>
 
 #include "net/wire.h"
 
@@ -207,7 +206,9 @@ std::optional<Bottle> Port::reply_for(const Bottle& request) {
 Port::Port(PortOptions options)
     : options_(std::move(options)),
       listener_(Listener::listen(options_.host, options_.port)),
-      input_(options_.input_capacity) {
+      input_(options_.input_capacity),
+      inbound_(listener_, kMaxInbound, [this](Socket s) { dispatch(std::move(s)); },
+               [this](const std::string& what) { note_error(what); }) {
   if (options_.name.empty() || options_.name[0] != '/') {
     throw Error("a port name starts with '/': '" + options_.name + "'", SourceLocation("port", 0, 0, "name"));
   }
@@ -217,50 +218,14 @@ Port::Port(PortOptions options)
     register_like_yarp(names, options_.name, host, listener_.port(), options_.announcement);
     registered_ = true;
   }
-  acceptor_ = std::thread([this] { accept_loop(); });
+  inbound_.start();
 }
 
 Port::~Port() { close(); }
 
-void Port::accept_loop() {
-  while (!closing_) {
-    auto s = listener_.accept(std::chrono::milliseconds(200));
-    std::lock_guard lock(mutex_);
-    // Reap the connections that ended.
-    for (auto it = workers_.begin(); it != workers_.end();) {
-      if (it->done) {
-        it->thread.join();
-        it = workers_.erase(it);
-      } else {
-        ++it;
-      }
-    }
-    if (!s) continue;
-    if (workers_.size() >= kMaxInbound) {
-      errors_.push_back("more than " + std::to_string(kMaxInbound) + " inbound connections: refused one");
-      continue;
-    }
-    ++accepted_;
-    Worker& w = workers_.emplace_back();
-    w.thread = std::thread([this, &w, sock = std::move(*s)]() mutable {
-      serve(std::move(sock));
-      w.done = true;
-    });
-  }
-}
+void Port::serve(Socket socket) { inbound_.serve_here(std::move(socket)); }
 
-namespace {
-// Descriptors of the inbound connections being served, so that close() can wake them.
-std::mutex g_live_mutex;
-std::multiset<std::pair<const void*, int>> g_live;
-}  // namespace
-
-void Port::serve(Socket socket) {
-  const int fd = socket.descriptor();
-  {
-    std::lock_guard lock(g_live_mutex);
-    g_live.insert({this, fd});
-  }
+void Port::dispatch(Socket socket) {
   try {
     Stream stream(std::move(socket));
     const std::string first = stream.peek(8, options_.timeout);
@@ -276,28 +241,16 @@ void Port::serve(Socket socket) {
   } catch (const Error& e) {
     note_error("inbound connection: " + e.message());
   }
-  std::lock_guard lock(g_live_mutex);
-  g_live.erase(g_live.find({this, fd}));
 }
 
 void Port::close() {
   if (closing_.exchange(true)) return;
-  listener_.interrupt();
-  if (acceptor_.joinable()) acceptor_.join();
-  {
-    std::lock_guard lock(g_live_mutex);
-    for (auto it = g_live.lower_bound({this, -1}); it != g_live.end() && it->first == this; ++it) {
-      Socket::interrupt_descriptor(it->second);
-    }
-  }
-  std::list<Worker> workers;
+  inbound_.stop();
   std::vector<std::shared_ptr<Output>> outputs;
   {
     std::lock_guard lock(mutex_);
-    workers.swap(workers_);
     outputs.swap(outputs_);
   }
-  for (auto& w : workers) w.thread.join();
   for (auto& o : outputs) {
     o->stop = true;
     if (o->thread.joinable()) o->thread.join();

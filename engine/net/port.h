@@ -16,7 +16,6 @@
 
 #include <atomic>
 #include <functional>
-#include <list>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -28,6 +27,8 @@
 #include "net/bottle.h"
 #include "net/bounded_queue.h"
 #include "net/connection.h"
+#include "net/inbound_connections.h"
+#include "net/inbound_connections.h"
 #include "net/name_client.h"
 #include "net/socket.h"
 
@@ -106,12 +107,7 @@ class Port {
 
  private:
   struct Output;
-  struct Worker {
-    std::thread thread;
-    std::atomic<bool> done{false};
-    Socket* socket = nullptr;
-  };
-  void accept_loop();
+  void dispatch(Socket socket);
   void serve_binary(Stream stream);
   void serve_text(Stream stream, bool with_ack);
   Bottle admin(const Bottle& request);
@@ -126,12 +122,11 @@ class Port {
   std::atomic<std::uint64_t> sequence_{0};
   std::atomic<std::uint64_t> accepted_{0};
   std::function<std::optional<Bottle>(const Bottle&)> reply_handler_;
-  mutable std::mutex mutex_;  // outputs_, errors_, reply_handler_, workers_
+  mutable std::mutex mutex_;  // outputs_, errors_, reply_handler_
   std::vector<std::shared_ptr<Output>> outputs_;
   std::vector<std::string> errors_;
-  std::list<Worker> workers_;
   std::atomic<bool> closing_{false};
-  std::thread acceptor_;
+  InboundConnections inbound_;
   bool registered_ = false;
 };
 

@@ -139,11 +139,10 @@ void RemoteReader::read_from(Connection& c) {
     const std::size_t size = m->content.size();
     r.content = std::move(m->content);
     std::string last_content = r.content;
-    if (options_.lossless) {
-      if (!queue_.push_wait(std::move(r), stopping_)) return;
-    } else {
-      queue_.push(std::move(r));
-    }
+    // Acknowledged (on tcp) as soon as it is taken in: the consumer may stop the reader the
+    // moment it sees the message, and the publisher must not wait for a tick.
+    c.finish({}, options_.timeout);
+    // The status first, so that whoever takes the message sees it counted.
     {
       std::lock_guard lock(mutex_);
       ++status_.messages;
@@ -155,7 +154,11 @@ void RemoteReader::read_from(Connection& c) {
         recent_.pop_front();
       }
     }
-    c.finish({}, options_.timeout);
+    if (options_.lossless) {
+      if (!queue_.push_wait(std::move(r), stopping_)) return;
+    } else {
+      queue_.push(std::move(r));
+    }
   }
 }
 

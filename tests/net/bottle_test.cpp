@@ -13,11 +13,7 @@
 namespace periskin::net {
 namespace {
 
-std::string bytes(std::initializer_list<int> b) {
-  std::string s;
-  for (int x : b) s.push_back(static_cast<char>(x));
-  return s;
-}
+std::string bytes(std::initializer_list<int> b) { return testing::byte_string(b); }
 
 TEST(BottleBinary, HomogeneousAndMixedLayoutsAsYarpWritesThem) {
   EXPECT_EQ(encode_binary(Bottle{}), bytes({0, 1, 0, 0, 0, 0, 0, 0}));

@@ -137,7 +137,7 @@ TEST(Loopback, ASlowConsumerLosesOldFramesNotMemoryNorTheNetworkThread) {
   RemoteReader reader(o);
   // Nobody drains until the robot has sent everything.
   const auto deadline = Clock::now() + std::chrono::seconds(30);
-  while (reader.status().messages < 3000 && Clock::now() < deadline) std::this_thread::yield();
+  while (reader.messages().pushed() < 3000 && Clock::now() < deadline) std::this_thread::yield();
   const ReaderStatus s = reader.status();
   EXPECT_EQ(s.messages, 3000u);
   EXPECT_EQ(s.dropped, 3000u - 16u);

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,13 @@ ReplayReport replay_as_opener(const std::vector<TraceConnection>& connections,
                               const std::function<void(const net::Endpoint&)>& ours, const PeerRewrite& rewrite = {});
 // The peer opens the connection and plays its opener; Periskin gets the accepted socket.
 ReplayReport replay_as_acceptor(const TraceConnection& connection, const std::function<void(net::Socket)>& ours);
+
+// A byte string from byte values (fixtures written by hand).
+inline std::string byte_string(std::initializer_list<int> values) {
+  std::string s;
+  for (int v : values) s.push_back(static_cast<char>(v));
+  return s;
+}
 
 // "registration name N ip H port P type T": the peer's replies rewritten so that every port
 // points at `port` (where the replay harness listens).

@@ -5,15 +5,12 @@
 
 #include "core/error.h"
 #include "net/bottle.h"
+#include "trace_replay.h"
 
 namespace periskin::net {
 namespace {
 
-std::string bytes(std::initializer_list<int> b) {
-  std::string s;
-  for (int x : b) s.push_back(static_cast<char>(x));
-  return s;
-}
+std::string bytes(std::initializer_list<int> b) { return testing::byte_string(b); }
 
 TEST(Wire, HeadersAndCommandsAreTheDocumentedBytes) {
   EXPECT_EQ(encode_header(Carrier::Tcp), bytes({'Y', 'A', 0xe4, 0x1e, 0, 0, 'R', 'P'}));
