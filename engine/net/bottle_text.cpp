@@ -210,6 +210,10 @@ class TextReader {
     if (end == std::string_view::npos) fail(at, "vocab", "'[' is not closed");
     const std::string_view chars = s_.substr(pos_, end - pos_);
     if (chars.empty() || chars.size() > 4) fail(at, "vocab", "a vocab has 1 to 4 characters");
+    // Printable ones: a control character (a NUL above all) would end the vocab when printed.
+    for (char c : chars) {
+      if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) fail(at, "vocab", "a vocab's characters are printable");
+    }
     pos_ = end + 1;
     return Value::vocab(chars);
   }

@@ -12,6 +12,7 @@ periskin_add_test(net_test
     name_client_test.cpp
     name_server_test.cpp
     connection_test.cpp
+    inbound_connections_test.cpp
     port_test.cpp
     remote_reader_test.cpp
     dumper_log_test.cpp

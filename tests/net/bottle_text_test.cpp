@@ -60,6 +60,13 @@ TEST(BottleText, MalformedTextNamesTheColumn) {
   EXPECT_EQ(column_of("1 2)"), 4);
   EXPECT_EQ(column_of("x \"open"), 3);
   EXPECT_EQ(column_of("[toolong]"), 1);
+  // A vocab with a NUL inside would print as a shorter one (found by the fuzzer): refused.
+  try {
+    parse_text(std::string_view("[1\0\1s]", 7), "typed");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.where().field, "vocab");
+  }
   EXPECT_EQ(column_of("{1 256}"), 4);
   DecodeLimits shallow;
   shallow.max_depth = 2;
