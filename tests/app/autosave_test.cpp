@@ -22,7 +22,7 @@ constexpr const char* kScene = "[scene]\nname = \"autosave\"\n";
 void learn(World& w, double d) {
   BodyRepresentation body = w.pps().representation();
   body.parts().front().representation(0).add_sample(d, 0.0, true);
-  w.pps().set_representation(body);
+  w.set_representation(body);
 }
 
 TEST(AutosaveDirectoryTest, FollowsXdgDataHomeThenHome) {
@@ -123,7 +123,7 @@ TEST(AutosaveTest, TheHistoryKeepsTheLastFiveSessionsNewestFirst) {
   for (std::size_t i = 0; i < a.history().size(); ++i) {
     // The newest older session (the 7th) first, the 3rd last: the 1st and 2nd are gone.
     EXPECT_EQ(load_representation(a.history()[i].file).total_samples(), 7u - i) << i;
-    if (i) {
+    if (i > 0) {
       EXPECT_GT(a.history()[i - 1].date, a.history()[i].date);
     }
   }

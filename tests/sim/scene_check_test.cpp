@@ -5,11 +5,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <functional>
 
 #include "core/file_io.h"
 #include "pps/ini_format.h"
 #include "pps/pps_file.h"
+#include "skin/position_file.h"
 #include "sim/world.h"
 #include "skin/procedural_skin.h"
 #include "support/test_support.h"
@@ -39,12 +41,16 @@ Error load_error(const testing::TempDir& dir, const std::string& text) {
   return error_of([&] { load(dir, text); });
 }
 
-// An .ini group for a skin part: `slots` slots reporting to virtual taxel 3.
-std::string ini_group(const std::string& name, int slots, const std::string& bins = "(2 1)") {
+// An .ini group for a skin part: `slots` slots reporting to virtual taxel 3, `bins` D bins.
+std::string ini_group(const std::string& name, int slots, int bins = 2) {
   std::string mapping = "Mapping (";
   for (int k = 0; k < slots; ++k) mapping += (k ? " " : "") + std::string(k < 12 ? "3" : "-1");
+  std::string counts = "(";
+  for (int k = 0; k < bins; ++k) counts += (k ? " " : "") + std::to_string(k + 1);
+  counts += ")";
   return "[" + name + "]\nmodality 1D\nsize " + std::to_string(slots) +
-         "\nnTaxels 1\next (-0.1 0.2)\nbinsNum " + bins + "\n" + mapping + ")\n3 (1 2) (3 4)\n";
+         "\nnTaxels 1\next (-0.1 0.2)\nbinsNum (" + std::to_string(bins) + " 1)\n" + mapping +
+         ")\n3 " + counts + " " + counts + "\n";
 }
 
 TEST(SceneCheck, ADirectoryIsNotAScene) {
@@ -144,7 +150,7 @@ TEST(SceneCheck, LayoutMistakesOfARepresentationNameItsLine) {
   EXPECT_EQ(e.where().field, "r_hand.slots");
   EXPECT_NE(e.message().find("200 slots in the representation, 192 on the skin"), std::string::npos)
       << e.what();
-  write_file_atomic(dir / "bins.ini", ini_group("l_hand", 192) + ini_group("r_hand", 192, "(4 1)"));
+  write_file_atomic(dir / "bins.ini", ini_group("l_hand", 192) + ini_group("r_hand", 192, 4));
   e = load_error(dir, "[pps]\nload = \"bins.ini\"\n");
   EXPECT_EQ(e.where().line, 9);
   EXPECT_NE(e.message().find("other bins"), std::string::npos) << e.what();
@@ -207,6 +213,39 @@ TEST(SceneCheck, TheRealBlankTemplateLoads) {
   for (const PartRepresentation& p : r.body.parts())
     EXPECT_EQ(p.slot_count(), skin().find(*skin_part_from_name(p.name()))->num_slots) << p.name();
   EXPECT_FALSE(r.warnings.empty());
+}
+
+
+TEST(SceneCheck, ACalibrationWhoseRepresentativeHasNowhereToBeLoadsWithAWarning) {
+  testing::TempDir dir;
+  // The first module's taxels gone: its slots (not the thermal pads 6 and 10) still report
+  // to 3, and nothing is there (the real palm files' fingertips are like this).
+  SkinPart part = make_procedural_part(robot(), SkinPartId::LeftForearm);
+  part.taxels.erase(std::remove_if(part.taxels.begin(), part.taxels.end(),
+                                   [](const Taxel& t) { return t.slot < 12; }),
+                    part.taxels.end());
+  write_skin_position_file(dir / "lf.txt", part);
+  const SceneDescription d = load(dir, "[skin.calibration]\nl_forearm = \"lf.txt\"\n");
+  ASSERT_EQ(d.warnings.size(), 1u);
+  EXPECT_EQ(d.warnings[0].where.field, "skin.calibration.l_forearm");
+  EXPECT_EQ(d.warnings[0].where.line, 2);
+  EXPECT_NE(d.warnings[0].message.find("slots 0-5, 7-9, 11 report to representatives without a taxel (3)"),
+            std::string::npos)
+      << d.warnings[0].text();
+  World world(d);  // the skin gets its representation
+  const PartRepresentation* forearm = world.pps().representation().find("l_forearm");
+  EXPECT_EQ(forearm->representation_of_slot(0), -1);
+  EXPECT_EQ(forearm->index_of(3), -1);
+}
+
+TEST(SceneCheck, TheRealPalmFilesLoadAsCalibrations) {
+  PERISKIN_REQUIRE_SHARED(left, "icub-skin-positions/left_hand_V2_1.txt");
+  PERISKIN_REQUIRE_SHARED(right, "icub-skin-positions/right_hand_V2_1.txt");
+  testing::TempDir dir;
+  const SceneDescription d = load(dir, "[skin.calibration]\nl_hand = \"" + left.string() +
+                                           "\"\nr_hand = \"" + right.string() + "\"\n");
+  EXPECT_EQ(d.warnings.size(), 2u);  // the fingertips, located at each line
+  EXPECT_NO_THROW(World{d});
 }
 
 }  // namespace
