@@ -1,23 +1,22 @@
-// periskin [SCENE.toml] [--size WxH] [--restore] [--no-autosave] [--frames N --screenshot PNG]
+// periskin [SCENE.toml] [--size WxH] [--quality Q] [--restore] [--no-autosave]
+//          [--frames N [--screenshot PNG] [--report FILE]]
 //
-// The interactive app: a GLFW window with the 3D view and the Dear ImGui panels.
-// Between frames the World is stepped against the wall clock (RealtimeStepper:
-// pause, single steps, 0.1x-10x). The learned representation is autosaved
-// (app/ui/autosave.h) every 10 s when it changed, on quit and on SIGINT/SIGTERM;
-// --restore starts from the scene's autosave. --frames/--screenshot run a fixed
-// number of frames and save the window's last frame, for smoke tests of the real
-// window under Xvfb; such runs never touch autosaves.
-#define GL_GLEXT_PROTOTYPES 1
-#include <GL/glcorearb.h>
-#include <GLFW/glfw3.h>
-#include <backends/imgui_impl_glfw.h>
-#include <backends/imgui_impl_opengl3.h>
+// The interactive app: a GLFW window with the 3D view and the Dear ImGui panels,
+// driven by app/ui/window_loop.h (queued keys, the World against the wall clock,
+// rest while nothing changes, the quality level: auto unless --quality). The
+// learned representation is autosaved (app/ui/autosave.h) every 10 s when it
+// changed, on quit and on SIGINT/SIGTERM; --restore starts from the scene's
+// autosave. --frames/--screenshot run a fixed number of frames and save the
+// window's last frame, and --report writes what the run saw, for scripted tests of
+// the real window under Xvfb; such runs never touch autosaves.
 #include <imgui.h>
 
 #include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
+#include <sstream>
 
 #include "app/cli/args.h"
 #include "app/command.h"
@@ -25,7 +24,9 @@
 #include "app/ui/autosave.h"
 #include "app/ui/frame.h"
 #include "app/ui/imgui_setup.h"
+#include "app/ui/window_loop.h"
 #include "core/error.h"
+#include "core/file_io.h"
 #include "core/image.h"
 #include "core/resources.h"
 #include "render/window.h"
@@ -54,17 +55,20 @@ std::shared_ptr<Autosave> make_autosave(const AppState& state, bool restore, dou
   return autosave;
 }
 
-Image read_window_pixels(int width, int height) {
-  Image img(width, height);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadBuffer(GL_BACK);
-  std::vector<std::uint8_t> rows(img.rgba.size());
-  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
-  const std::size_t stride = static_cast<std::size_t>(width) * 4;
-  for (int y = 0; y < height; ++y)  // GL's first row is the bottom one
-    std::copy_n(&rows[static_cast<std::size_t>(height - 1 - y) * stride], stride,
-                &img.rgba[static_cast<std::size_t>(y) * stride]);
-  return img;
+// key=value lines: what a scripted run of the window ended with (tests read it).
+void write_report(const std::filesystem::path& file, const AppState& state, int frames,
+                  const std::map<int, int>& key_presses) {
+  std::ostringstream out;
+  out << "frames=" << frames << "\n"
+      << "fps=" << state.ui.fps << "\n"
+      << "quality=" << state.ui.quality.describe() << "\n"
+      << "renderer=" << state.ui.renderer << "\n"
+      << "help=" << state.ui.help << "\n"
+      << "panels=" << state.ui.panels_visible << "\n"
+      << "paused=" << state.stepper.paused() << "\n"
+      << "time=" << state.world->time() << "\n";
+  for (const auto& [key, count] : key_presses) out << "key_" << key << "=" << count << "\n";
+  write_file_atomic(file, out.str());
 }
 
 int gui_main(const std::vector<std::string>& argv) {
@@ -73,12 +77,15 @@ int gui_main(const std::vector<std::string>& argv) {
              {"restore", false, "start from this scene's autosaved representation"},
              {"no-autosave", false, "never write the autosave (nor read it)"},
              {"frames", true, "run this many frames, then quit (smoke tests; no autosave)", "N"},
-             {"screenshot", true, "with --frames: save the last frame to this PNG", "PNG"}},
+             {"screenshot", true, "with --frames: save the last frame to this PNG", "PNG"},
+             {"report", true,
+              "with --frames: write frames, fps, quality, key presses and toggles here", "FILE"},
+             {"quality", true, "auto (default: fast on software GL), high or fast", "Q"}},
             /*allow_positional=*/true);
   if (args.help()) {
     std::printf(
-        "usage: periskin [SCENE.toml] [--size WxH] [--restore] [--no-autosave] [--frames N "
-        "[--screenshot PNG]]\n\n%s",
+        "usage: periskin [SCENE.toml] [--size WxH] [--quality auto|high|fast] [--restore] "
+        "[--no-autosave] [--frames N [--screenshot PNG] [--report FILE]]\n\n%s",
         args.usage().c_str());
     return kExitOk;
   }
@@ -89,6 +96,11 @@ int gui_main(const std::vector<std::string>& argv) {
   const auto frames = args.integer("frames", 1, 1000000);
   const auto screenshot = args.value("screenshot");
   if (screenshot && !frames) throw UsageError("--screenshot needs --frames");
+  const auto report = args.value("report");
+  if (report && !frames) throw UsageError("--report needs --frames");
+  const QualityChoice quality =
+      parse_quality_choice(args.choice("quality", quality_choice_names()).value_or("auto"))
+          .value_or(QualityChoice::Auto);
   const bool autosave_on = !frames && !args.flag("no-autosave");
   if (args.flag("restore") && !autosave_on)
     throw UsageError("--restore needs the autosave (no --frames, no --no-autosave)");
@@ -104,70 +116,43 @@ int gui_main(const std::vector<std::string>& argv) {
   }
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
-  Window window(width, height, "Periskin - " + state.scene.name);
+  // No samples of its own: high draws into a multisampled framebuffer (window_loop.h).
+  Window window(width, height, "Periskin - " + state.scene.name, 0);
   window.make_current();
-  state.ui.renderer = window.description();
 
   ImGuiContext* imgui = create_imgui_context();
-  ImGui_ImplGlfw_InitForOpenGL(window.handle(), true);
-  ImGui_ImplOpenGL3_Init("#version 330 core");
   int exit_code = kExitOk;
+  std::map<int, int> key_presses;
+  int frames_drawn = 0;
   {
-    Renderer renderer;
-    using clock = std::chrono::steady_clock;
-    const auto t0 = clock::now();
-    auto last = t0;
-    double fps_accum = 0;
-    int fps_frames = 0;
-    for (long long frame = 0; !window.should_close(); ++frame) {
-      glfwPollEvents();
-      ImGui_ImplGlfw_NewFrame();
-      int fb_w = 0, fb_h = 0;
-      window.framebuffer_size(fb_w, fb_h);
-      if (fb_w <= 0 || fb_h <= 0) {  // minimised
-        glfwWaitEvents();
-        continue;
+    WindowLoopOptions options;
+    options.quality = quality;
+    options.scripted = frames.has_value();
+    WindowLoop loop(state, window, options);
+    bool last_frame = false;
+    loop.before_swap = [&] {
+      if (!state.screenshot_request && !(last_frame && screenshot)) return;
+      const std::filesystem::path path =
+          last_frame && screenshot ? std::filesystem::path(*screenshot) : *state.screenshot_request;
+      try {
+        write_png(path, loop.read_pixels());
+        state.message("screenshot saved to " + path.string(), loop.now());
+        std::printf("%s\n", path.c_str());
+      } catch (const Error& e) {
+        state.message(e.what(), loop.now(), 10.0);
+        if (last_frame) exit_code = kExitFailure;
       }
-      const auto now_tp = clock::now();
-      const double now = std::chrono::duration<double>(now_tp - t0).count();
-      // The World runs between frames, at the stepper's speed (a first frame steps nothing).
-      state.stepper.advance(
-          *state.world, frame == 0 ? 0.0 : std::chrono::duration<double>(now_tp - last).count());
-      if (state.autosave && state.autosave->tick(*state.world, now))
-        state.message("autosaved to " + state.autosave->file().string(), now, 2.0);
-      glBindFramebuffer(GL_FRAMEBUFFER, 0);
-      FrameSettings fs;
-      fs.width = fb_w;
-      fs.height = fb_h;
-      fs.now = now;
-      fs.ignore_mouse = frames.has_value();  // scripted smoke runs: no hover from a stray pointer
-      const InteractionResult r = draw_frame(state, renderer, fs);
-      const bool last_frame = frames && frame + 1 >= *frames;
-      if (state.screenshot_request || (last_frame && screenshot)) {
-        const std::filesystem::path path = last_frame && screenshot
-                                               ? std::filesystem::path(*screenshot)
-                                               : *state.screenshot_request;
-        try {
-          write_png(path, read_window_pixels(fb_w, fb_h));
-          state.message("screenshot saved to " + path.string(), now);
-          std::printf("%s\n", path.c_str());
-        } catch (const Error& e) {
-          state.message(e.what(), now, 10.0);
-          if (last_frame) exit_code = kExitFailure;
-        }
-        state.screenshot_request.reset();
-      }
-      window.swap_buffers();
-      fps_accum += std::chrono::duration<double>(now_tp - last).count();
-      last = now_tp;
-      if (++fps_frames == 20) {
-        state.ui.fps = fps_frames / std::max(fps_accum, 1e-9);
-        fps_accum = 0;
-        fps_frames = 0;
-      }
-      if (r.quit || last_frame || g_stop_requested) break;
+      state.screenshot_request.reset();
+    };
+    while (!window.should_close() && !g_stop_requested) {
+      last_frame = frames && loop.frames_drawn() + 1 >= *frames;
+      loop.iterate();
+      if (loop.result().quit || (frames && loop.frames_drawn() >= *frames)) break;
     }
+    key_presses = loop.key_presses();
+    frames_drawn = loop.frames_drawn();
   }
+  if (report) write_report(*report, state, frames_drawn, key_presses);
   if (state.autosave) {
     const double now =
         std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -176,8 +161,6 @@ int gui_main(const std::vector<std::string>& argv) {
     if (!state.autosave->last_error().empty())
       std::fprintf(stderr, "periskin: autosave failed: %s\n", state.autosave->last_error().c_str());
   }
-  ImGui_ImplOpenGL3_Shutdown();
-  ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext(imgui);
   return exit_code;
 }

@@ -1,8 +1,10 @@
-// periskin render --scene FILE --out PNG [--size WxH] [--camera NAME] [--ui]
+// periskin render --scene FILE --out PNG [--size WxH] [--camera NAME] [--ui] [--quality Q]
 //
 // Renders a scene headless (EGL: surfaceless Mesa, then the device platform)
 // and writes a PNG. With --ui the ImGui panels are drawn exactly as the window
-// shows them. A malformed scene prints file:line:col and exits with code 2.
+// shows them. --quality high (the default, the goldens'), fast or auto (fast on a
+// software rasteriser, high otherwise). A malformed scene prints file:line:col
+// and exits with code 2.
 #include <cstdio>
 
 #include "app/cli/args.h"
@@ -20,10 +22,13 @@ int render_main(const std::vector<std::string>& argv) {
              {"out", true, "PNG file to write (required)", "PNG"},
              {"size", true, "image size (default: the scene's [view] size, 1280x720)", "WxH"},
              {"camera", true, "camera preset, overriding the scene's", "NAME"},
-             {"ui", false, "draw the GUI panels on top, as in the window"}},
+             {"ui", false, "draw the GUI panels on top, as in the window"},
+             {"quality", true, "high (default), fast (software GL) or auto", "Q"}},
             /*allow_positional=*/true);
   if (args.help()) {
-    std::printf("usage: periskin render --scene FILE --out PNG [--size WxH] [--camera NAME] [--ui]\n\n%s",
+    std::printf(
+        "usage: periskin render --scene FILE --out PNG [--size WxH] [--camera NAME] [--ui] "
+        "[--quality high|fast|auto]\n\n%s",
                 args.usage().c_str());
     return kExitOk;
   }
@@ -49,12 +54,17 @@ int render_main(const std::vector<std::string>& argv) {
   }
   int width = state.scene.view.width, height = state.scene.view.height;
   if (auto sz = args.size("size")) std::tie(width, height) = *sz;
+  const QualityChoice quality =
+      parse_quality_choice(args.choice("quality", quality_choice_names()).value_or("high"))
+          .value_or(QualityChoice::High);
 
   HeadlessRenderer renderer(args.flag("ui"));
+  state.ui.software_gl = is_software_gl(renderer.description());
+  state.ui.quality.reset(quality, state.ui.software_gl);
   const Image image = renderer.render(state, width, height);
   write_png(*out, image);
-  std::fprintf(stderr, "periskin render: %s, %dx%d, %s\n", scene_file.c_str(), width, height,
-               renderer.description().c_str());
+  std::fprintf(stderr, "periskin render: %s, %dx%d, %s, quality %s\n", scene_file.c_str(), width,
+               height, renderer.description().c_str(), state.ui.quality.describe().c_str());
   std::printf("%s\n", out->c_str());
   return kExitOk;
 }

@@ -1,32 +1,7 @@
-// Shared by the lit fragment shaders: colour spaces, the scene's lights, the
-// key light's shadow map, and the background gradient the floor fades into.
-//
-// Lighting is computed in linear light; colours in a SceneView are sRGB and
-// the framebuffer stores sRGB (encoded here, so window and offscreen agree).
+// Shared by the lit fragment shaders: colour spaces and lights (lights.glsl),
+// the key light's shadow map, and the background gradient the floor fades into.
+#include "lights.glsl"
 
-vec3 srgb_to_linear(vec3 c) {
-  return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), step(0.04045, c));
-}
-
-vec3 linear_to_srgb(vec3 c) {
-  c = clamp(c, 0.0, 1.0);
-  return mix(c * 12.92, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(0.0031308, c));
-}
-
-// Linear up to 0.6, then a soft shoulder to 1: highlights on the white covers
-// roll off instead of clipping, mid tones keep their colour.
-vec3 tone_map(vec3 c) {
-  vec3 over = max(c - 0.6, 0.0);
-  return min(c, 0.6) + 0.4 * (1.0 - exp(-over / 0.4));
-}
-
-uniform vec3 u_eye;            // camera position, world
-uniform vec3 u_key_dir;        // unit vector towards the key light
-uniform vec3 u_key_color;
-uniform vec3 u_fill_dir;       // unit vector towards the fill light (follows the camera)
-uniform vec3 u_fill_color;
-uniform vec3 u_sky_color;      // hemisphere ambient from above...
-uniform vec3 u_ground_color;   // ...and from below
 uniform sampler2DShadow u_shadow_map;
 uniform mat4 u_shadow_matrix;  // world -> shadow map [0,1]^3
 uniform float u_shadow_texel;  // one shadow-map texel in texture units
@@ -37,6 +12,9 @@ uniform int u_shadows;         // 0: no shadow map this frame
 // hardware-filtered 2x2 comparison: a soft 4x4-texel penumbra for the price
 // of four lookups (shadow taps dominate the frame time on llvmpipe).
 float key_visibility(vec3 world_pos, vec3 n) {
+#ifdef PERISKIN_FAST
+  return 1.0;  // the fast level has no shadow map
+#else
   if (u_shadows == 0) return 1.0;
   float slope = 1.0 - clamp(dot(n, u_key_dir), 0.0, 1.0);
   vec4 s = u_shadow_matrix * vec4(world_pos + n * u_shadow_offset * (1.0 + 2.0 * slope), 1.0);
@@ -48,6 +26,7 @@ float key_visibility(vec3 world_pos, vec3 n) {
               texture(u_shadow_map, vec3(c.xy + vec2(-d, d), c.z)) +
               texture(u_shadow_map, vec3(c.xy + vec2(d, d), c.z));
   return sum * 0.25;
+#endif
 }
 
 // Linear radiance of a surface of linear `albedo` with unit normal `n`.

@@ -1,5 +1,6 @@
 #include "app/cli/args.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <sstream>
@@ -104,6 +105,16 @@ std::optional<std::pair<int, int>> Args::size(const std::string& name) const {
   if (w < 16 || h < 16 || w > 8192 || h > 8192)
     throw UsageError("--" + name + ": " + *v + " is out of range (16 to 8192 pixels each way)");
   return std::make_pair(w, h);
+}
+
+std::optional<std::string> Args::choice(const std::string& name,
+                                       const std::vector<std::string>& choices) const {
+  auto v = value(name);
+  if (!v) return std::nullopt;
+  if (std::find(choices.begin(), choices.end(), *v) != choices.end()) return v;
+  std::string known;
+  for (const std::string& c : choices) known += (known.empty() ? "" : ", ") + c;
+  throw UsageError("--" + name + ": '" + *v + "' is not one of " + known);
 }
 
 std::string Args::usage() const {

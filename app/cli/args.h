@@ -38,6 +38,9 @@ class Args {
   std::optional<long long> integer(const std::string& name, long long min, long long max) const;
   // "WxH", e.g. "1280x720".
   std::optional<std::pair<int, int>> size(const std::string& name) const;
+  // One of `choices` (exactly), e.g. --quality high|fast|auto.
+  std::optional<std::string> choice(const std::string& name,
+                                    const std::vector<std::string>& choices) const;
 
   // "  --name VALUE   help" lines.
   std::string usage() const;

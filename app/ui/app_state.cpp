@@ -82,4 +82,11 @@ void AppState::message(const std::string& text, double now, double seconds) {
   ui.status_until = now + seconds;
 }
 
+RenderOptions AppState::render_options() const {
+  RenderOptions o = ui.quality.options();
+  o.taxel_scale = ui.taxel_scale;
+  o.line_width = ui.line_width;
+  return o;
+}
+
 }  // namespace periskin::app

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "app/ui/render_quality.h"
 #include "pps/params.h"
 #include "render/camera.h"
 #include "sim/object_movers.h"
@@ -85,6 +86,13 @@ struct UiState {
   // Display size the panels were last laid out for; a new size lays them out again.
   float layout_width = 0, layout_height = 0;
   double fps = 0;
+  // How the 3D view is drawn (View panel, --quality): headless renders are high unless
+  // asked (the goldens are), the window starts in auto.
+  AutoQuality quality;
+  bool software_gl = false;  // the GL context is a software rasteriser (llvmpipe)
+  // Render options a projector wants larger (taxels) or thicker (lines); 1 = as designed.
+  float taxel_scale = 1.0f;
+  float line_width = 1.0f;
   // Skin panel: position-file import/export fields.
   char position_file[512] = "";
   int position_file_part = 1;  // index into kAllSkinParts
@@ -125,6 +133,9 @@ struct AppState {
 
   // The taxel the inspector shows: the last selected one.
   std::optional<TaxelRef> inspected() const;
+
+  // The options of the next frame: the quality's level and resolution, taxel size, line width.
+  RenderOptions render_options() const;
 };
 
 }  // namespace periskin::app

@@ -1,10 +1,16 @@
 #include "app/ui/frame.h"
 
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/glcorearb.h>
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
+#include <imgui_internal.h>
 
 #include <cfloat>
+#include <cmath>
+#include <vector>
 
+#include "app/ui/imgui_setup.h"
 #include "app/ui/panels.h"
 #include "sim/view_builder.h"
 
@@ -37,11 +43,34 @@ void highlight_inspected_cone(const AppState& state, SceneView& view) {
     }
   }
 }
+// The panels of this frame, less their rounded corners: opaque at the fast level, so
+// the 3D view is not drawn under them (render_options.h: covered).
+std::vector<PixelRect> opaque_panel_rects() {
+  std::vector<PixelRect> out;
+  const ImGuiContext& g = *ImGui::GetCurrentContext();
+  const float inset = std::ceil(g.Style.WindowRounding);
+  constexpr ImGuiWindowFlags kNotPanels =
+      ImGuiWindowFlags_ChildWindow | ImGuiWindowFlags_Tooltip | ImGuiWindowFlags_Popup;
+  for (const ImGuiWindow* w : g.Windows) {
+    if (!w->Active || w->Hidden || (w->Flags & kNotPanels)) continue;
+    const ImRect r = w->Rect();
+    out.push_back({static_cast<int>(std::ceil(r.Min.x + inset)),
+                   static_cast<int>(std::ceil(r.Min.y + inset)),
+                   static_cast<int>(std::floor(r.Max.x - inset)),
+                   static_cast<int>(std::floor(r.Max.y - inset))});
+  }
+  return out;
+}
 }  // namespace
 
 InteractionResult draw_frame(AppState& state, Renderer& renderer, const FrameSettings& settings) {
   InteractionResult result;
+  const double ui_start = settings.profile ? settings.profile->scene.clock_now() : 0.0;
+  RenderOptions options = state.render_options();
+  const bool fast = options.quality == RenderQuality::Fast;
+  std::vector<PixelRect> covered;
   if (settings.ui) {
+    set_opaque_panels(fast);
     ImGui_ImplOpenGL3_NewFrame();
     if (settings.ignore_mouse) {
       ImGuiIO& io = ImGui::GetIO();
@@ -54,12 +83,25 @@ InteractionResult draw_frame(AppState& state, Renderer& renderer, const FrameSet
       result = handle_interaction(state, settings.width, settings.height, settings.now);
     draw_panels(state, settings.now);
     ImGui::Render();
+    if (fast) covered = opaque_panel_rects();
   }
+  options.covered = covered;
   sync_receptive_field(state);
   SceneView view = build_scene_view(*state.world, state.view);
   highlight_inspected_cone(state, view);
-  renderer.render(view, state.camera, settings.width, settings.height);
-  if (settings.ui) ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  if (settings.profile) {
+    settings.profile->ui_logic = settings.profile->scene.clock_now() - ui_start;
+    options.profile = &settings.profile->scene;
+  }
+  renderer.render(view, state.camera, settings.width, settings.height, options);
+  if (settings.ui) {
+    const double draw_start = settings.profile ? settings.profile->scene.clock_now() : 0.0;
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    if (settings.profile) {
+      glFinish();
+      settings.profile->ui_draw = settings.profile->scene.clock_now() - draw_start;
+    }
+  }
   return result;
 }
 

@@ -8,6 +8,12 @@
 
 namespace periskin::app {
 
+struct FrameTimes {
+  PassTimes scene;  // the renderer's passes
+  double ui_logic = 0;  // the CPU's part before drawing: panels, interaction, the scene view
+  double ui_draw = 0;   // the panels' draw data rendered by the OpenGL3 backend
+};
+
 struct FrameSettings {
   int width = 1280;  // framebuffer size in pixels
   int height = 720;
@@ -15,11 +21,15 @@ struct FrameSettings {
   bool ui = true;             // draw the ImGui panels
   bool interactive = true;    // handle mouse and keyboard
   bool ignore_mouse = false;  // scripted runs: the pointer is nowhere (no hover effects)
+  // Benchmarks: the time of each pass of the 3D scene and of the panels (glFinish after
+  // each, so it is what the pass costs; render_options.h: PassTimes).
+  FrameTimes* profile = nullptr;
 };
 
 // Needs a current GL context, the ImGui context (when ui) with its OpenGL3
 // backend initialised, and the platform half's NewFrame already called (or
-// io.DisplaySize / DeltaTime set by hand, headless). Draws into the bound framebuffer.
+// io.DisplaySize / DeltaTime set by hand, headless). Draws into the bound framebuffer
+// with state.render_options() (its multisampling is the framebuffer's).
 InteractionResult draw_frame(AppState& state, Renderer& renderer, const FrameSettings& settings);
 
 }  // namespace periskin::app

@@ -20,10 +20,14 @@ struct HeadlessRenderer::Impl {
   ImGuiContext* imgui = nullptr;
   bool ui = false;
   std::unique_ptr<Framebuffer> kept;  // draw()'s framebuffer
+  int kept_samples = -1;
 
   FrameSettings settings(AppState& state, int width, int height) const {
     state.ui.headless = true;
-    if (state.ui.renderer.empty()) state.ui.renderer = context->description();
+    if (state.ui.renderer.empty()) {
+      state.ui.renderer = context->description();
+      state.ui.software_gl = is_software_gl(state.ui.renderer);
+    }
     FrameSettings fs;
     fs.width = width;
     fs.height = height;
@@ -68,7 +72,7 @@ std::string HeadlessRenderer::description() const {
 
 Image HeadlessRenderer::render(AppState& state, int width, int height) {
   impl_->context->make_current();
-  Framebuffer fb(width, height);
+  Framebuffer fb(width, height, msaa_samples_for(state.render_options().quality));
   fb.bind();
   const FrameSettings fs = impl_->settings(state, width, height);
   // Auto-sized windows (help, tables) need a couple of frames to settle.
@@ -77,12 +81,18 @@ Image HeadlessRenderer::render(AppState& state, int width, int height) {
   return fb.read();
 }
 
-void HeadlessRenderer::draw(AppState& state, int width, int height) {
+void HeadlessRenderer::draw(AppState& state, int width, int height, FrameTimes* profile) {
   impl_->context->make_current();
-  if (!impl_->kept || impl_->kept->width() != width || impl_->kept->height() != height)
-    impl_->kept = std::make_unique<Framebuffer>(width, height);
+  const int samples = msaa_samples_for(state.render_options().quality);
+  if (!impl_->kept || impl_->kept->width() != width || impl_->kept->height() != height ||
+      impl_->kept_samples != samples) {
+    impl_->kept = std::make_unique<Framebuffer>(width, height, samples);
+    impl_->kept_samples = samples;
+  }
   impl_->kept->bind();
-  draw_frame(state, *impl_->renderer, impl_->settings(state, width, height));
+  FrameSettings fs = impl_->settings(state, width, height);
+  fs.profile = profile;
+  draw_frame(state, *impl_->renderer, fs);
   glFinish();
 }
 

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "app/ui/app_state.h"
+#include "app/ui/frame.h"
 #include "core/image.h"
 
 namespace periskin::app {
@@ -22,8 +23,9 @@ class HeadlessRenderer {
   // auto-sized panels settle, exactly as a window's first frames would.
   Image render(AppState& state, int width, int height);
   // One frame into a framebuffer kept between calls, finished on the GPU but not
-  // read back: the frame time a window would see (benchmarks).
-  void draw(AppState& state, int width, int height);
+  // read back: the frame time a window would see (benchmarks). With `profile`, the
+  // time of each pass (glFinish after each).
+  void draw(AppState& state, int width, int height, FrameTimes* profile = nullptr);
   std::string description() const;
 
  private:

@@ -11,6 +11,8 @@ bool g_dejavu = false;
 // Debian's fonts-dejavu-core (installed by scripts/install-deps).
 constexpr const char* kFontPath = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 constexpr float kFontSize = 15.0f;
+constexpr float kWindowBgAlpha = 0.90f, kTitleBgAlpha = 0.95f, kTitleBgActiveAlpha = 0.98f;
+float g_title_collapsed_alpha = 0.5f;  // ImGui's dark style's, read at set-up
 }  // namespace
 
 bool using_dejavu_font() {
@@ -46,15 +48,24 @@ ImGuiContext* create_imgui_context() {
   s.ItemSpacing = ImVec2(8, 5);
   s.WindowBorderSize = 0.0f;
   ImVec4* c = s.Colors;
-  c[ImGuiCol_WindowBg] = ImVec4(0.10f, 0.11f, 0.13f, 0.90f);
-  c[ImGuiCol_TitleBg] = ImVec4(0.13f, 0.15f, 0.19f, 0.95f);
-  c[ImGuiCol_TitleBgActive] = ImVec4(0.16f, 0.24f, 0.34f, 0.98f);
+  g_title_collapsed_alpha = c[ImGuiCol_TitleBgCollapsed].w;
+  c[ImGuiCol_WindowBg] = ImVec4(0.10f, 0.11f, 0.13f, kWindowBgAlpha);
+  c[ImGuiCol_TitleBg] = ImVec4(0.13f, 0.15f, 0.19f, kTitleBgAlpha);
+  c[ImGuiCol_TitleBgActive] = ImVec4(0.16f, 0.24f, 0.34f, kTitleBgActiveAlpha);
   c[ImGuiCol_Header] = ImVec4(0.20f, 0.32f, 0.45f, 0.70f);
   c[ImGuiCol_HeaderHovered] = ImVec4(0.26f, 0.42f, 0.58f, 0.85f);
   c[ImGuiCol_FrameBg] = ImVec4(0.18f, 0.20f, 0.24f, 0.90f);
   c[ImGuiCol_SliderGrab] = ImVec4(0.40f, 0.65f, 0.90f, 1.00f);
   c[ImGuiCol_CheckMark] = ImVec4(0.45f, 0.85f, 0.50f, 1.00f);
   return ctx;
+}
+
+void set_opaque_panels(bool opaque) {
+  ImVec4* c = ImGui::GetStyle().Colors;
+  c[ImGuiCol_WindowBg].w = opaque ? 1.0f : kWindowBgAlpha;
+  c[ImGuiCol_TitleBg].w = opaque ? 1.0f : kTitleBgAlpha;
+  c[ImGuiCol_TitleBgActive].w = opaque ? 1.0f : kTitleBgActiveAlpha;
+  c[ImGuiCol_TitleBgCollapsed].w = opaque ? 1.0f : g_title_collapsed_alpha;
 }
 
 }  // namespace periskin::app

@@ -11,5 +11,8 @@ namespace periskin::app {
 ImGuiContext* create_imgui_context();
 // True when the DejaVu font was found (otherwise ImGui's built-in font is used).
 bool using_dejavu_font();
+// Panels with opaque backgrounds (the fast quality level draws no 3D under them) or
+// the style's slightly translucent ones; for the current context, every frame.
+void set_opaque_panels(bool opaque);
 
 }  // namespace periskin::app

@@ -296,8 +296,25 @@ void draw_view_panel(AppState& state, double now) {
   if (ImGui::SliderFloat("taxel size", &r_mm, 1.0f, 5.0f, "%.1f mm"))
     state.view.taxel_radius = r_mm / 1000.0f;
   if (ImGui::Button("Screenshot (Ctrl+P)")) state.screenshot_request = "periskin-screenshot.png";
+  // The quality level: high (the screenshots'), fast (software GL), auto (the window's
+  // default: fast on llvmpipe, stepping down while frames take over 33 ms).
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(62);
+  UiState& ui = state.ui;
+  if (ImGui::BeginCombo("quality", to_string(ui.quality.choice()))) {
+    for (QualityChoice c : {QualityChoice::High, QualityChoice::Fast, QualityChoice::Auto})
+      if (ImGui::Selectable(to_string(c), c == ui.quality.choice())) {
+        ui.quality.reset(c, ui.software_gl);
+        state.message("quality: " + ui.quality.describe(), now);
+      }
+    ImGui::EndCombo();
+  }
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("drawn at %s\nhigh: multisampling, shadows, highlights\nfast: for "
+                      "software GL (llvmpipe)\nauto: fast there, high elsewhere; steps down "
+                      "while frames take over 33 ms",
+                      ui.quality.describe().c_str());
   if (ImGui::CollapsingHeader("Panels (F2 ... F10)")) {
-    UiState& ui = state.ui;
     ImGui::Checkbox("Simulation", &ui.simulation_panel);
     ImGui::SameLine(110);
     ImGui::Checkbox("Objects", &ui.objects_panel);

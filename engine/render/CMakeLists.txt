@@ -14,6 +14,7 @@ periskin_add_layer(render
     image.cpp
     mesh.cpp
     picking.cpp
+    render_options.cpp
     renderer.cpp
     shader_program.cpp
     shader_source.cpp

@@ -104,6 +104,14 @@ void Framebuffer::bind() {
   glViewport(0, 0, width_, height_);
 }
 
+void Framebuffer::resolve_into(unsigned draw_framebuffer) const {
+  FramebufferBindingGuard keep;
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, draw_framebuffer);
+  glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  gl::check_errors("Framebuffer::resolve_into");
+}
+
 Image Framebuffer::read() const {
   FramebufferBindingGuard keep;
   glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);

@@ -18,6 +18,9 @@ class Framebuffer {
   int height() const { return height_; }
   // Resolves the samples and reads the pixels back (top row first).
   Image read() const;
+  // Resolves the colour into `draw_framebuffer` (0: a window's), which must be
+  // single-sampled and at least this size; the bindings found on entry stay.
+  void resolve_into(unsigned draw_framebuffer) const;
   int samples() const { return samples_; }  // after clamping to GL_MAX_SAMPLES; 0 = single-sampled
 
  private:

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "render/camera.h"
+#include "render/render_options.h"
 #include "sim/scene_view.h"
 
 namespace periskin {
@@ -21,9 +22,12 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  // Clears and draws the scene into the bound framebuffer of size width x height.
-  // Non-finite or degenerate items of the scene are skipped; a bad size or
-  // camera throws Error, as does any GL error raised while drawing.
+  // Clears and draws the scene into the bound framebuffer of size width x height,
+  // at the options' quality level (render_options.h; the level's multisampling is
+  // the bound framebuffer's, see msaa_samples_for). Non-finite or degenerate items
+  // of the scene are skipped; a bad size, camera or option throws Error, as does
+  // any GL error raised while drawing. The fast level's programs are compiled on
+  // its first frame.
   //
   // GL state on return, so that Dear ImGui (or anything) can draw on top: the
   // framebuffer bound on entry is bound again (GL_FRAMEBUFFER, both targets),
@@ -35,7 +39,8 @@ class Renderer {
   // for alpha; clear colour the background's bottom colour. The framebuffer's
   // alpha is 1 everywhere, its colours are sRGB-encoded by the shaders (no
   // GL_FRAMEBUFFER_SRGB needed or set).
-  void render(const SceneView& scene, const Camera& camera, int width, int height);
+  void render(const SceneView& scene, const Camera& camera, int width, int height,
+              const RenderOptions& options = {});
 
  private:
   struct Impl;

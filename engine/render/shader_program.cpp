@@ -28,8 +28,9 @@ std::string program_log(GLuint program) {
   return log;
 }
 
-GLuint compile(GLenum stage, const std::filesystem::path& file) {
-  const ShaderSource source = load_shader_source(file);
+GLuint compile(GLenum stage, const std::filesystem::path& file,
+               const std::vector<std::string>& defines) {
+  const ShaderSource source = load_shader_source(file, defines);
   const GLuint shader = glCreateShader(stage);
   const char* text = source.text.c_str();
   glShaderSource(shader, 1, &text, nullptr);
@@ -46,11 +47,12 @@ GLuint compile(GLenum stage, const std::filesystem::path& file) {
 }  // namespace
 
 ShaderProgram::ShaderProgram(const std::filesystem::path& vertex_file,
-                             const std::filesystem::path& fragment_file) {
-  const GLuint vs = compile(GL_VERTEX_SHADER, vertex_file);
+                             const std::filesystem::path& fragment_file,
+                             const std::vector<std::string>& defines) {
+  const GLuint vs = compile(GL_VERTEX_SHADER, vertex_file, defines);
   GLuint fs = 0;
   try {
-    fs = compile(GL_FRAGMENT_SHADER, fragment_file);
+    fs = compile(GL_FRAGMENT_SHADER, fragment_file, defines);
   } catch (...) {
     glDeleteShader(vs);
     throw;

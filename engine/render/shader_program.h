@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <string>
 #include <unordered_map>
+#include <vector>
 
 namespace periskin {
 
@@ -12,9 +13,10 @@ class ShaderProgram {
  public:
   // Needs a current GL context. Throws Error located at the file and line of
   // the first compiler error (the full info log is in the message), or at the
-  // vertex file for link errors.
+  // vertex file for link errors. `defines` go into both stages (load_shader_source).
   ShaderProgram(const std::filesystem::path& vertex_file,
-                const std::filesystem::path& fragment_file);
+                const std::filesystem::path& fragment_file,
+                const std::vector<std::string>& defines = {});
   ~ShaderProgram();
   ShaderProgram(const ShaderProgram&) = delete;
   ShaderProgram& operator=(const ShaderProgram&) = delete;

@@ -1,6 +1,7 @@
 #include "render/shader_source.h"
 
 #include <algorithm>
+#include <cctype>
 #include <regex>
 #include <sstream>
 
@@ -47,7 +48,22 @@ bool is_version_line(const std::string& line) {
   return i != std::string::npos && line.compare(i, 8, "#version") == 0;
 }
 
-void expand(const fs::path& path, int depth, ShaderSource& out, std::vector<fs::path>& stack) {
+bool is_identifier(const std::string& s) {
+  if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
+  return std::all_of(s.begin(), s.end(),
+                     [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+}
+
+// "NAME" or "NAME value" with a value free of line breaks.
+void check_define(const std::string& define) {
+  const std::size_t space = define.find(' ');
+  const std::string name = define.substr(0, space);
+  if (!is_identifier(name) || define.find_first_of("\r\n") != std::string::npos)
+    throw Error("shader define \"" + define + "\" is not NAME or NAME VALUE");
+}
+
+void expand(const fs::path& path, int depth, ShaderSource& out, std::vector<fs::path>& stack,
+            const std::vector<std::string>& defines) {
   const int number = static_cast<int>(out.files.size());
   out.files.push_back(path);
   stack.push_back(path);
@@ -60,6 +76,7 @@ void expand(const fs::path& path, int depth, ShaderSource& out, std::vector<fs::
     if (lines.empty() || !is_version_line(lines[0]))
       throw Error("a shader must start with its #version line", {path.string(), 1, 1});
     out.text += lines[0] + "\n";
+    for (const std::string& d : defines) out.text += "#define " + d + "\n";
     first = 1;
   }
   // Line numbers follow the C preprocessor: `#line n` names the NEXT line n.
@@ -89,7 +106,7 @@ void expand(const fs::path& path, int depth, ShaderSource& out, std::vector<fs::
       throw Error("#include \"" + name + "\": no such file " + included.string(),
                   {path.string(), line_no, 1});
     if (std::find(out.files.begin(), out.files.end(), included) == out.files.end())
-      expand(included, depth + 1, out, stack);
+      expand(included, depth + 1, out, stack, defines);
     out.text += "#line " + std::to_string(base + line_no + 1) + "\n";
   }
   stack.pop_back();
@@ -97,10 +114,11 @@ void expand(const fs::path& path, int depth, ShaderSource& out, std::vector<fs::
 
 }  // namespace
 
-ShaderSource load_shader_source(const fs::path& path) {
+ShaderSource load_shader_source(const fs::path& path, const std::vector<std::string>& defines) {
+  for (const std::string& d : defines) check_define(d);
   ShaderSource out;
   std::vector<fs::path> stack;
-  expand(path.lexically_normal(), 0, out, stack);
+  expand(path.lexically_normal(), 0, out, stack, defines);
   return out;
 }
 

@@ -27,8 +27,11 @@ inline constexpr int kShaderLineStride = 100000;  // no shader file is that long
 // Reads `path` and expands its `#include "name"` lines (relative to the
 // including file, nested up to 8 deep, each file at most once). Throws Error
 // naming the file and line of a missing include, a cycle, or a main file that
-// does not start with #version.
-ShaderSource load_shader_source(const std::filesystem::path& path);
+// does not start with #version. Each of `defines` becomes a `#define` line right
+// after #version (variants of one file, e.g. "PERISKIN_FAST"); a define that is
+// not a plain identifier (optionally followed by a space and a value) throws.
+ShaderSource load_shader_source(const std::filesystem::path& path,
+                                const std::vector<std::string>& defines = {});
 
 // The first error location in a GLSL info log, in the formats of Mesa
 // ("0:12(5): error: ..."), NVIDIA ("0(12) : error C1008: ...") and AMD/Intel

@@ -1,7 +1,8 @@
-// One headless frame of the renderer (EGL, offscreen MSAA framebuffer):
-//   BM_Frame/<w>/<h>            render + glFinish (what a GUI frame costs before ImGui)
-//   BM_FrameMovingBody/<w>/<h>  the same with the shadow map redrawn every frame
-//   BM_FrameAndReadback/<w>/<h> render + resolve + read the pixels (a screenshot)
+// One headless frame of the renderer (EGL, offscreen framebuffer with the level's
+// samples), at <q> = 0: high, 1: fast, 2: fast at half resolution:
+//   BM_Frame/<w>/<h>/<q>            render + glFinish (what a GUI frame costs before ImGui)
+//   BM_FrameMovingBody/<w>/<h>/<q>  the same with the shadow map redrawn every frame
+//   BM_FrameAndReadback/<w>/<h>/<q> render + resolve + read the pixels (a screenshot)
 // on the mannequin scene of tests/render (41 body shapes, ~3,000 taxels, 4
 // receptive-field cones, an object, an arrow, a trajectory), and, when the robot
 // and skin layers are built, on the procedural iCub (BM_IcubFrame).
@@ -55,17 +56,26 @@ void count(benchmark::State& state, const SceneView& s) {
   state.counters["cones"] = double(s.cones.size());
 }
 
+RenderOptions options_of(benchmark::State& state) {
+  RenderOptions o;
+  o.quality = state.range(2) == 0 ? RenderQuality::High : RenderQuality::Fast;
+  o.resolution_scale = state.range(2) == 2 ? 0.5f : 1.0f;
+  state.SetLabel(state.range(2) == 0 ? "high" : state.range(2) == 1 ? "fast" : "fast, 1/2 res");
+  return o;
+}
+
 void frame(benchmark::State& state, const SceneView& scene, bool readback) {
   Gl& g = gl_state();
   const int w = int(state.range(0)), h = int(state.range(1));
-  Framebuffer fb(w, h);
+  const RenderOptions o = options_of(state);
+  Framebuffer fb(w, h, msaa_samples_for(o.quality));
   const Camera cam = *camera_preset("three_quarter");
   fb.bind();
-  g.renderer.render(scene, cam, w, h);  // warm: meshes cached, buffers sized
+  g.renderer.render(scene, cam, w, h, o);  // warm: meshes cached, buffers sized
   glFinish();
   for (auto _ : state) {
     fb.bind();
-    g.renderer.render(scene, cam, w, h);
+    g.renderer.render(scene, cam, w, h, o);
     if (readback) {
       Image img = fb.read();
       benchmark::DoNotOptimize(img.rgba.data());
@@ -89,32 +99,33 @@ void BM_FrameMovingBody(benchmark::State& state) {
   Gl& g = gl_state();
   const int w = int(state.range(0)), h = int(state.range(1));
   SceneView scene = bench_scene();
-  Framebuffer fb(w, h);
+  const RenderOptions o = options_of(state);
+  Framebuffer fb(w, h, msaa_samples_for(o.quality));
   const Camera cam = *camera_preset("three_quarter");
   double nudge = 1e-4;
   for (auto _ : state) {
     scene.shapes[0].pose.translation().z() += nudge;
     nudge = -nudge;
     fb.bind();
-    g.renderer.render(scene, cam, w, h);
+    g.renderer.render(scene, cam, w, h, o);
     glFinish();
   }
   count(state, scene);
 }
 
 BENCHMARK(BM_Frame)
-    ->Args({1280, 720})
-    ->Args({640, 480})
+    ->ArgsProduct({{1280}, {720}, {0, 1, 2}})
+    ->Args({640, 480, 0})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK(BM_FrameMovingBody)
-    ->Args({1280, 720})
-    ->Args({640, 480})
+    ->ArgsProduct({{1280}, {720}, {0, 1, 2}})
+    ->Args({640, 480, 0})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK(BM_FrameAndReadback)
-    ->Args({1280, 720})
-    ->Args({640, 480})
+    ->ArgsProduct({{1280}, {720}, {0, 1, 2}})
+    ->Args({640, 480, 0})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
@@ -153,8 +164,8 @@ void BM_IcubFrame(benchmark::State& state) {
   frame(state, icub_scene(), false);
 }
 BENCHMARK(BM_IcubFrame)
-    ->Args({1280, 720})
-    ->Args({640, 480})
+    ->ArgsProduct({{1280}, {720}, {0, 1, 2}})
+    ->Args({640, 480, 0})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 #endif
