@@ -24,8 +24,9 @@ void main() {
   // taken one radius nearer the eye (along the view ray: the same pixel).
   vec3 q = p + to_eye / d * min(i_radius * u_outer, d * 0.5);
   gl_Position = facing > 0.05 ? u_view_projection * vec4(q, 1.0) : vec4(2.0, 2.0, 2.0, 1.0);
-  // Seen at an angle a disc is an ellipse; a round sprite of the mean width reads as well.
-  gl_PointSize = max(2.0 * i_radius * u_outer * u_pixels_per_metre / d * mix(0.6, 1.0, facing), 1.0);
+  // Seen at an angle a disc is an ellipse of cos(angle) its area: a round sprite of
+  // that area reads as well.
+  gl_PointSize = max(2.0 * i_radius * u_outer * u_pixels_per_metre / d * sqrt(facing), 1.0);
   vec3 albedo = srgb_to_linear(i_color.rgb);
   float saturation = max(max(i_color.r, i_color.g), i_color.b) - min(min(i_color.r, i_color.g), i_color.b);
   vec3 c = shade_diffuse(albedo, n) + albedo * 0.55 * saturation;

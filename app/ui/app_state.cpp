@@ -1,8 +1,9 @@
 #include "app/ui/app_state.h"
 
-#include "core/error.h"
-
 #include <algorithm>
+
+#include "core/error.h"
+#include "render/camera_clamp.h"
 
 namespace periskin::app {
 
@@ -106,6 +107,13 @@ std::optional<TaxelRef> AppState::inspected() const {
 void AppState::message(const std::string& text, double now, double seconds) {
   ui.status = text;
   ui.status_until = now + seconds;
+}
+
+void AppState::keep_camera_clear(const SceneView& scene_view, double aspect) {
+  std::vector<ViewShape> body;
+  for (const ViewShape& s : scene_view.shapes)
+    if (s.pick_id >= 0 && s.pick_id < kObjectPickBase) body.push_back(s);
+  camera = keep_clear(camera, body, aspect);
 }
 
 RenderOptions AppState::render_options() const {

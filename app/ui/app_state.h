@@ -140,6 +140,9 @@ struct AppState {
 
   // The options of the next frame: the quality's level and resolution, taxel size, line width.
   RenderOptions render_options() const;
+  // Keeps the camera out of the body of `view` (render/camera_clamp.h), for an image of
+  // this aspect ratio; objects do not count. Called every frame, before drawing.
+  void keep_camera_clear(const SceneView& scene_view, double aspect);
 };
 
 }  // namespace periskin::app

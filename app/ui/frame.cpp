@@ -6,6 +6,7 @@
 #include <imgui.h>
 #include <imgui_internal.h>
 
+#include <algorithm>
 #include <cfloat>
 #include <cmath>
 #include <vector>
@@ -89,6 +90,7 @@ InteractionResult draw_frame(AppState& state, Renderer& renderer, const FrameSet
   sync_receptive_field(state);
   SceneView view = build_scene_view(*state.world, state.view);
   highlight_inspected_cone(state, view);
+  state.keep_camera_clear(view, double(settings.width) / std::max(settings.height, 1));
   if (settings.profile) {
     settings.profile->ui_logic = settings.profile->scene.clock_now() - ui_start;
     options.profile = &settings.profile->scene;

@@ -7,6 +7,7 @@
 periskin_add_layer(render
   SOURCES
     camera.cpp
+    camera_clamp.cpp
     draw_order.cpp
     framebuffer.cpp
     gl.cpp

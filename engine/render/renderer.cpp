@@ -892,6 +892,9 @@ void Renderer::Impl::draw_upscaled(GLuint target_fbo, int w, int h,
   }
   glBindFramebuffer(GL_FRAMEBUFFER, target_fbo);
   glViewport(0, 0, w, h);
+  // The covered parts get the clear colour, as at full resolution.
+  glDepthMask(GL_TRUE);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_BLEND);
   glDisable(GL_CULL_FACE);

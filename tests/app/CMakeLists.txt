@@ -3,7 +3,9 @@
 #   app_screenshot_test  labels "gl;screenshot": headless renders of shipped scenes, with and without
 #                        the UI, against goldens in screenshots/ (scripts/refresh-goldens rewrites them)
 #   WindowMatchesHeadless labels "gl;window": the real GLFW window under Xvfb shows what
-#                        `periskin render --ui` shows
+#                        `periskin render --ui` shows; quick key taps (xdotool) take effect once
+#   WindowLoopGLTest     labels "gl;window": the window loop in a real window under Xvfb (keys
+#                        through GLFW's callbacks, rest while nothing changes)
 periskin_add_test(app_test
   SOURCES cli_test.cpp
   LIBS periskin_app)
@@ -23,9 +25,19 @@ if(XVFB_RUN)
   target_compile_definitions(app_window_test PRIVATE PERISKIN_BIN="$<TARGET_FILE:periskin>"
                                                      XVFB_RUN="${XVFB_RUN}")
   add_dependencies(app_window_test periskin)
+  find_program(XDOTOOL xdotool)
+  if(XDOTOOL)
+    target_compile_definitions(app_window_test PRIVATE XDOTOOL="${XDOTOOL}")
+  endif()
   add_test(NAME WindowMatchesHeadless COMMAND app_window_test)
   set_tests_properties(WindowMatchesHeadless PROPERTIES LABELS "gl;window" TIMEOUT 180
                        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+  # The window loop in a real window: keys through GLFW's callbacks, rest while idle.
+  add_executable(app_window_loop_test window_loop_test.cpp)
+  target_link_libraries(app_window_loop_test PRIVATE periskin_app GTest::gtest_main periskin_warnings)
+  add_test(NAME WindowLoopGLTest COMMAND ${XVFB_RUN} -a $<TARGET_FILE:app_window_loop_test>)
+  set_tests_properties(WindowLoopGLTest PROPERTIES LABELS "gl;window" TIMEOUT 120)
 endif()
 
 # ---- GUI: the plot widget (no GL: ImGui's core alone)
@@ -57,7 +69,9 @@ add_dependencies(app_experiment_test periskin)
 # ---- GUI: layout, gestures, actions, shortcuts, panels, files, autosave (no GL)
 periskin_add_test(app_gui_test
   SOURCES panel_layout_test.cpp object_gestures_test.cpp user_actions_test.cpp interaction_test.cpp
-          panels_test.cpp representation_files_test.cpp autosave_test.cpp app_state_test.cpp
+          panels_test.cpp representation_files_test.cpp autosave_test.cpp
+          render_quality_test.cpp input_queue_test.cpp redraw_policy_test.cpp
+          scene_cameras_test.cpp app_state_test.cpp
   LIBS periskin_app)
 
 # ---- GUI: the window command's autosave flags (no display needed)

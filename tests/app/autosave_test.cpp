@@ -123,7 +123,9 @@ TEST(AutosaveTest, TheHistoryKeepsTheLastFiveSessionsNewestFirst) {
   for (std::size_t i = 0; i < a.history().size(); ++i) {
     // The newest older session (the 7th) first, the 3rd last: the 1st and 2nd are gone.
     EXPECT_EQ(load_representation(a.history()[i].file).total_samples(), 7u - i) << i;
-    if (i) EXPECT_GT(a.history()[i - 1].date, a.history()[i].date);
+    if (i) {
+      EXPECT_GT(a.history()[i - 1].date, a.history()[i].date);
+    }
   }
   EXPECT_EQ(load_representation(file).total_samples(), 8u);  // the last session's own file
   int files = 0;

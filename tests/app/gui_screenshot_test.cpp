@@ -8,6 +8,7 @@
 //                    pinned taxels, touches shaded) during a shower on the left forearm
 //   gui_learning_2d  the same with the D x TTC representation: the inspector's heat map
 //   gui_controls     Simulation, Objects and Parameters panels with a shower under way
+//   gui_learning_fast  gui_learning at the fast quality level
 //   gui_avoidance    the Controller panel while the left forearm avoids a cube:
 //                    the arrow from P along -N and the voting taxels outlined in 3D
 #include <gtest/gtest.h>
@@ -29,6 +30,7 @@ struct GuiCase {
   const char* scene;  // in scenes/
   double seconds;     // simulated before the picture
   ImageTolerance tolerance;
+  app::QualityChoice quality = app::QualityChoice::High;
 };
 
 // llvmpipe renders are deterministic on one machine; as in screenshot_test.cpp the
@@ -38,6 +40,8 @@ const GuiCase kCases[] = {
     {"gui_learning", "gui-learning.toml", 35.0, {64, 0.005, 8}},
     {"gui_learning_2d", "gui-learning-2d.toml", 35.0, {64, 0.005, 8}},
     {"gui_controls", "gui-controls.toml", 6.0, {64, 0.005, 8}},
+    // The fast level on the learning scene (plots, inspector, the shower's object in flight).
+    {"gui_learning_fast", "gui-learning.toml", 35.0, {64, 0.005, 8}, app::QualityChoice::Fast},
 };
 
 // One EGL context and ImGui context for the whole program.
@@ -56,6 +60,7 @@ TEST_P(GuiScreenshotGLTest, MatchesGoldenAfterAScriptedRun) {
   app::AppState state = app::AppState::load(resource_file("scenes", c.scene));
   ASSERT_EQ(state.autosave, nullptr);  // headless runs never touch autosaves
   state.world->step_for(c.seconds);
+  state.ui.quality.reset(c.quality, false);
   const Image image = renderer().render(state, 1280, 720);
   EXPECT_TRUE(testing::matches_golden(image, std::string(c.name) + ".png", c.tolerance));
 }

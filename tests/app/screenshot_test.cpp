@@ -20,6 +20,7 @@ struct ScreenshotCase {
   int width, height;
   bool ui;
   ImageTolerance tolerance;
+  app::QualityChoice quality = app::QualityChoice::High;
 };
 
 // Renders on Mesa llvmpipe are deterministic on one machine; the tolerances
@@ -31,6 +32,12 @@ const ScreenshotCase kCases[] = {
     {"default_front", "default.toml", "front", 800, 600, false, {64, 0.01, 8}},
     {"skin_closeup_ui", "skin-closeup.toml", "", 1280, 720, true, {64, 0.005, 8}},
     {"skin_closeup_torso", "skin-closeup.toml", "torso", 640, 480, false, {64, 0.01, 8}},
+    // The fast level, as `periskin render --quality fast` and a window on llvmpipe draw it:
+    // opaque panels, no 3D under them.
+    {"default_ui_fast", "default.toml", "", 1280, 720, true, {64, 0.005, 8},
+     app::QualityChoice::Fast},
+    {"skin_closeup_ui_fast", "skin-closeup.toml", "", 1280, 720, true, {64, 0.005, 8},
+     app::QualityChoice::Fast},
 };
 
 // gtest prints the case by its golden's name, not as raw bytes.
@@ -45,6 +52,7 @@ TEST_P(ScreenshotGLTest, MatchesGolden) {
   // A fresh renderer (and ImGui context) per case, as `periskin render` has: no panel
   // state carries over from one scene to the next.
   app::HeadlessRenderer renderer(c.ui);
+  state.ui.quality.reset(c.quality, false);
   const Image image = renderer.render(state, c.width, c.height);
   EXPECT_TRUE(testing::matches_golden(image, std::string(c.name) + ".png", c.tolerance));
 }

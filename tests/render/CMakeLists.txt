@@ -1,5 +1,6 @@
 # Renderer tests.
-#   render_test          no GL: camera math, meshes, draw order, picking, image comparison, shader text
+#   render_test          no GL: camera math, meshes, draw order, picking, image comparison, shader
+#                        text, render options
 #   render_gl_test       label "gl" (suites end in GLTest): EGL context, framebuffer, shaders,
 #                        renderer, screenshots against screenshots/render/, Dear ImGui on top
 #   render_window_test   label "gl;window": the GLFW window, run under xvfb-run when it exists
@@ -12,7 +13,7 @@ target_link_libraries(periskin_screenshot_check PUBLIC periskin_render periskin_
 
 periskin_add_test(render_test
   SOURCES camera_test.cpp draw_order_test.cpp image_test.cpp mesh_test.cpp picking_test.cpp
-          shader_source_test.cpp
+          render_options_test.cpp shader_source_test.cpp
   LIBS periskin_render)
 
 periskin_add_test(render_gl_test

@@ -18,11 +18,12 @@ Renderer& shared_renderer() {
   return renderer;
 }
 
-Image render_offscreen(const SceneView& scene, const Camera& camera, int w, int h) {
+Image render_offscreen(const SceneView& scene, const Camera& camera, int w, int h,
+                       const RenderOptions& options) {
   Renderer& renderer = shared_renderer();
-  Framebuffer fb(w, h, 4);
+  Framebuffer fb(w, h, msaa_samples_for(options.quality));
   fb.bind();
-  renderer.render(scene, camera, w, h);
+  renderer.render(scene, camera, w, h, options);
   return fb.read();
 }
 

@@ -19,8 +19,10 @@ GlContext& headless_context();
 // A renderer on that context with the project's shaders, created once.
 Renderer& shared_renderer();
 
-// Renders `scene` into a fresh w x h multisampled Framebuffer and reads it back.
-Image render_offscreen(const SceneView& scene, const Camera& camera, int w, int h);
+// Renders `scene` into a fresh w x h Framebuffer with the samples of the options'
+// level (4 for high) and reads it back.
+Image render_offscreen(const SceneView& scene, const Camera& camera, int w, int h,
+                       const RenderOptions& options = {});
 
 // Pixel (column, row from the top) of a world point seen by `camera` in a w x h image.
 Eigen::Vector2d project_to_pixel(const Camera& camera, const Vec3& world, int w, int h);

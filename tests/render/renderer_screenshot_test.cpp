@@ -66,6 +66,29 @@ TEST(ScreenshotGLTest, MannequinLeftArm) {
       testing::matches_golden(img, "render/mannequin_left_arm.png", screenshot_tolerance()));
 }
 
+// The fast level (no shadow map, vertex lighting, point-sprite taxels, no
+// multisampling) has goldens of its own; the tolerance is the same.
+TEST(ScreenshotGLTest, MannequinThreeQuarterFast) {
+  RenderOptions fast;
+  fast.quality = RenderQuality::Fast;
+  const Image img = testing::render_offscreen(testing::mannequin_scene(),
+                                              *camera_preset("three_quarter"), 560, 420, fast);
+  EXPECT_TRUE(testing::matches_golden(img, "render/mannequin_three_quarter_fast.png",
+                                      screenshot_tolerance()));
+}
+
+TEST(ScreenshotGLTest, SkinPatchWithConesArrowAndTrajectoryFast) {
+  Camera cam;
+  cam.target = Vec3(-0.19, -0.2, 0.07);
+  cam.distance = 0.5;
+  cam.azimuth = 0.9;
+  cam.elevation = 0.45;
+  RenderOptions fast;
+  fast.quality = RenderQuality::Fast;
+  const Image img = testing::render_offscreen(testing::skin_patch_scene(), cam, 480, 360, fast);
+  EXPECT_TRUE(testing::matches_golden(img, "render/skin_patch_fast.png", screenshot_tolerance()));
+}
+
 // ---- The check itself (no GL) ----
 
 // These tests set PERISKIN_UPDATE_GOLDENS themselves: a goldens refresh run must not change them.

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <ostream>
+#include <set>
 
 #include "core/error.h"
 #include "core/file_io.h"
@@ -51,10 +53,26 @@ int brightness(const std::array<int, 3>& c) {
   return c[0] + c[1] + c[2];
 }
 
-TEST(RendererGLTest, EmptySceneIsTheBackgroundGradient) {
+}  // namespace
+// gtest names the level in failures, not its bytes.
+void PrintTo(RenderQuality q, std::ostream* os) { *os << to_string(q); }
+namespace {
+
+// What a picture must show holds at both quality levels (render_options.h); the
+// tests below it are about one level.
+class RendererLevelsGLTest : public ::testing::TestWithParam<RenderQuality> {
+ protected:
+  RenderOptions options() const {
+    RenderOptions o;
+    o.quality = GetParam();
+    return o;
+  }
+};
+
+TEST_P(RendererLevelsGLTest, EmptySceneIsTheBackgroundGradient) {
   SceneView s = empty_scene();
   s.background = Vec4f(0.3f, 0.3f, 0.4f, 1);
-  const Image img = render_offscreen(s, Camera{}, kW, kH);
+  const Image img = render_offscreen(s, Camera{}, kW, kH, options());
   const auto top = rgb_at(img, kW / 2, 2), bottom = rgb_at(img, kW / 2, kH - 3);
   EXPECT_GT(brightness(top), brightness(bottom) + 60);  // lighter at the top
   EXPECT_GT(top[2], top[0]);                            // keeps the blue tint
@@ -63,7 +81,7 @@ TEST(RendererGLTest, EmptySceneIsTheBackgroundGradient) {
   for (std::size_t i = 3; i < img.rgba.size(); i += 4) ASSERT_EQ(img.rgba[i], 255);
 }
 
-TEST(RendererGLTest, EachPrimitiveKindLandsWhereTheCameraProjectsIt) {
+TEST_P(RendererLevelsGLTest, EachPrimitiveKindLandsWhereTheCameraProjectsIt) {
   using K = ViewShape::Kind;
   const struct {
     K kind;
@@ -83,7 +101,7 @@ TEST(RendererGLTest, EachPrimitiveKindLandsWhereTheCameraProjectsIt) {
     shape.pose.translation() = at;
     shape.color = Vec4f(0.9f, 0.05f, 0.05f, 1);
     s.shapes.push_back(shape);
-    const Image img = render_offscreen(s, cam, kW, kH);
+    const Image img = render_offscreen(s, cam, kW, kH, options());
     const auto px = project_to_pixel(cam, at, kW, kH);
     const auto c = rgb_at(img, int(px.x()), int(px.y()));
     EXPECT_TRUE(reddish(c)) << "kind " << int(k.kind) << " at " << px.transpose() << ": " << c[0]
@@ -128,7 +146,7 @@ TEST(RendererGLTest, LightingShadesTheBodyAndTheShadowFallsOnTheFloor) {
   EXPECT_GT(hi - lo, 60);
 }
 
-TEST(RendererGLTest, ThousandsOfTaxelsAreDrawnInstancedWithTheirOwnColours) {
+TEST_P(RendererLevelsGLTest, ThousandsOfTaxelsAreDrawnInstancedWithTheirOwnColours) {
   // A 60 x 50 grid of taxels on a plane facing the camera, in three colours.
   SceneView s = empty_scene();
   const Camera cam = [] {
@@ -155,7 +173,7 @@ TEST(RendererGLTest, ThousandsOfTaxelsAreDrawnInstancedWithTheirOwnColours) {
     }
   ASSERT_EQ(s.taxels.size(), 3000u);
   const int w = 640, h = 480;
-  const Image img = render_offscreen(s, cam, w, h);
+  const Image img = render_offscreen(s, cam, w, h, options());
   int right = 0, checked = 0, gaps = 0;
   for (std::size_t n = 0; n < s.taxels.size(); n += 7) {
     const ViewTaxel& t = s.taxels[n];
@@ -176,7 +194,7 @@ TEST(RendererGLTest, ThousandsOfTaxelsAreDrawnInstancedWithTheirOwnColours) {
   EXPECT_EQ(gaps, checked);
 }
 
-TEST(RendererGLTest, TaxelsOnACoverWinOverItAndHighlightedOnesGetARing) {
+TEST_P(RendererLevelsGLTest, TaxelsOnACoverWinOverItAndHighlightedOnesGetARing) {
   SceneView s = empty_scene();
   ViewShape cover;
   cover.kind = ViewShape::Kind::Box;
@@ -199,7 +217,7 @@ TEST(RendererGLTest, TaxelsOnACoverWinOverItAndHighlightedOnesGetARing) {
     cam.distance = 0.3;
     cam.azimuth = azimuth;
     cam.elevation = 0.1;
-    const Image img = render_offscreen(s, cam, kW, kH);
+    const Image img = render_offscreen(s, cam, kW, kH, options());
     for (const ViewTaxel& t : s.taxels) {
       const auto px = project_to_pixel(cam, t.position.cast<double>(), kW, kH);
       EXPECT_TRUE(greenish(rgb_at(img, int(px.x()), int(px.y())))) << "azimuth " << azimuth;
@@ -219,7 +237,7 @@ TEST(RendererGLTest, TaxelsOnACoverWinOverItAndHighlightedOnesGetARing) {
 
 // Each ring takes its taxel's ring_color (the selection yellow, the controller's voters
 // cyan, ...), and a ring_color that is not finite falls back to the selection's yellow.
-TEST(RendererGLTest, EachRingHasItsTaxelsRingColour) {
+TEST_P(RendererLevelsGLTest, EachRingHasItsTaxelsRingColour) {
   SceneView s = empty_scene();
   ViewShape cover;
   cover.kind = ViewShape::Kind::Box;
@@ -244,7 +262,7 @@ TEST(RendererGLTest, EachRingHasItsTaxelsRingColour) {
   cam.distance = 0.3;
   cam.azimuth = 0;
   cam.elevation = 0.1;
-  const Image img = render_offscreen(s, cam, kW, kH);
+  const Image img = render_offscreen(s, cam, kW, kH, options());
   auto ring_sample = [&](const ViewTaxel& taxel) {
     const Vec3 p = taxel.position.cast<double>() + Vec3(0, 0, 1.42 * taxel.radius);
     const auto px = project_to_pixel(cam, p, kW, kH);
@@ -266,7 +284,7 @@ TEST(RendererGLTest, EachRingHasItsTaxelsRingColour) {
   }
 }
 
-TEST(RendererGLTest, TranslucentShapesBlendOverWhatIsBehindAndHideBehindOpaque) {
+TEST_P(RendererLevelsGLTest, TranslucentShapesBlendOverWhatIsBehindAndHideBehindOpaque) {
   const Camera cam = [] {
     Camera c;
     c.target = Vec3::Zero();
@@ -286,21 +304,21 @@ TEST(RendererGLTest, TranslucentShapesBlendOverWhatIsBehindAndHideBehindOpaque) 
   glass.color = Vec4f(0.1f, 0.2f, 0.95f, 0.45f);
   SceneView s = empty_scene();
   s.shapes = {glass, back_box};  // translucent first in the list: order must not matter
-  const Image mixed = render_offscreen(s, cam, kW, kH);
+  const Image mixed = render_offscreen(s, cam, kW, kH, options());
   const auto c = rgb_at(mixed, kW / 2, kH / 2);
   EXPECT_GT(c[0], 60) << "red behind shows through";
   EXPECT_GT(c[2], 60) << "blue glass in front";
   s.shapes[0].color.w() = 1.0f;
-  const auto solid = rgb_at(render_offscreen(s, cam, kW, kH), kW / 2, kH / 2);
+  const auto solid = rgb_at(render_offscreen(s, cam, kW, kH, options()), kW / 2, kH / 2);
   EXPECT_TRUE(bluish(solid));
   // Behind the opaque box, a translucent sphere is not seen at all.
   s.shapes[0].color.w() = 0.45f;
   s.shapes[0].pose.translation() = Vec3(0.3, 0, 0);
-  const auto hidden = rgb_at(render_offscreen(s, cam, kW, kH), kW / 2, kH / 2);
+  const auto hidden = rgb_at(render_offscreen(s, cam, kW, kH, options()), kW / 2, kH / 2);
   EXPECT_TRUE(reddish(hidden));
 }
 
-TEST(RendererGLTest, ConesAreTranslucentDepthTestedAndReadAsCones) {
+TEST_P(RendererLevelsGLTest, ConesAreTranslucentDepthTestedAndReadAsCones) {
   const Camera cam = [] {
     Camera c;
     c.target = Vec3(0, 0, 0.1);
@@ -317,8 +335,8 @@ TEST(RendererGLTest, ConesAreTranslucentDepthTestedAndReadAsCones) {
   cone.half_angle = 0.5f;
   cone.color = Vec4f(0.2f, 0.85f, 0.3f, 0.25f);
   s.cones = {cone};
-  const Image bg = render_offscreen(empty_scene(), cam, kW, kH);
-  const Image img = render_offscreen(s, cam, kW, kH);
+  const Image bg = render_offscreen(empty_scene(), cam, kW, kH, options());
+  const Image img = render_offscreen(s, cam, kW, kH, options());
   auto at = [&](const Image& i, const Vec3& p) {
     const auto px = project_to_pixel(cam, p, kW, kH);
     return rgb_at(i, int(px.x()), int(px.y()));
@@ -340,22 +358,25 @@ TEST(RendererGLTest, ConesAreTranslucentDepthTestedAndReadAsCones) {
   wall.color = Vec4f(0.9f, 0.1f, 0.1f, 1);
   wall.pose.translation() = Vec3(-0.2, 0, 0.1);  // between camera and cone
   s.shapes = {wall};
-  const Image hidden = render_offscreen(s, cam, kW, kH);
+  const Image hidden = render_offscreen(s, cam, kW, kH, options());
   s.shapes.clear();
   const Image wall_only = [&] {
     SceneView w = empty_scene();
     w.shapes = {wall};
-    return render_offscreen(w, cam, kW, kH);
+    return render_offscreen(w, cam, kW, kH, options());
   }();
   EXPECT_EQ(at(hidden, Vec3(0, 0, 0.17)), at(wall_only, Vec3(0, 0, 0.17)));
   wall.pose.translation() = Vec3(0.3, 0, 0.1);  // behind the cone
   s.shapes = {wall};
-  const auto through = at(render_offscreen(s, cam, kW, kH), Vec3(0, 0, 0.17));
-  EXPECT_GT(through[0], 90);
-  EXPECT_GT(through[1], 60);
+  const auto through = at(render_offscreen(s, cam, kW, kH, options()), Vec3(0, 0, 0.17));
+  SceneView wall_behind = empty_scene();
+  wall_behind.shapes = {wall};
+  const auto bare = at(render_offscreen(wall_behind, cam, kW, kH, options()), Vec3(0, 0, 0.17));
+  EXPECT_GT(through[0], 90);             // the red wall shows through...
+  EXPECT_GT(through[1], bare[1] + 15);   // ...tinted green by the cone
 }
 
-TEST(RendererGLTest, ArrowsAndLinesAreDrawnWhereTheyAre) {
+TEST_P(RendererLevelsGLTest, ArrowsAndLinesAreDrawnWhereTheyAre) {
   const Camera cam = looking_at(Vec3::Zero(), 0.8);
   SceneView s = empty_scene();
   ViewArrow a;
@@ -369,16 +390,24 @@ TEST(RendererGLTest, ArrowsAndLinesAreDrawnWhereTheyAre) {
   l.to = Vec3f(0, 0.15f, 0.12f);
   l.color = Vec4f(1, 0, 0, 1);
   s.lines = {l};
-  const Image img = render_offscreen(s, cam, kW, kH);
+  const Image img = render_offscreen(s, cam, kW, kH, options());
   auto at = [&](const Vec3& p) {
     const auto px = project_to_pixel(cam, p, kW, kH);
     return rgb_at(img, int(std::lround(px.x())), int(std::lround(px.y())));
   };
   EXPECT_TRUE(bluish(at(Vec3(0, -0.08, 0)))) << "shaft";
   EXPECT_TRUE(bluish(at(Vec3(0, 0.03, 0)))) << "head";
-  // The head is wider than the shaft.
-  EXPECT_TRUE(bluish(at(Vec3(0, 0.025, 0.013))));
-  EXPECT_FALSE(bluish(at(Vec3(0, -0.08, 0.013))));
+  // The head is wider than the shaft: more blue pixels across it.
+  auto blue_across = [&](double y) {
+    std::set<std::pair<int, int>> blue;
+    for (double z = -0.03; z <= 0.03; z += 0.0005) {
+      const auto px = project_to_pixel(cam, Vec3(0, y, z), kW, kH);
+      const int ix = int(std::lround(px.x())), iy = int(std::lround(px.y()));
+      if (bluish(rgb_at(img, ix, iy))) blue.insert({ix, iy});
+    }
+    return blue.size();
+  };
+  EXPECT_GT(blue_across(0.02), blue_across(-0.08) + 2);
   // A one-pixel line: red along its projection (within a pixel, as it is anti-aliased).
   int red = 0;
   for (int i = 1; i <= 8; ++i) {
@@ -393,17 +422,17 @@ TEST(RendererGLTest, ArrowsAndLinesAreDrawnWhereTheyAre) {
   EXPECT_EQ(red, 8);
 }
 
-TEST(RendererGLTest, SameSceneAndCameraGiveTheSamePixels) {
+TEST_P(RendererLevelsGLTest, SameSceneAndCameraGiveTheSamePixels) {
   const SceneView s = testing::skin_patch_scene();
   const Camera cam = *camera_preset("left_arm");
-  const Image a = render_offscreen(s, cam, 320, 240);
-  const Image b = render_offscreen(s, cam, 320, 240);
+  const Image a = render_offscreen(s, cam, 320, 240, options());
+  const Image b = render_offscreen(s, cam, 320, 240, options());
   EXPECT_EQ(a.rgba, b.rgba);
   // A fresh renderer (new buffers, new programs) gives the same pixels too.
   Renderer fresh;
-  Framebuffer fb(320, 240);
+  Framebuffer fb(320, 240, msaa_samples_for(GetParam()));
   fb.bind();
-  fresh.render(s, cam, 320, 240);
+  fresh.render(s, cam, 320, 240, options());
   EXPECT_EQ(fb.read().rgba, a.rgba);
 }
 
@@ -426,13 +455,15 @@ TEST(RendererGLTest, AReusedShadowMapFollowsTheScene) {
   EXPECT_EQ(render_offscreen(s, cam, 200, 150).rgba, first.rgba);
 }
 
-TEST(RendererGLTest, LeavesAStateImGuiCanDrawOn) {
+TEST_P(RendererLevelsGLTest, LeavesAStateImGuiCanDrawOn) {
   testing::headless_context();
-  Framebuffer fb(64, 48);
+  Framebuffer fb(64, 48, msaa_samples_for(GetParam()));
   fb.bind();
   GLint bound = 0;
   glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &bound);
-  testing::shared_renderer().render(testing::skin_patch_scene(), Camera{}, 64, 48);
+  RenderOptions o = options();
+  o.resolution_scale = 0.5f;  // fast: through its own target and back
+  testing::shared_renderer().render(testing::skin_patch_scene(), Camera{}, 64, 48, o);
   GLint v = -1;
   glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &v);
   EXPECT_EQ(v, bound);
@@ -458,7 +489,7 @@ TEST(RendererGLTest, LeavesAStateImGuiCanDrawOn) {
   EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
 }
 
-TEST(RendererGLTest, NonFiniteAndAbsurdSceneDataIsSkippedNotACrash) {
+TEST_P(RendererLevelsGLTest, NonFiniteAndAbsurdSceneDataIsSkippedNotACrash) {
   SceneView s = testing::primitives_scene();
   s.shapes[0].size = Vec3(NAN, 1, 1);
   s.shapes[1].pose.translation() = Vec3(INFINITY, 0, 0);
@@ -478,7 +509,7 @@ TEST(RendererGLTest, NonFiniteAndAbsurdSceneDataIsSkippedNotACrash) {
   s.lines = {l};
   s.floor_z = NAN;
   s.background = Vec4f(NAN, 2, -1, 1);
-  EXPECT_NO_THROW(render_offscreen(s, *camera_preset("front"), 64, 48));
+  EXPECT_NO_THROW(render_offscreen(s, *camera_preset("front"), 64, 48, options()));
   EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
 }
 
@@ -516,6 +547,170 @@ TEST(RendererGLTest, BrokenShaderIsAnErrorNamingItsFileAndLine) {
   }
   EXPECT_THROW(Renderer(dir / "nowhere"), Error);
 }
+
+// ---- The fast level and the options ----
+
+RenderOptions fast(float resolution_scale = 1.0f) {
+  RenderOptions o;
+  o.quality = RenderQuality::Fast;
+  o.resolution_scale = resolution_scale;
+  return o;
+}
+
+int count_pixels(const Image& img, bool (*pred)(const std::array<int, 3>&)) {
+  int n = 0;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) n += pred(rgb_at(img, x, y));
+  return n;
+}
+
+// The shadow map is what fast leaves out first; the shapes are still lit (per vertex).
+TEST(RendererGLTest, FastDrawsNoShadowButShadesTheBody) {
+  SceneView s = empty_scene();
+  s.show_floor = true;
+  s.floor_z = -0.3;
+  SceneView floor_only = s;
+  ViewShape ball;
+  ball.kind = ViewShape::Kind::Sphere;
+  ball.size = Vec3(0.08, 0, 0);
+  ball.color = Vec4f(0.9f, 0.1f, 0.1f, 1);
+  s.shapes.push_back(ball);
+  Camera cam = looking_at(Vec3(0, 0, -0.15), 1.4);
+  cam.elevation = 0.7;
+  const Image a = render_offscreen(floor_only, cam, kW, kH, fast());
+  const Image b = render_offscreen(s, cam, kW, kH, fast());
+  int shadowed = 0, lo = 999, hi = 0;
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x) {
+      const auto ca = rgb_at(a, x, y), cb = rgb_at(b, x, y);
+      if (!reddish(cb) && brightness(cb) + 45 < brightness(ca)) ++shadowed;
+      if (reddish(cb)) lo = std::min(lo, cb[0]), hi = std::max(hi, cb[0]);
+    }
+  EXPECT_EQ(shadowed, 0);
+  EXPECT_GT(hi - lo, 60);
+}
+
+// What the caller covers (the GUI's opaque panels) is not drawn: the clear colour
+// stays there, everything else is as without the rectangle. High draws everything.
+TEST(RendererGLTest, FastDrawsNothingUnderCoveredRectangles) {
+  const SceneView s = testing::mannequin_scene();
+  const Camera cam = *camera_preset("three_quarter");
+  const int w = 200, h = 150;
+  const PixelRect rect{40, 30, 120, 100};
+  for (float scale : {1.0f, 0.5f}) {
+    const Image open = render_offscreen(s, cam, w, h, fast(scale));
+    RenderOptions o = fast(scale);
+    o.covered = std::span<const PixelRect>(&rect, 1);
+    const Image covered = render_offscreen(s, cam, w, h, o);
+    const auto inside = rgb_at(covered, 60, 60);
+    for (int y = rect.y0; y < rect.y1; ++y)
+      for (int x = rect.x0; x < rect.x1; ++x) ASSERT_EQ(rgb_at(covered, x, y), inside);
+    // The mannequin is in the middle: the covered part is not all background.
+    EXPECT_NE(rgb_at(open, 80, 70), inside);
+    int outside_differs = 0;
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        const bool in = x >= rect.x0 - 2 && x < rect.x1 + 2 && y >= rect.y0 - 2 && y < rect.y1 + 2;
+        if (!in && rgb_at(open, x, y) != rgb_at(covered, x, y)) ++outside_differs;
+      }
+    EXPECT_EQ(outside_differs, 0) << "scale " << scale;
+  }
+  RenderOptions high;
+  high.covered = std::span<const PixelRect>(&rect, 1);
+  EXPECT_EQ(render_offscreen(s, cam, w, h, high).rgba, render_offscreen(s, cam, w, h).rgba);
+}
+
+// A lower internal resolution is the same picture, softer.
+TEST(RendererGLTest, FastAtHalfResolutionIsTheSamePictureUpscaled) {
+  const SceneView s = testing::mannequin_scene();
+  const Camera cam = *camera_preset("three_quarter");
+  const Image full = render_offscreen(s, cam, 320, 240, fast());
+  const Image half = render_offscreen(s, cam, 320, 240, fast(0.5f));
+  ASSERT_EQ(half.width, 320);
+  const ImageDiff d = compare_images(full, half, ImageTolerance{255, 1.0, 24});
+  EXPECT_LT(d.differing_share, 0.12) << "off by more than 24 levels";
+  EXPECT_GT(d.differing_share, 0.0) << "no different at all: not drawn at half resolution";
+}
+
+TEST(RendererGLTest, TaxelScaleAndLineWidthAreOptionsOfBothLevels) {
+  SceneView s = empty_scene();
+  for (int i = 0; i < 5; ++i) {
+    ViewTaxel t;
+    t.position = Vec3f(0, -0.08f + 0.04f * i, 0);
+    t.normal = -Vec3f::UnitX();
+    t.color = testing::activation_color(1);
+    t.radius = 0.003f;
+    s.taxels.push_back(t);
+  }
+  ViewLine l;
+  l.from = Vec3f(0, -0.15f, 0.06f);
+  l.to = Vec3f(0, 0.15f, 0.06f);
+  l.color = Vec4f(1, 0, 0, 1);
+  s.lines = {l};
+  Camera cam;
+  cam.target = Vec3::Zero();
+  cam.distance = 0.6;
+  cam.azimuth = 0;
+  cam.elevation = 0;
+  for (RenderQuality q : {RenderQuality::High, RenderQuality::Fast}) {
+    RenderOptions normal;
+    normal.quality = q;
+    RenderOptions big = normal;
+    big.taxel_scale = 2.0f;
+    big.line_width = 4.0f;
+    const Image a = render_offscreen(s, cam, kW, kH, normal);
+    const Image b = render_offscreen(s, cam, kW, kH, big);
+    const double discs = count_pixels(b, greenish) / double(std::max(count_pixels(a, greenish), 1));
+    const double lines = count_pixels(b, reddish) / double(std::max(count_pixels(a, reddish), 1));
+    EXPECT_GT(discs, 2.8) << to_string(q);  // twice the radius: about four times the area
+    EXPECT_LT(discs, 5.5) << to_string(q);
+    EXPECT_GT(lines, 2.5) << to_string(q);  // four pixels wide instead of one
+    EXPECT_LT(lines, 6.0) << to_string(q);
+  }
+}
+
+TEST(RendererGLTest, TheProfileTimesEveryPass) {
+  testing::headless_context();
+  const SceneView s = testing::skin_patch_scene();
+  const Camera cam = *camera_preset("left_arm");
+  for (bool cpu : {false, true}) {
+    PassTimes t;
+    t.process_cpu = cpu;
+    RenderOptions o;
+    o.profile = &t;
+    render_offscreen(s, cam, 160, 120, o);
+    EXPECT_GT(t.total(), 0.0);
+    EXPECT_EQ(t.process_cpu, cpu);  // kept: it is the caller's choice
+    for (double v : {t.shadow, t.background, t.opaque, t.floor, t.taxels, t.lines, t.cones})
+      EXPECT_GE(v, 0.0);
+    EXPECT_EQ(t.upscale, 0.0);
+    o = fast(0.5f);
+    o.profile = &t;
+    render_offscreen(s, cam, 160, 120, o);
+    EXPECT_GT(t.upscale, 0.0);
+    EXPECT_EQ(t.process_cpu, cpu);
+  }
+}
+
+TEST(RendererGLTest, BadOptionsAreErrors) {
+  testing::headless_context();
+  Renderer& r = testing::shared_renderer();
+  const SceneView s = empty_scene();
+  for (auto bad : {+[](RenderOptions& o) { o.taxel_scale = 0; },
+                   +[](RenderOptions& o) { o.taxel_scale = NAN; },
+                   +[](RenderOptions& o) { o.line_width = 0.5f; },
+                   +[](RenderOptions& o) { o.line_width = 100; },
+                   +[](RenderOptions& o) { o.resolution_scale = 0.1f; },
+                   +[](RenderOptions& o) { o.resolution_scale = INFINITY; }}) {
+    RenderOptions o;
+    bad(o);
+    EXPECT_THROW(r.render(s, Camera{}, 16, 16, o), Error);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Levels, RendererLevelsGLTest,
+                         ::testing::Values(RenderQuality::High, RenderQuality::Fast),
+                         [](const auto& param_info) { return std::string(to_string(param_info.param)); });
 
 }  // namespace
 }  // namespace periskin

@@ -24,6 +24,20 @@ TEST(ShaderSource, IncludesAreExpandedWithLineMarkers) {
   EXPECT_EQ(s.text.find("#include"), std::string::npos);
 }
 
+// Variants of one file (the fast quality level): the defines come right after
+// #version, and the line markers still name every line where it is.
+TEST(ShaderSource, DefinesFollowTheVersionLineAndKeepTheLineNumbers) {
+  testing::TempDir dir;
+  write_file_atomic(dir / "main.frag",
+                    "#version 330 core\n#ifdef FAST\nout vec4 c;\n#endif\nvoid main() {}\n");
+  const ShaderSource s = load_shader_source(dir / "main.frag", {"FAST", "LEVEL 2"});
+  EXPECT_EQ(s.text.rfind("#version 330 core\n#define FAST\n#define LEVEL 2\n#line 2\n", 0), 0u)
+      << s.text;
+  EXPECT_EQ(load_shader_source(dir / "main.frag").text.find("#define"), std::string::npos);
+  for (const char* bad : {"", "2FAST", "FA-ST", "X\nvoid main", "A\rB"})
+    EXPECT_THROW(load_shader_source(dir / "main.frag", {bad}), Error) << bad;
+}
+
 TEST(ShaderSource, AFileIsIncludedOnce) {
   testing::TempDir dir;
   write_file_atomic(dir / "a.glsl", "const float A = 1.0;\n");
