@@ -27,10 +27,11 @@ constexpr ImU32 kPositive = IM_COL32(235, 85, 70, 230);
 constexpr ImU32 kNegative = IM_COL32(130, 150, 185, 230);
 constexpr double kCm = 100.0;
 
-ImU32 object_colour(const World& world, int id) {
+plot::Color object_colour(const World& world, int id) {
   if (const auto o = world.object(id))
-    return ImGui::ColorConvertFloat4ToU32(ImVec4(o->color.x(), o->color.y(), o->color.z(), 1.0f));
-  return IM_COL32(255, 255, 255, 255);
+    return plot_colour(
+        ImGui::ColorConvertFloat4ToU32(ImVec4(o->color.x(), o->color.y(), o->color.z(), 1.0f)));
+  return plot::Color{255, 255, 255, 255};
 }
 
 // ---- [SECTION] Plots ---------------------------------------------------------------------------
@@ -65,6 +66,14 @@ plot::Range d_range_cm(const Representation& r) {
   return {r.d_axis().min * kCm, r.d_axis().max * kCm};
 }
 
+// The D axis every inspector plot shares.
+plot::Panel d_axis(const Representation& r) {
+  plot::Panel p;
+  p.x_label = "D (cm)";
+  p.x_range = d_range_cm(r);
+  return p;
+}
+
 void activation_plot_1d(const World& world, const Representation& r,
                         const std::vector<World::TaxelView>& views, const DBins& bins,
                         float height) {
@@ -77,34 +86,34 @@ void activation_plot_1d(const World& world, const Representation& r,
   }
   // f as the representation counts it (min_bin_samples applies).
   const std::vector<double> f = r.frequencies();
-  Plot p("##activation", ImVec2(-1, height));
-  p.x_axis(d_range_cm(r), "D (cm)");
-  p.y_axis({0, 1.05}, "probability");
-  p.readout_decimals(1, 2);
-  p.bars("f(D)", bins.centres_cm, f, bins.width_cm, kFreqBars);
-  p.line("smoothed", xs, ys, kSmoothed, 2.2f);
-  p.hline(r.params().threshold, kThreshold, "threshold");
+  plot::Panel p = d_axis(r);
+  p.y_label = "probability";
+  p.y_range = plot::Range{0, 1.05};
+  p.add(plot::centred_bars(bins.centres_cm, f, bins.width_cm, plot_colour(kFreqBars), "f(D)"));
+  p.add(plot::Line{xs, ys, plot_colour(kSmoothed), 2.2, false, "smoothed"});
+  p.add(plot::HLine{r.params().threshold, plot_colour(kThreshold), 1.5, true, "threshold"});
   for (const World::TaxelView& v : views) {
     if (!std::isfinite(v.observation.distance)) continue;
     const double d = v.observation.distance * kCm;
     if (d < d_range_cm(r).min || d > d_range_cm(r).max) continue;
-    p.vmarker(d, object_colour(world, v.object), "#" + std::to_string(v.object));
+    p.add(plot::XMarker{d, object_colour(world, v.object), "#" + std::to_string(v.object)});
   }
-  p.draw();
+  draw_plot("##activation", ImVec2(-1, height), p, {1, 2});
 }
 
 void counts_plot(const Representation& r, const DBins& bins, float height) {
   const double top = std::max({1.0, *std::max_element(bins.positive.begin(), bins.positive.end()),
                                *std::max_element(bins.negative.begin(), bins.negative.end())});
-  Plot p("##counts", ImVec2(-1, height));
-  p.x_axis(d_range_cm(r), "D (cm)");
-  p.y_axis(plot::snapped_range({0, top}, 3), "samples", 3);
-  p.readout_decimals(1, 0);
-  p.bars("positive", bins.centres_cm, bins.positive, bins.width_cm / 2, kPositive,
-         -bins.width_cm / 4);
-  p.bars("negative", bins.centres_cm, bins.negative, bins.width_cm / 2, kNegative,
-         bins.width_cm / 4);
-  p.draw();
+  plot::Panel p = d_axis(r);
+  p.y_label = "samples";
+  p.y_range = plot::snapped_range({0, top}, 3);
+  p.y_ticks = 3;
+  p.y_integer = true;  // counts: no ticks between whole numbers
+  p.add(plot::centred_bars(bins.centres_cm, bins.positive, bins.width_cm / 2,
+                           plot_colour(kPositive), "positive", -bins.width_cm / 4));
+  p.add(plot::centred_bars(bins.centres_cm, bins.negative, bins.width_cm / 2,
+                           plot_colour(kNegative), "negative", bins.width_cm / 4));
+  draw_plot("##counts", ImVec2(-1, height), p, {1, 0});
 }
 
 void heatmap_plot_2d(const World& world, const Representation& r,
@@ -120,19 +129,19 @@ void heatmap_plot_2d(const World& world, const Representation& r,
       values[static_cast<std::size_t>(row * kCols + col)] =
           static_cast<float>(r.activation(dd, tt));
     }
-  Plot p("##heatmap", ImVec2(-1, height));
-  p.x_axis(d_range_cm(r), "D (cm)");
-  p.y_axis({t.min, t.max}, "TTC (s)");
-  p.readout_decimals(1, 2);
-  p.heatmap("activation", d_range_cm(r), {t.min, t.max}, kCols, kRows, values);
+  plot::Panel p = d_axis(r);
+  p.y_label = "TTC (s)";
+  p.y_range = plot::Range{t.min, t.max};
+  p.add(plot::Heatmap{d_range_cm(r), {t.min, t.max}, kCols, kRows, std::move(values), "activation"});
   for (const World::TaxelView& v : views) {
     const double dd = v.observation.distance, tt = v.observation.ttc;
     if (!std::isfinite(dd) || !std::isfinite(tt) || dd < d.min || dd > d.max || tt < t.min ||
         tt > t.max)
       continue;
-    p.point(dd * kCm, tt, object_colour(world, v.object), "#" + std::to_string(v.object));
+    p.add(plot::PointMarker{dd * kCm, tt, object_colour(world, v.object),
+                            "#" + std::to_string(v.object)});
   }
-  p.draw();
+  draw_plot("##heatmap", ImVec2(-1, height), p, {1, 2});
 }
 
 void objects_table(const World& world, const std::vector<World::TaxelView>& views) {
@@ -153,7 +162,7 @@ void objects_table(const World& world, const std::vector<World::TaxelView>& view
     if (++rows > 4) break;
     ImGui::TableNextRow();
     ImGui::TableNextColumn();
-    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(object_colour(world, v.object)), "#%d",
+    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(im_colour(object_colour(world, v.object))), "#%d",
                        v.object);
     ImGui::TableNextColumn();
     ImGui::Text("%+.1f", v.observation.distance * kCm);

@@ -1,12 +1,14 @@
 // [SECTION] Geometry
-// [SECTION] Plot: description
-// [SECTION] Plot: drawing
+// [SECTION] Widget: layout   axes, ticks that fit, the legend's place
+// [SECTION] Widget: drawing  the series by layer, ticks, labels, legend, readout
 #include "app/ui/plot_widget.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
+#include <cstdint>
+#include <type_traits>
+#include <variant>
 
 namespace periskin::app {
 
@@ -107,98 +109,22 @@ int nearest_index(std::span<const double> x, double value) {
              : static_cast<int>(i);
 }
 
+ImU32 im_colour(plot::Color c) {
+  return IM_COL32(c.r, c.g, c.b, c.a);
+}
+
+plot::Color plot_colour(ImU32 c) {
+  return {static_cast<std::uint8_t>((c >> IM_COL32_R_SHIFT) & 0xFF),
+          static_cast<std::uint8_t>((c >> IM_COL32_G_SHIFT) & 0xFF),
+          static_cast<std::uint8_t>((c >> IM_COL32_B_SHIFT) & 0xFF),
+          static_cast<std::uint8_t>((c >> IM_COL32_A_SHIFT) & 0xFF)};
+}
+
 ImU32 activation_colour(double value) {
-  if (!std::isfinite(value)) value = 0;
-  value = std::clamp(value, 0.0, 1.0);
-  struct Stop {
-    double at;
-    float r, g, b;
-  };
-  // Dark at 0, a clear green at the threshold range (0.3-0.5), pale at 1.
-  static constexpr Stop kStops[] = {{0.00, 0.16f, 0.18f, 0.22f},
-                                    {0.20, 0.12f, 0.36f, 0.22f},
-                                    {0.45, 0.16f, 0.62f, 0.30f},
-                                    {0.75, 0.38f, 0.86f, 0.40f},
-                                    {1.00, 0.85f, 0.98f, 0.60f}};
-  for (std::size_t i = 1; i < std::size(kStops); ++i) {
-    if (value <= kStops[i].at) {
-      const Stop& a = kStops[i - 1];
-      const Stop& b = kStops[i];
-      const float u = static_cast<float>((value - a.at) / (b.at - a.at));
-      return ImGui::ColorConvertFloat4ToU32(
-          ImVec4(a.r + u * (b.r - a.r), a.g + u * (b.g - a.g), a.b + u * (b.b - a.b), 1.0f));
-    }
-  }
-  const Stop& l = kStops[std::size(kStops) - 1];
-  return ImGui::ColorConvertFloat4ToU32(ImVec4(l.r, l.g, l.b, 1.0f));
+  return im_colour(plot::activation_colour(value));
 }
 
-// ---- [SECTION] Plot: description ---------------------------------------------------------------
-Plot::Plot(const char* id, ImVec2 size) : id_(id), size_(size) {}
-
-namespace {
-plot::Range sane(plot::Range r) {
-  if (!std::isfinite(r.min) || !std::isfinite(r.max)) return {0, 1};
-  if (r.min > r.max) std::swap(r.min, r.max);
-  if (r.max - r.min <= 0) return plot::padded_range(r.min, r.max);
-  return r;
-}
-}  // namespace
-
-void Plot::x_axis(plot::Range range, std::string label, int ticks) {
-  x_range_ = sane(range);
-  x_label_ = std::move(label);
-  x_ticks_ = ticks;
-}
-
-void Plot::y_axis(plot::Range range, std::string label, int ticks) {
-  y_range_ = sane(range);
-  y_label_ = std::move(label);
-  y_ticks_ = ticks;
-}
-
-void Plot::readout_decimals(int x_decimals, int y_decimals) {
-  x_decimals_ = x_decimals;
-  y_decimals_ = y_decimals;
-}
-
-void Plot::line(std::string name, std::span<const double> x, std::span<const double> y,
-                ImU32 colour, float thickness) {
-  lines_.push_back({std::move(name), x, y, colour, thickness});
-}
-
-void Plot::bars(std::string name, std::span<const double> x, std::span<const double> height,
-                double width, ImU32 colour, double offset) {
-  bars_.push_back({std::move(name), x, height, width, offset, colour});
-}
-
-void Plot::x_span(double x0, double x1, ImU32 colour, std::string name) {
-  bands_.push_back({true, std::min(x0, x1), std::max(x0, x1), colour, std::move(name)});
-}
-
-void Plot::y_band(double y0, double y1, ImU32 colour, std::string name) {
-  bands_.push_back({false, std::min(y0, y1), std::max(y0, y1), colour, std::move(name)});
-}
-
-void Plot::hline(double y, ImU32 colour, std::string name, bool dashed) {
-  hlines_.push_back({y, colour, std::move(name), dashed});
-}
-
-void Plot::vmarker(double x, ImU32 colour, std::string label) {
-  markers_.push_back({true, x, 0, colour, std::move(label)});
-}
-
-void Plot::point(double x, double y, ImU32 colour, std::string label) {
-  markers_.push_back({false, x, y, colour, std::move(label)});
-}
-
-void Plot::heatmap(std::string name, plot::Range x_range, plot::Range y_range, int cols, int rows,
-                   std::span<const float> values) {
-  if (cols <= 0 || rows <= 0 || values.size() < static_cast<std::size_t>(cols) * rows) return;
-  heatmaps_.push_back({std::move(name), x_range, y_range, cols, rows, values});
-}
-
-// ---- [SECTION] Plot: drawing -------------------------------------------------------------------
+// ---- [SECTION] Widget: layout ------------------------------------------------------------------
 namespace {
 constexpr ImU32 kAreaBg = IM_COL32(22, 24, 29, 235);
 constexpr ImU32 kGrid = IM_COL32(255, 255, 255, 22);
@@ -206,6 +132,15 @@ constexpr ImU32 kAxis = IM_COL32(150, 156, 168, 255);
 constexpr ImU32 kTickText = IM_COL32(185, 190, 200, 255);
 constexpr ImU32 kLabelText = IM_COL32(215, 220, 228, 255);
 constexpr float kTick = 4.0f;
+constexpr float kSwatch = 16.0f, kLegendPad = 5.0f, kLegendGap = 12.0f;
+constexpr int kDefaultXTicks = 5, kDefaultYTicks = 4;
+
+plot::Range sane(plot::Range r) {
+  if (!std::isfinite(r.min) || !std::isfinite(r.max)) return {0, 1};
+  if (r.min > r.max) std::swap(r.min, r.max);
+  if (r.max - r.min <= 0) return plot::padded_range(r.min, r.max);
+  return r;
+}
 
 std::string format_value(double v, int decimals) {
   if (!std::isfinite(v)) return std::isnan(v) ? "-" : (v > 0 ? "inf" : "-inf");
@@ -216,67 +151,59 @@ void dashed_hline(ImDrawList* dl, float x0, float x1, float y, ImU32 colour, flo
   for (float x = x0; x < x1; x += 10.0f)
     dl->AddLine(ImVec2(x, y), ImVec2(std::min(x + 6.0f, x1), y), colour, thickness);
 }
-}  // namespace
 
-std::vector<std::string> Plot::hover_lines(double hx, double hy) const {
-  const plot::AxisTicks xt = plot::axis_ticks(x_range_, x_ticks_);
-  const plot::AxisTicks yt = plot::axis_ticks(y_range_, y_ticks_);
-  const int xd = x_decimals_ >= 0 ? x_decimals_ : xt.decimals + 1;
-  const int yd = y_decimals_ >= 0 ? y_decimals_ : yt.decimals + 2;
-  std::vector<std::string> out;
-  out.push_back((x_label_.empty() ? std::string("x") : x_label_) + "  " + format_value(hx, xd));
-  for (const Line& l : lines_) {
-    if (l.name.empty()) continue;
-    const std::size_t n = std::min(l.x.size(), l.y.size());
-    const int i = nearest_index(l.x.first(n), hx);
-    if (i < 0) continue;
-    out.push_back(l.name + "  " + format_value(l.y[static_cast<std::size_t>(i)], yd));
-  }
-  for (const Bars& b : bars_) {
-    if (b.name.empty()) continue;
-    const std::size_t n = std::min(b.x.size(), b.h.size());
-    for (std::size_t i = 0; i < n; ++i) {
-      const double c = b.x[i] + b.offset;
-      if (hx >= c - b.width / 2 && hx < c + b.width / 2) {
-        out.push_back(b.name + "  " + format_value(b.h[i], yd));
-        break;
-      }
-    }
-  }
-  for (const Heatmap& h : heatmaps_) {
-    if (hx < h.x.min || hx > h.x.max || hy < h.y.min || hy > h.y.max) continue;
-    const int c = std::clamp(static_cast<int>((hx - h.x.min) / h.x.span() * h.cols), 0, h.cols - 1);
-    const int r = std::clamp(static_cast<int>((hy - h.y.min) / h.y.span() * h.rows), 0, h.rows - 1);
-    out.push_back((y_label_.empty() ? std::string("y") : y_label_) + "  " + format_value(hy, yd));
-    out.push_back(h.name + "  " +
-                  format_value(h.values[static_cast<std::size_t>(r) * h.cols + c], 2));
-  }
-  return out;
+void dashed_vline(ImDrawList* dl, float x, float y0, float y1, ImU32 colour, float thickness) {
+  for (float y = y0; y < y1; y += 10.0f)
+    dl->AddLine(ImVec2(x, y), ImVec2(x, std::min(y + 6.0f, y1)), colour, thickness);
 }
 
-std::vector<Plot::LegendEntry> Plot::legend_entries() const {
+struct LegendEntry {
+  std::string name;
+  ImU32 colour;
+  int kind;  // 0 line, 1 box, 2 dashed line
+};
+
+// Lines, bars, reference lines, spans, then what only figures used to have.
+std::vector<LegendEntry> legend_entries(const plot::Panel& p) {
   std::vector<LegendEntry> e;
-  for (const Line& l : lines_)
-    if (!l.name.empty() && legend_lines_) e.push_back({l.name, l.colour, 0});
-  for (const Bars& b : bars_)
-    if (!b.name.empty()) e.push_back({b.name, b.colour, 1});
-  for (const HLine& h : hlines_)
-    if (!h.name.empty()) e.push_back({h.name, h.colour, h.dashed ? 2 : 0});
-  for (const Band& b : bands_)
-    if (!b.name.empty()) e.push_back({b.name, b.colour, 1});
+  auto each = [&](auto pick) {
+    for (const plot::Series& s : p.series) std::visit(pick, s);
+  };
+  each([&](const auto& v) {
+    using T = std::decay_t<decltype(v)>;
+    if constexpr (std::is_same_v<T, plot::Line>)
+      if (!v.label.empty() && p.legend_lists_lines) e.push_back({v.label, im_colour(v.color), 0});
+  });
+  each([&](const auto& v) {
+    if constexpr (std::is_same_v<std::decay_t<decltype(v)>, plot::Bars>)
+      if (!v.label.empty()) e.push_back({v.label, im_colour(v.fill), 1});
+  });
+  each([&](const auto& v) {
+    if constexpr (std::is_same_v<std::decay_t<decltype(v)>, plot::HLine>)
+      if (!v.label.empty()) e.push_back({v.label, im_colour(v.color), v.dashed ? 2 : 0});
+  });
+  each([&](const auto& v) {
+    using T = std::decay_t<decltype(v)>;
+    if constexpr (std::is_same_v<T, plot::XSpan> || std::is_same_v<T, plot::YSpan>)
+      if (!v.label.empty()) e.push_back({v.label, im_colour(v.fill), 1});
+  });
+  each([&](const auto& v) {
+    using T = std::decay_t<decltype(v)>;
+    if constexpr (std::is_same_v<T, plot::Band>)
+      if (!v.label.empty()) e.push_back({v.label, im_colour(v.fill), 1});
+    if constexpr (std::is_same_v<T, plot::VLine>)
+      if (!v.label.empty()) e.push_back({v.label, im_colour(v.color), v.dashed ? 2 : 0});
+  });
   return e;
 }
 
-namespace {
-constexpr float kSwatch = 16.0f, kLegendPad = 5.0f, kLegendGap = 12.0f;
-
-float legend_row_width(const std::vector<Plot::LegendEntry>& e) {
+float legend_row_width(const std::vector<LegendEntry>& e) {
   float w = 0;
   for (const auto& x : e) w += kSwatch + 5.0f + ImGui::CalcTextSize(x.name.c_str()).x + kLegendGap;
   return e.empty() ? 0.0f : w - kLegendGap;
 }
 
-void draw_legend_entry(ImDrawList* dl, const Plot::LegendEntry& x, float sx, float y) {
+void draw_legend_entry(ImDrawList* dl, const LegendEntry& x, float sx, float y) {
   const float fh = ImGui::GetTextLineHeight();
   const float cy = y + fh * 0.5f;
   if (x.kind == 1)
@@ -287,12 +214,13 @@ void draw_legend_entry(ImDrawList* dl, const Plot::LegendEntry& x, float sx, flo
     dl->AddLine(ImVec2(sx, cy), ImVec2(sx + kSwatch, cy), x.colour, 2.0f);
   dl->AddText(ImVec2(sx + kSwatch + 5.0f, y), kLabelText, x.name.c_str());
 }
-}  // namespace
 
-void Plot::draw_legend(ImDrawList* dl, const PlotTransform& t, const std::vector<LegendEntry>& e,
-                       LegendPlace place, float row_y) const {
+enum class LegendRow { Above, Below, Inside };
+
+void draw_legend(ImDrawList* dl, const PlotTransform& t, const std::vector<LegendEntry>& e,
+                 LegendRow place, float row_y, bool left) {
   if (e.empty()) return;
-  if (place == LegendPlace::Above || place == LegendPlace::Below) {
+  if (place == LegendRow::Above || place == LegendRow::Below) {
     // One row, right-aligned with the plot area: the data stay uncovered.
     float x = t.max.x - legend_row_width(e);
     for (const LegendEntry& en : e) {
@@ -306,7 +234,7 @@ void Plot::draw_legend(ImDrawList* dl, const PlotTransform& t, const std::vector
   for (const LegendEntry& x : e) w = std::max(w, ImGui::CalcTextSize(x.name.c_str()).x);
   const float box_w = kLegendPad + kSwatch + 5.0f + w + kLegendPad;
   const float box_h = kLegendPad + e.size() * fh + kLegendPad;
-  const float x0 = legend_left_ ? t.min.x + 6.0f : t.max.x - 6.0f - box_w;
+  const float x0 = left ? t.min.x + 6.0f : t.max.x - 6.0f - box_w;
   const float y0 = t.min.y + 6.0f;
   dl->AddRectFilled(ImVec2(x0, y0), ImVec2(x0 + box_w, y0 + box_h), IM_COL32(16, 18, 22, 200),
                     3.0f);
@@ -314,141 +242,270 @@ void Plot::draw_legend(ImDrawList* dl, const PlotTransform& t, const std::vector
     draw_legend_entry(dl, e[i], x0 + kLegendPad, y0 + kLegendPad + i * fh);
 }
 
-PlotResult Plot::draw() {
+std::vector<std::string> hover_lines(const plot::Panel& p, const PlotResult& r,
+                                     const PlotReadout& readout, double hx, double hy) {
+  const int xd = readout.x_decimals >= 0 ? readout.x_decimals : r.x_ticks.decimals + 1;
+  const int yd = readout.y_decimals >= 0 ? readout.y_decimals : r.y_ticks.decimals + 2;
+  std::vector<std::string> out;
+  out.push_back((p.x_label.empty() ? std::string("x") : p.x_label) + "  " + format_value(hx, xd));
+  for (const plot::Series& s : p.series)
+    if (const auto* l = std::get_if<plot::Line>(&s); l && !l->label.empty()) {
+      const std::size_t n = std::min(l->x.size(), l->y.size());
+      const int i = nearest_index(std::span<const double>(l->x).first(n), hx);
+      if (i >= 0) out.push_back(l->label + "  " + format_value(l->y[static_cast<std::size_t>(i)], yd));
+    }
+  for (const plot::Series& s : p.series)
+    if (const auto* b = std::get_if<plot::Bars>(&s); b && !b->label.empty()) {
+      const std::size_t n = std::min({b->left.size(), b->right.size(), b->height.size()});
+      for (std::size_t i = 0; i < n; ++i)
+        if (hx >= b->left[i] && hx < b->right[i]) {
+          out.push_back(b->label + "  " + format_value(b->height[i], yd));
+          break;
+        }
+    }
+  for (const plot::Series& s : p.series)
+    if (const auto* h = std::get_if<plot::Heatmap>(&s)) {
+      if (h->cols <= 0 || h->rows <= 0 ||
+          h->values.size() < static_cast<std::size_t>(h->cols) * static_cast<std::size_t>(h->rows))
+        continue;
+      if (hx < h->x.min || hx > h->x.max || hy < h->y.min || hy > h->y.max) continue;
+      const int c =
+          std::clamp(static_cast<int>((hx - h->x.min) / h->x.span() * h->cols), 0, h->cols - 1);
+      const int rr =
+          std::clamp(static_cast<int>((hy - h->y.min) / h->y.span() * h->rows), 0, h->rows - 1);
+      out.push_back((p.y_label.empty() ? std::string("y") : p.y_label) + "  " +
+                    format_value(hy, yd));
+      out.push_back(h->label + "  " +
+                    format_value(h->values[static_cast<std::size_t>(rr) * h->cols + c], 2));
+    }
+  return out;
+}
+
+template <class T>
+bool has(const plot::Panel& p) {
+  return std::any_of(p.series.begin(), p.series.end(),
+                     [](const plot::Series& s) { return std::holds_alternative<T>(s); });
+}
+}  // namespace
+
+// ---- [SECTION] Widget: drawing -----------------------------------------------------------------
+PlotResult draw_plot(const char* id, ImVec2 size, const plot::Panel& panel,
+                     const PlotReadout& readout) {
   PlotResult result;
   ImDrawList* dl = ImGui::GetWindowDrawList();
   const float fh = ImGui::GetTextLineHeight();
   const ImVec2 origin = ImGui::GetCursorScreenPos();
-  ImVec2 size = size_;
   if (size.x <= 0) size.x = std::max(ImGui::GetContentRegionAvail().x, 60.0f);
   if (size.y <= 0) size.y = 120.0f;
+  const plot::Range xr = sane(panel.shown_x_range()), yr = sane(panel.shown_y_range());
+  const int x_target = panel.x_ticks > 0 ? panel.x_ticks : kDefaultXTicks;
+  const int y_target = panel.y_ticks > 0 ? panel.y_ticks : kDefaultYTicks;
+  const bool heatmap = has<plot::Heatmap>(panel);
 
-  result.x_ticks = plot::axis_ticks(x_range_, x_ticks_);
-  result.y_ticks = plot::axis_ticks(y_range_, y_ticks_);
+  // The rows: the y label (and maybe the legend) on top, the x ticks, the x label and
+  // maybe the legend under the area.
+  const float top = panel.y_label.empty() ? 4.0f : fh + 3.0f;
+  float bottom = kTick + fh + (panel.x_label.empty() ? 2.0f : fh + 2.0f);
+  const std::vector<LegendEntry> legend =
+      panel.legend == plot::LegendPlace::None ? std::vector<LegendEntry>{} : legend_entries(panel);
+  result.legend_entries = static_cast<int>(legend.size());
+  const float legend_w = legend_row_width(legend);
+  const float y_label_w =
+      panel.y_label.empty() ? 0.0f : ImGui::CalcTextSize(panel.y_label.c_str()).x + 16.0f;
+  LegendRow legend_place = LegendRow::Inside;
+  if (!legend.empty() && !panel.y_label.empty() && y_label_w + legend_w <= size.x - 8.0f) {
+    legend_place = LegendRow::Above;
+  } else if (!legend.empty() && legend_w <= size.x - 8.0f) {
+    legend_place = LegendRow::Below;
+    bottom += fh + 2.0f;
+  }
+  const float area_top = std::floor(origin.y + top);
+  const float area_bottom = std::max(std::floor(origin.y + size.y - bottom), area_top + 10);
+
+  // y ticks whose labels stand apart on this height; their widest label sets the left margin.
+  result.y_ticks = plot::fitted_axis_ticks(yr, y_target, area_bottom - area_top, fh * 0.85f,
+                                           panel.y_integer ? 1.0 : 0.0);
   std::vector<std::string> ylabels;
   float ylabel_w = 0;
   for (double v : result.y_ticks.values) {
     ylabels.push_back(plot::format_tick(v, result.y_ticks.decimals));
     ylabel_w = std::max(ylabel_w, ImGui::CalcTextSize(ylabels.back().c_str()).x);
   }
-  std::vector<std::string> xlabels;
-  for (double v : result.x_ticks.values)
-    xlabels.push_back(plot::format_tick(v, result.x_ticks.decimals));
-  const float last_xlabel_w =
-      xlabels.empty() ? 0.0f : ImGui::CalcTextSize(xlabels.back().c_str()).x;
-
   const float left = ylabel_w + kTick + 4.0f;
-  const float top = y_label_.empty() ? 4.0f : fh + 3.0f;
-  float bottom = kTick + fh + (x_label_.empty() ? 2.0f : fh + 2.0f);
-
-  // The legend: in the row of the y label when it fits there, else in a row of its own
-  // under the x axis when it fits the width, else in a box inside the plot.
-  const std::vector<LegendEntry> legend = legend_entries();
-  result.legend_entries = static_cast<int>(legend.size());
-  const float legend_w = legend_row_width(legend);
-  const float y_label_w = y_label_.empty() ? 0.0f : ImGui::CalcTextSize(y_label_.c_str()).x + 16.0f;
-  LegendPlace legend_place = LegendPlace::Inside;
-  if (!legend.empty() && !y_label_.empty() && y_label_w + legend_w <= size.x - 8.0f) {
-    legend_place = LegendPlace::Above;
-  } else if (!legend.empty() && legend_w <= size.x - 8.0f) {
-    legend_place = LegendPlace::Below;
-    bottom += fh + 2.0f;
+  // x ticks likewise across the width; the last label may reach past the area.
+  auto labels_of = [](const plot::AxisTicks& t, float& widest) {
+    std::vector<std::string> out;
+    widest = 0;
+    for (double v : t.values) {
+      out.push_back(plot::format_tick(v, t.decimals));
+      widest = std::max(widest, ImGui::CalcTextSize(out.back().c_str()).x);
+    }
+    return out;
+  };
+  auto right_margin = [&](const std::vector<std::string>& labels) {
+    const float last = labels.empty() ? 0.0f : ImGui::CalcTextSize(labels.back().c_str()).x;
+    float right = std::max(6.0f, last * 0.5f + 2.0f);
+    if (heatmap) right = std::max(right, 12.0f + 10.0f + ImGui::CalcTextSize("1.0").x + 4.0f);
+    return right;
+  };
+  float xlabel_w = 0;
+  const plot::AxisTicks x_first = plot::axis_ticks(xr, x_target);
+  std::vector<std::string> xlabels = labels_of(x_first, xlabel_w);
+  float right = right_margin(xlabels);
+  result.x_ticks = plot::fitted_axis_ticks(
+      xr, x_target, std::floor(origin.x + size.x - right) - std::floor(origin.x + left),
+      xlabel_w + 8.0f, panel.x_integer ? 1.0 : 0.0);
+  if (result.x_ticks.values != x_first.values) {
+    xlabels = labels_of(result.x_ticks, xlabel_w);
+    right = right_margin(xlabels);
   }
-  float right = std::max(6.0f, last_xlabel_w * 0.5f + 2.0f);
-  if (!heatmaps_.empty())
-    right = std::max(right, 12.0f + 10.0f + ImGui::CalcTextSize("1.0").x + 4.0f);
 
   PlotTransform& t = result.transform;
-  t.min = ImVec2(std::floor(origin.x + left), std::floor(origin.y + top));
+  t.min = ImVec2(std::floor(origin.x + left), area_top);
   t.max = ImVec2(std::floor(origin.x + size.x - right), std::floor(origin.y + size.y - bottom));
   if (t.max.x < t.min.x + 10) t.max.x = t.min.x + 10;
   if (t.max.y < t.min.y + 10) t.max.y = t.min.y + 10;
-  t.x = x_range_;
-  t.y = y_range_;
+  t.x = xr;
+  t.y = yr;
 
   // The whole frame is one item: it takes the mouse, so dragging on a plot does not
   // turn the camera.
-  ImGui::InvisibleButton(id_.c_str(), size);
+  ImGui::InvisibleButton(id, size);
   const ImVec2 mouse = ImGui::GetIO().MousePos;
   result.hovered = ImGui::IsItemHovered() && t.contains(mouse);
 
+  auto layer = [&](auto draw_one) {
+    for (const plot::Series& s : panel.series) std::visit(draw_one, s);
+  };
   // Area and grid.
   dl->AddRectFilled(t.min, t.max, kAreaBg);
   dl->PushClipRect(t.min, ImVec2(t.max.x + 1, t.max.y + 1), true);
-  for (const Heatmap& h : heatmaps_) {
-    for (int r = 0; r < h.rows; ++r)
-      for (int c = 0; c < h.cols; ++c) {
-        const double x0 = h.x.min + h.x.span() * c / h.cols,
-                     x1 = h.x.min + h.x.span() * (c + 1) / h.cols;
-        const double y0 = h.y.min + h.y.span() * r / h.rows,
-                     y1 = h.y.min + h.y.span() * (r + 1) / h.rows;
-        const ImVec2 a = t.to_pixel(x0, y1), b = t.to_pixel(x1, y0);
-        dl->AddRectFilled(ImVec2(std::floor(a.x), std::floor(a.y)),
-                          ImVec2(std::ceil(b.x), std::ceil(b.y)),
-                          activation_colour(h.values[static_cast<std::size_t>(r) * h.cols + c]));
-      }
-  }
-  for (double v : result.x_ticks.values) {
-    const float x = std::round(t.to_pixel(v, 0).x);
-    dl->AddLine(ImVec2(x, t.min.y), ImVec2(x, t.max.y), kGrid);
-  }
-  for (double v : result.y_ticks.values) {
-    const float y = std::round(t.to_pixel(0, v).y);
-    dl->AddLine(ImVec2(t.min.x, y), ImVec2(t.max.x, y), kGrid);
-  }
-  for (const Band& b : bands_) {
-    if (b.vertical)
-      dl->AddRectFilled(ImVec2(t.to_pixel(b.a, 0).x, t.min.y),
-                        ImVec2(t.to_pixel(b.b, 0).x, t.max.y), b.colour);
-    else
-      dl->AddRectFilled(ImVec2(t.min.x, t.to_pixel(0, b.b).y),
-                        ImVec2(t.max.x, t.to_pixel(0, b.a).y), b.colour);
-  }
-  const double base = std::clamp(0.0, y_range_.min, y_range_.max);
-  for (const Bars& b : bars_) {
-    const std::size_t n = std::min(b.x.size(), b.h.size());
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!std::isfinite(b.h[i]) || b.h[i] == base) continue;
-      const double c = b.x[i] + b.offset;
-      ImVec2 p0 = t.to_pixel(c - b.width / 2, std::max(b.h[i], base));
-      ImVec2 p1 = t.to_pixel(c + b.width / 2, std::min(b.h[i], base));
-      p0.x = std::floor(p0.x) + 1.0f;  // a pixel of air between neighbouring bars
-      p1.x = std::floor(p1.x);
-      if (p1.x <= p0.x) p1.x = p0.x + 1.0f;
-      dl->AddRectFilled(p0, p1, b.colour);
+  layer([&](const auto& h) {
+    if constexpr (std::is_same_v<std::decay_t<decltype(h)>, plot::Heatmap>) {
+      if (h.cols <= 0 || h.rows <= 0 ||
+          h.values.size() < static_cast<std::size_t>(h.cols) * static_cast<std::size_t>(h.rows))
+        return;
+      for (int r = 0; r < h.rows; ++r)
+        for (int c = 0; c < h.cols; ++c) {
+          const double x0 = h.x.min + h.x.span() * c / h.cols,
+                       x1 = h.x.min + h.x.span() * (c + 1) / h.cols;
+          const double y0 = h.y.min + h.y.span() * r / h.rows,
+                       y1 = h.y.min + h.y.span() * (r + 1) / h.rows;
+          const ImVec2 a = t.to_pixel(x0, y1), b = t.to_pixel(x1, y0);
+          dl->AddRectFilled(ImVec2(std::floor(a.x), std::floor(a.y)),
+                            ImVec2(std::ceil(b.x), std::ceil(b.y)),
+                            activation_colour(h.values[static_cast<std::size_t>(r) * h.cols + c]));
+        }
+    }
+  });
+  if (panel.grid) {
+    for (double v : result.x_ticks.values) {
+      const float x = std::round(t.to_pixel(v, 0).x);
+      dl->AddLine(ImVec2(x, t.min.y), ImVec2(x, t.max.y), kGrid);
+    }
+    for (double v : result.y_ticks.values) {
+      const float y = std::round(t.to_pixel(0, v).y);
+      dl->AddLine(ImVec2(t.min.x, y), ImVec2(t.max.x, y), kGrid);
     }
   }
-  for (const Line& l : lines_) {
-    for (const auto& seg : polyline_segments(t, l.x, l.y))
-      dl->AddPolyline(seg.data(), static_cast<int>(seg.size()), l.colour, ImDrawFlags_None,
-                      l.thickness);
-  }
-  for (const HLine& h : hlines_) {
-    const float y = std::round(t.to_pixel(0, h.y).y) + 0.5f;
-    if (h.dashed)
-      dashed_hline(dl, t.min.x, t.max.x, y, h.colour, 1.5f);
-    else
-      dl->AddLine(ImVec2(t.min.x, y), ImVec2(t.max.x, y), h.colour, 1.5f);
-  }
-  for (const Marker& m : markers_) {
-    if (m.vertical) {
-      const float x = std::round(t.to_pixel(m.x, 0).x) + 0.5f;
-      dl->AddLine(ImVec2(x, t.min.y), ImVec2(x, t.max.y), m.colour, 1.5f);
-      dl->AddTriangleFilled(ImVec2(x - 5, t.max.y), ImVec2(x + 5, t.max.y), ImVec2(x, t.max.y - 7),
-                            m.colour);
-      if (!m.label.empty()) {  // right of the line, or left of it near the right edge
-        const float w = ImGui::CalcTextSize(m.label.c_str()).x;
-        const float lx = x + 3 + w > t.max.x ? x - 3 - w : x + 3;
-        dl->AddText(ImVec2(lx, t.min.y + 1), m.colour, m.label.c_str());
+  layer([&](const auto& b) {
+    using T = std::decay_t<decltype(b)>;
+    if constexpr (std::is_same_v<T, plot::XSpan>)
+      dl->AddRectFilled(ImVec2(t.to_pixel(std::min(b.from, b.to), 0).x, t.min.y),
+                        ImVec2(t.to_pixel(std::max(b.from, b.to), 0).x, t.max.y), im_colour(b.fill));
+    if constexpr (std::is_same_v<T, plot::YSpan>)
+      dl->AddRectFilled(ImVec2(t.min.x, t.to_pixel(0, std::max(b.from, b.to)).y),
+                        ImVec2(t.max.x, t.to_pixel(0, std::min(b.from, b.to)).y), im_colour(b.fill));
+  });
+  const double base = std::clamp(0.0, yr.min, yr.max);
+  layer([&](const auto& b) {
+    if constexpr (std::is_same_v<std::decay_t<decltype(b)>, plot::Bars>) {
+      const std::size_t n = std::min({b.left.size(), b.right.size(), b.height.size()});
+      for (std::size_t i = 0; i < n; ++i) {
+        if (!std::isfinite(b.height[i]) || b.height[i] == base) continue;
+        ImVec2 p0 = t.to_pixel(b.left[i], std::max(b.height[i], base));
+        ImVec2 p1 = t.to_pixel(b.right[i], std::min(b.height[i], base));
+        p0.x = std::floor(p0.x) + 1.0f;  // a pixel of air between neighbouring bars
+        p1.x = std::floor(p1.x);
+        if (p1.x <= p0.x) p1.x = p0.x + 1.0f;
+        dl->AddRectFilled(p0, p1, im_colour(b.fill));
+        if (b.edge.a > 0) dl->AddRect(p0, p1, im_colour(b.edge));
       }
-    } else {
+    }
+  });
+  layer([&](const auto& b) {
+    if constexpr (std::is_same_v<std::decay_t<decltype(b)>, plot::Band>) {
+      const std::size_t n = std::min({b.x.size(), b.lower.size(), b.upper.size()});
+      for (std::size_t i = 0; i + 1 < n; ++i) {
+        const double xs[2] = {b.x[i], b.x[i + 1]};
+        if (!std::isfinite(xs[0]) || !std::isfinite(xs[1]) || !std::isfinite(b.lower[i]) ||
+            !std::isfinite(b.upper[i]) || !std::isfinite(b.lower[i + 1]) ||
+            !std::isfinite(b.upper[i + 1]))
+          continue;
+        const ImVec2 quad[4] = {t.to_pixel(xs[0], b.lower[i]), t.to_pixel(xs[1], b.lower[i + 1]),
+                                t.to_pixel(xs[1], b.upper[i + 1]), t.to_pixel(xs[0], b.upper[i])};
+        dl->AddConvexPolyFilled(quad, 4, im_colour(b.fill));
+      }
+    }
+  });
+  layer([&](const auto& l) {
+    if constexpr (std::is_same_v<std::decay_t<decltype(l)>, plot::Line>)
+      for (const auto& seg : polyline_segments(t, l.x, l.y))
+        dl->AddPolyline(seg.data(), static_cast<int>(seg.size()), im_colour(l.color),
+                        ImDrawFlags_None, static_cast<float>(l.width));
+  });
+  layer([&](const auto& h) {
+    using T = std::decay_t<decltype(h)>;
+    if constexpr (std::is_same_v<T, plot::HLine>) {
+      if (!std::isfinite(h.y)) return;
+      const float y = std::round(t.to_pixel(0, h.y).y) + 0.5f;
+      const float w = static_cast<float>(h.width);
+      if (h.dashed)
+        dashed_hline(dl, t.min.x, t.max.x, y, im_colour(h.color), w);
+      else
+        dl->AddLine(ImVec2(t.min.x, y), ImVec2(t.max.x, y), im_colour(h.color), w);
+    }
+    if constexpr (std::is_same_v<T, plot::VLine>) {
+      if (!std::isfinite(h.x)) return;
+      const float x = std::round(t.to_pixel(h.x, 0).x) + 0.5f;
+      const float w = static_cast<float>(h.width);
+      if (h.dashed)
+        dashed_vline(dl, x, t.min.y, t.max.y, im_colour(h.color), w);
+      else
+        dl->AddLine(ImVec2(x, t.min.y), ImVec2(x, t.max.y), im_colour(h.color), w);
+    }
+  });
+  layer([&](const auto& m) {
+    using T = std::decay_t<decltype(m)>;
+    if constexpr (std::is_same_v<T, plot::XMarker>) {
+      const ImU32 colour = im_colour(m.color);
+      const float x = std::round(t.to_pixel(m.x, 0).x) + 0.5f;
+      dl->AddLine(ImVec2(x, t.min.y), ImVec2(x, t.max.y), colour, 1.5f);
+      dl->AddTriangleFilled(ImVec2(x - 5, t.max.y), ImVec2(x + 5, t.max.y), ImVec2(x, t.max.y - 7),
+                            colour);
+      if (!m.tag.empty()) {  // right of the line, or left of it near the right edge
+        const float w = ImGui::CalcTextSize(m.tag.c_str()).x;
+        const float lx = x + 3 + w > t.max.x ? x - 3 - w : x + 3;
+        dl->AddText(ImVec2(lx, t.min.y + 1), colour, m.tag.c_str());
+      }
+    }
+    if constexpr (std::is_same_v<T, plot::PointMarker>) {
+      const ImU32 colour = im_colour(m.color);
       const ImVec2 p = t.to_pixel(m.x, m.y);
       dl->AddCircle(p, 5.0f, IM_COL32(0, 0, 0, 200), 16, 3.5f);
-      dl->AddCircle(p, 5.0f, m.colour, 16, 2.0f);
-      if (!m.label.empty())
-        dl->AddText(ImVec2(p.x + 7, p.y - fh * 0.5f), m.colour, m.label.c_str());
+      dl->AddCircle(p, 5.0f, colour, 16, 2.0f);
+      if (!m.tag.empty()) dl->AddText(ImVec2(p.x + 7, p.y - fh * 0.5f), colour, m.tag.c_str());
     }
-  }
+    if constexpr (std::is_same_v<T, plot::Text>) {
+      if (!std::isfinite(m.x) || !std::isfinite(m.y)) return;
+      const ImVec2 p = t.to_pixel(m.x, m.y);
+      const float w = ImGui::CalcTextSize(m.text.c_str()).x;
+      const float shift = m.align == plot::HAlign::Left ? 0.0f
+                          : m.align == plot::HAlign::Centre ? w * 0.5f
+                                                             : w;
+      dl->AddText(ImVec2(p.x - shift, p.y - fh * 0.5f), im_colour(m.color), m.text.c_str());
+    }
+  });
   dl->PopClipRect();
   dl->AddRect(ImVec2(t.min.x - 0.5f, t.min.y - 0.5f), ImVec2(t.max.x + 0.5f, t.max.y + 0.5f),
               kAxis);
@@ -466,15 +523,20 @@ PlotResult Plot::draw() {
     const float w = ImGui::CalcTextSize(ylabels[i].c_str()).x;
     dl->AddText(ImVec2(t.min.x - kTick - 3 - w, y - fh * 0.5f), kTickText, ylabels[i].c_str());
   }
-  if (!x_label_.empty()) {
-    const float w = ImGui::CalcTextSize(x_label_.c_str()).x;
+  if (!panel.x_label.empty()) {
+    const float w = ImGui::CalcTextSize(panel.x_label.c_str()).x;
     dl->AddText(ImVec2((t.min.x + t.max.x - w) * 0.5f, t.max.y + kTick + fh + 1), kLabelText,
-                x_label_.c_str());
+                panel.x_label.c_str());
   }
-  if (!y_label_.empty()) dl->AddText(ImVec2(origin.x, origin.y), kLabelText, y_label_.c_str());
+  if (!panel.y_label.empty())
+    dl->AddText(ImVec2(origin.x, origin.y), kLabelText, panel.y_label.c_str());
+  if (!panel.title.empty()) {  // figures' titles: centred over the y label's row
+    const float w = ImGui::CalcTextSize(panel.title.c_str()).x;
+    dl->AddText(ImVec2((t.min.x + t.max.x - w) * 0.5f, origin.y), kLabelText, panel.title.c_str());
+  }
 
   // Colour scale of the heat map.
-  if (!heatmaps_.empty()) {
+  if (heatmap) {
     const float x0 = t.max.x + 12.0f, x1 = x0 + 10.0f;
     constexpr int kSteps = 24;
     for (int i = 0; i < kSteps; ++i) {
@@ -489,12 +551,14 @@ PlotResult Plot::draw() {
   }
 
   draw_legend(dl, t, legend, legend_place,
-              legend_place == LegendPlace::Above ? origin.y : origin.y + size.y - fh - 1.0f);
+              legend_place == LegendRow::Above ? origin.y : origin.y + size.y - fh - 1.0f,
+              panel.legend == plot::LegendPlace::TopLeft ||
+                  panel.legend == plot::LegendPlace::BottomLeft);
 
   if (result.hovered) {
     result.hover_x = t.x_of(mouse.x);
     result.hover_y = t.y_of(mouse.y);
-    result.readout = hover_lines(result.hover_x, result.hover_y);
+    result.readout = hover_lines(panel, result, readout, result.hover_x, result.hover_y);
     dl->AddLine(ImVec2(std::round(mouse.x) + 0.5f, t.min.y),
                 ImVec2(std::round(mouse.x) + 0.5f, t.max.y), IM_COL32(255, 255, 255, 70));
     ImGui::BeginTooltip();

@@ -25,6 +25,18 @@ namespace {
 constexpr double kCm = 100.0;
 constexpr ImU32 kThreshold = IM_COL32(250, 170, 60, 255);
 constexpr ImU32 kTouch = IM_COL32(235, 60, 50, 70);
+constexpr double kLineWidth = 1.8;  // px
+
+// The time axis both plots share; the taxels are named above the plots in their
+// colours, so the legend leaves the lines out.
+plot::Panel time_axes(double t0, double t1) {
+  plot::Panel p;
+  p.x_label = "time (s)";
+  p.x_range = plot::Range{t0, t1};
+  p.x_ticks = 6;
+  p.legend_lists_lines = false;
+  return p;
+}
 
 // One probe's samples inside [t0, t1], as plain arrays for the plot widget.
 struct Trace {
@@ -115,32 +127,32 @@ void draw_plots_panel(AppState& state, double now) {
   const float h =
       std::max(80.0f, (ImGui::GetContentRegionAvail().y - ImGui::GetStyle().ItemSpacing.y) / 2);
   {
-    Plot p("##distance", ImVec2(-1, h));
-    p.x_axis({t0, t1}, "time (s)", 6);
-    p.y_axis({params.d_min * kCm, params.d_max * kCm}, "D of the nearest object (cm)", 3);
-    p.readout_decimals(2, 1);
-    p.legend_without_lines();  // the taxels are named above, in their colours
-    p.hline(0, IM_COL32(255, 255, 255, 60), "", false);
+    plot::Panel p = time_axes(t0, t1);
+    p.y_label = "D of the nearest object (cm)";
+    p.y_range = plot::Range{params.d_min * kCm, params.d_max * kCm};
+    p.y_ticks = 3;
+    p.add(plot::HLine{0, plot::Color{255, 255, 255, 60}, 1.5, false, ""});
     for (std::size_t i = 0; i < traces.size(); ++i)
-      p.line(names[i], traces[i].time, traces[i].distance_cm, probe_colour(i));
-    p.draw();
+      p.add(plot::Line{traces[i].time, traces[i].distance_cm, plot_colour(probe_colour(i)),
+                       kLineWidth, false, names[i]});
+    draw_plot("##distance", ImVec2(-1, h), p, {2, 1});
   }
   {
-    Plot p("##activation", ImVec2(-1, h));
-    p.x_axis({t0, t1}, "time (s)", 6);
-    p.y_axis({0, 1.05}, "activation", 2);
-    p.readout_decimals(2, 2);
-    p.legend_without_lines();
+    plot::Panel p = time_axes(t0, t1);
+    p.y_label = "activation";
+    p.y_range = plot::Range{0, 1.05};
+    p.y_ticks = 2;
     bool touched = false;
     for (const Trace& tr : traces)
       for (const auto& [a, b] : tr.touches) {
-        p.x_span(a, b, kTouch, touched ? "" : "touch");
+        p.add(plot::XSpan{a, b, plot_colour(kTouch), touched ? "" : "touch"});
         touched = true;
       }
-    p.hline(params.threshold, kThreshold, "threshold");
+    p.add(plot::HLine{params.threshold, plot_colour(kThreshold), 1.5, true, "threshold"});
     for (std::size_t i = 0; i < traces.size(); ++i)
-      p.line(names[i], traces[i].time, traces[i].activation, probe_colour(i));
-    p.draw();
+      p.add(plot::Line{traces[i].time, traces[i].activation, plot_colour(probe_colour(i)),
+                       kLineWidth, false, names[i]});
+    draw_plot("##activation", ImVec2(-1, h), p, {2, 2});
   }
   ImGui::End();
 }

@@ -51,9 +51,11 @@ int decimals_for_step(double step) {
   return 12;
 }
 
-AxisTicks axis_ticks(Range r, int target) {
+namespace {
+// The multiples of `step` inside r.
+AxisTicks ticks_with_step(Range r, double step) {
   AxisTicks t;
-  t.step = nice_step(r.span(), target);
+  t.step = step;
   t.decimals = decimals_for_step(t.step);
   if (!(r.span() > 0.0) || !std::isfinite(r.span())) return t;
   const double eps = 1e-9 * t.step;
@@ -64,6 +66,38 @@ AxisTicks axis_ticks(Range r, int target) {
     if (std::abs(v) < eps) v = 0.0;
     t.values.push_back(v);
   }
+  return t;
+}
+
+// The nice step (1, 2, 2.5 or 5 times a power of ten) next above `step`.
+double next_nice_step(double step) {
+  const double magnitude = std::pow(10.0, std::floor(std::log10(step) + 1e-9));
+  for (double m : {1.0, 2.0, 2.5, 5.0, 10.0})
+    if (m * magnitude > step * (1 + 1e-9)) return m * magnitude;
+  return 10.0 * magnitude;
+}
+}  // namespace
+
+AxisTicks axis_ticks(Range r, int target) {
+  return ticks_with_step(r, nice_step(r.span(), target));
+}
+
+AxisTicks fitted_axis_ticks(Range r, int target, double length_px, double label_px,
+                            double min_step) {
+  AxisTicks t = axis_ticks(r, target);
+  if (!(r.span() > 0.0) || !std::isfinite(r.span()) || !(length_px > 0.0) ||
+      !std::isfinite(length_px) || !std::isfinite(label_px))
+    return t;
+  const double px_per_unit = length_px / r.span();
+  double step = t.step;
+  if (min_step > 0 && std::isfinite(min_step))
+    while (step < min_step * (1 - 1e-9)) step = next_nice_step(step);
+  // Each step at least doubles the spacing; 60 of them is far beyond any axis.
+  for (int i = 0; i < 60 && step * px_per_unit < label_px && step < r.span(); ++i)
+    step = next_nice_step(step);
+  if (step != t.step) t = ticks_with_step(r, step);
+  if (t.values.size() >= 2 && t.step * px_per_unit < label_px)
+    t.values.erase(t.values.begin() + 1, t.values.end());
   return t;
 }
 

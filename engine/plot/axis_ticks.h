@@ -36,6 +36,15 @@ struct AxisTicks {
 
 AxisTicks axis_ticks(Range r, int target = 5);
 
+// The ticks of an axis `length_px` long whose labels need `label_px` each (their
+// height on a y axis, their widest width plus a gap on an x axis): axis_ticks(r,
+// target), then, while neighbouring labels would overlap, the next larger nice step;
+// when even two labels cannot stand apart, the lowest tick alone. `min_step` keeps
+// steps at or above it (1 for counts: no ticks between whole numbers). Empty and
+// constant data give degenerate ranges: their ticks stay as legible as any.
+AxisTicks fitted_axis_ticks(Range r, int target, double length_px, double label_px,
+                            double min_step = 0);
+
 // Decimals needed to print multiples of `step` (0.25 -> 2, 5 -> 0, 0.1 -> 1).
 int decimals_for_step(double step);
 // "0.05", "-1.5", "20"; never "-0".

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include "core/error.h"
 #include "plot/canvas.h"
@@ -14,31 +15,6 @@ namespace {
 constexpr Color kInk = Color::hex(0x222222);
 constexpr Color kAxis = Color::hex(0x333333);
 constexpr Color kGrid = Color::hex(0xe3e3e3);
-
-struct Extent {
-  double min = std::numeric_limits<double>::infinity();
-  double max = -std::numeric_limits<double>::infinity();
-  void add(double v) {
-    if (!std::isfinite(v)) return;
-    min = std::min(min, v);
-    max = std::max(max, v);
-  }
-  void add(const std::vector<double>& v) {
-    for (double x : v) add(x);
-  }
-  bool empty() const { return !(min <= max); }
-};
-
-Range shown(const std::optional<Range>& fixed, const Extent& e) {
-  if (fixed) return *fixed;
-  if (e.empty()) return {0.0, 1.0};
-  // Snap to nice ticks when that costs little room; otherwise keep a small margin.
-  const Range padded = padded_range(e.min, e.max, 0.03);
-  const Range snapped = snapped_range(padded_range(e.min, e.max, 0.0));
-  const double span = padded_range(e.min, e.max, 0.0).span();
-  const bool cheap = snapped.min >= e.min - 0.08 * span && snapped.max <= e.max + 0.08 * span;
-  return cheap ? snapped : padded;
-}
 
 struct FontSizes {
   double title, panel_title, label, tick, legend;
@@ -56,54 +32,6 @@ struct PanelLayout {
 };
 
 }  // namespace
-
-Range Panel::shown_x_range() const {
-  Extent e;
-  for (const Series& s : series)
-    std::visit(
-        [&](const auto& v) {
-          using T = std::decay_t<decltype(v)>;
-          if constexpr (std::is_same_v<T, Bars>) {
-            e.add(v.left);
-            e.add(v.right);
-          } else if constexpr (std::is_same_v<T, Line> || std::is_same_v<T, Band>) {
-            e.add(v.x);
-          } else if constexpr (std::is_same_v<T, VLine>) {
-            e.add(v.x);
-          } else if constexpr (std::is_same_v<T, XSpan>) {
-            e.add(v.from);
-            e.add(v.to);
-          } else if constexpr (std::is_same_v<T, Text>) {
-            e.add(v.x);
-          }
-        },
-        s);
-  return shown(x_range, e);
-}
-
-Range Panel::shown_y_range() const {
-  Extent e;
-  for (const Series& s : series)
-    std::visit(
-        [&](const auto& v) {
-          using T = std::decay_t<decltype(v)>;
-          if constexpr (std::is_same_v<T, Bars>) {
-            e.add(0.0);
-            e.add(v.height);
-          } else if constexpr (std::is_same_v<T, Line>) {
-            e.add(v.y);
-          } else if constexpr (std::is_same_v<T, Band>) {
-            e.add(v.lower);
-            e.add(v.upper);
-          } else if constexpr (std::is_same_v<T, HLine>) {
-            e.add(v.y);
-          } else if constexpr (std::is_same_v<T, Text>) {
-            e.add(v.y);
-          }
-        },
-        s);
-  return shown(y_range, e);
-}
 
 Figure::Figure(int width_px, int height_px, int rows, int cols)
     : width_(width_px), height_(height_px), rows_(rows), cols_(cols) {
@@ -139,8 +67,17 @@ PanelLayout layout_panel(const Panel& p, const Font& font, const FontSizes& fs, 
   L.yr = p.shown_y_range();
   const double plot_w_guess = std::max(50.0, (cx1 - cx0) - 100);
   const double plot_h_guess = std::max(50.0, (cy1 - cy0) - 80);
-  L.xt = axis_ticks(L.xr, std::clamp(static_cast<int>(plot_w_guess / 90), 2, 10));
-  L.yt = axis_ticks(L.yr, std::clamp(static_cast<int>(plot_h_guess / 60), 2, 10));
+  const int x_target =
+      p.x_ticks > 0 ? p.x_ticks : std::clamp(static_cast<int>(plot_w_guess / 90), 2, 10);
+  const int y_target =
+      p.y_ticks > 0 ? p.y_ticks : std::clamp(static_cast<int>(plot_h_guess / 60), 2, 10);
+  // Labels never overlap: x labels need their width and a gap, y labels their height.
+  double x_label_w = 0;
+  const AxisTicks x_first = axis_ticks(L.xr, x_target);
+  for (double v : x_first.values)
+    x_label_w = std::max(x_label_w, font.text_width(format_tick(v, x_first.decimals), fs.tick));
+  L.xt = fitted_axis_ticks(L.xr, x_target, plot_w_guess, x_label_w + 6, p.x_integer ? 1.0 : 0.0);
+  L.yt = fitted_axis_ticks(L.yr, y_target, plot_h_guess, fs.tick * 1.1, p.y_integer ? 1.0 : 0.0);
   double tick_w = 0;
   for (double v : L.yt.values)
     tick_w = std::max(tick_w, font.text_width(format_tick(v, L.yt.decimals), fs.tick));
@@ -229,6 +166,42 @@ void draw_series(Canvas& cv, const Font& font, const Mapper& m, const Series& s)
         } else if constexpr (std::is_same_v<T, Text>) {
           if (std::isfinite(v.x) && std::isfinite(v.y))
             cv.text(font, v.text, m.x(v.x), m.y(v.y), v.size, v.color, v.align, VAlign::Middle);
+        } else if constexpr (std::is_same_v<T, YSpan>) {
+          cv.fill_rect(L.x0, m.y(std::max(v.from, v.to)), L.x1, m.y(std::min(v.from, v.to)), v.fill);
+        } else if constexpr (std::is_same_v<T, XMarker>) {
+          if (!std::isfinite(v.x)) return;
+          const double x = m.x(v.x);
+          cv.line({x, L.y0}, {x, L.y1}, 1.5, v.color);
+          const Point tri[3] = {{x - 6, L.y1}, {x + 6, L.y1}, {x, L.y1 - 8}};
+          cv.fill_polygon(tri, v.color);
+          if (!v.tag.empty()) {
+            const double w = font.text_width(v.tag, 13);
+            const bool left = x + 4 + w > L.x1;  // beside the line, inside the area
+            cv.text(font, v.tag, left ? x - 4 : x + 4, L.y0 + 3, 13, v.color,
+                    left ? HAlign::Right : HAlign::Left, VAlign::Top);
+          }
+        } else if constexpr (std::is_same_v<T, PointMarker>) {
+          if (!std::isfinite(v.x) || !std::isfinite(v.y)) return;
+          const double cx = m.x(v.x), cy = m.y(v.y);
+          std::vector<Point> ring;
+          for (int k = 0; k <= 24; ++k)
+            ring.push_back({cx + 6 * std::cos(k * std::numbers::pi / 12), cy + 6 * std::sin(k * std::numbers::pi / 12)});
+          cv.stroke_polyline(ring, 4.0, Color::hex(0x000000, 200));
+          cv.stroke_polyline(ring, 2.2, v.color);
+          if (!v.tag.empty()) cv.text(font, v.tag, cx + 9, cy, 13, v.color, HAlign::Left, VAlign::Middle);
+        } else if constexpr (std::is_same_v<T, Heatmap>) {
+          if (v.cols <= 0 || v.rows <= 0 ||
+              v.values.size() < static_cast<std::size_t>(v.cols) * static_cast<std::size_t>(v.rows))
+            return;
+          for (int r = 0; r < v.rows; ++r)
+            for (int c = 0; c < v.cols; ++c) {
+              const double x0 = v.x.min + v.x.span() * c / v.cols;
+              const double x1 = v.x.min + v.x.span() * (c + 1) / v.cols;
+              const double y0 = v.y.min + v.y.span() * r / v.rows;
+              const double y1 = v.y.min + v.y.span() * (r + 1) / v.rows;
+              cv.fill_rect(m.x(x0), m.y(y1), m.x(x1), m.y(y0),
+                           activation_colour(v.values[static_cast<std::size_t>(r) * v.cols + c]));
+            }
         }
       },
       s);
@@ -272,8 +245,14 @@ void draw_legend(Canvas& cv, const Font& font, const FontSizes& fs, const Panel&
           if constexpr (std::is_same_v<T, Bars>) {
             cv.fill_rect(sx0, cy - 6, sx1, cy + 6, v.fill);
             cv.stroke_rect(sx0, cy - 6, sx1, cy + 6, 1.0, v.edge);
-          } else if constexpr (std::is_same_v<T, Band> || std::is_same_v<T, XSpan>) {
+          } else if constexpr (std::is_same_v<T, Band> || std::is_same_v<T, XSpan> ||
+                               std::is_same_v<T, YSpan>) {
             cv.fill_rect(sx0, cy - 6, sx1, cy + 6, v.fill);
+          } else if constexpr (std::is_same_v<T, Heatmap>) {
+            for (int step = 0; step < 4; ++step)  // a few steps of the colour map
+              cv.fill_rect(sx0 + step * (sx1 - sx0) / 4, cy - 6,
+                           sx0 + (step + 1) * (sx1 - sx0) / 4, cy + 6,
+                           activation_colour((step + 0.5) / 4));
           } else if constexpr (std::is_same_v<T, Line> || std::is_same_v<T, HLine> ||
                                std::is_same_v<T, VLine>) {
             const Point seg[2] = {{sx0, cy}, {sx1, cy}};
@@ -328,15 +307,29 @@ void draw_panel(Canvas& cv, const Font& font, const FontSizes& fs, const Panel& 
 
 }  // namespace
 
+namespace {
+// The layout of the panel in cell (row, col) of a figure of `width` x `height`
+// pixels, with a title row when the figure has a title.
+PanelLayout cell_layout(const Panel& p, const FontSizes& fs, bool titled, int width, int height,
+                        int rows, int cols, int row, int col) {
+  const double head = titled ? fs.title * 1.8 : 0.0;
+  const double cw = static_cast<double>(width) / cols;
+  const double ch = (height - head) / rows;
+  return layout_panel(p, Font::default_font(), fs, col * cw, head + row * ch, (col + 1) * cw,
+                      head + (row + 1) * ch);
+}
+}  // namespace
+
 Figure::Rect Figure::plot_area(int row, int col) const {
-  const Font& font = Font::default_font();
-  const FontSizes fs = sizes(text_scale);
-  const double head = title.empty() ? 0.0 : fs.title * 1.8;
-  const double cw = static_cast<double>(width_) / cols_;
-  const double ch = (height_ - head) / rows_;
-  const PanelLayout L = layout_panel(panel(row, col), font, fs, col * cw, head + row * ch,
-                                     (col + 1) * cw, head + (row + 1) * ch);
+  const PanelLayout L = cell_layout(panel(row, col), sizes(text_scale), !title.empty(), width_,
+                                    height_, rows_, cols_, row, col);
   return {L.x0, L.y0, L.x1, L.y1};
+}
+
+Figure::Ticks Figure::ticks(int row, int col) const {
+  const PanelLayout L = cell_layout(panel(row, col), sizes(text_scale), !title.empty(), width_,
+                                    height_, rows_, cols_, row, col);
+  return {L.xt, L.yt};
 }
 
 Image Figure::render() const {
@@ -348,13 +341,11 @@ Image Figure::render() const {
   if (!title.empty())
     cv.text(font, title, 0.5 * width_, 0.5 * head + 4, fs.title, kInk, HAlign::Centre,
             VAlign::Middle);
-  const double cw = static_cast<double>(width_) / cols_;
-  const double ch = (height_ - head) / rows_;
   for (int r = 0; r < rows_; ++r)
     for (int c = 0; c < cols_; ++c) {
       const Panel& p = panel(r, c);
       const PanelLayout L =
-          layout_panel(p, font, fs, c * cw, head + r * ch, (c + 1) * cw, head + (r + 1) * ch);
+          cell_layout(p, fs, !title.empty(), width_, height_, rows_, cols_, r, c);
       draw_panel(cv, font, fs, p, L);
     }
   return img;

@@ -103,6 +103,13 @@ TEST(ActivationColourTest, GetsGreenerAndBrighterWithActivation) {
 
 // An ImGui context with a built font atlas and no renderer: frames can be run and
 // their draw lists and item state inspected.
+void axes(plot::Panel& p, plot::Range x, const char* x_label, plot::Range y, const char* y_label) {
+  p.x_range = x;
+  p.x_label = x_label;
+  p.y_range = y;
+  p.y_label = y_label;
+}
+
 class PlotWidgetTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -117,17 +124,17 @@ class PlotWidgetTest : public ::testing::Test {
   }
   void TearDown() override { ImGui::DestroyContext(ctx_); }
 
-  // One frame with a window at (0, 0) holding the plot built by `fill`.
+  // One frame with a window at (0, 0) holding the plot `fill` describes, `height` high.
   template <class Fill>
-  PlotResult frame(ImVec2 mouse, Fill fill) {
+  PlotResult frame(ImVec2 mouse, Fill fill, PlotReadout readout = {}, float height = 200) {
     ImGui::GetIO().MousePos = mouse;
     ImGui::NewFrame();
     ImGui::SetNextWindowPos(ImVec2(0, 0));
     ImGui::SetNextWindowSize(ImVec2(500, 300));
     ImGui::Begin("plot window", nullptr, ImGuiWindowFlags_NoDecoration);
-    Plot p("##p", ImVec2(400, 200));
+    plot::Panel p;
     fill(p);
-    const PlotResult r = p.draw();
+    const PlotResult r = draw_plot("##p", ImVec2(400, height), p, readout);
     ImGui::End();
     ImGui::Render();
     return r;
@@ -139,10 +146,9 @@ class PlotWidgetTest : public ::testing::Test {
 };
 
 TEST_F(PlotWidgetTest, TicksCoverTheAxesAndTheAreaFitsTheFrame) {
-  const PlotResult r = frame(ImVec2(-1000, -1000), [&](Plot& p) {
-    p.x_axis({0, 10}, "time (s)");
-    p.y_axis({0, 1}, "activation");
-    p.line("taxel", xs_, ys_, IM_COL32(0, 255, 0, 255));
+  const PlotResult r = frame(ImVec2(-1000, -1000), [&](plot::Panel& p) {
+    axes(p, {0, 10}, "time (s)", {0, 1}, "activation");
+    p.add(plot::Line{xs_, ys_, plot::Color{0, 255, 0, 255}, 1.8, false, "taxel"});
   });
   ASSERT_GE(r.x_ticks.values.size(), 3u);
   ASSERT_GE(r.y_ticks.values.size(), 3u);
@@ -162,33 +168,46 @@ TEST_F(PlotWidgetTest, TicksCoverTheAxesAndTheAreaFitsTheFrame) {
 TEST_F(PlotWidgetTest, LegendListsNamedItemsOnly) {
   const std::vector<double> h = {0.5, 0.2};
   const std::vector<double> c = {2, 4};
-  const PlotResult r = frame(ImVec2(-1000, -1000), [&](Plot& p) {
-    p.x_axis({0, 10}, "D (cm)");
-    p.y_axis({0, 1}, "f(D)");
-    p.line("smoothed", xs_, ys_, IM_COL32(0, 255, 0, 255));
-    p.line("", xs_, ys_, IM_COL32(0, 0, 255, 255));
-    p.bars("f(D)", c, h, 1.5, IM_COL32(100, 100, 200, 255));
-    p.hline(0.4, IM_COL32(255, 160, 0, 255), "threshold");
-    p.x_span(1, 2, IM_COL32(255, 0, 0, 60));
-    p.vmarker(3, IM_COL32(255, 255, 255, 255), "obj 1");
-  });
-  EXPECT_EQ(r.legend_entries, 3);
+  auto fill = [&](plot::Panel& p) {
+    axes(p, {0, 10}, "D (cm)", {0, 1}, "f(D)");
+    p.add(plot::Line{xs_, ys_, plot::Color{0, 255, 0, 255}, 1.8, false, "smoothed"});
+    p.add(plot::Line{xs_, ys_, plot::Color{0, 0, 255, 255}, 1.8, false, ""});
+    p.add(plot::centred_bars(c, h, 1.5, plot::Color{100, 100, 200, 255}, "f(D)"));
+    p.add(plot::HLine{0.4, plot::Color{255, 160, 0, 255}, 1.5, true, "threshold"});
+    p.add(plot::XSpan{1, 2, plot::Color{255, 0, 0, 60}, ""});
+    p.add(plot::XMarker{3, plot::Color{255, 255, 255, 255}, "obj 1"});
+  };
+  EXPECT_EQ(frame(ImVec2(-1000, -1000), fill).legend_entries, 3);
+  // Lines named elsewhere stay out of the legend; no legend at all when asked.
+  EXPECT_EQ(frame(ImVec2(-1000, -1000),
+                  [&](plot::Panel& p) {
+                    fill(p);
+                    p.legend_lists_lines = false;
+                  })
+                .legend_entries,
+            2);
+  EXPECT_EQ(frame(ImVec2(-1000, -1000),
+                  [&](plot::Panel& p) {
+                    fill(p);
+                    p.legend = plot::LegendPlace::None;
+                  })
+                .legend_entries,
+            0);
 }
 
 TEST_F(PlotWidgetTest, HoverReadsTheNearestSampleAndTheBarUnderThePointer) {
   const std::vector<double> h = {0.25, 0.75};
   const std::vector<double> c = {2, 6};
-  auto fill = [&](Plot& p) {
-    p.x_axis({0, 10}, "D (cm)");
-    p.y_axis({0, 1}, "f(D)");
-    p.readout_decimals(1, 2);
-    p.line("smoothed", xs_, ys_, IM_COL32(0, 255, 0, 255));
-    p.bars("f(D)", c, h, 2.0, IM_COL32(100, 100, 200, 255));
+  auto fill = [&](plot::Panel& p) {
+    axes(p, {0, 10}, "D (cm)", {0, 1}, "f(D)");
+    p.add(plot::Line{xs_, ys_, plot::Color{0, 255, 0, 255}, 1.8, false, "smoothed"});
+    p.add(plot::centred_bars(c, h, 2.0, plot::Color{100, 100, 200, 255}, "f(D)"));
   };
-  const PlotResult first = frame(ImVec2(-1000, -1000), fill);  // the window exists from now on
+  const PlotReadout decimals{1, 2};
+  const PlotResult first = frame(ImVec2(-1000, -1000), fill, decimals);  // the window exists now
   const ImVec2 at = first.transform.to_pixel(6.2, 0.5);
-  PlotResult r = frame(at, fill);
-  r = frame(at, fill);
+  PlotResult r = frame(at, fill, decimals);
+  r = frame(at, fill, decimals);
   ASSERT_TRUE(r.hovered);
   EXPECT_NEAR(r.hover_x, 6.2, 0.05);
   ASSERT_EQ(r.readout.size(), 3u);
@@ -200,10 +219,9 @@ TEST_F(PlotWidgetTest, HoverReadsTheNearestSampleAndTheBarUnderThePointer) {
 TEST_F(PlotWidgetTest, HeatmapReadoutGivesTheCellUnderThePointer) {
   // 2 columns x 2 rows over [0, 10] x [0, 1]; row 0 is the bottom one.
   const std::vector<float> v = {0.1f, 0.2f, 0.3f, 0.4f};
-  auto fill = [&](Plot& p) {
-    p.x_axis({0, 10}, "D (cm)");
-    p.y_axis({0, 1}, "TTC (s)");
-    p.heatmap("activation", {0, 10}, {0, 1}, 2, 2, v);
+  auto fill = [&](plot::Panel& p) {
+    axes(p, {0, 10}, "D (cm)", {0, 1}, "TTC (s)");
+    p.add(plot::Heatmap{{0, 10}, {0, 1}, 2, 2, v, "activation"});
   };
   const PlotResult first = frame(ImVec2(-1000, -1000), fill);
   const ImVec2 at = first.transform.to_pixel(7.5, 0.8);  // right column, top row
@@ -215,13 +233,55 @@ TEST_F(PlotWidgetTest, HeatmapReadoutGivesTheCellUnderThePointer) {
 }
 
 TEST_F(PlotWidgetTest, DegenerateRangesStillGiveADrawablePlot) {
-  const PlotResult r = frame(ImVec2(-1000, -1000), [&](Plot& p) {
-    p.x_axis({5, 5}, "t (s)");
-    p.y_axis({kNaN, 1}, "D (cm)");
+  const PlotResult r = frame(ImVec2(-1000, -1000), [&](plot::Panel& p) {
+    axes(p, {5, 5}, "t (s)", {kNaN, 1}, "D (cm)");
   });
   EXPECT_GT(r.transform.x.span(), 0);
   EXPECT_GT(r.transform.y.span(), 0);
   EXPECT_TRUE(std::isfinite(r.transform.y.min));
+}
+
+// No tick labels on top of each other, whatever the data: an empty count plot in a
+// short panel (the inspector's "samples" before any sample), a constant series, a
+// range too small for its height.
+TEST_F(PlotWidgetTest, TickLabelsNeverOverlap) {
+  const float fh = ImGui::GetTextLineHeight();
+  struct Case {
+    const char* what;
+    plot::Range y;
+    float height;
+    bool integer;
+  };
+  const Case cases[] = {{"empty counts", plot::snapped_range({0, 1}, 3), 80, true},
+                        {"empty, fractional", plot::snapped_range({0, 1}, 3), 80, false},
+                        {"constant series", {0.4, 0.4}, 90, false},
+                        {"tiny panel", {0, 1}, 45, false},
+                        {"tall panel", {0, 1}, 300, false}};
+  for (const Case& c : cases) {
+    const PlotResult r = frame(
+        ImVec2(-1000, -1000),
+        [&](plot::Panel& p) {
+          axes(p, {-10, 20}, "D (cm)", c.y, "samples");
+          p.y_ticks = 3;
+          p.y_integer = c.integer;
+          const std::vector<double> zeros(11, c.y.min);
+          p.add(plot::Line{xs_, zeros, plot::Color{255, 255, 255, 255}, 1.8, false, "s"});
+        },
+        {}, c.height);
+    ASSERT_FALSE(r.y_ticks.values.empty()) << c.what;
+    for (std::size_t i = 1; i < r.y_ticks.values.size(); ++i) {
+      const float gap = r.transform.to_pixel(0, r.y_ticks.values[i - 1]).y -
+                        r.transform.to_pixel(0, r.y_ticks.values[i]).y;
+      EXPECT_GE(gap, 0.85f * fh) << c.what << ": labels " << r.y_ticks.values[i - 1] << " and "
+                                 << r.y_ticks.values[i] << " are " << gap << " px apart";
+    }
+    if (c.integer) {
+      for (double v : r.y_ticks.values) EXPECT_EQ(v, std::round(v)) << c.what;
+    }
+    if (c.height >= 300) {
+      EXPECT_GE(r.y_ticks.values.size(), 4u) << "a tall panel keeps its ticks";
+    }
+  }
 }
 
 }  // namespace

@@ -72,6 +72,44 @@ TEST(Ranges, PaddingSnappingAndDegenerateInput) {
   EXPECT_DOUBLE_EQ(exact.max, 1.0);
 }
 
+// Ticks on an axis of some pixels: neighbouring labels never closer than they need.
+void expect_apart(const AxisTicks& t, Range r, double length_px, double label_px) {
+  for (std::size_t i = 1; i < t.values.size(); ++i)
+    EXPECT_GE((t.values[i] - t.values[i - 1]) / r.span() * length_px, label_px - 1e-9)
+        << t.values[i - 1] << " and " << t.values[i];
+}
+
+TEST(FittedTicks, LabelsStandApartOnAnyLength) {
+  const Range r{0.0, 1.0};
+  // Room enough: the same ticks as axis_ticks.
+  EXPECT_EQ(fitted_axis_ticks(r, 4, 400, 15).values, axis_ticks(r, 4).values);
+  // Short axes: a larger nice step, down to the lowest tick alone.
+  for (double length : {80.0, 50.0, 30.0, 16.0, 10.0, 1.0}) {
+    const AxisTicks t = fitted_axis_ticks(r, 4, length, 15);
+    ASSERT_FALSE(t.values.empty()) << length;
+    expect_apart(t, r, length, 15);
+    EXPECT_DOUBLE_EQ(t.values.front(), 0.0);
+  }
+  EXPECT_EQ(fitted_axis_ticks(r, 4, 50, 15).values, (std::vector<double>{0.0, 0.5, 1.0}));
+  EXPECT_EQ(fitted_axis_ticks(r, 4, 10, 15).values.size(), 1u);
+  // Whole numbers only (counts): no 0.25 samples.
+  const AxisTicks counts = fitted_axis_ticks({0, 3}, 3, 200, 15, 1.0);
+  EXPECT_EQ(counts.values, (std::vector<double>{0, 1, 2, 3}));
+  EXPECT_EQ(counts.decimals, 0);
+  EXPECT_EQ(fitted_axis_ticks({0, 1}, 3, 200, 15, 1.0).values, (std::vector<double>{0, 1}));
+  // Empty and constant data give degenerate ranges; their ticks are as legible.
+  for (const Range& degenerate : {padded_range(0.0, 0.0), padded_range(0.4, 0.4),
+                                  padded_range(1234.5, 1234.5), padded_range(1e-9, 1e-9)}) {
+    const AxisTicks t = fitted_axis_ticks(degenerate, 5, 60, 15);
+    ASSERT_FALSE(t.values.empty());
+    expect_apart(t, degenerate, 60, 15);
+  }
+  // Garbage lengths leave axis_ticks as it is (never a loop, never a crash).
+  EXPECT_EQ(fitted_axis_ticks(r, 4, std::nan(""), 15).values, axis_ticks(r, 4).values);
+  EXPECT_EQ(fitted_axis_ticks(r, 4, 100, std::nan("")).values, axis_ticks(r, 4).values);
+  EXPECT_EQ(fitted_axis_ticks({0, 0}, 4, 100, 15).values, axis_ticks({0, 0}, 4).values);
+}
+
 TEST(TickLabels, DecimalsAndNoNegativeZero) {
   EXPECT_EQ(decimals_for_step(5.0), 0);
   EXPECT_EQ(decimals_for_step(0.5), 1);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 #include <filesystem>
 
 #include "core/error.h"
@@ -121,6 +122,59 @@ TEST(Figure, LegendAndLabelsLeaveInk) {
   without.panel(0, 0).add(Line{{0.0, 1.0}, {0.5, 0.5}, Color::hex(0xd62728), 2.0, false, ""});
   const Image a = with.render(), b = without.render();
   EXPECT_NE(a.rgba, b.rgba);  // the legend was drawn
+}
+
+// Empty and constant series, and a short figure: the tick labels of the PNG stand
+// apart as the live widget's do (both fit their ticks with fitted_axis_ticks).
+TEST(Figure, EmptyAndConstantSeriesKeepLegibleAxes) {
+  REQUIRE_DEFAULT_FONT();
+  Figure fig(420, 190, 1, 3);
+  fig.panel(0, 1).add(Line{{0.0, 1.0, 2.0}, {0.4, 0.4, 0.4}, Color{}, 1.0, false, ""});
+  fig.panel(0, 2).add(Bars{{0.0}, {1.0}, {0.0}, Color{}, Color{}, ""});
+  fig.panel(0, 2).y_integer = true;
+  EXPECT_NO_THROW(fig.render());
+  for (int c = 0; c < 3; ++c) {
+    const Figure::Rect a = fig.plot_area(0, c);
+    const Figure::Ticks t = fig.ticks(0, c);
+    const Range xr = fig.panel(0, c).shown_x_range(), yr = fig.panel(0, c).shown_y_range();
+    ASSERT_FALSE(t.y.values.empty()) << c;
+    for (std::size_t i = 1; i < t.y.values.size(); ++i)
+      EXPECT_GE((t.y.values[i] - t.y.values[i - 1]) / yr.span() * (a.y1 - a.y0), 13.0)
+          << "panel " << c << ": y labels " << t.y.values[i - 1] << ", " << t.y.values[i];
+    for (std::size_t i = 1; i < t.x.values.size(); ++i)
+      EXPECT_GE((t.x.values[i] - t.x.values[i - 1]) / xr.span() * (a.x1 - a.x0), 20.0)
+          << "panel " << c << ": x labels " << t.x.values[i - 1] << ", " << t.x.values[i];
+  }
+  for (double v : fig.ticks(0, 2).y.values) EXPECT_EQ(v, std::round(v));
+}
+
+// The series the live plots use draw in figures too, where the axes say.
+TEST(Figure, MarkersSpansAndHeatMapsLandWhereTheAxesSay) {
+  REQUIRE_DEFAULT_FONT();
+  Figure fig(600, 400);
+  Panel& p = fig.panel(0, 0);
+  p.x_range = Range{0.0, 10.0};
+  p.y_range = Range{0.0, 1.0};
+  p.legend = LegendPlace::None;
+  p.grid = false;
+  p.add(Heatmap{{0, 4}, {0, 1}, 2, 1, {0.0f, 1.0f}, ""});  // left dark, right pale
+  p.add(YSpan{0.8, 0.9, Color::hex(0x0000ff), ""});
+  p.add(XMarker{7.0, Color::hex(0xff0000), "#3"});
+  p.add(PointMarker{8.5, 0.5, Color::hex(0x00ff00), ""});
+  const Image img = fig.render();
+  const Figure::Rect r = fig.plot_area(0, 0);
+  const auto at = [&](double x, double y) {
+    return img.pixel(static_cast<int>(r.x0 + x / 10.0 * (r.x1 - r.x0)),
+                     static_cast<int>(r.y1 - y * (r.y1 - r.y0)));
+  };
+  const Color dark = activation_colour(0), pale = activation_colour(1);
+  EXPECT_EQ(at(1.0, 0.3)[1], dark.g);
+  EXPECT_EQ(at(3.0, 0.3)[1], pale.g);
+  EXPECT_GT(at(5.0, 0.85)[2], 245);  // the y span, across the whole width
+  EXPECT_LT(at(5.0, 0.85)[0], 10);
+  EXPECT_GT(at(7.0, 0.5)[0], 200);   // the marker's line
+  EXPECT_LT(at(7.0, 0.5)[1], 60);
+  EXPECT_GT(at(8.5 + 0.06 * 10 / (r.x1 - r.x0) * 100, 0.5)[1], 0);  // drawn at all
 }
 
 TEST(Figure, BadSizesAndPanelsThrow) {
