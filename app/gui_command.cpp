@@ -67,7 +67,9 @@ void write_report(const std::filesystem::path& file, const AppState& state, int 
       << "help=" << state.ui.help << "\n"
       << "panels=" << state.ui.panels_visible << "\n"
       << "paused=" << state.stepper.paused() << "\n"
-      << "time=" << state.world->time() << "\n";
+      << "time=" << state.world->time() << "\n"
+      << "speed=" << state.stepper.speed() << "\n"
+      << "achieved_speed=" << state.stepper.achieved_speed() << "\n";
   for (const auto& [key, count] : key_presses) out << "key_" << key << "=" << count << "\n";
   write_file_atomic(file, out.str());
 }

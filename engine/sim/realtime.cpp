@@ -47,8 +47,11 @@ int RealtimeStepper::advance(World& world, double wall_dt, double budget) {
     achieved_ = paused_ ? 0.0 : achieved_;
     return ticks;
   }
-  // Never try to catch up more than a few frames' worth (e.g. after the window was dragged).
-  debt_ = std::min(debt_ + wall_dt * speed_, 0.25 * speed_ + World::kTimeStep);
+  // The simulation keeps its speed at any frame rate, slow frames included (software GL
+  // may take half a second a frame): a frame of up to 1 s is owed in full, a longer
+  // stall (a window dragged) only 1 s of it.
+  const double owed = std::clamp(wall_dt, 0.25, 1.0);
+  debt_ = std::min(debt_ + wall_dt * speed_, owed * speed_ + World::kTimeStep);
   int run = 0;
   while (debt_ >= World::kTimeStep * (1 - 1e-9)) {
     world.step();

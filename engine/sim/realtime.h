@@ -22,7 +22,8 @@ class RealtimeStepper {
   void request_step(int ticks = 1) { pending_ticks_ += ticks; }  // works while paused
 
   // Advances `world` for `wall_dt` seconds of wall time at the target speed,
-  // spending at most `budget` seconds of wall time on it. Returns the ticks run.
+  // spending at most `budget` seconds of wall time on it, whatever the frame rate
+  // (frames up to 1 s apart are caught up in full). Returns the ticks run.
   int advance(World& world, double wall_dt, double budget = 0.03);
   // Smoothed simulated seconds per wall second over the recent frames (0 when paused).
   double achieved_speed() const { return achieved_; }

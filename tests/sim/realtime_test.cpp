@@ -22,6 +22,22 @@ TEST(RealtimeStepper, RunsWallTimeTimesSpeed) {
   EXPECT_NEAR(s.achieved_speed(), 2.0, 1e-9);
 }
 
+// A slow window (a software-GL frame of half a second) does not slow the simulation:
+// every frame's wall time is simulated at the target speed.
+TEST(RealtimeStepper, KeepsItsSpeedAtAFewFramesASecond) {
+  World w = make_world();
+  RealtimeStepper s;
+  for (int frame = 0; frame < 4; ++frame) EXPECT_EQ(s.advance(w, 0.5, 1e9), 500);
+  EXPECT_NEAR(w.time(), 2.0, 1e-9);
+  EXPECT_NEAR(s.achieved_speed(), 1.0, 1e-9);
+  // A stall of ten seconds (a window dragged) is not caught up: one second of it.
+  s.advance(w, 10.0, 1e9);
+  EXPECT_NEAR(w.time(), 3.0, World::kTimeStep + 1e-9);
+  const double before = w.time();
+  s.advance(w, 0.01, 1e9);  // nothing owed from the stall any more
+  EXPECT_NEAR(w.time() - before, 0.01, 1e-9);
+}
+
 TEST(RealtimeStepper, CarriesFractionsOfATick) {
   World w = make_world();
   RealtimeStepper s;
