@@ -30,14 +30,16 @@ if(XVFB_RUN)
     target_compile_definitions(app_window_test PRIVATE XDOTOOL="${XDOTOOL}")
   endif()
   add_test(NAME WindowMatchesHeadless COMMAND app_window_test)
+  # One Xvfb at a time: two `xvfb-run -a` starting together may pick the same display.
   set_tests_properties(WindowMatchesHeadless PROPERTIES LABELS "gl;window" TIMEOUT 180
-                       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+                       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} RESOURCE_LOCK xvfb)
 
   # The window loop in a real window: keys through GLFW's callbacks, rest while idle.
   add_executable(app_window_loop_test window_loop_test.cpp)
   target_link_libraries(app_window_loop_test PRIVATE periskin_app GTest::gtest_main periskin_warnings)
   add_test(NAME WindowLoopGLTest COMMAND ${XVFB_RUN} -a $<TARGET_FILE:app_window_loop_test>)
-  set_tests_properties(WindowLoopGLTest PROPERTIES LABELS "gl;window" TIMEOUT 120)
+  set_tests_properties(WindowLoopGLTest PROPERTIES LABELS "gl;window" TIMEOUT 120
+                       RESOURCE_LOCK xvfb)
 endif()
 
 # ---- GUI: the plot widget (no GL: ImGui's core alone)

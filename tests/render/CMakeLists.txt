@@ -29,7 +29,8 @@ target_link_libraries(render_window_test PRIVATE periskin_render periskin_test_s
 find_program(XVFB_RUN xvfb-run)
 if(XVFB_RUN)
   add_test(NAME WindowGLTest COMMAND ${XVFB_RUN} -a $<TARGET_FILE:render_window_test>)
-  set_tests_properties(WindowGLTest PROPERTIES LABELS "gl;window" TIMEOUT 120)
+  # One Xvfb at a time: two `xvfb-run -a` starting together may pick the same display.
+  set_tests_properties(WindowGLTest PROPERTIES LABELS "gl;window" TIMEOUT 120 RESOURCE_LOCK xvfb)
 endif()
 # Without any display the window must refuse cleanly (an Error, no crash).
 add_test(NAME WindowGLTest.NoDisplayIsAnError
