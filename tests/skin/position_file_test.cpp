@@ -355,5 +355,6 @@ TEST(PositionFileReal, ReplacesOneProceduralPart) {
   EXPECT_EQ(skin.total_taxels(), before);  // 240 for 240
 }
 
+
 }  // namespace
 }  // namespace periskin
