@@ -36,62 +36,57 @@ Range shown(const std::optional<Range>& fixed, const Extent& e) {
 
 }  // namespace
 
-Range Panel::shown_x_range() const {
+namespace {
+// The extent of what every series puts on one axis: `add(extent, series)` for each.
+template <class Add>
+Extent extent_of(const std::vector<Series>& series, Add add) {
   Extent e;
-  for (const Series& s : series)
-    std::visit(
-        [&](const auto& v) {
-          using T = std::decay_t<decltype(v)>;
-          if constexpr (std::is_same_v<T, Bars>) {
-            e.add(v.left);
-            e.add(v.right);
-          } else if constexpr (std::is_same_v<T, Line> || std::is_same_v<T, Band>) {
-            e.add(v.x);
-          } else if constexpr (std::is_same_v<T, VLine>) {
-            e.add(v.x);
-          } else if constexpr (std::is_same_v<T, XSpan>) {
-            e.add(v.from);
-            e.add(v.to);
-          } else if constexpr (std::is_same_v<T, Text> || std::is_same_v<T, XMarker> ||
-                               std::is_same_v<T, PointMarker>) {
-            e.add(v.x);
-          } else if constexpr (std::is_same_v<T, Heatmap>) {
-            e.add(v.x.min);
-            e.add(v.x.max);
-          }
-        },
-        s);
-  return shown(x_range, e);
+  for (const Series& s : series) std::visit([&](const auto& v) { add(e, v); }, s);
+  return e;
+}
+}  // namespace
+
+Range Panel::shown_x_range() const {
+  return shown(x_range, extent_of(series, [](Extent& e, const auto& v) {
+                 using T = std::decay_t<decltype(v)>;
+                 if constexpr (std::is_same_v<T, Bars>) {
+                   e.add(v.left);
+                   e.add(v.right);
+                 } else if constexpr (std::is_same_v<T, XSpan>) {
+                   e.add(v.from);
+                   e.add(v.to);
+                 } else if constexpr (std::is_same_v<T, Heatmap>) {
+                   e.add(v.x.min);
+                   e.add(v.x.max);
+                 } else if constexpr (std::is_same_v<T, Line> || std::is_same_v<T, Band> ||
+                                      std::is_same_v<T, VLine> || std::is_same_v<T, Text> ||
+                                      std::is_same_v<T, XMarker> ||
+                                      std::is_same_v<T, PointMarker>) {
+                   e.add(v.x);
+                 }
+               }));
 }
 
 Range Panel::shown_y_range() const {
-  Extent e;
-  for (const Series& s : series)
-    std::visit(
-        [&](const auto& v) {
-          using T = std::decay_t<decltype(v)>;
-          if constexpr (std::is_same_v<T, Bars>) {
-            e.add(0.0);
-            e.add(v.height);
-          } else if constexpr (std::is_same_v<T, Line>) {
-            e.add(v.y);
-          } else if constexpr (std::is_same_v<T, Band>) {
-            e.add(v.lower);
-            e.add(v.upper);
-          } else if constexpr (std::is_same_v<T, HLine>) {
-            e.add(v.y);
-          } else if constexpr (std::is_same_v<T, Text> || std::is_same_v<T, PointMarker>) {
-            e.add(v.y);
-          } else if constexpr (std::is_same_v<T, YSpan>) {
-            e.add(v.from);
-            e.add(v.to);
-          } else if constexpr (std::is_same_v<T, Heatmap>) {
-            e.add(v.y.min);
-            e.add(v.y.max);
-          }
-        },
-        s);
-  return shown(y_range, e);
+  return shown(y_range, extent_of(series, [](Extent& e, const auto& v) {
+                 using T = std::decay_t<decltype(v)>;
+                 if constexpr (std::is_same_v<T, Bars>) {
+                   e.add(0.0);
+                   e.add(v.height);
+                 } else if constexpr (std::is_same_v<T, Band>) {
+                   e.add(v.lower);
+                   e.add(v.upper);
+                 } else if constexpr (std::is_same_v<T, YSpan>) {
+                   e.add(v.from);
+                   e.add(v.to);
+                 } else if constexpr (std::is_same_v<T, Heatmap>) {
+                   e.add(v.y.min);
+                   e.add(v.y.max);
+                 } else if constexpr (std::is_same_v<T, Line> || std::is_same_v<T, HLine> ||
+                                      std::is_same_v<T, Text> || std::is_same_v<T, PointMarker>) {
+                   e.add(v.y);
+                 }
+               }));
 }
 
 Bars centred_bars(std::span<const double> x, std::span<const double> height, double width,

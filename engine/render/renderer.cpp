@@ -92,6 +92,28 @@ struct TaxelInstance {
   float radius;
 };
 
+// Attributes 2..5 of the bound vertex array from TaxelInstance records in `buffer`,
+// advancing per instance (divisor 1: the disc and ring templates) or per vertex
+// (divisor 0: one point per taxel).
+void taxel_attributes(GLuint buffer, GLuint divisor) {
+  glBindBuffer(GL_ARRAY_BUFFER, buffer);
+  const GLsizei stride = sizeof(TaxelInstance);
+  const struct {
+    GLuint index;
+    GLint size;
+    std::size_t offset;
+  } fields[] = {{2, 3, offsetof(TaxelInstance, position)},
+                {3, 3, offsetof(TaxelInstance, normal)},
+                {4, 4, offsetof(TaxelInstance, color)},
+                {5, 1, offsetof(TaxelInstance, radius)}};
+  for (const auto& f : fields) {
+    glEnableVertexAttribArray(f.index);
+    glVertexAttribPointer(f.index, f.size, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<const void*>(f.offset));
+    glVertexAttribDivisor(f.index, divisor);
+  }
+}
+
 // One solid to draw with the mesh program: which mesh, its model matrix.
 struct SolidDraw {
   const GpuMesh* mesh = nullptr;
@@ -258,22 +280,7 @@ Renderer::Impl::Impl(const std::filesystem::path& dir) : shader_dir(dir) {
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, templ.ibo);
     if (instances == 0) glGenBuffers(1, &instances);
-    glBindBuffer(GL_ARRAY_BUFFER, instances);
-    const GLsizei stride = sizeof(TaxelInstance);
-    const struct {
-      GLuint index;
-      GLint size;
-      std::size_t offset;
-    } fields[] = {{2, 3, offsetof(TaxelInstance, position)},
-                  {3, 3, offsetof(TaxelInstance, normal)},
-                  {4, 4, offsetof(TaxelInstance, color)},
-                  {5, 1, offsetof(TaxelInstance, radius)}};
-    for (const auto& f : fields) {
-      glEnableVertexAttribArray(f.index);
-      glVertexAttribPointer(f.index, f.size, GL_FLOAT, GL_FALSE, stride,
-                            reinterpret_cast<const void*>(f.offset));
-      glVertexAttribDivisor(f.index, 1);
-    }
+    taxel_attributes(instances, 1);
     glBindVertexArray(0);
   };
   instanced(disc, taxel_vao, taxel_instances);
@@ -784,21 +791,7 @@ void Renderer::Impl::build_fast_programs() {
   // The taxel instances read as plain per-vertex attributes: one point per taxel.
   glGenVertexArrays(1, &point_vao);
   glBindVertexArray(point_vao);
-  glBindBuffer(GL_ARRAY_BUFFER, taxel_instances);
-  const GLsizei stride = sizeof(TaxelInstance);
-  const struct {
-    GLuint index;
-    GLint size;
-    std::size_t offset;
-  } fields[] = {{2, 3, offsetof(TaxelInstance, position)},
-                {3, 3, offsetof(TaxelInstance, normal)},
-                {4, 4, offsetof(TaxelInstance, color)},
-                {5, 1, offsetof(TaxelInstance, radius)}};
-  for (const auto& f : fields) {
-    glEnableVertexAttribArray(f.index);
-    glVertexAttribPointer(f.index, f.size, GL_FLOAT, GL_FALSE, stride,
-                          reinterpret_cast<const void*>(f.offset));
-  }
+  taxel_attributes(taxel_instances, 0);
   glBindVertexArray(0);
   gl::check_errors("Renderer: fast-level programs");
 }
