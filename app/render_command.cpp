@@ -30,7 +30,7 @@ int render_main(const std::vector<std::string>& argv) {
     std::printf(
         "usage: periskin render --scene FILE --out PNG [--size WxH] [--camera NAME] [--ui] "
         "[--quality high|fast|auto]\n\n%s",
-                args.usage().c_str());
+        args.usage().c_str());
     return kExitOk;
   }
   std::string scene_file;

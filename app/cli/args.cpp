@@ -113,7 +113,7 @@ std::optional<std::pair<int, int>> Args::size(const std::string& name) const {
 }
 
 std::optional<std::string> Args::choice(const std::string& name,
-                                       const std::vector<std::string>& choices) const {
+                                        const std::vector<std::string>& choices) const {
   auto v = value(name);
   if (!v) return std::nullopt;
   if (std::find(choices.begin(), choices.end(), *v) != choices.end()) return v;

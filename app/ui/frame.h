@@ -9,7 +9,7 @@
 namespace periskin::app {
 
 struct FrameTimes {
-  PassTimes scene;  // the renderer's passes
+  PassTimes scene;      // the renderer's passes
   double ui_logic = 0;  // the CPU's part before drawing: panels, interaction, the scene view
   double ui_draw = 0;   // the panels' draw data rendered by the OpenGL3 backend
 };

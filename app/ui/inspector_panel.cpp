@@ -132,7 +132,8 @@ void heatmap_plot_2d(const World& world, const Representation& r,
   plot::Panel p = d_axis(r);
   p.y_label = "TTC (s)";
   p.y_range = plot::Range{t.min, t.max};
-  p.add(plot::Heatmap{d_range_cm(r), {t.min, t.max}, kCols, kRows, std::move(values), "activation"});
+  p.add(
+      plot::Heatmap{d_range_cm(r), {t.min, t.max}, kCols, kRows, std::move(values), "activation"});
   for (const World::TaxelView& v : views) {
     const double dd = v.observation.distance, tt = v.observation.ttc;
     if (!std::isfinite(dd) || !std::isfinite(tt) || dd < d.min || dd > d.max || tt < t.min ||
@@ -162,8 +163,8 @@ void objects_table(const World& world, const std::vector<World::TaxelView>& view
     if (++rows > 4) break;
     ImGui::TableNextRow();
     ImGui::TableNextColumn();
-    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(im_colour(object_colour(world, v.object))), "#%d",
-                       v.object);
+    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(im_colour(object_colour(world, v.object))),
+                       "#%d", v.object);
     ImGui::TableNextColumn();
     ImGui::Text("%+.1f", v.observation.distance * kCm);
     ImGui::TableNextColumn();

@@ -304,10 +304,11 @@ void draw_view_panel(AppState& state, double now) {
     ImGui::EndCombo();
   }
   if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("drawn at %s\nhigh: multisampling, shadows, highlights\nfast: for "
-                      "software GL (llvmpipe)\nauto: fast there, high elsewhere; steps down "
-                      "while frames take over 33 ms",
-                      ui.quality.describe().c_str());
+    ImGui::SetTooltip(
+        "drawn at %s\nhigh: multisampling, shadows, highlights\nfast: for "
+        "software GL (llvmpipe)\nauto: fast there, high elsewhere; steps down "
+        "while frames take over 33 ms",
+        ui.quality.describe().c_str());
   if (ImGui::CollapsingHeader("Panels (F2 ... F10)")) {
     ImGui::Checkbox("Simulation", &ui.simulation_panel);
     ImGui::SameLine(110);

@@ -252,7 +252,8 @@ std::vector<std::string> hover_lines(const plot::Panel& p, const PlotResult& r,
     if (const auto* l = std::get_if<plot::Line>(&s); l && !l->label.empty()) {
       const std::size_t n = std::min(l->x.size(), l->y.size());
       const int i = nearest_index(std::span<const double>(l->x).first(n), hx);
-      if (i >= 0) out.push_back(l->label + "  " + format_value(l->y[static_cast<std::size_t>(i)], yd));
+      if (i >= 0)
+        out.push_back(l->label + "  " + format_value(l->y[static_cast<std::size_t>(i)], yd));
     }
   for (const plot::Series& s : p.series)
     if (const auto* b = std::get_if<plot::Bars>(&s); b && !b->label.empty()) {
@@ -412,10 +413,12 @@ PlotResult draw_plot(const char* id, ImVec2 size, const plot::Panel& panel,
     using T = std::decay_t<decltype(b)>;
     if constexpr (std::is_same_v<T, plot::XSpan>)
       dl->AddRectFilled(ImVec2(t.to_pixel(std::min(b.from, b.to), 0).x, t.min.y),
-                        ImVec2(t.to_pixel(std::max(b.from, b.to), 0).x, t.max.y), im_colour(b.fill));
+                        ImVec2(t.to_pixel(std::max(b.from, b.to), 0).x, t.max.y),
+                        im_colour(b.fill));
     if constexpr (std::is_same_v<T, plot::YSpan>)
       dl->AddRectFilled(ImVec2(t.min.x, t.to_pixel(0, std::max(b.from, b.to)).y),
-                        ImVec2(t.max.x, t.to_pixel(0, std::min(b.from, b.to)).y), im_colour(b.fill));
+                        ImVec2(t.max.x, t.to_pixel(0, std::min(b.from, b.to)).y),
+                        im_colour(b.fill));
   });
   const double base = std::clamp(0.0, yr.min, yr.max);
   layer([&](const auto& b) {
@@ -500,9 +503,9 @@ PlotResult draw_plot(const char* id, ImVec2 size, const plot::Panel& panel,
       if (!std::isfinite(m.x) || !std::isfinite(m.y)) return;
       const ImVec2 p = t.to_pixel(m.x, m.y);
       const float w = ImGui::CalcTextSize(m.text.c_str()).x;
-      const float shift = m.align == plot::HAlign::Left ? 0.0f
+      const float shift = m.align == plot::HAlign::Left     ? 0.0f
                           : m.align == plot::HAlign::Centre ? w * 0.5f
-                                                             : w;
+                                                            : w;
       dl->AddText(ImVec2(p.x - shift, p.y - fh * 0.5f), im_colour(m.color), m.text.c_str());
     }
   });
@@ -550,10 +553,10 @@ PlotResult draw_plot(const char* id, ImVec2 size, const plot::Panel& panel,
     dl->AddText(ImVec2(x1 + 3, t.max.y - fh + 2), kTickText, "0");
   }
 
-  draw_legend(dl, t, legend, legend_place,
-              legend_place == LegendRow::Above ? origin.y : origin.y + size.y - fh - 1.0f,
-              panel.legend == plot::LegendPlace::TopLeft ||
-                  panel.legend == plot::LegendPlace::BottomLeft);
+  draw_legend(
+      dl, t, legend, legend_place,
+      legend_place == LegendRow::Above ? origin.y : origin.y + size.y - fh - 1.0f,
+      panel.legend == plot::LegendPlace::TopLeft || panel.legend == plot::LegendPlace::BottomLeft);
 
   if (result.hovered) {
     result.hover_x = t.x_of(mouse.x);

@@ -23,8 +23,8 @@ namespace periskin::app {
 bool RedrawPolicy::should_draw(const Inputs& in) {
   if (in.input) settle_ = kSettleFrames;
   if (settle_ > 0) return true;
-  if (!in.paused && !in.at_rest) return true;  // something moves
-  if (in.status_until != status_shown_until_) return true;  // a new message
+  if (!in.paused && !in.at_rest) return true;                                   // something moves
+  if (in.status_until != status_shown_until_) return true;                      // a new message
   if (in.now >= in.status_until && last_drawn_ < in.status_until) return true;  // it ended
   return !in.paused && in.now - last_drawn_ >= kRestRefresh;  // the clock readouts
 }
@@ -85,12 +85,24 @@ void queue_char(GLFWwindow* w, unsigned codepoint) {
 void note_input(GLFWwindow* w) {
   if (CallbackTarget* t = target_of(w)) t->input = true;
 }
-void note_cursor(GLFWwindow* w, double, double) { note_input(w); }
-void note_button(GLFWwindow* w, int, int, int) { note_input(w); }
-void note_scroll(GLFWwindow* w, double, double) { note_input(w); }
-void note_focus(GLFWwindow* w, int) { note_input(w); }
-void note_enter(GLFWwindow* w, int) { note_input(w); }
-void note_size(GLFWwindow* w, int, int) { note_input(w); }
+void note_cursor(GLFWwindow* w, double, double) {
+  note_input(w);
+}
+void note_button(GLFWwindow* w, int, int, int) {
+  note_input(w);
+}
+void note_scroll(GLFWwindow* w, double, double) {
+  note_input(w);
+}
+void note_focus(GLFWwindow* w, int) {
+  note_input(w);
+}
+void note_enter(GLFWwindow* w, int) {
+  note_input(w);
+}
+void note_size(GLFWwindow* w, int, int) {
+  note_input(w);
+}
 
 // Nothing moves and nothing is scheduled: no object, no shower to come, the joints as
 // they were at the last check.

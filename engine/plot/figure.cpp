@@ -167,7 +167,8 @@ void draw_series(Canvas& cv, const Font& font, const Mapper& m, const Series& s)
           if (std::isfinite(v.x) && std::isfinite(v.y))
             cv.text(font, v.text, m.x(v.x), m.y(v.y), v.size, v.color, v.align, VAlign::Middle);
         } else if constexpr (std::is_same_v<T, YSpan>) {
-          cv.fill_rect(L.x0, m.y(std::max(v.from, v.to)), L.x1, m.y(std::min(v.from, v.to)), v.fill);
+          cv.fill_rect(L.x0, m.y(std::max(v.from, v.to)), L.x1, m.y(std::min(v.from, v.to)),
+                       v.fill);
         } else if constexpr (std::is_same_v<T, XMarker>) {
           if (!std::isfinite(v.x)) return;
           const double x = m.x(v.x);
@@ -185,10 +186,12 @@ void draw_series(Canvas& cv, const Font& font, const Mapper& m, const Series& s)
           const double cx = m.x(v.x), cy = m.y(v.y);
           std::vector<Point> ring;
           for (int k = 0; k <= 24; ++k)
-            ring.push_back({cx + 6 * std::cos(k * std::numbers::pi / 12), cy + 6 * std::sin(k * std::numbers::pi / 12)});
+            ring.push_back({cx + 6 * std::cos(k * std::numbers::pi / 12),
+                            cy + 6 * std::sin(k * std::numbers::pi / 12)});
           cv.stroke_polyline(ring, 4.0, Color::hex(0x000000, 200));
           cv.stroke_polyline(ring, 2.2, v.color);
-          if (!v.tag.empty()) cv.text(font, v.tag, cx + 9, cy, 13, v.color, HAlign::Left, VAlign::Middle);
+          if (!v.tag.empty())
+            cv.text(font, v.tag, cx + 9, cy, 13, v.color, HAlign::Left, VAlign::Middle);
         } else if constexpr (std::is_same_v<T, Heatmap>) {
           if (v.cols <= 0 || v.rows <= 0 ||
               v.values.size() < static_cast<std::size_t>(v.cols) * static_cast<std::size_t>(v.rows))
@@ -250,9 +253,8 @@ void draw_legend(Canvas& cv, const Font& font, const FontSizes& fs, const Panel&
             cv.fill_rect(sx0, cy - 6, sx1, cy + 6, v.fill);
           } else if constexpr (std::is_same_v<T, Heatmap>) {
             for (int step = 0; step < 4; ++step)  // a few steps of the colour map
-              cv.fill_rect(sx0 + step * (sx1 - sx0) / 4, cy - 6,
-                           sx0 + (step + 1) * (sx1 - sx0) / 4, cy + 6,
-                           activation_colour((step + 0.5) / 4));
+              cv.fill_rect(sx0 + step * (sx1 - sx0) / 4, cy - 6, sx0 + (step + 1) * (sx1 - sx0) / 4,
+                           cy + 6, activation_colour((step + 0.5) / 4));
           } else if constexpr (std::is_same_v<T, Line> || std::is_same_v<T, HLine> ||
                                std::is_same_v<T, VLine>) {
             const Point seg[2] = {{sx0, cy}, {sx1, cy}};
@@ -344,8 +346,7 @@ Image Figure::render() const {
   for (int r = 0; r < rows_; ++r)
     for (int c = 0; c < cols_; ++c) {
       const Panel& p = panel(r, c);
-      const PanelLayout L =
-          cell_layout(p, fs, !title.empty(), width_, height_, rows_, cols_, r, c);
+      const PanelLayout L = cell_layout(p, fs, !title.empty(), width_, height_, rows_, cols_, r, c);
       draw_panel(cv, font, fs, p, L);
     }
   return img;

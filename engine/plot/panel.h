@@ -119,7 +119,6 @@ Color activation_colour(double value);
 
 // ---- [SECTION] Panel --------------------------------------------------------------------------
 
-
 struct Panel {
   std::string title;
   std::string x_label, y_label;           // with units, e.g. "D [m]"

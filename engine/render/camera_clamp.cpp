@@ -68,7 +68,8 @@ Camera keep_clear(const Camera& camera, std::span<const ViewShape> shapes, doubl
     constexpr double kStep = 0.005, kClosest = 0.05, kFarthest = 20.0;  // as Camera::zoom's
     for (int k = 1; k * kStep < kFarthest; ++k) {
       const double nearer = c.distance - k * kStep, farther = c.distance + k * kStep;
-      if (nearer >= kClosest && clearance(c.target + towards_eye * nearer, shapes) >= kEyeClearance) {
+      if (nearer >= kClosest &&
+          clearance(c.target + towards_eye * nearer, shapes) >= kEyeClearance) {
         c.distance = nearer;
         break;
       }

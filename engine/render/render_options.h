@@ -47,14 +47,14 @@ int msaa_samples_for(RenderQuality q);
 // waiting for a core, CPU time what the pass costs.
 struct PassTimes {
   bool process_cpu = false;  // set by the caller
-  double shadow = 0;      // the key light's shadow map (0 when it was reused or is off)
-  double background = 0;  // clearing and the background gradient
-  double opaque = 0;      // opaque shapes and arrows
-  double floor = 0;       // the floor
-  double taxels = 0;      // the taxels and their rings
-  double lines = 0;       // trajectories and other lines
-  double cones = 0;       // translucent shapes, arrows and the receptive-field cones
-  double upscale = 0;     // the low-resolution scene blown up to the target (fast, scale < 1)
+  double shadow = 0;         // the key light's shadow map (0 when it was reused or is off)
+  double background = 0;     // clearing and the background gradient
+  double opaque = 0;         // opaque shapes and arrows
+  double floor = 0;          // the floor
+  double taxels = 0;         // the taxels and their rings
+  double lines = 0;          // trajectories and other lines
+  double cones = 0;          // translucent shapes, arrows and the receptive-field cones
+  double upscale = 0;        // the low-resolution scene blown up to the target (fast, scale < 1)
   double total() const {
     return shadow + background + opaque + floor + taxels + lines + cones + upscale;
   }

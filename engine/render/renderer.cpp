@@ -330,11 +330,10 @@ Renderer::Impl::~Impl() {
   for (GpuMesh* m :
        {&box, &sphere, &arrow_shaft, &arrow_head, &disc, &small_disc, &ring, &cone_template})
     destroy(*m);
-  const GLuint buffers[] = {taxel_instances, ring_instances, line_vbo, wide_line_vbo,
-                            upscale_vbo};
+  const GLuint buffers[] = {taxel_instances, ring_instances, line_vbo, wide_line_vbo, upscale_vbo};
   glDeleteBuffers(5, buffers);
-  const GLuint arrays[] = {empty_vao, taxel_vao,     small_taxel_vao, ring_vao,
-                           line_vao,  point_vao,     wide_line_vao,   upscale_vao};
+  const GLuint arrays[] = {empty_vao, taxel_vao, small_taxel_vao, ring_vao,
+                           line_vao,  point_vao, wide_line_vao,   upscale_vao};
   glDeleteVertexArrays(8, arrays);
   glDeleteFramebuffers(1, &shadow_fbo);
   glDeleteTextures(1, &shadow_depth);
@@ -692,8 +691,8 @@ void Renderer::Impl::draw_lines(const SceneView& scene) {
 // `ends`: two vertices (position, colour: 7 floats each) per segment, as draw_lines has them.
 void Renderer::Impl::draw_wide_lines(const std::vector<float>& ends) {
   if (!wide_line) {
-    wide_line = std::make_unique<ShaderProgram>(shader_dir / "wide_line.vert",
-                                                shader_dir / "line.frag");
+    wide_line =
+        std::make_unique<ShaderProgram>(shader_dir / "wide_line.vert", shader_dir / "line.frag");
     glGenVertexArrays(1, &wide_line_vao);
     glBindVertexArray(wide_line_vao);
     glGenBuffers(1, &wide_line_vbo);
@@ -703,7 +702,9 @@ void Renderer::Impl::draw_wide_lines(const std::vector<float>& ends) {
       GLuint index;
       GLint size;
       std::size_t offset;
-    } fields[] = {{0, 3, 0}, {1, 4, 3 * sizeof(float)}, {2, 3, 7 * sizeof(float)},
+    } fields[] = {{0, 3, 0},
+                  {1, 4, 3 * sizeof(float)},
+                  {2, 3, 7 * sizeof(float)},
                   {3, 1, 10 * sizeof(float)}};
     for (const auto& f : fields) {
       glEnableVertexAttribArray(f.index);
@@ -766,7 +767,6 @@ void Renderer::Impl::draw_cone(const ViewCone& c) {
   draw(cone_template);
 }
 
-
 // ---- [SECTION] Fast level ---------------------------------------------------------------------
 
 void Renderer::Impl::build_fast_programs() {
@@ -774,14 +774,14 @@ void Renderer::Impl::build_fast_programs() {
   const std::vector<std::string> fast_define = {"PERISKIN_FAST"};
   fast_mesh = std::make_unique<ShaderProgram>(shader_dir / "mesh.vert", shader_dir / "mesh.frag",
                                               fast_define);
-  fast_floor = std::make_unique<ShaderProgram>(shader_dir / "floor.vert",
-                                               shader_dir / "floor.frag", fast_define);
-  fast_background = std::make_unique<ShaderProgram>(
-      shader_dir / "background.vert", shader_dir / "background.frag", fast_define);
+  fast_floor = std::make_unique<ShaderProgram>(shader_dir / "floor.vert", shader_dir / "floor.frag",
+                                               fast_define);
+  fast_background = std::make_unique<ShaderProgram>(shader_dir / "background.vert",
+                                                    shader_dir / "background.frag", fast_define);
   taxel_point = std::make_unique<ShaderProgram>(shader_dir / "taxel_point.vert",
                                                 shader_dir / "taxel_point.frag");
-  upscale = std::make_unique<ShaderProgram>(shader_dir / "upscale.vert",
-                                            shader_dir / "upscale.frag");
+  upscale =
+      std::make_unique<ShaderProgram>(shader_dir / "upscale.vert", shader_dir / "upscale.frag");
   glGenVertexArrays(1, &upscale_vao);
   glBindVertexArray(upscale_vao);
   glGenBuffers(1, &upscale_vbo);
@@ -981,10 +981,10 @@ void Renderer::render(const SceneView& scene, const Camera& camera, int width, i
   glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target_fbo);
   // The fast level may draw the scene smaller, into its own target, upscaled at the end.
   const bool scaled = r.fast && options.resolution_scale < 1.0f;
-  r.width = scaled ? std::max(1, int(std::lround(width * double(options.resolution_scale))))
-                   : width;
-  r.height = scaled ? std::max(1, int(std::lround(height * double(options.resolution_scale))))
-                    : height;
+  r.width =
+      scaled ? std::max(1, int(std::lround(width * double(options.resolution_scale)))) : width;
+  r.height =
+      scaled ? std::max(1, int(std::lround(height * double(options.resolution_scale)))) : height;
   r.setup_frame(scene, camera);
 
   std::vector<SolidDraw> opaque;

@@ -104,9 +104,8 @@ TEST(SceneCameras, EveryShippedSceneShowsItsTargetPartClearOfItsPanels) {
         continue;
       if (std::string(w->Name) == "##status") continue;  // its height is the bar's, checked above
       const ScreenRect panel{w->Pos.x, w->Pos.y, w->Pos.x + w->Size.x, w->Pos.y + w->Size.y};
-      EXPECT_FALSE(part.overlaps(panel))
-          << "the target part " << text(part) << " is under the panel " << w->Name << " "
-          << text(panel);
+      EXPECT_FALSE(part.overlaps(panel)) << "the target part " << text(part)
+                                         << " is under the panel " << w->Name << " " << text(panel);
       ++panels;
     }
     EXPECT_EQ(panels > 0, s.ui.panels_visible && !s.scene.view.panels.empty());

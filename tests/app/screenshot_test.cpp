@@ -34,9 +34,21 @@ const ScreenshotCase kCases[] = {
     {"skin_closeup_torso", "skin-closeup.toml", "torso", 640, 480, false, {64, 0.01, 8}},
     // The fast level, as `periskin render --quality fast` and a window on llvmpipe draw it:
     // opaque panels, no 3D under them.
-    {"default_ui_fast", "default.toml", "", 1280, 720, true, {64, 0.005, 8},
+    {"default_ui_fast",
+     "default.toml",
+     "",
+     1280,
+     720,
+     true,
+     {64, 0.005, 8},
      app::QualityChoice::Fast},
-    {"skin_closeup_ui_fast", "skin-closeup.toml", "", 1280, 720, true, {64, 0.005, 8},
+    {"skin_closeup_ui_fast",
+     "skin-closeup.toml",
+     "",
+     1280,
+     720,
+     true,
+     {64, 0.005, 8},
      app::QualityChoice::Fast},
 };
 

@@ -33,8 +33,9 @@ TEST(WindowGLTest, WindowMatchesHeadlessRender) {
   testing::TempDir dir;
   const auto shot = dir / "window.png";
   const std::string scene = resource_file("scenes", "default.toml").string();
-  const std::string cmd = std::string(XVFB_RUN) + " -a -s '-screen 0 1600x900x24' " + PERISKIN_BIN + " " +
-                          scene + " --size 1024x640 --quality high --frames 4 --screenshot " + shot.string() + " >/dev/null 2>&1";
+  const std::string cmd = std::string(XVFB_RUN) + " -a -s '-screen 0 1600x900x24' " + PERISKIN_BIN +
+                          " " + scene + " --size 1024x640 --quality high --frames 4 --screenshot " +
+                          shot.string() + " >/dev/null 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   const Image window = read_png(shot);
   ASSERT_EQ(window.width, 1024);
@@ -88,17 +89,16 @@ TEST(WindowGLTest, QuickTapsTakeEffectOnce) {
       "timeout 120 " + std::string(PERISKIN_BIN) + " " + scene +
       " --size 800x500 --frames 100000 --report " + report.string() + " &\n" +
       "app=$!\n"
-      "id=$(" + x + " search --sync --onlyvisible --name '^Periskin') || exit 3\n" +
-      x + " windowfocus --sync $id || exit 4\n" +
-      x + " keydown --delay 0 F1 keyup --delay 0 F1\n" +
-      x + " keydown --delay 0 Tab keyup --delay 0 Tab\n" +
-      x + " keydown --delay 0 space keyup --delay 0 space\n" +
-      x + " key ctrl+q\n"
+      "id=$(" +
+      x + " search --sync --onlyvisible --name '^Periskin') || exit 3\n" + x +
+      " windowfocus --sync $id || exit 4\n" + x + " keydown --delay 0 F1 keyup --delay 0 F1\n" + x +
+      " keydown --delay 0 Tab keyup --delay 0 Tab\n" + x +
+      " keydown --delay 0 space keyup --delay 0 space\n" + x +
+      " key ctrl+q\n"
       "wait $app\n";
   write_file_atomic(dir / "taps.sh", script);
   const std::string cmd = std::string(XVFB_RUN) + " -a -s '-screen 0 1024x768x24' sh " +
-                          (dir / "taps.sh").string() + " >" + (dir / "log.txt").string() +
-                          " 2>&1";
+                          (dir / "taps.sh").string() + " >" + (dir / "log.txt").string() + " 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd << "\n" << read_text_file(dir / "log.txt");
   auto r = read_report(report);
   EXPECT_EQ(r["help"], "1");

@@ -30,7 +30,8 @@
 //                                by glFinish (frame.h: FrameTimes), c = 0: wall time, 1: process
 //                                CPU time: median ms of the shadow map, the background, opaque
 //                                shapes, floor, taxels, lines, cones and translucent shapes, the
-//                                upscale, the CPU's part (panels, scene view) and the panels' drawing
+//                                upscale, the CPU's part (panels, scene view) and the panels'
+//                                drawing
 //
 // Run: build-*/tests/bench/gui_bench [--benchmark_filter=...]
 #include <benchmark/benchmark.h>

@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <vector>
 #include <filesystem>
+#include <vector>
 
 #include "core/error.h"
 #include "support/test_support.h"
@@ -172,7 +172,7 @@ TEST(Figure, MarkersSpansAndHeatMapsLandWhereTheAxesSay) {
   EXPECT_EQ(at(3.0, 0.3)[1], pale.g);
   EXPECT_GT(at(5.0, 0.85)[2], 245);  // the y span, across the whole width
   EXPECT_LT(at(5.0, 0.85)[0], 10);
-  EXPECT_GT(at(7.0, 0.5)[0], 200);   // the marker's line
+  EXPECT_GT(at(7.0, 0.5)[0], 200);  // the marker's line
   EXPECT_LT(at(7.0, 0.5)[1], 60);
   EXPECT_GT(at(8.5 + 0.06 * 10 / (r.x1 - r.x0) * 100, 0.5)[1], 0);  // drawn at all
 }

@@ -46,10 +46,12 @@ TEST(RenderOptions, UncoveredRectsPartitionWhatIsLeft) {
   EXPECT_TRUE(uncovered_rects(64, 48, std::span(&all, 1)).empty());
   expect_partition(64, 48, {{10, 5, 30, 40}});
   expect_partition(64, 48, {{10, 5, 30, 40}, {20, 20, 60, 30}, {-5, -5, 3, 100}});  // overlaps
-  expect_partition(64, 48, {{10, 10, 10, 20}, {30, 40, 20, 10}});                     // empty ones
+  expect_partition(64, 48, {{10, 10, 10, 20}, {30, 40, 20, 10}});                   // empty ones
   // The GUI's layout: two columns and the plots between them, as panels go.
-  const std::vector<PixelRect> gui = {{16, 16, 344, 660}, {946, 16, 1264, 350},
-                                      {946, 366, 1264, 660}, {366, 390, 924, 660},
+  const std::vector<PixelRect> gui = {{16, 16, 344, 660},
+                                      {946, 16, 1264, 350},
+                                      {946, 366, 1264, 660},
+                                      {366, 390, 924, 660},
                                       {0, 686, 1280, 720}};
   const auto open = uncovered_rects(1280, 720, gui);
   EXPECT_LE(open.size(), 20u);

@@ -55,7 +55,9 @@ int brightness(const std::array<int, 3>& c) {
 
 }  // namespace
 // gtest names the level in failures, not its bytes.
-void PrintTo(RenderQuality q, std::ostream* os) { *os << to_string(q); }
+void PrintTo(RenderQuality q, std::ostream* os) {
+  *os << to_string(q);
+}
 namespace {
 
 // What a picture must show holds at both quality levels (render_options.h); the
@@ -372,8 +374,8 @@ TEST_P(RendererLevelsGLTest, ConesAreTranslucentDepthTestedAndReadAsCones) {
   SceneView wall_behind = empty_scene();
   wall_behind.shapes = {wall};
   const auto bare = at(render_offscreen(wall_behind, cam, kW, kH, options()), Vec3(0, 0, 0.17));
-  EXPECT_GT(through[0], 90);             // the red wall shows through...
-  EXPECT_GT(through[1], bare[1] + 15);   // ...tinted green by the cone
+  EXPECT_GT(through[0], 90);            // the red wall shows through...
+  EXPECT_GT(through[1], bare[1] + 15);  // ...tinted green by the cone
 }
 
 TEST_P(RendererLevelsGLTest, ArrowsAndLinesAreDrawnWhereTheyAre) {
@@ -710,7 +712,9 @@ TEST(RendererGLTest, BadOptionsAreErrors) {
 
 INSTANTIATE_TEST_SUITE_P(Levels, RendererLevelsGLTest,
                          ::testing::Values(RenderQuality::High, RenderQuality::Fast),
-                         [](const auto& param_info) { return std::string(to_string(param_info.param)); });
+                         [](const auto& param_info) {
+                           return std::string(to_string(param_info.param));
+                         });
 
 }  // namespace
 }  // namespace periskin
