@@ -1,5 +1,6 @@
 #include "app/cli/args.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <sstream>
@@ -109,6 +110,16 @@ std::optional<std::pair<int, int>> Args::size(const std::string& name) const {
                      std::to_string(limits::kMinImageSide) + " to " +
                      std::to_string(limits::kMaxImageSide) + " pixels each way)");
   return std::make_pair(w, h);
+}
+
+std::optional<std::string> Args::choice(const std::string& name,
+                                        const std::vector<std::string>& choices) const {
+  auto v = value(name);
+  if (!v) return std::nullopt;
+  if (std::find(choices.begin(), choices.end(), *v) != choices.end()) return v;
+  std::string known;
+  for (const std::string& c : choices) known += (known.empty() ? "" : ", ") + c;
+  throw UsageError("--" + name + ": '" + *v + "' is not one of " + known);
 }
 
 std::string Args::usage() const {

@@ -7,6 +7,7 @@
 periskin_add_layer(render
   SOURCES
     camera.cpp
+    camera_clamp.cpp
     draw_order.cpp
     framebuffer.cpp
     gl.cpp
@@ -14,6 +15,7 @@ periskin_add_layer(render
     image.cpp
     mesh.cpp
     picking.cpp
+    render_options.cpp
     renderer.cpp
     shader_program.cpp
     shader_source.cpp
