@@ -501,6 +501,7 @@ bool decode_number_vector(std::span<const std::uint8_t> data, std::vector<double
   out.resize(static_cast<std::size_t>(n));
   if (sub == tag::kFloat64 || sub == tag::kFloat64Alt) {
     if (static_cast<std::size_t>(end - p) != static_cast<std::size_t>(n) * 8) return false;
+    if (n == 0) return true;  // an empty vector's data() may be null, which memcpy must not get
     if constexpr (std::endian::native == std::endian::little) {
       std::memcpy(out.data(), p, static_cast<std::size_t>(n) * 8);
     } else {
