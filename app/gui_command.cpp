@@ -1,25 +1,26 @@
-// periskin [SCENE.toml] [--size WxH] [--restore] [--no-autosave] [--frames N --screenshot PNG]
+// periskin [SCENE.toml] [--size WxH] [--quality Q] [--projector] [--restore] [--no-autosave]
+//          [--record DIR] [--frames N [--screenshot PNG] [--report FILE]]
+// periskin lesson NAME | --list   (the same window, on a lesson of scenes/lessons/)
 //
-// The interactive app: a GLFW window with the 3D view and the Dear ImGui panels.
-// Between frames the World is stepped against the wall clock (RealtimeStepper:
-// pause, single steps, 0.1x-10x). The learned representation is autosaved
-// (app/ui/autosave.h) every 10 s when it changed, on quit and on SIGINT/SIGTERM;
-// --restore starts from the scene's autosave. --frames/--screenshot run a fixed
-// number of frames and save the window's last frame, for smoke tests of the real
-// window under Xvfb; such runs never touch autosaves.
-#define GL_GLEXT_PROTOTYPES 1
-#include <GL/glcorearb.h>
-#include <GLFW/glfw3.h>
-#include <backends/imgui_impl_glfw.h>
-#include <backends/imgui_impl_opengl3.h>
+// The interactive app: a GLFW window with the 3D view and the Dear ImGui panels,
+// driven by app/ui/window_loop.h (queued keys, the World against the wall clock,
+// rest while nothing changes, the quality level: auto unless --quality). The
+// learned representation is autosaved (app/ui/autosave.h) every 10 s when it
+// changed, on quit and on SIGINT/SIGTERM; --restore starts from the scene's
+// autosave. --frames/--screenshot run a fixed number of frames and save the
+// window's last frame, and --report writes what the run saw, for scripted tests of
+// the real window under Xvfb; such runs never touch autosaves. F12 records a video
+// (app/ui/video_recorder.h); --record DIR records the session (app/ui/session_record.h).
 #include <imgui.h>
 
+#include <cctype>
 #include <chrono>
 #include <csignal>
-#include <ctime>
 #include <cstdio>
-#include <cctype>
 #include <cstdlib>
+#include <ctime>
+#include <map>
+#include <sstream>
 
 #include "app/cli/args.h"
 #include "app/cli/scene_messages.h"
@@ -31,14 +32,15 @@
 #include "app/ui/lesson_runner.h"
 #include "app/ui/session_record.h"
 #include "app/ui/video_recorder.h"
+#include "app/ui/window_loop.h"
 #include "core/error.h"
+#include "core/file_io.h"
 #include "core/image.h"
 #include "core/resources.h"
 #include "render/window.h"
 
 namespace periskin::app {
 namespace {
-
 volatile std::sig_atomic_t g_stop_requested = 0;
 extern "C" void request_stop(int) {
   g_stop_requested = 1;
@@ -60,6 +62,24 @@ std::shared_ptr<Autosave> make_autosave(const AppState& state, bool restore, dou
   return autosave;
 }
 
+// key=value lines: what a scripted run of the window ended with (tests read it).
+void write_report(const std::filesystem::path& file, const AppState& state, int frames,
+                  const std::map<int, int>& key_presses) {
+  std::ostringstream out;
+  out << "frames=" << frames << "\n"
+      << "fps=" << state.ui.fps << "\n"
+      << "quality=" << state.ui.quality.describe() << "\n"
+      << "renderer=" << state.ui.renderer << "\n"
+      << "help=" << state.ui.help << "\n"
+      << "panels=" << state.ui.panels_visible << "\n"
+      << "paused=" << state.stepper.paused() << "\n"
+      << "time=" << state.world->time() << "\n"
+      << "speed=" << state.stepper.speed() << "\n"
+      << "achieved_speed=" << state.stepper.achieved_speed() << "\n";
+  for (const auto& [key, count] : key_presses) out << "key_" << key << "=" << count << "\n";
+  write_file_atomic(file, out.str());
+}
+
 // periskin-YYYYmmdd-HHMMSS.avi in the current directory, as screenshots are.
 std::string video_name() {
   const std::time_t t = std::time(nullptr);
@@ -70,19 +90,6 @@ std::string video_name() {
   return buf;
 }
 
-Image read_window_pixels(int width, int height) {
-  Image img(width, height);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadBuffer(GL_BACK);
-  std::vector<std::uint8_t> rows(img.rgba.size());
-  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
-  const std::size_t stride = static_cast<std::size_t>(width) * 4;
-  for (int y = 0; y < height; ++y)  // GL's first row is the bottom one
-    std::copy_n(&rows[static_cast<std::size_t>(height - 1 - y) * stride], stride,
-                &img.rgba[static_cast<std::size_t>(y) * stride]);
-  return img;
-}
-
 // The window's flags, shared by "periskin [SCENE]" and "periskin lesson NAME".
 std::vector<Args::Spec> window_flags() {
   return {{"size", true, "window size (default 1280x720)", "WxH"},
@@ -91,6 +98,9 @@ std::vector<Args::Spec> window_flags() {
           {"no-autosave", false, "never write the autosave (nor read it)"},
           {"frames", true, "run this many frames, then quit (smoke tests; no autosave)", "N"},
           {"screenshot", true, "with --frames: save the last frame to this PNG", "PNG"},
+          {"report", true,
+           "with --frames: write frames, fps, quality, key presses and toggles here", "FILE"},
+          {"quality", true, "auto (default: fast on software GL), high or fast", "Q"},
           {"record", true,
            "record the session into DIR (session.txt; replay: periskin run --replay)", "DIR"}};
 }
@@ -101,8 +111,9 @@ int gui_main(const std::vector<std::string>& argv) {
   Args args(argv, window_flags(), /*allow_positional=*/true);
   if (args.help()) {
     std::printf(
-        "usage: periskin [SCENE.toml] [--size WxH] [--restore] [--no-autosave] [--frames N "
-        "[--screenshot PNG]]\n\n%s",
+        "usage: periskin [SCENE.toml] [--size WxH] [--quality auto|high|fast] [--projector] "
+        "[--restore] [--no-autosave] [--record DIR] [--frames N [--screenshot PNG] [--report "
+        "FILE]]\n\n%s",
         args.usage().c_str());
     return kExitOk;
   }
@@ -162,6 +173,11 @@ int run_window(const Args& args, AppState state, const std::string& title) {
   const auto frames = args.integer("frames", 1, 1000000);
   const auto screenshot = args.value("screenshot");
   if (screenshot && !frames) throw UsageError("--screenshot needs --frames");
+  const auto report = args.value("report");
+  if (report && !frames) throw UsageError("--report needs --frames");
+  const QualityChoice quality =
+      parse_quality_choice(args.choice("quality", quality_choice_names()).value_or("auto"))
+          .value_or(QualityChoice::Auto);
   const bool autosave_on = !frames && !args.flag("no-autosave");
   if (args.flag("restore") && !autosave_on)
     throw UsageError("--restore needs the autosave (no --frames, no --no-autosave)");
@@ -190,99 +206,80 @@ int run_window(const Args& args, AppState state, const std::string& title) {
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
   const auto session_start = std::chrono::steady_clock::now();
-  Window window(width, height, title);
+  // No samples of its own: high draws into a multisampled framebuffer (window_loop.h).
+  Window window(width, height, title, 0);
   window.make_current();
-  state.ui.renderer = window.description();
 
   ImGuiContext* imgui = create_imgui_context();
-  ImGui_ImplGlfw_InitForOpenGL(window.handle(), true);
-  ImGui_ImplOpenGL3_Init("#version 330 core");
   int exit_code = kExitOk;
+  std::map<int, int> key_presses;
+  int frames_drawn = 0;
   {
-    Renderer renderer;
-    std::unique_ptr<VideoRecorder> recorder;
-    double record_start = 0;
-    using clock = std::chrono::steady_clock;
-    const auto t0 = clock::now();
-    auto last = t0;
-    double fps_accum = 0;
-    int fps_frames = 0;
-    for (long long frame = 0; !window.should_close(); ++frame) {
-      glfwPollEvents();
-      ImGui_ImplGlfw_NewFrame();
-      int fb_w = 0, fb_h = 0;
-      window.framebuffer_size(fb_w, fb_h);
-      if (fb_w <= 0 || fb_h <= 0) {  // minimised
-        glfwWaitEvents();
-        continue;
-      }
-      const auto now_tp = clock::now();
-      const double now = std::chrono::duration<double>(now_tp - t0).count();
-      // The World runs between frames, at the stepper's speed (a first frame steps nothing).
-      state.stepper.advance(
-          *state.world, frame == 0 ? 0.0 : std::chrono::duration<double>(now_tp - last).count());
-      if (state.autosave && state.autosave->tick(*state.world, now))
-        state.message("autosaved to " + state.autosave->file().string(), now, 2.0);
-      glBindFramebuffer(GL_FRAMEBUFFER, 0);
-      FrameSettings fs;
-      fs.width = fb_w;
-      fs.height = fb_h;
-      fs.now = now;
-      fs.ignore_mouse = frames.has_value();  // scripted smoke runs: no hover from a stray pointer
-      if (state.ui.record_request) {
-        state.ui.record_request = false;
-        if (recorder) {
-          const int n = recorder->finish();
-          state.message("video saved to " + recorder->file().string() + " (" +
-                            std::to_string(n) + " frames)", now, 6.0);
-          std::printf("%s\n", recorder->file().c_str());
-          recorder.reset();
-        } else {
-          try {
-            recorder = std::make_unique<VideoRecorder>(video_name(), fb_w, fb_h);
-            record_start = now;
-            state.ui.recording_file = recorder->file().string();
-            state.message("recording " + state.ui.recording_file, now);
-          } catch (const Error& e) {
-            state.message(e.what(), now, 10.0);
-          }
-        }
-        state.ui.recording = recorder != nullptr;
-      }
-      if (recorder) {
-        state.ui.recording_seconds = now - record_start;
-        if (state.ui.record_view_only)
-          fs.after_scene = [&] { recorder->add(read_window_pixels(fb_w, fb_h), now - record_start); };
-      }
-      const InteractionResult r = draw_frame(state, renderer, fs);
-      if (recorder && !state.ui.record_view_only)
-        recorder->add(read_window_pixels(fb_w, fb_h), now - record_start);
-      const bool last_frame = frames && frame + 1 >= *frames;
-      if (state.screenshot_request || (last_frame && screenshot)) {
-        const std::filesystem::path path = last_frame && screenshot
-                                               ? std::filesystem::path(*screenshot)
-                                               : *state.screenshot_request;
+    WindowLoopOptions options;
+    options.quality = quality;
+    options.scripted = frames.has_value();
+    WindowLoop loop(state, window, options);
+    std::unique_ptr<VideoRecorder> video;
+    double video_start = 0;
+    // F12 or the View panel: a video starts (of the window's framebuffer size) or ends.
+    auto start_or_stop_video = [&] {
+      state.ui.record_request = false;
+      const double now = loop.now();
+      if (video) {
+        const int n = video->finish();
+        state.message("video saved to " + video->file().string() + " (" + std::to_string(n) +
+                          " frames)",
+                      now, 6.0);
+        std::printf("%s\n", video->file().c_str());
+        video.reset();
+      } else {
+        int fb_w = 0, fb_h = 0;
+        window.framebuffer_size(fb_w, fb_h);
         try {
-          write_png(path, read_window_pixels(fb_w, fb_h));
-          state.message("screenshot saved to " + path.string(), now);
-          std::printf("%s\n", path.c_str());
+          video = std::make_unique<VideoRecorder>(video_name(), fb_w, fb_h);
+          video_start = now;
+          state.ui.recording_file = video->file().string();
+          state.message("recording " + state.ui.recording_file, now);
         } catch (const Error& e) {
           state.message(e.what(), now, 10.0);
-          if (last_frame) exit_code = kExitFailure;
         }
-        state.screenshot_request.reset();
       }
-      window.swap_buffers();
-      fps_accum += std::chrono::duration<double>(now_tp - last).count();
-      last = now_tp;
-      if (++fps_frames == 20) {
-        state.ui.fps = fps_frames / std::max(fps_accum, 1e-9);
-        fps_accum = 0;
-        fps_frames = 0;
+      state.ui.recording = video != nullptr;
+    };
+    loop.after_scene = [&] {
+      if (video && state.ui.record_view_only)
+        video->add(loop.read_pixels(), loop.now() - video_start);
+    };
+    bool last_frame = false;
+    loop.before_swap = [&] {
+      if (video) {
+        state.ui.recording_seconds = loop.now() - video_start;
+        if (!state.ui.record_view_only) video->add(loop.read_pixels(), loop.now() - video_start);
       }
-      if (r.quit || last_frame || g_stop_requested) break;
+      if (!state.screenshot_request && !(last_frame && screenshot)) return;
+      const std::filesystem::path path =
+          last_frame && screenshot ? std::filesystem::path(*screenshot) : *state.screenshot_request;
+      try {
+        write_png(path, loop.read_pixels());
+        state.message("screenshot saved to " + path.string(), loop.now());
+        std::printf("%s\n", path.c_str());
+      } catch (const Error& e) {
+        state.message(e.what(), loop.now(), 10.0);
+        if (last_frame) exit_code = kExitFailure;
+      }
+      state.screenshot_request.reset();
+    };
+    while (!window.should_close() && !g_stop_requested) {
+      if (state.ui.record_request) start_or_stop_video();
+      last_frame = frames && loop.frames_drawn() + 1 >= *frames;
+      loop.iterate();
+      if (loop.result().quit || (frames && loop.frames_drawn() >= *frames)) break;
     }
+    if (video) std::printf("%s\n", video->file().c_str());  // finished as it goes
+    key_presses = loop.key_presses();
+    frames_drawn = loop.frames_drawn();
   }
+  if (report) write_report(*report, state, frames_drawn, key_presses);
   if (record_dir) {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() -
                                                       session_start).count();
@@ -298,8 +295,6 @@ int run_window(const Args& args, AppState state, const std::string& title) {
     if (!state.autosave->last_error().empty())
       std::fprintf(stderr, "periskin: autosave failed: %s\n", state.autosave->last_error().c_str());
   }
-  ImGui_ImplOpenGL3_Shutdown();
-  ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext(imgui);
   return exit_code;
 }

@@ -21,5 +21,8 @@ inline constexpr float kProjectorFontSize = kUiFontSize * kProjectorScale;  // 2
 void apply_ui_mode(bool projector);
 // True when the DejaVu font was found (otherwise ImGui's built-in font is used).
 bool using_dejavu_font();
+// Panels with opaque backgrounds (the fast quality level draws no 3D under them) or
+// the style's slightly translucent ones; for the current context, every frame.
+void set_opaque_panels(bool opaque);
 
 }  // namespace periskin::app
