@@ -10,7 +10,7 @@ add_library(periskin_app STATIC ${PERISKIN_APP_LIB_SOURCES})
 target_include_directories(periskin_app PUBLIC ${PROJECT_SOURCE_DIR})
 # OpenCV's videoio records the window (ui/video_recorder.h): the host encodes video.
 target_link_libraries(periskin_app PUBLIC periskin_engine PkgConfig::IMGUI glfw OpenGL::OpenGL
-                      PRIVATE periskin_warnings opencv_videoio opencv_imgproc opencv_core)
+                      PRIVATE periskin_warnings opencv_videoio opencv_core)
 target_include_directories(periskin_app SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
 file(GLOB PERISKIN_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)

@@ -30,6 +30,7 @@
 #include "app/ui/frame.h"
 #include "app/ui/imgui_setup.h"
 #include "app/ui/lesson_runner.h"
+#include "app/ui/open_file.h"
 #include "app/ui/session_record.h"
 #include "app/ui/video_recorder.h"
 #include "app/ui/window_loop.h"
@@ -192,6 +193,15 @@ int run_window(const Args& args, AppState state, const std::string& title) {
         std::fprintf(stderr, "periskin: %s\n", e.c_str());
     }
   if (frames) state.lesson_progress.reset();  // scripted runs keep no progress
+  if (!frames)
+    if (const auto f = RecentFiles::default_file(std::getenv("XDG_CONFIG_HOME"),
+                                                 std::getenv("HOME"));
+        !f.empty()) {
+      state.recent = std::make_shared<RecentFiles>(f);
+      state.recent->load();
+      if (!state.scene.file.empty()) state.recent->add(state.scene.file);
+      state.recent_files = state.recent->files();
+    }
   if (autosave_on) {
     state.autosave = make_autosave(state, args.flag("restore"), 0.0);
     if (state.autosave && !args.flag("restore") && state.autosave->available())

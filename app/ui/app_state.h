@@ -129,6 +129,7 @@ std::string panel_names();
 void open_scene_panels(const SceneDescription& scene, UiState& ui);
 
 class SessionRecorder;
+class RecentFiles;
 
 struct AppState {
   SceneDescription scene;
@@ -149,6 +150,8 @@ struct AppState {
   // Set while a session is recorded (--record): the actions of user_actions.h note
   // what they ask of the World (session_record.h).
   std::shared_ptr<SessionRecorder> recorder;
+  // The user's recent files (open_file.h); null in scripted and headless runs.
+  std::shared_ptr<RecentFiles> recent;
   // The lessons for the menu, read when it first opens.
   std::shared_ptr<std::vector<LessonEntry>> lesson_catalog;
   // Recent files (scenes, lessons, representations), newest first, for File > Recent.

@@ -74,7 +74,7 @@ plot::Panel d_axis(const Representation& r) {
   return p;
 }
 
-void activation_plot_1d(const World& world, const Representation& r,
+std::string activation_plot_1d(const World& world, const Representation& r,
                         const std::vector<World::TaxelView>& views, const DBins& bins,
                         float height) {
   std::vector<double> xs, ys;
@@ -98,10 +98,10 @@ void activation_plot_1d(const World& world, const Representation& r,
     if (d < d_range_cm(r).min || d > d_range_cm(r).max) continue;
     p.add(plot::XMarker{d, object_colour(world, v.object), "#" + std::to_string(v.object)});
   }
-  draw_plot("##activation", ImVec2(-1, height), p, {1, 2});
+  return draw_plot("##activation", ImVec2(-1, height), p, {1, 2}).exported;
 }
 
-void counts_plot(const Representation& r, const DBins& bins, float height) {
+std::string counts_plot(const Representation& r, const DBins& bins, float height) {
   const double top = std::max({1.0, *std::max_element(bins.positive.begin(), bins.positive.end()),
                                *std::max_element(bins.negative.begin(), bins.negative.end())});
   plot::Panel p = d_axis(r);
@@ -113,10 +113,10 @@ void counts_plot(const Representation& r, const DBins& bins, float height) {
                            plot_colour(kPositive), "positive", -bins.width_cm / 4));
   p.add(plot::centred_bars(bins.centres_cm, bins.negative, bins.width_cm / 2,
                            plot_colour(kNegative), "negative", bins.width_cm / 4));
-  draw_plot("##counts", ImVec2(-1, height), p, {1, 0});
+  return draw_plot("##counts", ImVec2(-1, height), p, {1, 0}).exported;
 }
 
-void heatmap_plot_2d(const World& world, const Representation& r,
+std::string heatmap_plot_2d(const World& world, const Representation& r,
                      const std::vector<World::TaxelView>& views, float height) {
   constexpr int kCols = 60, kRows = 24;
   const BinAxis& d = r.d_axis();
@@ -142,7 +142,7 @@ void heatmap_plot_2d(const World& world, const Representation& r,
     p.add(plot::PointMarker{dd * kCm, tt, object_colour(world, v.object),
                             "#" + std::to_string(v.object)});
   }
-  draw_plot("##heatmap", ImVec2(-1, height), p, {1, 2});
+  return draw_plot("##heatmap", ImVec2(-1, height), p, {1, 2}).exported;
 }
 
 void objects_table(const World& world, const std::vector<World::TaxelView>& views) {
@@ -234,12 +234,16 @@ void draw_inspector_panel(AppState& state, double now) {
                                        : ImGui::GetFrameHeightWithSpacing() *
                                              (1 + std::min<std::size_t>(views.size(), 4)));
   const float plots_h = std::max(200.0f, avail - table_h - 8);
+  std::string exported;  // a plot's right-click export, this frame
   if (r.modality() == Modality::D2) {
-    heatmap_plot_2d(world, r, views, plots_h * 0.60f);
+    exported = heatmap_plot_2d(world, r, views, plots_h * 0.60f);
   } else {
-    activation_plot_1d(world, r, views, bins, plots_h * 0.60f);
+    exported = activation_plot_1d(world, r, views, bins, plots_h * 0.60f);
   }
-  counts_plot(r, bins, plots_h * 0.40f - ImGui::GetStyle().ItemSpacing.y);
+  if (std::string e = counts_plot(r, bins, plots_h * 0.40f - ImGui::GetStyle().ItemSpacing.y);
+      !e.empty())
+    exported = e;
+  if (!exported.empty()) state.message(exported, now, 6.0);
   objects_table(world, views);
   ImGui::Checkbox("its receptive field in 3D (F)", &state.view.show_receptive_fields);
   ImGui::End();

@@ -10,6 +10,9 @@
 #include <type_traits>
 #include <variant>
 
+#include "app/ui/plot_export.h"
+#include "core/error.h"
+
 namespace periskin::app {
 
 // ---- [SECTION] Geometry ------------------------------------------------------------------------
@@ -374,6 +377,20 @@ PlotResult draw_plot(const char* id, ImVec2 size, const plot::Panel& panel,
   ImGui::InvisibleButton(id, size);
   const ImVec2 mouse = ImGui::GetIO().MousePos;
   result.hovered = ImGui::IsItemHovered() && t.contains(mouse);
+  if (ImGui::BeginPopupContextItem()) {
+    if (ImGui::MenuItem("Export PNG and CSV")) {
+      std::string name = id;
+      name.erase(0, name.find_first_not_of('#'));
+      const std::filesystem::path stem = export_stem(name.empty() ? "plot" : name);
+      try {
+        export_panel(panel, stem);
+        result.exported = "exported " + stem.string() + ".png and .csv";
+      } catch (const Error& e) {
+        result.exported = e.what();
+      }
+    }
+    ImGui::EndPopup();
+  }
 
   auto layer = [&](auto draw_one) {
     for (const plot::Series& s : panel.series) std::visit(draw_one, s);

@@ -74,6 +74,9 @@ struct PlotResult {
   double hover_x = 0, hover_y = 0;   // data coordinates under the pointer
   std::vector<std::string> readout;  // the lines of the hover tooltip (empty when not hovered)
   int legend_entries = 0;
+  // The right-click menu's "Export PNG and CSV" (plot_export.h) this frame: what it wrote,
+  // or why it could not ("" when not asked).
+  std::string exported;
 };
 
 // Decimals of the hover readout (-1: two more than the ticks need for y, one for x).

@@ -135,7 +135,8 @@ void draw_plots_panel(AppState& state, double now) {
     for (std::size_t i = 0; i < traces.size(); ++i)
       p.add(plot::Line{traces[i].time, traces[i].distance_cm, plot_colour(probe_colour(i)),
                        kLineWidth, false, names[i]});
-    draw_plot("##distance", ImVec2(-1, h), p, {2, 1});
+    const PlotResult r = draw_plot("##distance", ImVec2(-1, h), p, {2, 1});
+    if (!r.exported.empty()) state.message(r.exported, now, 6.0);
   }
   {
     plot::Panel p = time_axes(t0, t1);
@@ -152,7 +153,8 @@ void draw_plots_panel(AppState& state, double now) {
     for (std::size_t i = 0; i < traces.size(); ++i)
       p.add(plot::Line{traces[i].time, traces[i].activation, plot_colour(probe_colour(i)),
                        kLineWidth, false, names[i]});
-    draw_plot("##activation", ImVec2(-1, h), p, {2, 2});
+    const PlotResult r = draw_plot("##activation", ImVec2(-1, h), p, {2, 2});
+    if (!r.exported.empty()) state.message(r.exported, now, 6.0);
   }
   ImGui::End();
 }

@@ -605,6 +605,8 @@ void reload_scene(AppState& state, const SceneDescription& scene, double now) {
   // A recording follows the World it began with; a new World ends it.
   if (state.recorder) state.recorder->note_unrecorded(*state.world, "a new scene");
   fresh.recorder = state.recorder;
+  fresh.recent = state.recent;
+  fresh.recent_files = state.recent_files;
   state = std::move(fresh);
   state.message("scene " + scene.name, now);
 }

@@ -1,6 +1,5 @@
 #include "app/ui/video_recorder.h"
 
-#include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
 #include <cmath>
@@ -36,12 +35,21 @@ VideoRecorder::~VideoRecorder() {
 
 void VideoRecorder::add(const Image& picture, double time) {
   if (!impl_->writer.isOpened() || picture.width <= 0 || picture.height <= 0) return;
-  cv::Mat rgba(picture.height, picture.width, CV_8UC4,
-               const_cast<std::uint8_t*>(picture.rgba.data()));
-  cv::Mat bgr;
-  cv::cvtColor(rgba, bgr, cv::COLOR_RGBA2BGR);
-  if (bgr.cols != width_ || bgr.rows != height_)
-    cv::resize(bgr, bgr, cv::Size(width_, height_), 0, 0, cv::INTER_AREA);
+  // RGBA to the writer's BGR at the video's size (nearest pixel: a window resized while
+  // recording; only videoio is the app's part of OpenCV, so no imgproc here).
+  cv::Mat bgr(height_, width_, CV_8UC3);
+  for (int y = 0; y < height_; ++y) {
+    const int sy = static_cast<int>(static_cast<long long>(y) * picture.height / height_);
+    std::uint8_t* out = bgr.ptr<std::uint8_t>(y);
+    for (int x = 0; x < width_; ++x) {
+      const int sx = static_cast<int>(static_cast<long long>(x) * picture.width / width_);
+      const std::uint8_t* in =
+          &picture.rgba[(static_cast<std::size_t>(sy) * picture.width + sx) * 4];
+      out[3 * x] = in[2];
+      out[3 * x + 1] = in[1];
+      out[3 * x + 2] = in[0];
+    }
+  }
   if (start_ < 0) start_ = time;
   // Frame k shows the picture of [k / fps, (k + 1) / fps): everything before `time`
   // shows what was on screen until now, then this picture takes over.

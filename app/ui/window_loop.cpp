@@ -13,6 +13,7 @@
 
 #include "app/ui/autosave.h"
 #include "app/ui/frame.h"
+#include "app/ui/open_file.h"
 #include "render/framebuffer.h"
 #include "render/renderer.h"
 
@@ -53,6 +54,7 @@ using Clock = std::chrono::steady_clock;
 struct CallbackTarget {
   InputQueue queue;
   bool input = false;  // anything arrived since the last frame
+  std::vector<std::string> dropped;  // files dropped on the window since the last frame
 };
 
 CallbackTarget* target_of(GLFWwindow* w) {
@@ -103,6 +105,11 @@ void note_enter(GLFWwindow* w, int) {
 void note_size(GLFWwindow* w, int, int) {
   note_input(w);
 }
+void note_drop(GLFWwindow* w, int count, const char** paths) {
+  if (CallbackTarget* t = target_of(w))
+    for (int i = 0; i < count; ++i) t->dropped.emplace_back(paths[i]);
+  note_input(w);
+}
 
 // Nothing moves and nothing is scheduled: no object, no shower to come, the joints as
 // they were at the last check.
@@ -150,6 +157,7 @@ WindowLoop::WindowLoop(AppState& state, Window& window, const WindowLoopOptions&
   glfwSetCursorPosCallback(w, note_cursor);
   glfwSetFramebufferSizeCallback(w, note_size);
   glfwSetWindowRefreshCallback(w, note_input);
+  glfwSetDropCallback(w, note_drop);
 
   window.make_current();
   impl_->renderer = std::make_unique<Renderer>();
@@ -171,6 +179,7 @@ WindowLoop::~WindowLoop() {
   glfwSetCursorPosCallback(w, nullptr);
   glfwSetFramebufferSizeCallback(w, nullptr);
   glfwSetWindowRefreshCallback(w, nullptr);
+  glfwSetDropCallback(w, nullptr);
   glfwSetWindowUserPointer(w, nullptr);
 }
 
@@ -200,6 +209,14 @@ bool WindowLoop::iterate() {
     } else {
       glfwPollEvents();
     }
+  }
+  // Files dropped on the window and File > Recent open between frames (open_file.h).
+  for (const std::string& f : m.callbacks.dropped) open_file(state, f, now());
+  m.callbacks.dropped.clear();
+  if (state.open_request) {
+    const std::string f = *state.open_request;
+    state.open_request.reset();
+    open_file(state, f, now());
   }
   const auto frame_start = Clock::now();
   // The World runs between frames at the stepper's speed, whatever the frame rate: it

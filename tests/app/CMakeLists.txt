@@ -44,7 +44,7 @@ endif()
 
 # ---- GUI: the plot widget (no GL: ImGui's core alone)
 periskin_add_test(app_plot_widget_test
-  SOURCES plot_widget_test.cpp
+  SOURCES plot_widget_test.cpp plot_export_test.cpp
   LIBS periskin_app)
 
 # ---- GUI: panels after scripted runs against goldens screenshots/gui_*.png
@@ -73,7 +73,7 @@ periskin_add_test(app_gui_test
   SOURCES panel_layout_test.cpp object_gestures_test.cpp user_actions_test.cpp interaction_test.cpp
           panels_test.cpp representation_files_test.cpp autosave_test.cpp
           render_quality_test.cpp input_queue_test.cpp redraw_policy_test.cpp
-          scene_cameras_test.cpp app_state_test.cpp
+          scene_cameras_test.cpp app_state_test.cpp open_file_test.cpp
   LIBS periskin_app)
 
 # ---- GUI: the window command's autosave flags (no display needed)

@@ -51,8 +51,8 @@ INSTANTIATE_TEST_SUITE_P(Path, LessonFirstStepGLTest,
                                            "03-learning-from-contact.toml",
                                            "04-bins-and-smoothing.toml", "05-model-errors.toml",
                                            "06-margin-of-safety.toml", "07-magnet-reaching.toml"),
-                         [](const auto& info) {
-                           std::string n = info.param;
+                         [](const auto& param_info) {
+                           std::string n = param_info.param;
                            return "lesson_" + n.substr(0, 2);
                          });
 

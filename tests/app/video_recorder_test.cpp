@@ -7,6 +7,7 @@
 #include <opencv2/videoio.hpp>
 
 #include "core/error.h"
+#include "core/file_io.h"
 #include "support/test_support.h"
 
 namespace periskin::app {
@@ -65,7 +66,9 @@ TEST(VideoRecorderTest, ASlowAppRepeatsPicturesAndOtherSizesAreScaled) {
 }
 
 TEST(VideoRecorderTest, AnUnwritablePlaceIsAnError) {
-  EXPECT_THROW(VideoRecorder("/nonexistent-dir/x.avi", 320, 240), Error);
+  testing::TempDir dir;
+  write_file_atomic(dir / "a-file", "x");
+  EXPECT_THROW(VideoRecorder(dir / "a-file" / "x.avi", 320, 240), Error);
   EXPECT_THROW(VideoRecorder("x.avi", 4, 4), Error);
 }
 
