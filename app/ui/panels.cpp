@@ -323,8 +323,7 @@ void draw_view_panel(AppState& state, double now) {
   ImGui::EndDisabled();
   // The quality level: high (the screenshots'), fast (software GL), auto (the window's
   // default: fast on llvmpipe, stepping down while frames take over 33 ms).
-  ImGui::SameLine();
-  ImGui::SetNextItemWidth(62);
+  ImGui::SetNextItemWidth(62 * ImGui::GetFontSize() / kUiFontSize);
   UiState& ui = state.ui;
   if (ImGui::BeginCombo("quality", to_string(ui.quality.choice()))) {
     for (QualityChoice c : {QualityChoice::High, QualityChoice::Fast, QualityChoice::Auto})

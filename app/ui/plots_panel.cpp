@@ -8,6 +8,7 @@
 #include <cmath>
 #include <vector>
 
+#include "app/ui/imgui_setup.h"
 #include "app/ui/panels.h"
 #include "app/ui/plot_widget.h"
 #include "app/ui/user_actions.h"
@@ -78,13 +79,14 @@ void draw_plots_panel(AppState& state, double now) {
   PlotControls& pc = state.ui.plots;
   const TaxelProbes& probes = world.probes();
 
-  if (ImGui::Button(pc.frozen ? "Follow" : "Freeze", ImVec2(64, 0))) {
+  const float scale = ImGui::GetFontSize() / kUiFontSize;  // projector mode: larger text
+  if (ImGui::Button(pc.frozen ? "Follow" : "Freeze", ImVec2(64 * scale, 0))) {
     pc.frozen = !pc.frozen;
     pc.frozen_at = world.time();
   }
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("freeze the view while the simulation goes on");
   ImGui::SameLine();
-  ImGui::SetNextItemWidth(90);
+  ImGui::SetNextItemWidth(90 * scale);
   ImGui::DragFloat("##window", &pc.window, 0.2f, 1.0f, 60.0f, "last %.0f s",
                    ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("the time shown: drag to change");
