@@ -106,7 +106,8 @@ TEST(SceneCameras, EveryShippedSceneShowsItsTargetPartClearOfItsPanels) {
       const ScreenRect panel{w->Pos.x, w->Pos.y, w->Pos.x + w->Size.x, w->Pos.y + w->Size.y};
       EXPECT_FALSE(part.overlaps(panel)) << "the target part " << text(part)
                                          << " is under the panel " << w->Name << " " << text(panel);
-      ++panels;
+      // The menu bar is always there; the count is of the scene's panels.
+      if (std::string(w->Name) != "##MainMenuBar") ++panels;
     }
     EXPECT_EQ(panels > 0, s.ui.panels_visible && !s.scene.view.panels.empty());
   }
