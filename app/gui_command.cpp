@@ -62,6 +62,7 @@ void write_report(const std::filesystem::path& file, const AppState& state, int 
   std::ostringstream out;
   out << "frames=" << frames << "\n"
       << "fps=" << state.ui.fps << "\n"
+      << "frame_cpu_ms=" << state.ui.frame_cpu_ms << "\n"
       << "quality=" << state.ui.quality.describe() << "\n"
       << "renderer=" << state.ui.renderer << "\n"
       << "help=" << state.ui.help << "\n"

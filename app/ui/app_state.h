@@ -86,6 +86,10 @@ struct UiState {
   // Display size the panels were last laid out for; a new size lays them out again.
   float layout_width = 0, layout_height = 0;
   double fps = 0;
+  // The process's CPU time per frame over the same frames as fps (every thread: the
+  // rasteriser's too). On a busy machine fps is mostly the wait for a core; this is
+  // what a frame costs, whatever the load.
+  double frame_cpu_ms = 0;
   // How the 3D view is drawn (View panel, --quality): headless renders are high unless
   // asked (the goldens are), the window starts in auto.
   AutoQuality quality;

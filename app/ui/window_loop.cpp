@@ -127,6 +127,8 @@ struct WindowLoop::Impl {
   JointVector last_joints = JointVector::Zero();
   double fps_time = 0;  // s of the frames counted for the fps readout
   int fps_frames = 0;
+  double fps_cpu = 0;       // the process's CPU time (s) over the same frames
+  double last_frame_cpu = 0;  // the process's CPU clock at the end of the last frame
   bool fps_continuous = false;  // the last iteration drew too (no rest in between)
 
   Impl(Window& w, const WindowLoopOptions& o) : window(w), options(o) {}
@@ -269,14 +271,21 @@ bool WindowLoop::iterate() {
   const double frame_seconds = std::chrono::duration<double>(Clock::now() - frame_start).count();
   if (state.ui.quality.frame(frame_seconds))
     state.message("frames took over 33 ms: quality " + state.ui.quality.describe(), t, 4.0);
+  PassTimes cpu_clock;
+  cpu_clock.process_cpu = true;
+  const double cpu_now = cpu_clock.clock_now();
   if (m.fps_continuous) {
     m.fps_time += wall_dt;
+    m.fps_cpu += cpu_now - m.last_frame_cpu;
     if (++m.fps_frames >= 20) {
       state.ui.fps = m.fps_frames / std::max(m.fps_time, 1e-9);
+      state.ui.frame_cpu_ms = 1e3 * m.fps_cpu / m.fps_frames;
       m.fps_time = 0;
+      m.fps_cpu = 0;
       m.fps_frames = 0;
     }
   }
+  m.last_frame_cpu = cpu_now;
   m.fps_continuous = true;
   return true;
 }
