@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <imgui.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -281,6 +282,63 @@ TEST_F(PlotWidgetTest, TickLabelsNeverOverlap) {
     if (c.height >= 300) {
       EXPECT_GE(r.y_ticks.values.size(), 4u) << "a tall panel keeps its ticks";
     }
+  }
+}
+
+// The same, read from what is drawn: the glyphs of the y tick labels (left of the tick
+// marks, above the x labels) fall into as many separate bands as there are ticks, with
+// clear rows between them. Labels drawn on top of each other merge their bands.
+TEST_F(PlotWidgetTest, DrawnTickLabelsStandApart) {
+  constexpr ImU32 kTickTextColour = IM_COL32(185, 190, 200, 255);  // plot_widget.cpp's
+  struct Case {
+    const char* what;
+    plot::Range y;
+    float height;
+    bool integer;
+  };
+  const Case cases[] = {{"empty counts", plot::snapped_range({0, 1}, 3), 80, true},
+                        {"constant series", {0.4, 0.4}, 90, false},
+                        {"tiny panel", {0, 1}, 45, false},
+                        {"tall panel", {0, 1}, 300, false}};
+  for (const Case& c : cases) {
+    const PlotResult r = frame(
+        ImVec2(-1000, -1000),
+        [&](plot::Panel& p) {
+          axes(p, {-10, 20}, "D (cm)", c.y, "samples");
+          p.y_ticks = 5;
+          p.y_integer = c.integer;
+          p.add(plot::Line{xs_, std::vector<double>(11, c.y.min), plot::Color{255, 255, 255, 255},
+                           1.8, false, "s"});
+        },
+        {}, c.height);
+    std::vector<std::pair<float, float>> rows;  // the glyphs' top and bottom
+    const ImDrawData* data = ImGui::GetDrawData();
+    for (int l = 0; l < data->CmdListsCount; ++l) {
+      const ImVector<ImDrawVert>& v = data->CmdLists[l]->VtxBuffer;
+      std::vector<ImDrawVert> text;
+      for (const ImDrawVert& d : v)
+        if (d.col == kTickTextColour) text.push_back(d);
+      ASSERT_EQ(text.size() % 4, 0u);  // one quad per glyph
+      for (std::size_t q = 0; q < text.size(); q += 4) {
+        float x1 = -1e9f, y0 = 1e9f, y1 = -1e9f;
+        for (std::size_t k = q; k < q + 4; ++k) {
+          x1 = std::max(x1, text[k].pos.x);
+          y0 = std::min(y0, text[k].pos.y);
+          y1 = std::max(y1, text[k].pos.y);
+        }
+        if (x1 < r.transform.min.x - 4 && y0 < r.transform.max.y + 4) rows.push_back({y0, y1});
+      }
+    }
+    std::sort(rows.begin(), rows.end());
+    int bands = 0;
+    float bottom = -1e9f;
+    for (const auto& [top, low] : rows) {
+      if (top >= bottom + 1.0f) ++bands;  // at least a clear row from the band above
+      bottom = std::max(bottom, low);
+    }
+    EXPECT_EQ(bands, static_cast<int>(r.y_ticks.values.size()))
+        << c.what << ": " << rows.size() << " glyphs";
+    EXPECT_GE(bands, 1) << c.what;
   }
 }
 

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <vector>
@@ -146,6 +147,49 @@ TEST(Figure, EmptyAndConstantSeriesKeepLegibleAxes) {
           << "panel " << c << ": x labels " << t.x.values[i - 1] << ", " << t.x.values[i];
   }
   for (double v : fig.ticks(0, 2).y.values) EXPECT_EQ(v, std::round(v));
+}
+
+// The same, read from the pixels: the y tick labels (left of the tick marks) fall into
+// as many separate bands of ink as there are ticks, each on its tick, with clear rows
+// between them. Labels drawn on top of each other merge their bands.
+TEST(Figure, DrawnTickLabelsStandApart) {
+  REQUIRE_DEFAULT_FONT();
+  for (int height : {70, 100, 150, 190, 400}) {
+    Figure fig(420, height, 1, 3);
+    fig.panel(0, 1).add(Line{{0.0, 1.0, 2.0}, {0.4, 0.4, 0.4}, Color{}, 1.0, false, ""});
+    fig.panel(0, 2).add(Bars{{0.0}, {1.0}, {0.0}, Color{}, Color{}, ""});
+    fig.panel(0, 2).y_integer = true;
+    for (int c = 0; c < 3; ++c) fig.panel(0, c).y_ticks = 8;  // more than a short panel holds
+    const Image img = fig.render();
+    for (int c = 0; c < 3; ++c) {
+      const Figure::Rect a = fig.plot_area(0, c);
+      const Figure::Ticks t = fig.ticks(0, c);
+      const Range yr = fig.panel(0, c).shown_y_range();
+      const int x_from = static_cast<int>(420.0 / 3 * c), x_to = static_cast<int>(a.x0) - 8;
+      auto inked = [&](int y) {
+        for (int x = x_from; x < x_to; ++x) {
+          const auto p = img.pixel(x, y);
+          if (p[0] < 128 && p[1] < 128 && p[2] < 128) return true;
+        }
+        return false;
+      };
+      std::vector<std::pair<int, int>> bands;  // first and last inked row
+      for (int y = std::max(0, static_cast<int>(a.y0) - 10); y <= static_cast<int>(a.y1) + 7; ++y) {
+        if (!inked(y)) continue;
+        if (!bands.empty() && bands.back().second == y - 1)
+          bands.back().second = y;
+        else
+          bands.push_back({y, y});
+      }
+      ASSERT_EQ(bands.size(), t.y.values.size()) << height << " px, panel " << c;
+      for (std::size_t i = 0; i < bands.size(); ++i) {  // the lowest tick's band is the last
+        const double tick_y =
+            a.y1 - (t.y.values[bands.size() - 1 - i] - yr.min) / yr.span() * (a.y1 - a.y0);
+        EXPECT_LE(bands[i].first, tick_y + 1) << height << " px, panel " << c << ", band " << i;
+        EXPECT_GE(bands[i].second, tick_y - 1) << height << " px, panel " << c << ", band " << i;
+      }
+    }
+  }
 }
 
 // The series the live plots use draw in figures too, where the axes say.
