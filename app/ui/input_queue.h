@@ -5,8 +5,10 @@
 // and its release between two frames leave no trace, and a quick tap of F1 on a
 // 10 fps software-GL window did nothing. Here a frame takes the queued events in
 // order up to the first one that would change a key already changed in this
-// frame; the rest wait for the next frame. A tap shorter than a frame is then a
-// press in one frame and a release in the next: its shortcut fires exactly once.
+// frame, or release a key after another went down in it; the rest wait for the
+// next frame. A tap shorter than a frame is then a press in one frame and a
+// release in the next: its shortcut fires exactly once, and a shortcut whose
+// modifier is let go first (Ctrl down, Q down, Ctrl up, Q up) still sees Ctrl.
 #pragma once
 
 #include <cstddef>

@@ -1,5 +1,6 @@
 // The key queue alone (no window): a frame takes the events up to the first one that
-// would change a key a second time, so a tap shorter than a frame spans two frames.
+// would change a key a second time or release one after a press, so a tap shorter than
+// a frame spans two frames.
 #include "app/ui/input_queue.h"
 
 #include <GLFW/glfw3.h>
@@ -60,6 +61,32 @@ TEST(InputQueue, DifferentKeysShareAFrameAndShortcutsKeepTheirModifier) {
   for (const auto& f : {f1, f2, f3, f4})
     for (const InputEvent& e : f) presses += e.action == GLFW_PRESS;
   EXPECT_EQ(presses, 4);
+}
+
+// Ctrl let go before the Q of Ctrl+Q (as fast typing and `xdotool key ctrl+q` do):
+// the frame where Q goes down still has Ctrl down, whether Ctrl came in an earlier
+// frame or in the same one.
+TEST(InputQueue, AModifierLetGoFirstStillModifiesTheKey) {
+  const InputEvent ctrl_down = key(GLFW_KEY_LEFT_CONTROL, GLFW_PRESS),
+                   ctrl_up = key(GLFW_KEY_LEFT_CONTROL, GLFW_RELEASE),
+                   q_down = key(GLFW_KEY_Q, GLFW_PRESS), q_up = key(GLFW_KEY_Q, GLFW_RELEASE);
+  InputQueue together;
+  for (const auto& e : {ctrl_down, q_down, ctrl_up, q_up}) together.push(e);
+  const auto f1 = together.next_frame();
+  ASSERT_EQ(f1.size(), 2u);
+  EXPECT_EQ(f1[0].key, GLFW_KEY_LEFT_CONTROL);
+  EXPECT_EQ(f1[1].key, GLFW_KEY_Q);
+  EXPECT_EQ(together.next_frame().size(), 2u);  // both up
+  EXPECT_TRUE(together.empty());
+
+  InputQueue apart;  // Ctrl went down a frame earlier
+  apart.push(ctrl_down);
+  ASSERT_EQ(apart.next_frame().size(), 1u);
+  for (const auto& e : {q_down, ctrl_up, q_up}) apart.push(e);
+  const auto f2 = apart.next_frame();
+  ASSERT_EQ(f2.size(), 1u);  // Q down alone: Ctrl is still held in this frame
+  EXPECT_EQ(f2[0].action, GLFW_PRESS);
+  EXPECT_EQ(apart.next_frame().size(), 2u);
 }
 
 TEST(InputQueue, RepeatsAndCharactersNeverSplitAFrame) {
