@@ -56,8 +56,19 @@ LogReplay::LogReplay(const std::filesystem::path& directory, const SkinModel& sk
         known = true;
       }
     }
+    if (!known && !l.records.empty()) {
+      // Any other port replays as objects when it carries visual events or a point (what
+      // RobotLink records of its events and point ports, whatever their names).
+      try {
+        parse_visual_events(l.records.front().bottle, port);
+        t.kind = Kind::Objects;
+        known = true;
+      } catch (const Error&) {
+      }
+    }
     if (!known) {
-      throw Error("cannot replay port '" + port + "' (joints .../state:o, skin .../skin/<part>_comp, skin_events:o)",
+      throw Error("cannot replay port '" + port +
+                      "' (joints .../state:o, skin .../skin/<part>_comp, skin_events:o, visual events or a point)",
                   SourceLocation((l.directory / "info.log").string(), 0, 0, "port"));
     }
     t.playback = net::LogPlayback(std::move(l), origin);
@@ -91,14 +102,17 @@ RobotSample LogReplay::advance(double dt, JointVector& q) {
           }
           break;
         }
+        case Kind::Objects:
+          if (!passed.empty()) sample.objects = parse_visual_events(passed.back().bottle, where);
+          break;
         case Kind::SkinEvents: {
           sample.skin_frames += static_cast<int>(passed.size());
           // The state is the newest line: what touches now (nothing before the first line).
-          std::vector<SkinContact> contacts;
+          std::vector<SkinEventContact> contacts;
           if (now) contacts = parse_skin_events(now->bottle, where + " line " + std::to_string(now->line));
           for (const SkinPart& part : skin_) {
             std::vector<double> p(part.taxels.size(), 0.0);
-            for (const SkinContact& c : contacts) {
+            for (const SkinEventContact& c : contacts) {
               if (c.skin_part != part.id) continue;
               for (int slot : c.taxels) {
                 const int k = slot < part.num_slots ? part.slot_to_taxel[static_cast<std::size_t>(slot)] : -1;

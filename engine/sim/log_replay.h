@@ -5,6 +5,8 @@
 //   .../skin/<part>_comp  skin frames
 //   .../skin_events:o     skinManager contacts: each listed taxel is touched with the contact's
 //                         pressure until the next line
+//   any other port        objects, when its first record is visual events or a point
+//                         (sim/robot_ports.h: parse_visual_events)
 // All logs play in step on the tick's clock (speed, pause, seek), from the earliest first record.
 #pragma once
 
@@ -23,8 +25,8 @@ class LogReplay {
   LogReplay(const std::filesystem::path& directory, const SkinModel& skin);
 
   // Moves on by `dt` seconds of simulated time (times the speed) and hands over the newest state
-  // of each log, as RobotLink::take() does; `objects` stays empty (logs carry no visual events
-  // yet). Skin-event logs give a pressure vector for every part they know, every call.
+  // of each log, as RobotLink::take() does. Skin-event logs give a pressure vector for every
+  // part they know, every call.
   RobotSample advance(double dt, JointVector& q);
 
   void set_speed(double s);
@@ -40,7 +42,7 @@ class LogReplay {
   std::size_t unmapped_taxels() const { return unmapped_; }
 
  private:
-  enum class Kind { Joints, Skin, SkinEvents };
+  enum class Kind { Joints, Skin, SkinEvents, Objects };
   struct Track {
     Kind kind;
     JointPart joint_part = JointPart::Torso;

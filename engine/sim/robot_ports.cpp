@@ -142,9 +142,9 @@ Vec3 vec3_of(const net::Value& v, const std::string& source, int column, const c
 
 }  // namespace
 
-std::vector<SkinContact> parse_skin_events(const net::Bottle& b, const std::string& source) {
+std::vector<SkinEventContact> parse_skin_events(const net::Bottle& b, const std::string& source) {
   if (b.size() > kMaxContacts) fail(source, 0, "contacts", "more than " + std::to_string(kMaxContacts) + " contacts");
-  std::vector<SkinContact> out;
+  std::vector<SkinEventContact> out;
   for (std::size_t k = 0; k < b.size(); ++k) {
     const int col = static_cast<int>(k) + 1;
     const net::Value& c = b[k];
@@ -154,7 +154,7 @@ std::vector<SkinContact> parse_skin_events(const net::Bottle& b, const std::stri
     for (const auto& v : ids.items) {
       if (!v.is_integer()) fail(source, col, "contact ids", "not an integer: " + net::to_text(v));
     }
-    SkinContact s;
+    SkinEventContact s;
     s.id = static_cast<int>(ids.items[0].integer);
     s.body_part = static_cast<int>(ids.items[1].integer);
     s.link = static_cast<int>(ids.items[2].integer);

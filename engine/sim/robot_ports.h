@@ -67,7 +67,7 @@ std::vector<double> taxel_pressures(const SkinPart& part, std::span<const double
 
 // ---- [SECTION] Skin events -----------------------------------------------------------------
 
-struct SkinContact {
+struct SkinEventContact {
   int id = 0;
   int body_part = 0;
   int link = 0;
@@ -83,7 +83,7 @@ struct SkinContact {
 
 // Throws Error naming `source`, the contact's index (as column) and the field when a contact is
 // malformed; at most 64 contacts and 1024 taxels per contact are read (more is an error).
-std::vector<SkinContact> parse_skin_events(const net::Bottle& b, const std::string& source);
+std::vector<SkinEventContact> parse_skin_events(const net::Bottle& b, const std::string& source);
 
 // ---- [SECTION] Visual events ---------------------------------------------------------------
 

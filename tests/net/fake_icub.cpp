@@ -61,11 +61,20 @@ double fake_signal(int part, int k, std::size_t j) {
   return std::round(1000 * std::sin(0.01 * k + 0.3 * static_cast<double>(j) + part)) / 10.0;
 }
 
-FakeRobot::FakeRobot(std::vector<RobotPort> ports, int frames, Misbehaviour mis, Generator gen)
-    : ports_(std::move(ports)), frames_(frames), mis_(mis), gen_(std::move(gen)), names_(Listener::listen()) {
+FakeRobot::FakeRobot(std::vector<RobotPort> ports, int frames, Misbehaviour mis, Generator gen,
+                     int name_server_port)
+    : ports_(std::move(ports)),
+      frames_(frames),
+      mis_(mis),
+      gen_(std::move(gen)),
+      names_(Listener::listen("127.0.0.1", name_server_port)) {
   for (std::size_t i = 0; i < ports_.size(); ++i) listeners_.push_back(Listener::listen());
   threads_.emplace_back([this] { serve_names(); });
   for (std::size_t i = 0; i < ports_.size(); ++i) threads_.emplace_back([this, i] { serve_port(i); });
+}
+
+void FakeRobot::halt() {
+  stop_ = true;
 }
 
 FakeRobot::~FakeRobot() {
@@ -125,6 +134,7 @@ void FakeRobot::serve_port(std::size_t i) {
           v.resize(ports_[i].width);
           for (std::size_t j = 0; j < v.size(); ++j) v[j] = fake_signal(ports_[i].part, next_frame, j);
         }
+        if (stop_) break;  // stopped while the generator waited: the robot is gone
         const std::string frame = fake_vector_frame(next_frame, 1000.0 + 0.01 * next_frame, v);
         if (mis_ != Misbehaviour::None && next_frame == frames_ / 2 && connections == 1) {
           st.write(mis_ == Misbehaviour::DropMidFrame ? frame.substr(0, frame.size() / 2) : std::string(64, '\x5a'), kWait);

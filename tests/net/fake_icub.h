@@ -35,10 +35,16 @@ class FakeRobot {
   // as the reader takes them. DropMidFrame / Garbage: halfway, the first connection of each port
   // breaks off inside a frame / sends 64 bytes of garbage (that frame is lost, the next
   // connection goes on with the one after it).
-  FakeRobot(std::vector<RobotPort> ports, int frames, Misbehaviour mis = Misbehaviour::None, Generator gen = {});
+  // `name_server_port`: where its name server listens (0: the system picks; a restarted robot
+  // takes the port of the one before, as a real one comes back at the same name server).
+  FakeRobot(std::vector<RobotPort> ports, int frames, Misbehaviour mis = Misbehaviour::None, Generator gen = {},
+            int name_server_port = 0);
   ~FakeRobot();
   FakeRobot(const FakeRobot&) = delete;
   FakeRobot& operator=(const FakeRobot&) = delete;
+  // Stops writing (a generator that is waiting finishes its frame, which is not sent); the
+  // destructor then closes everything.
+  void halt();
   net::Endpoint name_server() const { return {"127.0.0.1", names_.port()}; }
 
  private:

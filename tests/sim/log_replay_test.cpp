@@ -86,7 +86,7 @@ TEST(LogReplay, TheRealSkinEventsLogLightsTheSkinWhereTheLogSays) {
       continue;
     }
     std::map<SkinPartId, std::set<int>> expected;
-    for (const SkinContact& c : parse_skin_events(rec.bottle, "log")) {
+    for (const SkinEventContact& c : parse_skin_events(rec.bottle, "log")) {
       const SkinPart& part = *s.skin.find(c.skin_part);
       for (int slot : c.taxels) {
         if (part.slot_to_taxel[static_cast<std::size_t>(slot)] >= 0) expected[c.skin_part].insert(slot);

@@ -136,7 +136,7 @@ TEST(RobotPorts, TheRealSkinEventsLogMapsOntoThePartsSlots) {
   const net::DumperLog log = net::read_dumper_log(dir);
   std::map<SkinPartId, int> touched;
   for (const auto& r : log.records) {
-    for (const SkinContact& c : parse_skin_events(r.bottle, dir.string())) {
+    for (const SkinEventContact& c : parse_skin_events(r.bottle, dir.string())) {
       for (int t : c.taxels) {
         EXPECT_LT(t, skin_part_slots(c.skin_part)) << "line " << r.line;
       }
