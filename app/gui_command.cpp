@@ -22,6 +22,7 @@
 #include "app/cli/args.h"
 #include "app/cli/scene_messages.h"
 #include "app/command.h"
+#include "app/window_run.h"
 #include "app/ui/app_state.h"
 #include "app/ui/autosave.h"
 #include "app/ui/frame.h"
@@ -97,13 +98,24 @@ int gui_main(const std::vector<std::string>& argv) {
 
   AppState state = AppState::load(scene_file);
   print_scene_messages("gui", state.scene);
-  if (autosave_on) {
-    state.autosave = make_autosave(state, args.flag("restore"), 0.0);
-    if (state.autosave && !args.flag("restore") && state.autosave->available())
-      state.message(
-          "an autosave of this scene exists: Parameters > Restore the autosave (or --restore)", 0.0,
-          10.0);
-  }
+  if (autosave_on) open_autosave(state, args.flag("restore"));
+  return run_window(state, WindowRun{width, height, frames, screenshot});
+}
+
+}  // namespace
+
+void open_autosave(AppState& state, bool restore) {
+  state.autosave = make_autosave(state, restore, 0.0);
+  if (state.autosave && !restore && state.autosave->available())
+    state.message(
+        "an autosave of this scene exists: Parameters > Restore the autosave (or --restore)", 0.0,
+        10.0);
+}
+
+int run_window(AppState& state, const WindowRun& run) {
+  const int width = run.width, height = run.height;
+  const auto& frames = run.frames;
+  const auto& screenshot = run.screenshot;
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
   Window window(width, height, "Periskin - " + state.scene.name);
@@ -135,6 +147,7 @@ int gui_main(const std::vector<std::string>& argv) {
       // The World runs between frames, at the stepper's speed (a first frame steps nothing).
       state.stepper.advance(
           *state.world, frame == 0 ? 0.0 : std::chrono::duration<double>(now_tp - last).count());
+      if (state.robot) state.robot->publish(*state.world);
       if (state.autosave && state.autosave->tick(*state.world, now))
         state.message("autosaved to " + state.autosave->file().string(), now, 2.0);
       glBindFramebuffer(GL_FRAMEBUFFER, 0);
@@ -184,6 +197,7 @@ int gui_main(const std::vector<std::string>& argv) {
   return exit_code;
 }
 
+namespace {
 const CommandRegistration kGui({"gui", "the interactive app (the default: periskin [SCENE.toml])",
                                 gui_main});
 

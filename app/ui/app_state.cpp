@@ -28,6 +28,7 @@ constexpr PanelName kPanelNames[] = {
     {"plots", &UiState::plots_panel},
     {"parameters", &UiState::parameters_panel},
     {"controller", &UiState::controller_panel},
+    {"connect", &UiState::connect_panel},
 };
 }  // namespace
 

@@ -12,6 +12,7 @@
 #include "render/camera.h"
 #include "sim/object_movers.h"
 #include "sim/realtime.h"
+#include "sim/robot_session.h"
 #include "sim/scene.h"
 #include "sim/view_builder.h"
 #include "sim/world.h"
@@ -66,6 +67,15 @@ struct ControllerControls {
   std::size_t outcomes_from = 0;  // index into World::approach_outcomes()
 };
 
+// The Connect panel's fields: what the next Connect uses, where Record writes.
+struct ConnectControls {
+  char name_server[128] = "";  // HOST:PORT; empty: yarp.conf
+  char robot[64] = "icub";
+  char record_directory[512] = "robot-log";
+  std::string name_server_found_in;  // "--name-server", the conf file, ...
+  std::string last_error;            // of the last connect / record
+};
+
 struct UiState {
   bool panels_visible = true;  // Tab
   bool robot_panel = true;
@@ -77,6 +87,7 @@ struct UiState {
   bool plots_panel = false;
   bool parameters_panel = false;
   bool controller_panel = false;
+  bool connect_panel = false;  // opened by periskin connect / replay
   bool help = false;        // F1
   std::string status;       // last message for the status bar
   double status_until = 0;  // wall time (s) until which the status message shows
@@ -95,6 +106,7 @@ struct UiState {
   ParameterControls parameters;
   PlotControls plots;
   ControllerControls controller;
+  ConnectControls connect;
   std::optional<ObjectDrag> drag;
 };
 
@@ -114,6 +126,9 @@ struct AppState {
   // Periodic saves of the learned representation (window runs only: headless runs and
   // tests leave it empty and never read or write autosaves).
   std::shared_ptr<Autosave> autosave;
+  // The robot or log the World runs on (periskin connect / replay, the Connect panel); none:
+  // the simulation. The frame loop publishes Periskin's outputs through it after stepping.
+  std::unique_ptr<RobotSession> robot;
   // Set by Ctrl+P, taken by the frame loop.
   std::optional<std::filesystem::path> screenshot_request;
 

@@ -29,8 +29,9 @@ const std::vector<Shortcut>& shortcuts() {
       {"M", "controller mode: off, avoid, reach (Controller panel)"},
       {"P", "pin the inspected taxel to the live plots, or unpin it"},
       {"F1", "show or hide this help"},
-      {"F2 ... F10",
-       "Simulation, Objects, Inspector, Plots, Parameters, Robot, Skin, View, Controller panel"},
+      {"F2 ... F11",
+       "Simulation, Objects, Inspector, Plots, Parameters, Robot, Skin, View, Controller, "
+       "Connect panel"},
       {"Tab", "show or hide the panels"},
       {"Ctrl+P", "save a screenshot (PNG in the current directory)"},
       {"Ctrl+A", "reset the camera to the scene's view"},
@@ -77,7 +78,7 @@ void toggle_panels(AppState& s) {
       {GLFW_KEY_F4, &UiState::inspector_panel},   {GLFW_KEY_F5, &UiState::plots_panel},
       {GLFW_KEY_F6, &UiState::parameters_panel},  {GLFW_KEY_F7, &UiState::robot_panel},
       {GLFW_KEY_F8, &UiState::skin_panel},        {GLFW_KEY_F9, &UiState::view_panel},
-      {GLFW_KEY_F10, &UiState::controller_panel},
+      {GLFW_KEY_F10, &UiState::controller_panel}, {GLFW_KEY_F11, &UiState::connect_panel},
   };
   for (const Key& k : kPanelKeys)
     if (pressed(k.key)) {

@@ -10,7 +10,8 @@ struct ColumnEntry {
   PanelId id;
   float share;  // of the column's height
 };
-constexpr ColumnEntry kLeft[] = {{PanelId::Simulation, 0.48f},
+constexpr ColumnEntry kLeft[] = {{PanelId::Connect, 0.62f},
+                                 {PanelId::Simulation, 0.48f},
                                  {PanelId::Objects, 0.52f},
                                  {PanelId::Controller, 1.3f},
                                  {PanelId::Robot, 1.0f}};

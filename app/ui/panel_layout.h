@@ -2,7 +2,7 @@
 // window and headless renders of one size show the same thing, and the robot in
 // the middle of the view stays visible.
 //
-//   left column (340 px)   Simulation, Objects, Controller, Robot
+//   left column (340 px)   Connect, Simulation, Objects, Controller, Robot
 //   right column (330 px)  Skin, Inspector, Parameters, View
 //   bottom, between them   Live plots
 //
@@ -29,9 +29,10 @@ enum class PanelId {
   Parameters,
   View,
   Plots,
-  Controller
+  Controller,
+  Connect
 };
-inline constexpr std::size_t kPanelCount = 9;
+inline constexpr std::size_t kPanelCount = 10;
 
 struct PanelRect {
   ImVec2 pos, size;

@@ -44,6 +44,7 @@ OpenPanels open_panels(const UiState& ui) {
   set(PanelId::View, ui.view_panel);
   set(PanelId::Plots, ui.plots_panel);
   set(PanelId::Controller, ui.controller_panel);
+  set(PanelId::Connect, ui.connect_panel);
   return o;
 }
 
@@ -81,6 +82,7 @@ void draw_panels(AppState& state, double now) {
   state.ui.open_panels_mask = mask;
   g_rects = layout_panels(d, status_bar_height(), open);
   if (state.ui.panels_visible) {
+    if (state.ui.connect_panel) draw_connect_panel(state, now);
     if (state.ui.simulation_panel) draw_simulation_panel(state, now);
     if (state.ui.objects_panel) draw_objects_panel(state, now);
     if (state.ui.controller_panel) draw_controller_panel(state, now);
@@ -344,6 +346,16 @@ void draw_status_bar(AppState& state, double now) {
                            achieved);
       else
         ImGui::Text("%.2gx", st.speed());
+    }
+    if (state.robot) {
+      // The robot's state, always in sight: losing it must show, never freeze the app.
+      const RobotFeed& feed = state.robot->feed();
+      ImGui::SameLine();
+      ImGui::TextDisabled("|");
+      ImGui::SameLine();
+      const bool ok = feed.all_connected();
+      ImGui::TextColored(ok ? ImVec4(0.55f, 0.85f, 0.55f, 1) : ImVec4(1.0f, 0.45f, 0.35f, 1), "%s",
+                         feed.summary().c_str());
     }
     if (const std::size_t n = state.world->objects().size(); n > 0) {
       ImGui::SameLine();

@@ -5,6 +5,7 @@
 
 #include "app/ui/object_gestures.h"
 #include "core/error.h"
+#include "net/name_client.h"
 
 namespace periskin::app {
 
@@ -223,6 +224,82 @@ void toggle_pin(AppState& state, const TaxelRef& taxel, double now) {
   }
   probes.add(taxel);
   state.message("pinned " + to_string(taxel) + " to the live plots", now);
+}
+
+// ---- The robot -----------------------------------------------------------------------------
+RobotLinkOptions robot_link_options(AppState& state) {
+  ConnectControls& c = state.ui.connect;
+  net::NameServerSearch search;
+  if (c.name_server[0]) search.flag = net::parse_host_port(c.name_server, "--name-server");
+  const net::NameServerAddress found = net::find_name_server(search);
+  c.name_server_found_in = found.found_in;
+  std::string robot = c.robot;
+  while (!robot.empty() && robot.front() == '/') robot.erase(robot.begin());
+  while (!robot.empty() && robot.back() == '/') robot.pop_back();
+  if (robot.empty() || robot.find_first_of(" \t/") != std::string::npos)
+    throw Error("a robot prefix is one word, e.g. icub or icubSim: '" + std::string(c.robot) + "'",
+                SourceLocation("Connect panel", 0, 0, "robot prefix"));
+  RobotLinkOptions o;
+  o.name_server = found.endpoint;
+  o.robot = robot;
+  // What a previous link read besides the robot's own ports (--events / --point) stays.
+  if (state.robot && state.robot->feed().link_options()) {
+    o.events_port = state.robot->feed().link_options()->events_port;
+    o.point_port = state.robot->feed().link_options()->point_port;
+  }
+  return o;
+}
+
+void connect_robot(AppState& state, double now) {
+  ConnectControls& c = state.ui.connect;
+  try {
+    RobotLinkOptions o = robot_link_options(state);
+    const std::string where = o.name_server.to_string();
+    if (state.robot && state.robot->feed().is_live()) {
+      state.robot->connect(std::move(o));
+    } else {
+      state.robot.reset();
+      RobotSessionOptions options;
+      state.robot = RobotSession::connect(*state.world, std::move(o), options);
+    }
+    c.last_error.clear();
+    state.message("connecting to /" + state.robot->feed().link_options()->robot + " at " + where,
+                  now);
+  } catch (const Error& e) {
+    c.last_error = e.what();
+    state.message(e.what(), now, 8.0);
+  }
+}
+
+void disconnect_robot(AppState& state, double now) {
+  if (!state.robot) return;
+  state.robot->disconnect();
+  state.message("disconnected from the robot (the World keeps its last state)", now);
+}
+
+void toggle_robot_recording(AppState& state, double now) {
+  if (!state.robot || !state.robot->feed().connected()) return;
+  ConnectControls& c = state.ui.connect;
+  try {
+    if (state.robot->recording()) {
+      state.robot->stop_recording();
+      state.message(std::string("recorded to ") + c.record_directory, now);
+    } else {
+      state.robot->start_recording(c.record_directory);
+      state.message(std::string("recording every port to ") + c.record_directory, now);
+    }
+    c.last_error.clear();
+  } catch (const Error& e) {
+    c.last_error = e.what();
+    state.message(e.what(), now, 8.0);
+  }
+}
+
+void replay_log(AppState& state, const std::filesystem::path& log, double speed) {
+  state.robot.reset();
+  RobotSessionOptions options;
+  state.robot = RobotSession::replay(*state.world, log, options);
+  state.robot->feed().replay()->set_speed(speed);
 }
 
 }  // namespace periskin::app

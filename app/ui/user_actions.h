@@ -49,6 +49,17 @@ void set_threshold(AppState& state, double threshold, double now);
 void apply_control_params(AppState& state, const AvoidReachParams& params, double now);
 void apply_gaze_params(AppState& state, const GazeParams& params, double now);
 
+// The robot (Connect panel, periskin connect / replay). The name server is the panel's
+// HOST:PORT, else YARP's search (yarp.conf); a bad field or no name server is reported and
+// changes nothing. Connecting never waits for the robot: its ports connect on their own.
+RobotLinkOptions robot_link_options(AppState& state);  // throws Error naming the field
+void connect_robot(AppState& state, double now);
+void disconnect_robot(AppState& state, double now);
+// Starts or stops recording every connected port to the panel's directory.
+void toggle_robot_recording(AppState& state, double now);
+// Replays a dataDumper log (or a folder of them) instead of the simulation; throws Error.
+void replay_log(AppState& state, const std::filesystem::path& log, double speed);
+
 // Adds the taxel to the live plots, or removes it when it is there already.
 void toggle_pin(AppState& state, const TaxelRef& taxel, double now);
 bool is_pinned(const AppState& state, const TaxelRef& taxel);

@@ -91,7 +91,6 @@ void RobotFeed::error(const std::string& text) {
 }
 
 void RobotFeed::disconnect() {
-  if (link_ && link_->recording()) link_->stop_recording(time_);
   link_.reset();
 }
 
@@ -128,8 +127,8 @@ std::string RobotFeed::summary() const {
   if (up == rows.size()) {
     std::snprintf(text, sizeof text, "robot /%s: %zu/%zu ports", robot.c_str(), up, rows.size());
   } else {
-    std::snprintf(text, sizeof text, "robot /%s LOST: %zu/%zu ports (reconnecting)",
-                  robot.c_str(), up, rows.size());
+    std::snprintf(text, sizeof text, "robot /%s: %zu/%zu ports, %zu lost or not found (retrying)",
+                  robot.c_str(), up, rows.size(), rows.size() - up);
   }
   return text;
 }

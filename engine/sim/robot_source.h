@@ -104,8 +104,8 @@ class RobotFeed {
   LogReplay* replay() { return replay_.get(); }
   const LogReplay* replay() const { return replay_.get(); }
 
-  // One line for the status bar: "robot /icub: 11/11 ports", "robot lost: 0/11 ports
-  // (reconnecting)", "replay data.log 12.3 / 70.0 s".
+  // One line for the status bar: "robot /icub: 11/11 ports", "robot /icub: 0/11 ports, 11
+  // lost or not found (retrying)", "replay skin-events-log  12.3 / 70.0 s".
   std::string summary() const;
 
  private:

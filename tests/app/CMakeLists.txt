@@ -47,6 +47,13 @@ periskin_add_test(app_run_test
 target_compile_definitions(app_run_test PRIVATE PERISKIN_BIN="$<TARGET_FILE:periskin>")
 add_dependencies(app_run_test periskin)
 
+# periskin connect / replay, headless (runs the real binary against the fake iCub and logs).
+periskin_add_test(app_robot_command_test
+  SOURCES robot_command_test.cpp
+  LIBS periskin_app periskin_trace_replay)
+target_compile_definitions(app_robot_command_test PRIVATE PERISKIN_BIN="$<TARGET_FILE:periskin>")
+add_dependencies(app_robot_command_test periskin)
+
 # periskin experiment (no GL) and the shared flag parser.
 periskin_add_test(app_experiment_test
   SOURCES experiment_command_test.cpp args_test.cpp

@@ -222,7 +222,7 @@ TEST(RobotSource, LosingTheRobotIsShownWhileTheWorldTicksAndItsReturnResumesTheF
   w.world.step_for(0.5);  // ticks go on without the robot (none waits for it)
   EXPECT_GE(w.world.time(), t0 + 0.5 - 1e-9);
   EXPECT_FALSE(feed->all_connected());
-  EXPECT_NE(feed->summary().find("LOST"), std::string::npos) << feed->summary();
+  EXPECT_EQ(feed->summary(), "robot /icub: 0/6 ports, 6 lost or not found (retrying)");
   const std::uint64_t frames_then = feed->joint_frames();
 
   // It comes back at the same name server: the readers find it, frames resume from its start.
