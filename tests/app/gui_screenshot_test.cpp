@@ -10,16 +10,22 @@
 //   gui_controls     Simulation, Objects and Parameters panels with a shower under way
 //   gui_avoidance    the Controller panel while the left forearm avoids a cube:
 //                    the arrow from P along -N and the voting taxels outlined in 3D
+//   gui_connect_replay  the Connect panel on a replayed skin-events log: play / seek /
+//                    speed, the contact threshold, the replayed port; the torso lit
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <memory>
 #include <ostream>
 
 #include "app/ui/app_state.h"
 #include "app/ui/headless.h"
+#include "app/ui/user_actions.h"
 #include "core/resources.h"
 #include "render/screenshot_check.h"
+#include "net/dumper_log.h"
 #include "sim/view_builder.h"
+#include "support/test_support.h"
 
 namespace periskin {
 namespace {
@@ -103,6 +109,37 @@ TEST(GuiControllerScreenshotGLTest, AvoidanceWhileTheArmMoves) {
   // As the other GUI goldens: no channel off by more than 64, at most 0.5% of the pixels
   // off by more than 8.
   EXPECT_TRUE(testing::matches_golden(image, "gui_avoidance.png", {64, 0.005, 8}));
+}
+
+// The Connect panel on a skinManager log the test writes (40 torso taxels touched from 0.2 s
+// to 0.8 s), 0.5 s into the replay: the panel shows the log's position, the contact
+// threshold and the replayed port; the status bar says it is a replay; the torso is lit.
+TEST(GuiConnectScreenshotGLTest, TheConnectPanelOnAReplayedLog) {
+  app::AppState state = app::AppState::load(resource_file("scenes", "default.toml"));
+  testing::TempDir dir;
+  const std::size_t torso = *state.world->part_index(SkinPartId::Torso);
+  const SkinPart& part = state.world->skin().parts()[torso];
+  // The 40 taxels most to the front (the root frame's -x), where the camera sees them.
+  std::vector<std::pair<double, int>> front;
+  for (const Taxel& t : part.taxels) front.push_back({state.world->taxel_position(part, t).x(), t.slot});
+  std::sort(front.begin(), front.end());
+  std::string taxels;
+  for (std::size_t k = 0; k < 40; ++k) taxels += " " + std::to_string(front[k].second);
+  {
+    net::DumperLogWriter w(dir / "torso-touch", "/skinManager/skin_events:o", 10.0);
+    w.write(1, 10.0, {});
+    w.write(2, 10.2, net::parse_text("((1 7 2 7) (0 0 0) (0 0 0) (0 0 0) (0 0 0) (1 0 0) (" + taxels + ") 200.0)"));
+    w.write(3, 10.8, {});
+  }
+  state.ui.connect_panel = true;
+  app::replay_log(state, dir / "torso-touch", 1.0);
+  state.world->step_for(0.5);
+  int lit = 0;
+  for (double p : state.world->skin_state()[torso].pressure) lit += p > 0;
+  ASSERT_EQ(lit, 40);
+  ASSERT_EQ(state.robot->feed().summary(), "replay torso-touch  0.5 / 0.8 s");
+  const Image image = renderer().render(state, 1280, 720);
+  EXPECT_TRUE(testing::matches_golden(image, "gui_connect_replay.png", {64, 0.005, 8}));
 }
 
 }  // namespace

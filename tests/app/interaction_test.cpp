@@ -128,6 +128,9 @@ TEST_F(InteractionTest, FunctionKeysTogglePanels) {
   EXPECT_TRUE(state_.ui.controller_panel);
   press(GLFW_KEY_F10);
   EXPECT_FALSE(state_.ui.controller_panel);
+  ASSERT_FALSE(state_.ui.connect_panel);
+  press(GLFW_KEY_F11);
+  EXPECT_TRUE(state_.ui.connect_panel);
 }
 
 TEST_F(InteractionTest, MCyclesTheControllerModeOffAvoidReach) {
@@ -211,7 +214,7 @@ TEST_F(InteractionTest, TheHelpListsEveryShortcutKey) {
                               "L",
                               "M",
                               "F1",
-                              "F2 ... F10",
+                              "F2 ... F11",
                               "Tab",
                               "Ctrl+P",
                               "Ctrl+A",
