@@ -42,6 +42,7 @@ std::vector<Args::Spec> common_specs() {
           {"size", true, "window / screenshot size (default 1280x720)", "WxH"},
           {"frames", true, "window: run this many frames, then quit (smoke tests)", "N"},
           {"window-shot", true, "window: with --frames, save the last frame to this PNG", "PNG"},
+          {"quality", true, "window: auto (default: fast on software GL), high or fast", "Q"},
           {"threshold", true, "contact threshold, skin value 0..255 (default 5)", "V"}};
 }
 
@@ -180,6 +181,19 @@ int run_headless(AppState& state, const Headless& h, const std::string& command)
   return kExitOk;
 }
 
+// The window's settings: size, quality, and the smoke tests' frames and last frame.
+WindowRun window_run(const Args& args, int width, int height) {
+  WindowRun run;
+  run.width = width;
+  run.height = height;
+  run.frames = args.integer("frames", 1, 1000000);
+  run.screenshot = args.value("window-shot");
+  if (run.screenshot && !run.frames) throw UsageError("--window-shot needs --frames");
+  run.quality = parse_quality_choice(args.choice("quality", quality_choice_names()).value_or("auto"))
+                    .value_or(QualityChoice::Auto);
+  return run;
+}
+
 // The scene (default: scenes/default.toml) with the Connect panel open.
 AppState robot_app(const std::vector<std::string>& scenes, const std::string& command) {
   if (scenes.size() > 1) throw UsageError("one scene file at most");
@@ -237,9 +251,9 @@ int connect_main(const std::vector<std::string>& argv) {
     Headless h{*duration, *out, args.value("screenshot"), true, width, height};
     return run_headless(state, h, "connect");
   }
-  const auto frames = args.integer("frames", 1, 1000000);
-  if (!args.flag("no-autosave") && !frames) open_autosave(state, false);
-  return run_window(state, WindowRun{width, height, frames, args.value("window-shot")});
+  const WindowRun run = window_run(args, width, height);
+  if (!args.flag("no-autosave") && !run.frames) open_autosave(state, false);
+  return run_window(state, run);
 }
 
 int replay_main(const std::vector<std::string>& argv) {
@@ -276,8 +290,7 @@ int replay_main(const std::vector<std::string>& argv) {
     Headless h{duration.value_or(whole), *out, args.value("screenshot"), false, width, height};
     return run_headless(state, h, "replay");
   }
-  return run_window(state, WindowRun{width, height, args.integer("frames", 1, 1000000),
-                                     args.value("window-shot")});
+  return run_window(state, window_run(args, width, height));
 }
 
 const CommandRegistration kConnect({"connect", "the app on a real iCub over YARP (its joints, skin and visual events)",

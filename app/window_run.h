@@ -7,6 +7,7 @@
 #include <string>
 
 #include "app/ui/app_state.h"
+#include "app/ui/window_loop.h"
 
 namespace periskin::app {
 
@@ -14,6 +15,8 @@ struct WindowRun {
   int width = 1280, height = 720;
   std::optional<long long> frames;        // run this many frames, then quit (smoke tests)
   std::optional<std::string> screenshot;  // with frames: the last frame to this PNG
+  std::optional<std::string> report;      // with frames: frames, fps, quality, keys to this file
+  QualityChoice quality = QualityChoice::Auto;
 };
 
 // The scene's autosave (every 10 s when the representation changed, on quit); `restore` starts

@@ -12,6 +12,7 @@
 #include "net/dumper_log.h"
 #include "net/name_server.h"
 #include "robot/robot_model.h"
+#include "sim/robot_link.h"
 #include "sim/robot_ports.h"
 #include "skin/procedural_skin.h"
 #include "support/test_support.h"
@@ -124,6 +125,35 @@ TEST(ConnectCommand, HeadlessItReadsTheFakeICubShowsThePortsItLacksAndServesItsO
   // Outputs are served only where a name server takes registrations (the fake answers queries).
   EXPECT_NE(summary.find("outputs not served"), std::string::npos) << summary;
   EXPECT_NE(summary.find("Run completed"), std::string::npos);
+}
+
+// The number in summary.md's "frames taken: N joints" line.
+long joint_frames(const std::string& summary) {
+  const auto at = summary.find("frames taken: ");
+  return at == std::string::npos ? -1 : std::stol(summary.substr(at + 14));
+}
+
+TEST(ConnectCommand, WhatItRecordsReplaysTheSameWay) {
+  std::vector<testing::RobotPort> ports;
+  for (JointPart p : kJointParts)
+    ports.push_back({joint_state_port("icub", p), joint_port_layout(p).size(), static_cast<int>(p)});
+  testing::FakeRobot robot(ports, 300);  // 3 s of robot time, sent at once
+  testing::TempDir dir;
+  auto r = periskin("connect --name-server " + robot.name_server().to_string() + " --record " +
+                    (dir / "log").string() + " --duration 0.5 --out " + (dir / "live").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  // Every joint frame taken was recorded, one line each, in one log per port.
+  long lines = 0;
+  for (JointPart p : kJointParts) {
+    const auto log = net::read_dumper_log(dir / "log" / port_folder_name(joint_state_port("icub", p)));
+    EXPECT_EQ(log.port(), joint_state_port("icub", p));
+    lines += static_cast<long>(log.records.size());
+  }
+  EXPECT_EQ(joint_frames(read_text_file(dir / "live" / "summary.md")), lines);
+  EXPECT_GT(lines, 0);
+  r = periskin("replay " + (dir / "log").string() + " --out " + (dir / "replayed").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(joint_frames(read_text_file(dir / "replayed" / "summary.md")), lines);
 }
 
 TEST(ConnectCommand, AtARealNameServerItsOutputsAreServed) {
