@@ -212,6 +212,8 @@ bool WindowLoop::iterate() {
   m.last_step = frame_start;
   m.stepped_once = true;
   state.stepper.advance(*state.world, wall_dt, std::clamp(0.5 * wall_dt, 0.03, 0.2));
+  // On a robot, Periskin's outputs (pps_events_aggreg, skinGui) after each step.
+  if (state.robot) state.robot->publish(*state.world);
   const double t = now();
   if (state.autosave && state.autosave->tick(*state.world, t))
     state.message("autosaved to " + state.autosave->file().string(), t, 2.0);
