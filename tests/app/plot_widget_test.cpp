@@ -242,9 +242,41 @@ TEST_F(PlotWidgetTest, DegenerateRangesStillGiveADrawablePlot) {
   EXPECT_TRUE(std::isfinite(r.transform.y.min));
 }
 
+// The bands of rows that the y tick labels' glyphs cover in the last frame (left of
+// the tick marks, above the x labels), separated by at least one clear row. Labels
+// drawn on top of each other merge their bands.
+int drawn_y_label_bands(const PlotTransform& t) {
+  constexpr ImU32 kTickTextColour = IM_COL32(185, 190, 200, 255);  // plot_widget.cpp's
+  std::vector<std::pair<float, float>> rows;                       // each glyph's top and bottom
+  const ImDrawData* data = ImGui::GetDrawData();
+  for (int l = 0; l < data->CmdListsCount; ++l) {
+    std::vector<ImDrawVert> text;
+    for (const ImDrawVert& d : data->CmdLists[l]->VtxBuffer)
+      if (d.col == kTickTextColour) text.push_back(d);
+    EXPECT_EQ(text.size() % 4, 0u);  // one quad per glyph
+    for (std::size_t q = 0; q + 4 <= text.size(); q += 4) {
+      float x1 = -1e9f, y0 = 1e9f, y1 = -1e9f;
+      for (std::size_t k = q; k < q + 4; ++k) {
+        x1 = std::max(x1, text[k].pos.x);
+        y0 = std::min(y0, text[k].pos.y);
+        y1 = std::max(y1, text[k].pos.y);
+      }
+      if (x1 < t.min.x - 4 && y0 < t.max.y + 4) rows.push_back({y0, y1});
+    }
+  }
+  std::sort(rows.begin(), rows.end());
+  int bands = 0;
+  float bottom = -1e9f;
+  for (const auto& [top, low] : rows) {
+    if (top >= bottom + 1.0f) ++bands;
+    bottom = std::max(bottom, low);
+  }
+  return bands;
+}
+
 // No tick labels on top of each other, whatever the data: an empty count plot in a
 // short panel (the inspector's "samples" before any sample), a constant series, a
-// range too small for its height.
+// range too small for its height; read from the ticks and from the glyphs drawn.
 TEST_F(PlotWidgetTest, TickLabelsNeverOverlap) {
   const float fh = ImGui::GetTextLineHeight();
   struct Case {
@@ -263,13 +295,15 @@ TEST_F(PlotWidgetTest, TickLabelsNeverOverlap) {
         ImVec2(-1000, -1000),
         [&](plot::Panel& p) {
           axes(p, {-10, 20}, "D (cm)", c.y, "samples");
-          p.y_ticks = 3;
+          p.y_ticks = 5;  // more than the short panels hold
           p.y_integer = c.integer;
           const std::vector<double> zeros(11, c.y.min);
           p.add(plot::Line{xs_, zeros, plot::Color{255, 255, 255, 255}, 1.8, false, "s"});
         },
         {}, c.height);
     ASSERT_FALSE(r.y_ticks.values.empty()) << c.what;
+    EXPECT_EQ(drawn_y_label_bands(r.transform), static_cast<int>(r.y_ticks.values.size()))
+        << c.what;
     for (std::size_t i = 1; i < r.y_ticks.values.size(); ++i) {
       const float gap = r.transform.to_pixel(0, r.y_ticks.values[i - 1]).y -
                         r.transform.to_pixel(0, r.y_ticks.values[i]).y;
@@ -282,63 +316,6 @@ TEST_F(PlotWidgetTest, TickLabelsNeverOverlap) {
     if (c.height >= 300) {
       EXPECT_GE(r.y_ticks.values.size(), 4u) << "a tall panel keeps its ticks";
     }
-  }
-}
-
-// The same, read from what is drawn: the glyphs of the y tick labels (left of the tick
-// marks, above the x labels) fall into as many separate bands as there are ticks, with
-// clear rows between them. Labels drawn on top of each other merge their bands.
-TEST_F(PlotWidgetTest, DrawnTickLabelsStandApart) {
-  constexpr ImU32 kTickTextColour = IM_COL32(185, 190, 200, 255);  // plot_widget.cpp's
-  struct Case {
-    const char* what;
-    plot::Range y;
-    float height;
-    bool integer;
-  };
-  const Case cases[] = {{"empty counts", plot::snapped_range({0, 1}, 3), 80, true},
-                        {"constant series", {0.4, 0.4}, 90, false},
-                        {"tiny panel", {0, 1}, 45, false},
-                        {"tall panel", {0, 1}, 300, false}};
-  for (const Case& c : cases) {
-    const PlotResult r = frame(
-        ImVec2(-1000, -1000),
-        [&](plot::Panel& p) {
-          axes(p, {-10, 20}, "D (cm)", c.y, "samples");
-          p.y_ticks = 5;
-          p.y_integer = c.integer;
-          p.add(plot::Line{xs_, std::vector<double>(11, c.y.min), plot::Color{255, 255, 255, 255},
-                           1.8, false, "s"});
-        },
-        {}, c.height);
-    std::vector<std::pair<float, float>> rows;  // the glyphs' top and bottom
-    const ImDrawData* data = ImGui::GetDrawData();
-    for (int l = 0; l < data->CmdListsCount; ++l) {
-      const ImVector<ImDrawVert>& v = data->CmdLists[l]->VtxBuffer;
-      std::vector<ImDrawVert> text;
-      for (const ImDrawVert& d : v)
-        if (d.col == kTickTextColour) text.push_back(d);
-      ASSERT_EQ(text.size() % 4, 0u);  // one quad per glyph
-      for (std::size_t q = 0; q < text.size(); q += 4) {
-        float x1 = -1e9f, y0 = 1e9f, y1 = -1e9f;
-        for (std::size_t k = q; k < q + 4; ++k) {
-          x1 = std::max(x1, text[k].pos.x);
-          y0 = std::min(y0, text[k].pos.y);
-          y1 = std::max(y1, text[k].pos.y);
-        }
-        if (x1 < r.transform.min.x - 4 && y0 < r.transform.max.y + 4) rows.push_back({y0, y1});
-      }
-    }
-    std::sort(rows.begin(), rows.end());
-    int bands = 0;
-    float bottom = -1e9f;
-    for (const auto& [top, low] : rows) {
-      if (top >= bottom + 1.0f) ++bands;  // at least a clear row from the band above
-      bottom = std::max(bottom, low);
-    }
-    EXPECT_EQ(bands, static_cast<int>(r.y_ticks.values.size()))
-        << c.what << ": " << rows.size() << " glyphs";
-    EXPECT_GE(bands, 1) << c.what;
   }
 }
 
