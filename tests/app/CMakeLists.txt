@@ -80,8 +80,8 @@ periskin_add_test(app_gui_test
   SOURCES panel_layout_test.cpp object_gestures_test.cpp user_actions_test.cpp interaction_test.cpp
           panels_test.cpp representation_files_test.cpp autosave_test.cpp
           render_quality_test.cpp input_queue_test.cpp redraw_policy_test.cpp
-          scene_cameras_test.cpp app_state_test.cpp
-  LIBS periskin_app)
+          scene_cameras_test.cpp app_state_test.cpp connect_panel_test.cpp
+  LIBS periskin_app periskin_trace_replay)
 
 # ---- GUI: the window command's autosave flags (no display needed)
 periskin_add_test(app_gui_command_test
