@@ -29,9 +29,9 @@ const std::vector<Shortcut>& shortcuts() {
       {"M", "controller mode: off, avoid, reach (Controller panel)"},
       {"P", "pin the inspected taxel to the live plots, or unpin it"},
       {"F1", "show or hide this help"},
-      {"F2 ... F11",
-       "Simulation, Objects, Inspector, Plots, Parameters, Robot, Skin, View, Controller, "
-       "Connect panel"},
+      {"F2 ... F10",
+       "Simulation, Objects, Inspector, Plots, Parameters, Robot, Skin, View, Controller panel"},
+      {"Ctrl+K", "Connect panel (the robot or the log the World runs on)"},
       {"Tab", "show or hide the panels"},
       {"Ctrl+P", "save a screenshot (PNG in the current directory)"},
       {"Ctrl+A", "reset the camera to the scene's view"},
@@ -78,7 +78,7 @@ void toggle_panels(AppState& s) {
       {GLFW_KEY_F4, &UiState::inspector_panel},   {GLFW_KEY_F5, &UiState::plots_panel},
       {GLFW_KEY_F6, &UiState::parameters_panel},  {GLFW_KEY_F7, &UiState::robot_panel},
       {GLFW_KEY_F8, &UiState::skin_panel},        {GLFW_KEY_F9, &UiState::view_panel},
-      {GLFW_KEY_F10, &UiState::controller_panel}, {GLFW_KEY_F11, &UiState::connect_panel},
+      {GLFW_KEY_F10, &UiState::controller_panel},
   };
   for (const Key& k : kPanelKeys)
     if (pressed(k.key)) {
@@ -94,6 +94,10 @@ void handle_keys(AppState& s, int width, int height, double now, InteractionResu
   toggle_panels(s);
   if (io.KeyCtrl && pressed(GLFW_KEY_P)) s.screenshot_request = screenshot_name();
   if (io.KeyCtrl && pressed(GLFW_KEY_Q)) r.quit = true;
+  if (io.KeyCtrl && pressed(GLFW_KEY_K)) {
+    s.ui.connect_panel = !s.ui.connect_panel;
+    if (s.ui.connect_panel) s.ui.panels_visible = true;
+  }
   if (io.WantTextInput) return;  // typing in a field: plain keys belong to it
   if (pressed(GLFW_KEY_TAB)) s.ui.panels_visible = !s.ui.panels_visible;
   if (io.KeyCtrl && pressed(GLFW_KEY_A)) {

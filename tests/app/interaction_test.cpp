@@ -129,8 +129,12 @@ TEST_F(InteractionTest, FunctionKeysTogglePanels) {
   press(GLFW_KEY_F10);
   EXPECT_FALSE(state_.ui.controller_panel);
   ASSERT_FALSE(state_.ui.connect_panel);
-  press(GLFW_KEY_F11);
+  press(GLFW_KEY_K, /*ctrl=*/true);
   EXPECT_TRUE(state_.ui.connect_panel);
+  press(GLFW_KEY_K);  // K alone is no shortcut
+  EXPECT_TRUE(state_.ui.connect_panel);
+  press(GLFW_KEY_K, /*ctrl=*/true);
+  EXPECT_FALSE(state_.ui.connect_panel);
 }
 
 TEST_F(InteractionTest, MCyclesTheControllerModeOffAvoidReach) {
@@ -214,7 +218,8 @@ TEST_F(InteractionTest, TheHelpListsEveryShortcutKey) {
                               "L",
                               "M",
                               "F1",
-                              "F2 ... F11",
+                              "F2 ... F10",
+                              "Ctrl+K",
                               "Tab",
                               "Ctrl+P",
                               "Ctrl+A",
