@@ -138,7 +138,9 @@ void draw_connect_panel(AppState& state, double now) {
     return;
   }
   RobotFeed& feed = state.robot->feed();
-  ImGui::TextColored(feed.all_connected() ? kGood : kBad, "%s", feed.summary().c_str());
+  ImGui::PushStyleColor(ImGuiCol_Text, feed.all_connected() ? kGood : kBad);
+  ImGui::TextWrapped("%s", feed.summary().c_str());
+  ImGui::PopStyleColor();
 
   float threshold = static_cast<float>(feed.params().contact_threshold);
   ImGui::SetNextItemWidth(150);

@@ -10,7 +10,7 @@ struct ColumnEntry {
   PanelId id;
   float share;  // of the column's height
 };
-constexpr ColumnEntry kLeft[] = {{PanelId::Connect, 0.62f},
+constexpr ColumnEntry kLeft[] = {{PanelId::Connect, 0.9f},
                                  {PanelId::Simulation, 0.48f},
                                  {PanelId::Objects, 0.52f},
                                  {PanelId::Controller, 1.3f},
