@@ -21,10 +21,12 @@
 #include <ctime>
 #include <map>
 #include <sstream>
+#include <tuple>
 
 #include "app/cli/args.h"
 #include "app/cli/scene_messages.h"
 #include "app/command.h"
+#include "app/window_run.h"
 #include "app/ui/app_state.h"
 #include "app/ui/autosave.h"
 #include "app/ui/frame.h"
@@ -69,6 +71,7 @@ void write_report(const std::filesystem::path& file, const AppState& state, int 
   std::ostringstream out;
   out << "frames=" << frames << "\n"
       << "fps=" << state.ui.fps << "\n"
+      << "frame_cpu_ms=" << state.ui.frame_cpu_ms << "\n"
       << "quality=" << state.ui.quality.describe() << "\n"
       << "renderer=" << state.ui.renderer << "\n"
       << "help=" << state.ui.help << "\n"
@@ -106,7 +109,29 @@ std::vector<Args::Spec> window_flags() {
            "record the session into DIR (session.txt; replay: periskin run --replay)", "DIR"}};
 }
 
-int run_window(const Args& args, AppState state, const std::string& title);
+// The window's settings from window_flags(); throws UsageError. The autosave is opened after
+// the state is loaded (window_autosave).
+WindowRun window_run(const Args& args) {
+  WindowRun run;
+  run.frames = args.integer("frames", 1, 1000000);
+  run.screenshot = args.value("screenshot");
+  if (run.screenshot && !run.frames) throw UsageError("--screenshot needs --frames");
+  run.report = args.value("report");
+  if (run.report && !run.frames) throw UsageError("--report needs --frames");
+  run.quality = parse_quality_choice(args.choice("quality", quality_choice_names()).value_or("auto"))
+                    .value_or(QualityChoice::Auto);
+  if (args.flag("restore") && (run.frames || args.flag("no-autosave")))
+    throw UsageError("--restore needs the autosave (no --frames, no --no-autosave)");
+  std::tie(run.width, run.height) = args.size("size").value_or(std::make_pair(1280, 720));
+  run.projector = args.flag("projector");
+  run.record = args.value("record");
+  return run;
+}
+
+// The scene's autosave, unless the run is scripted or asked for none.
+void window_autosave(const Args& args, const WindowRun& run, AppState& state) {
+  if (!run.frames && !args.flag("no-autosave")) open_autosave(state, args.flag("restore"));
+}
 
 int gui_main(const std::vector<std::string>& argv) {
   Args args(argv, window_flags(), /*allow_positional=*/true);
@@ -122,10 +147,11 @@ int gui_main(const std::vector<std::string>& argv) {
   const std::string scene_file = args.positional().empty()
                                      ? resource_file("scenes", "default.toml").string()
                                      : args.positional().front();
+  const WindowRun run = window_run(args);
   AppState state = AppState::load(scene_file);
   print_scene_messages("gui", state.scene);
-  const std::string title = "Periskin - " + state.scene.name;
-  return run_window(args, std::move(state), title);
+  window_autosave(args, run, state);
+  return run_window(state, run);
 }
 
 // periskin lesson NAME | --list
@@ -163,27 +189,33 @@ int lesson_main(const std::vector<std::string>& argv) {
   if (name.size() == 1 && std::isdigit(static_cast<unsigned char>(name[0]))) numbered = "0" + name;
   const auto file = find_lesson(dir, numbered);
   if (!file) throw UsageError("no lesson '" + name + "' (periskin lesson --list)");
+  WindowRun run = window_run(args);
   AppState state = AppState::from_scene(SceneDescription{});
   state.lesson_progress = std::make_shared<LessonProgress>(progress);
   open_lesson(state, *file, 0.0);
-  const std::string title = "Periskin - " + state.lesson->lesson().title;
-  return run_window(args, std::move(state), title);
+  run.title = "Periskin - " + state.lesson->lesson().title;
+  window_autosave(args, run, state);
+  return run_window(state, run);
 }
 
-int run_window(const Args& args, AppState state, const std::string& title) {
-  const auto frames = args.integer("frames", 1, 1000000);
-  const auto screenshot = args.value("screenshot");
-  if (screenshot && !frames) throw UsageError("--screenshot needs --frames");
-  const auto report = args.value("report");
-  if (report && !frames) throw UsageError("--report needs --frames");
-  const QualityChoice quality =
-      parse_quality_choice(args.choice("quality", quality_choice_names()).value_or("auto"))
-          .value_or(QualityChoice::Auto);
-  const bool autosave_on = !frames && !args.flag("no-autosave");
-  if (args.flag("restore") && !autosave_on)
-    throw UsageError("--restore needs the autosave (no --frames, no --no-autosave)");
-  auto [width, height] = args.size("size").value_or(std::make_pair(1280, 720));
-  state.ui.projector = args.flag("projector");
+}  // namespace
+
+void open_autosave(AppState& state, bool restore) {
+  state.autosave = make_autosave(state, restore, 0.0);
+  if (state.autosave && !restore && state.autosave->available())
+    state.message(
+        "an autosave of this scene exists: Parameters > Restore the autosave (or --restore)", 0.0,
+        10.0);
+}
+
+int run_window(AppState& state, const WindowRun& run) {
+  const int width = run.width, height = run.height;
+  const auto& frames = run.frames;
+  const auto& screenshot = run.screenshot;
+  const auto& report = run.report;
+  const auto& record_dir = run.record;
+  const QualityChoice quality = run.quality;
+  if (run.projector) state.ui.projector = true;
   if (!frames && !state.lesson_progress)
     if (const auto f = LessonProgress::default_file(std::getenv("XDG_DATA_HOME"),
                                                     std::getenv("HOME"));
@@ -202,17 +234,10 @@ int run_window(const Args& args, AppState state, const std::string& title) {
       if (!state.scene.file.empty()) state.recent->add(state.scene.file);
       state.recent_files = state.recent->files();
     }
-  if (autosave_on) {
-    state.autosave = make_autosave(state, args.flag("restore"), 0.0);
-    if (state.autosave && !args.flag("restore") && state.autosave->available())
-      state.message(
-          "an autosave of this scene exists: Parameters > Restore the autosave (or --restore)", 0.0,
-          10.0);
-  }
-  const auto record_dir = args.value("record");
   if (record_dir)
     state.recorder = std::make_shared<SessionRecorder>(state.scene.file.string(),
                                                        state.lesson != nullptr, state.scene.seed);
+  const std::string title = run.title.empty() ? "Periskin - " + state.scene.name : run.title;
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
   const auto session_start = std::chrono::steady_clock::now();
@@ -309,6 +334,7 @@ int run_window(const Args& args, AppState state, const std::string& title) {
   return exit_code;
 }
 
+namespace {
 const CommandRegistration kGui({"gui", "the interactive app (the default: periskin [SCENE.toml])",
                                 gui_main});
 const CommandRegistration kLesson({"lesson", "a guided lesson in the app (--list: the path)",

@@ -32,6 +32,7 @@ const std::vector<Shortcut>& shortcuts() {
       {"F1", "show or hide this help"},
       {"F2 ... F10",
        "Simulation, Objects, Inspector, Plots, Parameters, Robot, Skin, View, Controller panel"},
+      {"Ctrl+K", "Connect panel (the robot or the log the World runs on)"},
       {"Tab", "show or hide the panels"},
       {"Ctrl+P", "save a screenshot (PNG in the current directory)"},
       {"Ctrl+A", "reset the camera to the scene's view"},
@@ -100,6 +101,10 @@ void handle_keys(AppState& s, int width, int height, double now, InteractionResu
   if (io.KeyCtrl && pressed(GLFW_KEY_Q)) r.quit = true;
   if (pressed(GLFW_KEY_F11)) toggle_projector(s, now);
   if (pressed(GLFW_KEY_F12)) s.ui.record_request = true;
+  if (io.KeyCtrl && pressed(GLFW_KEY_K)) {
+    s.ui.connect_panel = !s.ui.connect_panel;
+    if (s.ui.connect_panel) s.ui.panels_visible = true;
+  }
   if (io.WantTextInput) return;  // typing in a field: plain keys belong to it
   if (pressed(GLFW_KEY_TAB)) s.ui.panels_visible = !s.ui.panels_visible;
   if (io.KeyCtrl && pressed(GLFW_KEY_A)) {

@@ -181,6 +181,10 @@ void draw_menu_bar(AppState& state, double now) {
       toggle_projector(state, now);
     if (ImGui::MenuItem("Panels", "Tab", state.ui.panels_visible))
       state.ui.panels_visible = !state.ui.panels_visible;
+    if (ImGui::MenuItem("Connect panel", "Ctrl+K", state.ui.connect_panel)) {
+      state.ui.connect_panel = !state.ui.connect_panel;
+      if (state.ui.connect_panel) state.ui.panels_visible = true;
+    }
     if (ImGui::MenuItem("Help", "F1", state.ui.help)) state.ui.help = !state.ui.help;
     ImGui::EndMenu();
   }

@@ -11,6 +11,7 @@ struct ColumnEntry {
   float share;  // of the column's height
 };
 constexpr ColumnEntry kLeft[] = {{PanelId::Lesson, 0.62f},
+                                 {PanelId::Connect, 0.9f},
                                  {PanelId::Simulation, 0.48f},
                                  {PanelId::Objects, 0.52f},
                                  {PanelId::Controller, 1.3f},

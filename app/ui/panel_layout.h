@@ -2,7 +2,7 @@
 // window and headless renders of one size show the same thing, and the robot in
 // the middle of the view stays visible.
 //
-//   left column (340 px)   Lesson, Simulation, Objects, Controller, Robot
+//   left column (340 px)   Lesson, Connect, Simulation, Objects, Controller, Robot
 //   right column (330 px)  Skin, Inspector, Parameters, View
 //   bottom, between them   Live plots
 //
@@ -30,9 +30,10 @@ enum class PanelId {
   View,
   Plots,
   Controller,
+  Connect,
   Lesson
 };
-inline constexpr std::size_t kPanelCount = 10;
+inline constexpr std::size_t kPanelCount = 11;
 
 struct PanelRect {
   ImVec2 pos, size;
