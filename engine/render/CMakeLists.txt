@@ -8,6 +8,7 @@ periskin_add_layer(render
   SOURCES
     camera.cpp
     draw_order.cpp
+    eye_camera.cpp
     framebuffer.cpp
     gl.cpp
     gl_context.cpp

@@ -185,7 +185,7 @@ struct Renderer::Impl {
   bool solid_for(const ViewShape& s, SolidDraw& out);
   void arrow_solids(const ViewArrow& a, std::vector<SolidDraw>& out);
   void set_lighting(const ShaderProgram& p) const;
-  void setup_frame(const SceneView& scene, const Camera& camera);
+  void setup_frame(const SceneView& scene, const CameraFrame& camera);
   void shadow_pass(const std::vector<SolidDraw>& casters, double floor_z);
   void draw_solids(const std::vector<SolidDraw>& solids);
   void draw_translucent_solid(const SolidDraw& solid);
@@ -399,18 +399,15 @@ void Renderer::Impl::set_lighting(const ShaderProgram& p) const {
   set(p, "u_view_projection", view_projection);
 }
 
-void Renderer::Impl::setup_frame(const SceneView& scene, const Camera& camera) {
-  const double aspect = double(width) / double(height);
-  view_projection = (camera.projection(aspect) * camera.view()).cast<float>();
-  eye = camera.eye().cast<float>();
-  taxel_pixels_per_metre = float(height / (2 * std::tan(camera.fovy / 2) * camera.distance));
+void Renderer::Impl::setup_frame(const SceneView& scene, const CameraFrame& camera) {
+  view_projection = (camera.projection * camera.view).cast<float>();
+  eye = camera.eye.cast<float>();
+  taxel_pixels_per_metre = float(camera.pixels_per_metre);
   // The key light is fixed in the world: above, in front of the robot and to
   // its right (upper left of the front view), so the body shades and casts
   // its shadow behind it. The fill follows the camera, from its right.
   key_dir = Vec3f(-0.50f, 0.42f, 0.76f).normalized();
-  const Vec3 f = (camera.target - camera.eye()).normalized();
-  const Vec3 right = Vec3(std::sin(camera.azimuth), -std::cos(camera.azimuth), 0);
-  fill_dir = (-f + 0.8 * right + Vec3(0, 0, 0.35)).normalized().cast<float>();
+  fill_dir = (-camera.forward + 0.8 * camera.right + Vec3(0, 0, 0.35)).normalized().cast<float>();
 
   Vec4f bg = scene.background;
   if (!bg.allFinite()) bg = SceneView{}.background;
@@ -631,6 +628,17 @@ Renderer::Renderer(const std::filesystem::path& shader_dir)
 
 Renderer::~Renderer() = default;
 
+CameraFrame camera_frame(const Camera& camera, int width, int height) {
+  CameraFrame f;
+  f.view = camera.view();
+  f.projection = camera.projection(double(width) / double(height));
+  f.eye = camera.eye();
+  f.forward = (camera.target - camera.eye()).normalized();
+  f.right = Vec3(std::sin(camera.azimuth), -std::cos(camera.azimuth), 0);
+  f.pixels_per_metre = height / (2 * std::tan(camera.fovy / 2) * camera.distance);
+  return f;
+}
+
 void Renderer::render(const SceneView& scene, const Camera& camera, int width, int height) {
   if (width <= 0 || height <= 0 || width > 16384 || height > 16384)
     throw Error("render size " + std::to_string(width) + "x" + std::to_string(height) +
@@ -642,6 +650,18 @@ void Renderer::render(const SceneView& scene, const Camera& camera, int width, i
     throw Error(
         "camera is invalid (non-finite, non-positive distance, fovy outside (0, pi) or bad clip "
         "planes)");
+  render(scene, camera_frame(camera, width, height), width, height);
+}
+
+void Renderer::render(const SceneView& scene, const CameraFrame& camera, int width, int height,
+                      const RenderOptions& options) {
+  if (width <= 0 || height <= 0 || width > 16384 || height > 16384)
+    throw Error("render size " + std::to_string(width) + "x" + std::to_string(height) +
+                " is out of range (1..16384)");
+  if (!all_finite(camera.view) || !all_finite(camera.projection) || !all_finite(camera.eye) ||
+      !all_finite(camera.forward) || !all_finite(camera.right) ||
+      !std::isfinite(camera.pixels_per_metre))
+    throw Error("camera frame is invalid (non-finite matrices or vectors)");
   Impl& r = *impl_;
   if (r.sized_meshes.size() > kMaxCachedMeshes) {  // e.g. animated sizes: start over, stay bounded
     for (auto& [key, m] : r.sized_meshes) destroy(m);
@@ -670,7 +690,11 @@ void Renderer::render(const SceneView& scene, const Camera& camera, int width, i
   glDisable(GL_STENCIL_TEST);
   glDisable(GL_BLEND);
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-  r.shadow_pass(opaque, scene.show_floor ? scene.floor_z : NAN);
+  if (options.shadows) {
+    r.shadow_pass(opaque, scene.show_floor ? scene.floor_z : NAN);
+  } else {
+    r.shadows = false;  // the cached map stays valid for the next frame that wants it
+  }
 
   glBindFramebuffer(GL_FRAMEBUFFER, GLuint(target_fbo));
   glViewport(0, 0, width, height);
@@ -701,7 +725,7 @@ void Renderer::render(const SceneView& scene, const Camera& camera, int width, i
   r.draw_lines(scene);
 
   // Translucent: back to front, depth-tested, no depth writes.
-  const auto order = translucent_draw_order(scene, camera.eye(), camera.target - camera.eye());
+  const auto order = translucent_draw_order(scene, camera.eye, camera.forward);
   if (!order.empty()) {
     glEnable(GL_BLEND);
     glDepthMask(GL_FALSE);

@@ -10,6 +10,26 @@
 
 namespace periskin {
 
+// A camera as the renderer draws from it: the orbit Camera and the robot's eye
+// cameras (render/eye_camera.h) both become one of these.
+struct CameraFrame {
+  Mat4 view = Mat4::Identity();        // world -> GL eye space (x right, y up, looking along -z)
+  Mat4 projection = Mat4::Identity();  // GL eye space -> clip space
+  Vec3 eye = Vec3::Zero();             // position, world frame
+  Vec3 forward = -Vec3::UnitZ();       // viewing direction, unit
+  Vec3 right = Vec3::UnitX();          // unit
+  // Image scale (px per m) where detail matters: picks the taxel discs' level of detail.
+  double pixels_per_metre = 100;
+};
+// The orbit camera's frame for a width x height image.
+CameraFrame camera_frame(const Camera& camera, int width, int height);
+
+// What a render may leave out to be cheap (the eye cameras render several
+// images per simulated second on llvmpipe).
+struct RenderOptions {
+  bool shadows = true;  // the key light's shadow map
+};
+
 class Renderer {
  public:
   // Needs a current GL 3.3 core context, and is used with that context only
@@ -36,6 +56,9 @@ class Renderer {
   // alpha is 1 everywhere, its colours are sRGB-encoded by the shaders (no
   // GL_FRAMEBUFFER_SRGB needed or set).
   void render(const SceneView& scene, const Camera& camera, int width, int height);
+  // Same from a camera given by its matrices (throws Error when they are not finite).
+  void render(const SceneView& scene, const CameraFrame& camera, int width, int height,
+              const RenderOptions& options = {});
 
  private:
   struct Impl;

@@ -1,3 +1,3 @@
 periskin_add_test(core_test
-  SOURCES error_test.cpp file_io_test.cpp image_test.cpp rng_test.cpp text_scanner_test.cpp
+  SOURCES camera_intrinsics_test.cpp error_test.cpp file_io_test.cpp image_test.cpp rng_test.cpp text_scanner_test.cpp
   LIBS periskin_core)

@@ -11,13 +11,14 @@ target_link_libraries(periskin_screenshot_check PUBLIC periskin_render periskin_
                                                 PRIVATE periskin_warnings)
 
 periskin_add_test(render_test
-  SOURCES camera_test.cpp draw_order_test.cpp image_test.cpp mesh_test.cpp picking_test.cpp
+  SOURCES camera_test.cpp draw_order_test.cpp eye_camera_math_test.cpp image_test.cpp mesh_test.cpp picking_test.cpp
           shader_source_test.cpp
   LIBS periskin_render)
 
 periskin_add_test(render_gl_test
   SOURCES gl_context_test.cpp gl_test.cpp framebuffer_test.cpp shader_program_test.cpp
           renderer_test.cpp renderer_screenshot_test.cpp imgui_overlay_test.cpp gl_fixture.cpp
+          eye_camera_test.cpp
   LIBS periskin_render periskin_screenshot_check periskin_render_test_scenes PkgConfig::IMGUI
   LABELS gl)
 

@@ -1,0 +1,120 @@
+#include "perception/independent_motion.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include <opencv2/video/tracking.hpp>
+
+#include "core/error.h"
+#include "perception/cv_bridge.h"
+
+namespace periskin {
+
+void MotionParams::validate() const {
+  auto check = [](bool ok, const char* field, const std::string& what) {
+    if (!ok) throw Error(what, {"", 0, 0, std::string("perception.stereo.motion.") + field});
+  };
+  check(grid_step >= 2 && grid_step <= 64, "grid_step", "must be in [2, 64] px");
+  check(window >= 5 && window <= 61 && window % 2 == 1, "window", "must be odd, in [5, 61] px");
+  check(pyramid_levels >= 0 && pyramid_levels <= 6, "pyramid_levels", "must be in [0, 6]");
+  check(std::isfinite(min_eigen) && min_eigen > 0 && min_eigen < 1, "min_eigen",
+        "must be in (0, 1)");
+  check(lag >= 1 && lag <= 30, "lag", "must be in [1, 30] images");
+  check(std::isfinite(residual) && residual > 0 && residual <= 100, "residual",
+        "must be in (0, 100] px");
+  check(min_points >= 1 && min_points <= 1000, "min_points", "must be in [1, 1000]");
+  check(std::isfinite(cluster_distance) && cluster_distance > 0 && cluster_distance <= 320,
+        "cluster_distance", "must be in (0, 320] px");
+}
+
+IndependentMotion::IndependentMotion(const MotionParams& params) : params_(params) {
+  params_.validate();
+}
+
+void IndependentMotion::reset() {
+  history_.clear();
+  flow_.clear();
+  blobs_.clear();
+}
+
+void IndependentMotion::process(const cv::Mat& gray, const CameraIntrinsics& k,
+                                const Mat3& eye_rotation) {
+  flow_.clear();
+  blobs_.clear();
+  history_.push_back({gray.clone(), eye_rotation});
+  if (static_cast<int>(history_.size()) > params_.lag + 1) history_.pop_front();
+  if (static_cast<int>(history_.size()) < params_.lag + 1) return;
+  const Frame& old = history_.front();
+  if (old.gray.size() != gray.size()) {  // the intrinsics changed size: start over
+    history_.erase(history_.begin(), history_.end() - 1);
+    return;
+  }
+
+  // A static point seen along direction d (old camera frame) is now along R_new^T R_old d.
+  const Mat3 turn = eye_rotation.transpose() * old.rotation;
+  std::vector<cv::Point2f> from, to;
+  std::vector<Vec2> predicted;
+  // LK cannot follow a point whose window leaves the image: the grid keeps clear of
+  // the edges, and flow that ends near them is not trusted.
+  const int s = params_.grid_step;
+  const int margin = params_.window / 2 + 1;
+  for (int v = margin; v < gray.rows - margin; v += s)
+    for (int u = margin; u < gray.cols - margin; u += s) {
+      const Vec2 n = k.undistort(Vec2((u - k.cx) / k.fx, (v - k.cy) / k.fy));
+      const auto p = k.project(turn * Vec3(n.x(), n.y(), 1.0));
+      if (!p) continue;  // turned behind the eye: nothing to compare
+      from.emplace_back(float(u), float(v));
+      predicted.push_back(*p);
+    }
+  if (from.empty()) return;
+  std::vector<unsigned char> status;
+  std::vector<float> error;
+  const cv::TermCriteria stop(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 20, 0.03);
+  cv::calcOpticalFlowPyrLK(old.gray, gray, from, to, status, error,
+                           cv::Size(params_.window, params_.window), params_.pyramid_levels, stop,
+                           0, params_.min_eigen);
+
+  std::vector<cv::Point2f> moving;
+  for (std::size_t i = 0; i < from.size(); ++i) {
+    if (!status[i]) continue;
+    FlowVector f;
+    f.from = to_vec(from[i]);
+    f.to = to_vec(to[i]);
+    f.predicted = predicted[i];
+    if (!f.to.allFinite() || !k.in_image(f.to, margin) || !k.in_image(f.predicted, margin))
+      continue;
+    f.independent = (f.to - f.predicted).norm() > params_.residual;
+    if (f.independent) moving.push_back(to[i]);
+    flow_.push_back(f);
+  }
+  if (static_cast<int>(moving.size()) < params_.min_points) return;
+
+  const float d2 = float(params_.cluster_distance * params_.cluster_distance);
+  std::vector<int> labels;
+  const int n = cv::partition(moving, labels, [d2](const cv::Point2f& a, const cv::Point2f& b) {
+    const cv::Point2f d = a - b;
+    return d.dot(d) <= d2;
+  });
+  std::vector<std::vector<cv::Point2f>> clusters(static_cast<std::size_t>(n));
+  for (std::size_t i = 0; i < moving.size(); ++i)
+    clusters[static_cast<std::size_t>(labels[i])].push_back(moving[i]);
+  for (const auto& c : clusters) {
+    if (static_cast<int>(c.size()) < params_.min_points) continue;
+    MotionBlob b;
+    b.points = static_cast<int>(c.size());
+    Vec2 sum = Vec2::Zero();
+    for (const auto& p : c) sum += to_vec(p);
+    b.centre = sum / double(c.size());
+    b.box = cv::boundingRect(c);
+    blobs_.push_back(b);
+  }
+  // Largest first; ties by position so that the order never depends on the labels.
+  std::sort(blobs_.begin(), blobs_.end(), [](const MotionBlob& a, const MotionBlob& b) {
+    if (a.points != b.points) return a.points > b.points;
+    if (a.centre.x() != b.centre.x()) return a.centre.x() < b.centre.x();
+    return a.centre.y() < b.centre.y();
+  });
+}
+
+}  // namespace periskin

@@ -1,0 +1,82 @@
+// The parameters of the stereo pipeline's stages (no OpenCV here, so the
+// simulation and scene files can hold them). Each validate() throws Error
+// naming the field ("perception.stereo.<stage>.<key>").
+//
+//   motion     independent-motion detection (perception/independent_motion.h)
+//   tracker    the colour particle filter of each eye (perception/colour_tracker.h)
+//   stereo     triangulation and the rejection of bad measurements (perception/stereo_triangulation.h)
+//   filter     the Kalman filter in the root frame (perception/object_filter.h)
+#pragma once
+
+namespace periskin {
+
+struct MotionParams {
+  int grid_step = 8;             // px between sampled points
+  int window = 15;               // px, side of the LK window (odd)
+  int pyramid_levels = 3;        // LK pyramid levels above the image
+  double min_eigen = 1e-3;       // LK's minimum-eigenvalue threshold (textureless points dropped)
+  int lag = 3;                   // images between the two compared
+  double residual = 1.5;         // px: flow beyond the predicted ego flow that counts as motion
+  int min_points = 4;            // moving points a blob needs
+  double cluster_distance = 14;  // px: moving points this close join one blob
+
+  void validate() const;
+};
+
+struct ColourTrackerParams {
+  int particles = 200;
+  int hue_bins = 16;             // over OpenCV's 0..179 hue
+  int saturation_bins = 8;       // over 0..255
+  int min_saturation = 60;       // 0..255: below, a pixel counts as grey
+  int min_value = 35;            // 0..255: below, a pixel counts as grey (too dark for a hue)
+  int min_chroma = 40;           // 0..255, max - min of R, G, B: below, a pixel counts as grey
+  double position_noise = 3.0;   // px, diffusion per image
+  double velocity_noise = 1.0;   // px per image, diffusion of the velocity
+  double sharpness = 20.0;       // likelihood exp(-sharpness * (1 - similarity))
+  double min_similarity = 0.55;  // the best window must be this similar for a measurement
+  double redetect_share = 0.15;  // of the particles thrown anywhere while the object is unseen
+  double min_radius = 2.0;       // px: smaller blobs are not measured
+  double max_radius = 100.0;     // px
+  int max_unseen = 60;           // images without the object before the track is dropped
+  double min_colourful = 0.5;    // share of non-grey pixels a reference region needs
+
+  void validate() const;
+  int bins() const { return hue_bins * saturation_bins + 1; }  // + the grey bin
+};
+
+struct StereoCheckParams {
+  double min_disparity = 1.0;     // px: the rays' parallax angle times f; less is too far to tell
+  double max_reprojection = 3.0;  // px: the two blobs must be one point (epipolar consistency)
+  double min_depth = 0.03;        // m in front of each camera
+  double max_range = 3.0;         // m from the root
+  double pixel_noise = 0.5;       // px, sigma of a blob centroid (the filter's measurement noise)
+
+  void validate() const;
+};
+
+enum class MotionModel { ConstantVelocity, ConstantAcceleration };
+
+struct FilterParams {
+  MotionModel model = MotionModel::ConstantVelocity;
+  // Spectral density of the white acceleration (constant velocity) or jerk (constant
+  // acceleration) that the model allows, m/s^2/sqrt(s) (m/s^3/sqrt(s)).
+  double process_noise = 0.05;
+  double gate = 16.27;    // squared Mahalanobis distance (chi-square, 3 dof, 99.9%)
+  int max_outliers = 3;   // gated measurements in a row, then the filter restarts on the next
+  double max_coast = 0.5; // s without a measurement during which the prediction is reported
+  double radius_smoothing = 0.2;  // weight of a new radius measurement (exponential average)
+
+  void validate() const;
+};
+
+struct StereoParams {
+  MotionParams motion;
+  ColourTrackerParams tracker;
+  StereoCheckParams stereo;
+  FilterParams filter;
+  double seed_similarity = 0.5;  // the two eyes' moving blobs must look alike to start a track
+
+  void validate() const;
+};
+
+}  // namespace periskin
