@@ -33,3 +33,8 @@ periskin_add_bench(control_bench LIBS periskin_control)
 
 # app: frame times at 1280x720 (default scene, GUI learning scene, panels, the avoidance demo)
 periskin_add_bench(gui_bench LIBS periskin_app)
+
+# perception: the stereo pipeline per pair of eye images on one core, the optical flow alone,
+# the rendering of an eye pair, and a fixed OpenCV reference to quote them against
+periskin_add_bench(perception_bench LIBS periskin_eye_rig opencv_core opencv_imgproc)
+target_include_directories(perception_bench SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
