@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include <opencv2/imgproc.hpp>
 #include <opencv2/video/tracking.hpp>
 
 #include "core/error.h"
@@ -21,6 +22,10 @@ void MotionParams::validate() const {
   check(std::isfinite(min_eigen) && min_eigen > 0 && min_eigen < 1, "min_eigen",
         "must be in (0, 1)");
   check(lag >= 1 && lag <= 30, "lag", "must be in [1, 30] images");
+  check(std::isfinite(max_round_trip) && max_round_trip > 0 && max_round_trip <= 10,
+        "max_round_trip", "must be in (0, 10] px");
+  check(std::isfinite(min_corner) && min_corner >= 0 && min_corner < 1, "min_corner",
+        "must be in [0, 1)");
   check(std::isfinite(residual) && residual > 0 && residual <= 100, "residual",
         "must be in (0, 100] px");
   check(min_points >= 1 && min_points <= 1000, "min_points", "must be in [1, 1000]");
@@ -55,12 +60,19 @@ void IndependentMotion::process(const cv::Mat& gray, const CameraIntrinsics& k,
   const Mat3 turn = eye_rotation.transpose() * old.rotation;
   std::vector<cv::Point2f> from, to;
   std::vector<Vec2> predicted;
+  // Only corners can be followed: along an edge (the floor's lines, an arm's outline) the
+  // flow is undetermined (the aperture problem) and LK slides along it, the more so as
+  // the coarse pyramid levels see the moving object too. Grid points whose smaller
+  // structure-tensor eigenvalue (5 x 5 block) is below min_corner are dropped.
+  cv::cornerMinEigenVal(old.gray, corner_, 5, 3);
+  const float floor = float(params_.min_corner);
   // LK cannot follow a point whose window leaves the image: the grid keeps clear of
   // the edges, and flow that ends near them is not trusted.
   const int s = params_.grid_step;
   const int margin = params_.window / 2 + 1;
   for (int v = margin; v < gray.rows - margin; v += s)
     for (int u = margin; u < gray.cols - margin; u += s) {
+      if (corner_.at<float>(v, u) < floor) continue;
       const Vec2 n = k.undistort(Vec2((u - k.cx) / k.fx, (v - k.cy) / k.fy));
       const auto p = k.project(turn * Vec3(n.x(), n.y(), 1.0));
       if (!p) continue;  // turned behind the eye: nothing to compare
@@ -68,16 +80,23 @@ void IndependentMotion::process(const cv::Mat& gray, const CameraIntrinsics& k,
       predicted.push_back(*p);
     }
   if (from.empty()) return;
-  std::vector<unsigned char> status;
+  std::vector<unsigned char> status, back_status;
   std::vector<float> error;
+  std::vector<cv::Point2f> back;
   const cv::TermCriteria stop(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 20, 0.03);
-  cv::calcOpticalFlowPyrLK(old.gray, gray, from, to, status, error,
-                           cv::Size(params_.window, params_.window), params_.pyramid_levels, stop,
-                           0, params_.min_eigen);
+  const cv::Size window(params_.window, params_.window);
+  cv::calcOpticalFlowPyrLK(old.gray, gray, from, to, status, error, window,
+                           params_.pyramid_levels, stop, 0, params_.min_eigen);
+  // Forward-backward check: a point followed back must return where it started; where it
+  // does not, LK was fooled (an edge, a region the object uncovered, the coarse levels
+  // seeing something else move).
+  cv::calcOpticalFlowPyrLK(gray, old.gray, to, back, back_status, error, window,
+                           params_.pyramid_levels, stop, 0, params_.min_eigen);
 
   std::vector<cv::Point2f> moving;
   for (std::size_t i = 0; i < from.size(); ++i) {
-    if (!status[i]) continue;
+    if (!status[i] || !back_status[i]) continue;
+    if (cv::norm(back[i] - from[i]) > params_.max_round_trip) continue;
     FlowVector f;
     f.from = to_vec(from[i]);
     f.to = to_vec(to[i]);

@@ -1,16 +1,15 @@
 // Independent-motion detection by sparse optical flow (paper II-A.4, after
-// Ciliberto et al. 2011): points on a regular grid are followed by pyramidal
-// Lucas-Kanade (cv::calcOpticalFlowPyrLK) from an earlier image to the current
-// one; the flow a static world would show, given how the eye itself turned
+// Ciliberto et al. 2011): points on a regular grid, those that sit on a corner
+// (cv::cornerMinEigenVal), are followed by pyramidal Lucas-Kanade
+// (cv::calcOpticalFlowPyrLK) from an earlier image to the current one and back
+// (points that do not return to where they started are dropped); the flow a static world would show, given how the eye itself turned
 // between the two images (its believed orientations), is subtracted; points
 // whose remaining flow exceeds a threshold move on their own, and clusters of
 // them (cv::partition) are the moving blobs that seed the colour tracker.
 //
 // The ego-motion prediction is a pure rotation: the eye also translates a little
 // when the neck turns (it sits about 8 cm from the neck axes), which adds a
-// parallax of a fraction of a pixel for what is more than half a metre away.
-// Points without texture (the flat background) are dropped by LK's minimum
-// eigenvalue test. Comparing with an image a few frames back (`lag`) lets the
+// parallax of a fraction of a pixel for what is more than half a metre away. Comparing with an image a few frames back (`lag`) lets the
 // slow approaches of the experiments (5 cm/s, under a pixel per frame) add up.
 //
 // Internal to perception (OpenCV types).
@@ -64,6 +63,7 @@ class IndependentMotion {
   std::deque<Frame> history_;
   std::vector<FlowVector> flow_;
   std::vector<MotionBlob> blobs_;
+  cv::Mat corner_;  // scratch: the smaller structure-tensor eigenvalue per pixel
 };
 
 }  // namespace periskin

@@ -15,6 +15,10 @@ struct MotionParams {
   int window = 15;               // px, side of the LK window (odd)
   int pyramid_levels = 3;        // LK pyramid levels above the image
   double min_eigen = 1e-3;       // LK's minimum-eigenvalue threshold (textureless points dropped)
+  // The smaller eigenvalue of a grid point's structure tensor (cv::cornerMinEigenVal, 5 x 5
+  // block, of the 8-bit image) below which it is no corner and is not followed.
+  double min_corner = 1e-4;
+  double max_round_trip = 0.5;   // px: followed forward then back, a point must come home
   int lag = 3;                   // images between the two compared
   double residual = 1.5;         // px: flow beyond the predicted ego flow that counts as motion
   int min_points = 4;            // moving points a blob needs

@@ -47,9 +47,9 @@ periskin_add_test(app_run_test
 target_compile_definitions(app_run_test PRIVATE PERISKIN_BIN="$<TARGET_FILE:periskin>")
 add_dependencies(app_run_test periskin)
 
-# periskin experiment (no GL) and the shared flag parser.
+# periskin experiment (no GL), the shared flag parser and the eye figure.
 periskin_add_test(app_experiment_test
-  SOURCES experiment_command_test.cpp args_test.cpp
+  SOURCES experiment_command_test.cpp args_test.cpp eye_figure_test.cpp
   LIBS periskin_app)
 target_compile_definitions(app_experiment_test PRIVATE PERISKIN_BIN="$<TARGET_FILE:periskin>")
 add_dependencies(app_experiment_test periskin)
