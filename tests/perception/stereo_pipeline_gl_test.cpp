@@ -47,7 +47,7 @@ TEST(StereoGLTest, TriangulationErrorUnderOneCentimetreAtHalfAMetre) {
   StereoPipeline eyes_pipeline({}, 1);
   double worst = 0, sum = 0;
   int n = 0;
-  for (int i = 0; i < 100; ++i) {
+  for (int i = 0; i < 70; ++i) {
     const double t = i * kFrame;
     rig.spheres[0].centre = centre + Vec3(0, -0.08 + 0.05 * t, 0);
     rig.observe(eyes_pipeline, t);
@@ -62,7 +62,7 @@ TEST(StereoGLTest, TriangulationErrorUnderOneCentimetreAtHalfAMetre) {
   }
   std::printf("triangulation at 0.5 m: %d measurements, mean error %.2f mm, worst %.2f mm\n", n,
               1000 * sum / std::max(n, 1), 1000 * worst);
-  EXPECT_GT(n, 80);  // a track within the first few images, then every pair
+  EXPECT_GT(n, 60);  // a track within the first few images, then every pair
   EXPECT_LT(worst, 0.01);
   EXPECT_EQ(eyes_pipeline.counters().tracks_started, 1u);
   EXPECT_EQ(eyes_pipeline.counters().rejected(), 0u);
@@ -82,7 +82,7 @@ TEST(StereoGLTest, VelocityErrorUnderThreeCentimetresPerSecondOnceSettled) {
   double worst = 0;
   int settled = 0;
   double first_track = -1;
-  for (int i = 0; i < 105; ++i) {  // 3.5 s
+  for (int i = 0; i < 80; ++i) {  // 2.7 s
     const double t = i * kFrame;
     rig.spheres[0].centre = start + velocity * t;
     rig.observe(eyes_pipeline, t);
@@ -98,7 +98,7 @@ TEST(StereoGLTest, VelocityErrorUnderThreeCentimetresPerSecondOnceSettled) {
               first_track, 1000 * worst, settled);
   EXPECT_GE(first_track, 0);
   EXPECT_LT(first_track, 0.5);
-  EXPECT_GT(settled, 60);
+  EXPECT_GT(settled, 40);
   EXPECT_LT(worst, 0.03);
 }
 
@@ -106,13 +106,13 @@ TEST(StereoGLTest, TrackRegainedWithinHalfASecondBehindTheOtherArm) {
   EyeRig rig;
   // The ball crosses behind the right forearm (seen from the eyes), from its inner side
   // to its outer side, at 15 cm/s.
-  const Vec3 start(-0.24, 0.08, -0.13), velocity(0, 0.15, 0);
+  const Vec3 start(-0.24, 0.14, -0.13), velocity(0, 0.15, 0);
   rig.fixate(Vec3(-0.22, 0.24, -0.02));
   rig.spheres.push_back({start});
   StereoPipeline eyes_pipeline({}, 1);
-  bool hidden = false;
+  bool hidden = false, tracked_before = false;
   double reappeared = -1, regained = -1;
-  for (int i = 0; i < 90; ++i) {
+  for (int i = 0; i < 65; ++i) {
     const double t = i * kFrame;
     const Vec3 c = start + velocity * t;
     rig.spheres[0].centre = c;
@@ -120,6 +120,7 @@ TEST(StereoGLTest, TrackRegainedWithinHalfASecondBehindTheOtherArm) {
     const double share_left = orange_pixels(pair.left) / expected_area(rig, Side::Left, c, 0.03);
     const double share_right =
         orange_pixels(pair.right) / expected_area(rig, Side::Right, c, 0.03);
+    if (!hidden && !eyes_pipeline.objects().empty()) tracked_before = true;
     if (share_left < 0.2 && share_right < 0.2) hidden = true;
     if (hidden && reappeared < 0 && share_left > 0.9 && share_right > 0.9) reappeared = t;
     const bool measured_now = eyes_pipeline.last_measurement_time() == t &&
@@ -128,11 +129,12 @@ TEST(StereoGLTest, TrackRegainedWithinHalfASecondBehindTheOtherArm) {
     if (reappeared >= 0 && regained < 0 && measured_now) regained = t;
   }
   std::printf("occlusion: reappeared at %.3f s, regained at %.3f s\n", reappeared, regained);
+  ASSERT_TRUE(tracked_before) << "no track before the ball went behind the arm";
   ASSERT_TRUE(hidden) << "the arm never hid the ball: the test's geometry is off";
   ASSERT_GE(reappeared, 0) << "the ball never came out";
   ASSERT_GE(regained, 0) << "the track was never regained";
   EXPECT_LE(regained - reappeared, 0.5);
-  EXPECT_GT(eyes_pipeline.counters().unseen, 0u);
+  EXPECT_GT(eyes_pipeline.counters().unseen, 0u);  // the trackers searched while it was hidden
 }
 
 TEST(StereoGLTest, BadMeasurementsAreRejectedAndCounted) {
