@@ -11,6 +11,7 @@ periskin_add_layer(perception
     independent_motion.cpp
     object_filter.cpp
     oracle_perception.cpp
+    stereo_perception.cpp
     stereo_pipeline.cpp
     stereo_triangulation.cpp
   DEPS core

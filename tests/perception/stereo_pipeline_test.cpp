@@ -1,5 +1,6 @@
 // The stereo pipeline's contract without GL (the rendered-image tests are StereoGLTest).
 #include "perception/stereo_pipeline.h"
+#include "perception/stereo_perception.h"
 
 #include <gtest/gtest.h>
 
@@ -73,6 +74,47 @@ TEST(StereoParams, ValidateReachesEveryStage) {
   s.seed_similarity = 3;
   EXPECT_EQ(field_of(s), "perception.stereo.seed_similarity");
   EXPECT_THROW(StereoPipeline(s, 1), Error);
+}
+
+TEST(StereoPerception, AsksForPairsOnAFixedClockAndCountsTheMissing) {
+  StereoPerception eyes;
+  Rng rng(1);
+  ASSERT_TRUE(eyes.images_due());
+  EXPECT_DOUBLE_EQ(*eyes.images_due(), 0.0);
+  const Image grey(320, 240, 0x808080ff);
+  Iso3 right = Iso3::Identity();
+  right.translation().x() = 0.068;
+  EyeImages pair{0.0, &grey, &grey, Iso3::Identity(), right, {}, {}};
+  eyes.take_images(pair);
+  EXPECT_NEAR(*eyes.images_due(), 1.0 / 30, 1e-12);
+  pair.stamp = 1.0 / 30;
+  eyes.take_images(pair);
+  EXPECT_NEAR(*eyes.images_due(), 2.0 / 30, 1e-12);
+  EXPECT_EQ(eyes.pairs(), 2u);
+  EXPECT_EQ(eyes.pipeline().counters().pairs, 2u);
+  // Nobody renders: after a second, about 30 pairs were missed and the clock went on.
+  for (int tick = 67; tick <= 1067; ++tick) eyes.update(tick * 0.001, {}, rng);
+  EXPECT_GE(eyes.missed_pairs(), 28u);
+  EXPECT_LE(eyes.missed_pairs(), 30u);
+  EXPECT_GT(*eyes.images_due(), 1.0);
+  EXPECT_LE(*eyes.images_due(), 1.067 + 1.0 / 30);
+  EXPECT_TRUE(eyes.objects().empty());
+  EXPECT_EQ(eyes.name(), "stereo");
+  EXPECT_THROW(eyes.take_images({0.0, nullptr, &grey, {}, {}, {}, {}}), Error);
+}
+
+TEST(StereoPerceptionParams, ValidateNamesTheField) {
+  StereoPerceptionParams p;
+  p.rate = 0;
+  try {
+    p.validate();
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.where().field, "perception.rate");
+  }
+  p = {};
+  p.pipeline.tracker.particles = 0;
+  EXPECT_THROW(StereoPerception(p, 1), Error);
 }
 
 }  // namespace
