@@ -32,6 +32,7 @@ void ColourTrackerParams::validate() const {
   check(finite_in(max_radius, min_radius, 1000), "max_radius", "must be in [min_radius, 1000] px");
   check(max_unseen >= 1 && max_unseen <= 10000, "max_unseen", "must be in [1, 10000] images");
   check(finite_in(min_colourful, 0, 1), "min_colourful", "must be in [0, 1]");
+  check(finite_in(partial_shift, 0, 1), "partial_shift", "must be in [0, 1]");
 }
 
 ColourTracker::ColourTracker(const ColourTrackerParams& params, std::uint64_t seed)
@@ -229,6 +230,24 @@ std::optional<ColourMeasurement> ColourTracker::segment(const cv::Mat& bins,
     if (m.radius < params_.min_radius || m.radius > params_.max_radius) return {};
     m.centre = Vec2(centroids.at<double>(best, 0) + x0, centroids.at<double>(best, 1) + y0);
     m.touches_border = at_image_edge;
+    // Something in front cuts the blob: its area centroid moves toward the visible part
+    // (a pixel of disparity is centimetres of depth), away from the centre of the
+    // smallest circle around it, and its area shrinks from what it was. Either flags
+    // the measurement as partial (the pipeline does not triangulate it).
+    cv::Mat component = labels == best;
+    std::vector<std::vector<cv::Point>> contours;
+    cv::findContours(component, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+    std::vector<cv::Point> outline;
+    for (const auto& c : contours) outline.insert(outline.end(), c.begin(), c.end());
+    if (outline.size() >= 3) {
+      cv::Point2f centre;
+      float radius = 0;
+      cv::minEnclosingCircle(outline, centre, radius);
+      // The outline runs through the centres of the edge pixels: half a pixel inside.
+      m.circle_centre = Vec2(centre.x + x0, centre.y + y0);
+      m.circle_radius = double(radius) + 0.5;
+      m.partial = (m.circle_centre - m.centre).norm() > params_.partial_shift * m.circle_radius;
+    }
     return m;
   }
   return {};
@@ -309,9 +328,13 @@ std::optional<ColourMeasurement> ColourTracker::update(const cv::Mat& bins) {
   if (best_similarity >= params_.min_similarity) m = segment(bins, estimate_);
 
   if (m) {
+    // After it was out of sight its size may have changed: it starts again from here.
+    if (unseen_ > 0) radius_ = m->radius;
     m->similarity = best_similarity;
     estimate_ = m->centre;
-    radius_ = std::clamp(0.7 * radius_ + 0.3 * m->radius, params_.min_radius, params_.max_radius);
+    // A partial blob moves the size slowly (its size is not the object's).
+    const double a = m->partial ? 0.1 : 0.3;
+    radius_ = std::clamp((1 - a) * radius_ + a * m->radius, params_.min_radius, params_.max_radius);
     unseen_ = 0;
   } else {
     ++unseen_;

@@ -38,6 +38,11 @@ struct ColourMeasurement {
   double radius = 0;           // px, of the disc with the blob's area
   double similarity = 0;       // Bhattacharyya coefficient of the best window, 0..1
   bool touches_border = false; // the blob reaches the image edge: its centroid is biased
+  // The smallest circle around the blob (px). The blob is partly hidden (`partial`) when
+  // the circle's centre and the centroid disagree.
+  Vec2 circle_centre = Vec2::Zero();
+  double circle_radius = 0;
+  bool partial = false;
 };
 
 // A coloured region of an image: where a moving blob's colour is.

@@ -43,6 +43,9 @@ struct ColourTrackerParams {
   double max_radius = 100.0;     // px
   int max_unseen = 60;           // images without the object before the track is dropped
   double min_colourful = 0.5;    // share of non-grey pixels a reference region needs
+  // A blob is partly hidden when its centroid lies farther than this share of its
+  // enclosing circle's radius from the circle's centre.
+  double partial_shift = 0.06;
 
   void validate() const;
   int bins() const { return hue_bins * saturation_bins + 1; }  // + the grey bin
@@ -54,6 +57,9 @@ struct StereoCheckParams {
   double min_depth = 0.03;        // m in front of each camera
   double max_range = 3.0;         // m from the root
   double pixel_noise = 0.5;       // px, sigma of a blob centroid (the filter's measurement noise)
+  // The object's size from the two eyes may differ by this share, and may shrink by it from
+  // its average, before the blob counts as partly hidden.
+  double size_tolerance = 0.1;
 
   void validate() const;
 };
@@ -67,7 +73,7 @@ struct FilterParams {
   double process_noise = 0.05;
   double gate = 16.27;    // squared Mahalanobis distance (chi-square, 3 dof, 99.9%)
   int max_outliers = 3;   // gated measurements in a row, then the filter restarts on the next
-  double max_coast = 0.5; // s without a measurement during which the prediction is reported
+  double max_coast = 0.25;  // s without a measurement during which the prediction is reported
   double radius_smoothing = 0.2;  // weight of a new radius measurement (exponential average)
 
   void validate() const;

@@ -166,7 +166,7 @@ void StereoPipeline::process(double time, const EyeFrame& left, const EyeFrame& 
       views[i].pose = frames[i]->pose;
       views[i].intrinsics = frames[i]->intrinsics;
     }
-    const StereoPoint p = triangulate(views[0], views[1], params_.stereo);
+    StereoPoint p = triangulate(views[0], views[1], params_.stereo);
     switch (p.reject) {
       case StereoReject::None:
         break;
@@ -188,6 +188,29 @@ void StereoPipeline::process(double time, const EyeFrame& left, const EyeFrame& 
       case StereoReject::OutOfRange:
         ++counters_.rejected_out_of_range;
         break;
+      case StereoReject::Occluded:
+        break;  // triangulate() never says so: the sizes are compared below
+    }
+    // The object's size as each eye sees it (its blob's angular radius at its distance):
+    // a blob partly hidden (behind an arm, cut by the hand) is smaller in one eye than in
+    // the other, or than it was, and its centroid is off; it is not measured.
+    double size[2] = {0, 0};
+    if (p.reject == StereoReject::None) {
+      for (int i = 0; i < 2; ++i) {
+        const CameraIntrinsics& k = frames[i]->intrinsics;
+        const double f = 0.5 * (k.fx + k.fy);
+        const double distance = (p.position - frames[i]->pose.translation()).norm();
+        size[i] = distance * std::sin(std::atan(im.eyes[std::size_t(i)].seen->radius / f));
+      }
+      const double small = std::min(size[0], size[1]), large = std::max(size[0], size[1]);
+      const double tolerance = params_.stereo.size_tolerance;
+      const bool disagree = small < (1 - tolerance) * large;
+      const bool shrank = im.radius > 0 && 0.5 * (small + large) < (1 - tolerance) * im.radius;
+      const bool partial = im.eyes[0].seen->partial || im.eyes[1].seen->partial;
+      if (disagree || shrank || partial) {
+        ++counters_.rejected_occluded;
+        p.reject = StereoReject::Occluded;
+      }
     }
     if (p.reject == StereoReject::None) {
       // After a long gap the old state says nothing: start again where it is now.
@@ -200,15 +223,7 @@ void StereoPipeline::process(double time, const EyeFrame& left, const EyeFrame& 
         ++counters_.measurements;
         last_measurement_ = p.position;
         last_measurement_time_ = time;
-        // The radius: each blob's angular radius at its eye's distance.
-        double sum = 0;
-        for (int i = 0; i < 2; ++i) {
-          const CameraIntrinsics& k = frames[i]->intrinsics;
-          const double f = 0.5 * (k.fx + k.fy);
-          const double distance = (p.position - frames[i]->pose.translation()).norm();
-          sum += distance * std::sin(std::atan(im.eyes[std::size_t(i)].seen->radius / f));
-        }
-        const double r = 0.5 * sum;
+        const double r = 0.5 * (size[0] + size[1]);
         const double a = params_.filter.radius_smoothing;
         im.radius = im.radius < 0 ? r : (1 - a) * im.radius + a * r;
       }

@@ -52,6 +52,7 @@ struct StereoCounters {
   std::uint64_t rejected_small_disparity = 0;
   std::uint64_t rejected_reprojection = 0;
   std::uint64_t rejected_out_of_range = 0;
+  std::uint64_t rejected_occluded = 0;  // the blob partly hidden (its size disagrees)
   std::uint64_t rejected_gate = 0;  // the filter's innovation gate
   // Tracks:
   std::uint64_t tracks_started = 0;
@@ -62,7 +63,7 @@ struct StereoCounters {
   std::uint64_t rejected() const {
     return rejected_non_finite + rejected_out_of_view + rejected_behind +
            rejected_small_disparity + rejected_reprojection + rejected_out_of_range +
-           rejected_gate;
+           rejected_occluded + rejected_gate;
   }
 };
 

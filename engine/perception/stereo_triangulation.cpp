@@ -21,6 +21,7 @@ void StereoCheckParams::validate() const {
   check(in(min_depth, 0.001, 1), "min_depth", "must be in [0.001, 1] m");
   check(in(max_range, 0.1, 100), "max_range", "must be in [0.1, 100] m");
   check(in(pixel_noise, 0.01, 20), "pixel_noise", "must be in [0.01, 20] px");
+  check(in(size_tolerance, 0.01, 1), "size_tolerance", "must be in [0.01, 1]");
 }
 
 const char* to_string(StereoReject r) {
@@ -39,6 +40,8 @@ const char* to_string(StereoReject r) {
       return "reprojection";
     case StereoReject::OutOfRange:
       return "out of range";
+    case StereoReject::Occluded:
+      return "partly hidden";
   }
   return "?";
 }

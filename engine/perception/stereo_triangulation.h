@@ -3,7 +3,8 @@
 // the checks that keep bad measurements out of the filter: non-finite input,
 // a blob cut by the image edge (out of view), a point behind either camera, a
 // parallax too small to give depth, two blobs that are not one point (large
-// reprojection error), a point beyond the range.
+// reprojection error), a point beyond the range. (Whether a blob is partly
+// hidden, the pipeline judges from its size in both eyes: StereoReject::Occluded.)
 //
 // Internal to perception.
 #pragma once
@@ -22,6 +23,7 @@ enum class StereoReject {
   SmallDisparity,  // the rays are (nearly) parallel: depth unknown
   Reprojection,    // the two blobs do not belong to one 3D point
   OutOfRange,      // farther from the root than max_range
+  Occluded,        // the blob is partly hidden: its size differs between the eyes, or shrank
 };
 const char* to_string(StereoReject r);
 
