@@ -1,12 +1,13 @@
 # Perception tests.
-#   perception_test      no GL: the eye calibration reader (and its fuzz test), each stage of
+#   perception_test      no GL: the oracle, the eye calibration reader (and its fuzz test), each stage of
 #                        the stereo pipeline on synthetic images, the pipeline's contract
 #   perception_gl_test   label "gl" (suites end in GLTest): the whole pipeline on eye images
 #                        rendered from the robot's true eye poses
 # The internal stages' headers include OpenCV, which only perception and its tests see.
 periskin_add_test(perception_test
   SOURCES colour_tracker_test.cpp eye_calibration_test.cpp independent_motion_test.cpp
-          object_filter_test.cpp stereo_pipeline_test.cpp stereo_triangulation_test.cpp
+          object_filter_test.cpp oracle_perception_test.cpp stereo_pipeline_test.cpp
+          stereo_triangulation_test.cpp
   LIBS periskin_perception opencv_core opencv_imgproc)
 target_include_directories(perception_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
