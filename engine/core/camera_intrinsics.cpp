@@ -2,27 +2,25 @@
 
 #include <cmath>
 
-#include "core/error.h"
+#include "core/limits.h"
+#include "core/validation.h"
 
 namespace periskin {
 
 void CameraIntrinsics::validate(const std::string& prefix) const {
-  auto check = [&](bool ok, const char* field, const std::string& what) {
-    if (!ok) throw Error(what, {"", 0, 0, prefix + "." + field});
-  };
-  check(width >= 16 && width <= 4096, "width", "must be in [16, 4096] px");
-  check(height >= 16 && height <= 4096, "height", "must be in [16, 4096] px");
-  check(std::isfinite(fx) && fx >= 1 && fx <= 1e5, "fx", "must be in [1, 100000] px");
-  check(std::isfinite(fy) && fy >= 1 && fy <= 1e5, "fy", "must be in [1, 100000] px");
-  check(std::isfinite(cx) && cx >= 0 && cx <= width - 1, "cx",
-        "must lie inside the image (0 .. width - 1)");
-  check(std::isfinite(cy) && cy >= 0 && cy <= height - 1, "cy",
-        "must lie inside the image (0 .. height - 1)");
-  const double limit = 10;
-  check(std::isfinite(k1) && std::abs(k1) <= limit, "k1", "must be finite and within +-10");
-  check(std::isfinite(k2) && std::abs(k2) <= limit, "k2", "must be finite and within +-10");
-  check(std::isfinite(p1) && std::abs(p1) <= limit, "p1", "must be finite and within +-10");
-  check(std::isfinite(p2) && std::abs(p2) <= limit, "p2", "must be finite and within +-10");
+  const FieldCheck check(prefix);
+  check.count("width", width, limits::kMinImageSide, limits::kMaxImageSide);
+  check.count("height", height, limits::kMinImageSide, limits::kMaxImageSide);
+  check.in_range("fx", fx, Interval::closed(1, 1e5), "px");
+  check.in_range("fy", fy, Interval::closed(1, 1e5), "px");
+  // The principal point inside the image.
+  check.in_range("cx", cx, Interval::closed(0, width - 1), "px");
+  check.in_range("cy", cy, Interval::closed(0, height - 1), "px");
+  const Interval distortion = Interval::closed(-10, 10);
+  check.in_range("k1", k1, distortion);
+  check.in_range("k2", k2, distortion);
+  check.in_range("p1", p1, distortion);
+  check.in_range("p2", p2, distortion);
 }
 
 Vec2 CameraIntrinsics::distort(const Vec2& n) const {

@@ -26,8 +26,8 @@ struct CameraIntrinsics {
   double p1 = 0, p2 = 0;          // tangential distortion
 
   // Throws Error naming the field (`prefix` + ".fx", ...) for absurd values: sizes in
-  // [16, 4096] px, focal lengths in [1, 100000] px, the principal point inside the image,
-  // distortion coefficients finite and within +-10.
+  // [16, 4096] px (core/limits.h), focal lengths in [1, 100000] px, the principal point
+  // inside the image, distortion coefficients within +-10.
   void validate(const std::string& prefix = "camera") const;
   bool has_distortion() const { return k1 != 0 || k2 != 0 || p1 != 0 || p2 != 0; }
 

@@ -6,33 +6,28 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "core/error.h"
+#include "core/validation.h"
 
 namespace periskin {
 
 void ColourTrackerParams::validate() const {
-  auto check = [](bool ok, const char* field, const std::string& what) {
-    if (!ok) throw Error(what, {"", 0, 0, std::string("perception.stereo.tracker.") + field});
-  };
-  auto finite_in = [](double v, double lo, double hi) {
-    return std::isfinite(v) && v >= lo && v <= hi;
-  };
-  check(particles >= 10 && particles <= 5000, "particles", "must be in [10, 5000]");
-  check(hue_bins >= 2 && hue_bins <= 30, "hue_bins", "must be in [2, 30]");
-  check(saturation_bins >= 1 && saturation_bins <= 8, "saturation_bins", "must be in [1, 8]");
-  check(min_saturation >= 0 && min_saturation <= 250, "min_saturation", "must be in [0, 250]");
-  check(min_value >= 0 && min_value <= 250, "min_value", "must be in [0, 250]");
-  check(min_chroma >= 0 && min_chroma <= 250, "min_chroma", "must be in [0, 250]");
-  check(finite_in(position_noise, 0, 50), "position_noise", "must be in [0, 50] px");
-  check(finite_in(velocity_noise, 0, 20), "velocity_noise", "must be in [0, 20] px");
-  check(finite_in(sharpness, 0.1, 1000), "sharpness", "must be in [0.1, 1000]");
-  check(finite_in(min_similarity, 0, 1), "min_similarity", "must be in [0, 1]");
-  check(finite_in(redetect_share, 0, 0.9), "redetect_share", "must be in [0, 0.9]");
-  check(finite_in(min_radius, 0.5, 50), "min_radius", "must be in [0.5, 50] px");
-  check(finite_in(max_radius, min_radius, 1000), "max_radius", "must be in [min_radius, 1000] px");
-  check(max_unseen >= 1 && max_unseen <= 10000, "max_unseen", "must be in [1, 10000] images");
-  check(finite_in(min_colourful, 0, 1), "min_colourful", "must be in [0, 1]");
-  check(finite_in(partial_shift, 0, 1), "partial_shift", "must be in [0, 1]");
+  const FieldCheck check("perception.stereo.tracker");
+  check.count("particles", particles, 10, 5000);
+  check.count("hue_bins", hue_bins, 2, 30);
+  check.count("saturation_bins", saturation_bins, 1, 8);
+  check.count("min_saturation", min_saturation, 0, 250);
+  check.count("min_value", min_value, 0, 250);
+  check.count("min_chroma", min_chroma, 0, 250);
+  check.in_range("position_noise", position_noise, Interval::closed(0, 50), "px");
+  check.in_range("velocity_noise", velocity_noise, Interval::closed(0, 20), "px");
+  check.in_range("sharpness", sharpness, Interval::closed(0.1, 1000));
+  check.in_range("min_similarity", min_similarity, Interval::closed(0, 1));
+  check.in_range("redetect_share", redetect_share, Interval::closed(0, 0.9));
+  check.in_range("min_radius", min_radius, Interval::closed(0.5, 50), "px");
+  check.in_range("max_radius", max_radius, Interval::closed(std::max(min_radius, 0.5), 1000), "px");
+  check.count("max_unseen", max_unseen, 1, 10000);
+  check.in_range("min_colourful", min_colourful, Interval::closed(0, 1));
+  check.in_range("partial_shift", partial_shift, Interval::closed(0, 1));
 }
 
 ColourTracker::ColourTracker(const ColourTrackerParams& params, std::uint64_t seed)

@@ -1,5 +1,6 @@
 #include "perception/eye_calibration.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <map>
@@ -8,6 +9,8 @@
 
 #include "core/error.h"
 #include "core/file_io.h"
+#include "core/limits.h"
+#include "core/line_record.h"
 #include "core/text_scanner.h"
 
 namespace periskin {
@@ -34,6 +37,7 @@ std::optional<std::string> group_header(std::string_view raw) {
 
 struct CameraGroup {
   const TextLine* header = nullptr;
+  KeyLines keys{"group"};
   std::map<std::string, std::pair<double, const Token*>> numbers;
 };
 
@@ -52,7 +56,7 @@ class EyeCalibrationParser {
         if (*name == kLeftGroup || *name == kRightGroup) {
           CameraGroup& g = *name == kLeftGroup ? left_ : right_;
           if (g.header)
-            throw Error("group [" + *name + "] appears twice (first at line " +
+            throw Error("group [" + *name + "] appears twice (first on line " +
                             std::to_string(g.header->number) + ")",
                         sc_.location(line.tokens[0], *name));
           g.header = &line;
@@ -71,34 +75,23 @@ class EyeCalibrationParser {
 
  private:
   void key_line(CameraGroup& g, const TextLine& line) {
-    const Token& key = line.tokens[0];
-    const std::string field = group_name_ + "." + key.text;
-    if (key.kind != Token::Kind::Word)
-      throw Error("expected a key, got '" + key.text + "'", sc_.location(key, group_name_));
-    if (key.text == "projection") {
-      if (line.tokens.size() != 2 || !line.tokens[1].is_word("pinhole"))
-        throw Error("only the pinhole projection is supported",
-                    sc_.location(line.tokens.size() > 1 ? line.tokens[1] : key, field));
+    const LineRecord r(sc_, line, group_name_ + "." + line.tokens[0].text);
+    if (r.key().kind != Token::Kind::Word)
+      throw Error("expected a key, got '" + r.key().text + "'", sc_.location(r.key(), group_name_));
+    const bool known = r.key().text == "projection" || r.key().text == "drawCenterCross" ||
+                       std::find(kNumberKeys.begin(), kNumberKeys.end(), r.key().text) !=
+                           kNumberKeys.end();
+    if (!known)
+      r.fail("unknown key '" + r.key().text +
+             "' (expected w h fx fy cx cy k1 k2 p1 p2, projection, drawCenterCross)");
+    g.keys.add(r);
+    if (r.key().text == "projection") {
+      if (r.word() != "pinhole") r.fail_at(1, "only the pinhole projection is supported");
       return;
     }
-    if (key.text == "drawCenterCross") return;  // a display option of the camera viewer
-    bool known = false;
-    for (std::string_view k : kNumberKeys) known = known || key.text == k;
-    if (!known)
-      throw Error("unknown key '" + key.text +
-                      "' (expected w h fx fy cx cy k1 k2 p1 p2, projection, drawCenterCross)",
-                  sc_.location(key, field));
-    if (line.tokens.size() < 2) throw Error("missing value", sc_.location(key, field));
-    const Token& value = line.tokens[1];
-    if (value.kind != Token::Kind::Number)
-      throw Error("expected a number, got '" + value.text + "'", sc_.location(value, field));
-    if (line.tokens.size() > 2)
-      throw Error("one value per key, got more", sc_.location(line.tokens[2], field));
-    if (auto it = g.numbers.find(key.text); it != g.numbers.end())
-      throw Error("key '" + key.text + "' appears twice in the group (first at line " +
-                      std::to_string(it->second.second->line) + ")",
-                  sc_.location(key, field));
-    g.numbers.emplace(key.text, std::make_pair(value.number, &value));
+    if (r.key().text == "drawCenterCross") return;  // a display option of the camera viewer
+    const double v = r.number();
+    g.numbers.emplace(r.key().text, std::make_pair(v, &r.token(1)));
   }
 
   CameraIntrinsics finish(const CameraGroup& g, std::string_view name) const {
@@ -160,10 +153,11 @@ class EyeCalibrationParser {
 
 StereoIntrinsics parse_eye_calibration(std::string_view text, const std::string& file_name,
                                        int image_width, int image_height) {
-  if (image_width < 16 || image_width > 4096 || image_height < 16 || image_height > 4096)
+  if (image_width < limits::kMinImageSide || image_width > limits::kMaxImageSide ||
+      image_height < limits::kMinImageSide || image_height > limits::kMaxImageSide)
     throw Error("eye image size must be in [16, 4096] px", {file_name, 0, 0, "size"});
-  if (text.size() > kMaxEyeCalibrationBytes)
-    throw Error("file is larger than " + std::to_string(kMaxEyeCalibrationBytes) + " bytes",
+  if (text.size() > limits::kMaxFileBytes)
+    throw Error("file is larger than " + std::to_string(limits::kMaxFileBytes) + " bytes",
                 {file_name});
   return EyeCalibrationParser(text, file_name, image_width, image_height).run();
 }
@@ -172,8 +166,8 @@ StereoIntrinsics read_eye_calibration(const std::filesystem::path& path, int ima
                                       int image_height) {
   std::error_code ec;
   const auto size = std::filesystem::file_size(path, ec);
-  if (!ec && size > kMaxEyeCalibrationBytes)
-    throw Error("file is larger than " + std::to_string(kMaxEyeCalibrationBytes) + " bytes",
+  if (!ec && size > limits::kMaxFileBytes)
+    throw Error("file is larger than " + std::to_string(limits::kMaxFileBytes) + " bytes",
                 {path.string()});
   return parse_eye_calibration(read_text_file(path), path.string(), image_width, image_height);
 }

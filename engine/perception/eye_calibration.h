@@ -22,7 +22,9 @@
 // when present, are the size the calibration was made at, and the intrinsics
 // are scaled to the eye image size (a 640 x 480 calibration used at 320 x 240).
 // Unknown keys, repeated keys or groups, missing groups and bad values are
-// errors that name file:line:col and the field.
+// errors that name file:line:col and the field (lines read as core/line_record.h
+// records, like the representation files). A file is read whole, up to
+// limits::kMaxFileBytes.
 #pragma once
 
 #include <filesystem>
@@ -37,9 +39,6 @@ struct StereoIntrinsics {
   CameraIntrinsics left, right;
   bool operator==(const StereoIntrinsics&) const = default;
 };
-
-// Longest file read (the real ones are about 2 kB).
-inline constexpr std::size_t kMaxEyeCalibrationBytes = 1 << 20;
 
 // `image_width` x `image_height`: the size of the eye images the intrinsics are for.
 StereoIntrinsics parse_eye_calibration(std::string_view text, const std::string& file_name,

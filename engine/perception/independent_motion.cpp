@@ -7,30 +7,24 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/video/tracking.hpp>
 
-#include "core/error.h"
+#include "core/validation.h"
 #include "perception/cv_bridge.h"
 
 namespace periskin {
 
 void MotionParams::validate() const {
-  auto check = [](bool ok, const char* field, const std::string& what) {
-    if (!ok) throw Error(what, {"", 0, 0, std::string("perception.stereo.motion.") + field});
-  };
-  check(grid_step >= 2 && grid_step <= 64, "grid_step", "must be in [2, 64] px");
-  check(window >= 5 && window <= 61 && window % 2 == 1, "window", "must be odd, in [5, 61] px");
-  check(pyramid_levels >= 0 && pyramid_levels <= 6, "pyramid_levels", "must be in [0, 6]");
-  check(std::isfinite(min_eigen) && min_eigen > 0 && min_eigen < 1, "min_eigen",
-        "must be in (0, 1)");
-  check(lag >= 1 && lag <= 30, "lag", "must be in [1, 30] images");
-  check(std::isfinite(max_round_trip) && max_round_trip > 0 && max_round_trip <= 10,
-        "max_round_trip", "must be in (0, 10] px");
-  check(std::isfinite(min_corner) && min_corner >= 0 && min_corner < 1, "min_corner",
-        "must be in [0, 1)");
-  check(std::isfinite(residual) && residual > 0 && residual <= 100, "residual",
-        "must be in (0, 100] px");
-  check(min_points >= 1 && min_points <= 1000, "min_points", "must be in [1, 1000]");
-  check(std::isfinite(cluster_distance) && cluster_distance > 0 && cluster_distance <= 320,
-        "cluster_distance", "must be in (0, 320] px");
+  const FieldCheck check("perception.stereo.motion");
+  check.count("grid_step", grid_step, 2, 64);
+  check.count("window", window, 5, 61);
+  check.require(window % 2 == 1, "window", "must be odd, got " + std::to_string(window));
+  check.count("pyramid_levels", pyramid_levels, 0, 6);
+  check.in_range("min_eigen", min_eigen, Interval{0, 1, true, true});
+  check.in_range("min_corner", min_corner, Interval::below(0, 1));
+  check.in_range("max_round_trip", max_round_trip, Interval::above(0, 10), "px");
+  check.count("lag", lag, 1, 30);
+  check.in_range("residual", residual, Interval::above(0, 100), "px");
+  check.count("min_points", min_points, 1, 1000);
+  check.in_range("cluster_distance", cluster_distance, Interval::above(0, 320), "px");
 }
 
 IndependentMotion::IndependentMotion(const MotionParams& params) : params_(params) {

@@ -6,19 +6,17 @@
 #include <opencv2/video/tracking.hpp>
 
 #include "core/error.h"
+#include "core/validation.h"
 
 namespace periskin {
 
 void FilterParams::validate() const {
-  auto check = [](bool ok, const char* field, const std::string& what) {
-    if (!ok) throw Error(what, {"", 0, 0, std::string("perception.stereo.filter.") + field});
-  };
-  auto in = [](double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; };
-  check(in(process_noise, 1e-6, 1000), "process_noise", "must be in [1e-6, 1000]");
-  check(in(gate, 1, 1e6), "gate", "must be in [1, 1e6]");
-  check(max_outliers >= 1 && max_outliers <= 1000, "max_outliers", "must be in [1, 1000]");
-  check(in(max_coast, 0, 10), "max_coast", "must be in [0, 10] s");
-  check(in(radius_smoothing, 0.001, 1), "radius_smoothing", "must be in [0.001, 1]");
+  const FieldCheck check("perception.stereo.filter");
+  check.in_range("process_noise", process_noise, Interval::closed(1e-6, 1000));
+  check.in_range("gate", gate, Interval::closed(1, 1e6));
+  check.count("max_outliers", max_outliers, 1, 1000);
+  check.in_range("max_coast", max_coast, Interval::closed(0, 10), "s");
+  check.in_range("radius_smoothing", radius_smoothing, Interval::closed(0.001, 1));
 }
 
 namespace {

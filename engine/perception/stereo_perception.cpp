@@ -3,12 +3,12 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/validation.h"
 
 namespace periskin {
 
 void StereoPerceptionParams::validate() const {
-  if (!(std::isfinite(rate) && rate >= 1 && rate <= 120))
-    throw Error("must be in [1, 120] Hz", {"", 0, 0, "perception.rate"});
+  FieldCheck("perception").in_range("rate", rate, Interval::closed(1, 120), "Hz");
   pipeline.validate();
 }
 

@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
+#include "core/validation.h"
 #include "perception/colour_tracker.h"
 #include "perception/cv_bridge.h"
 #include "perception/independent_motion.h"
@@ -21,8 +22,8 @@ void StereoParams::validate() const {
   tracker.validate();
   stereo.validate();
   filter.validate();
-  if (!(std::isfinite(seed_similarity) && seed_similarity >= 0 && seed_similarity <= 1))
-    throw Error("must be in [0, 1]", {"", 0, 0, "perception.stereo.seed_similarity"});
+  FieldCheck("perception.stereo")
+      .in_range("seed_similarity", seed_similarity, Interval::closed(0, 1));
 }
 
 namespace {

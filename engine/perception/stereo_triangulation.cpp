@@ -6,22 +6,19 @@
 
 #include <opencv2/calib3d.hpp>
 
-#include "core/error.h"
+#include "core/validation.h"
 #include "perception/cv_bridge.h"
 
 namespace periskin {
 
 void StereoCheckParams::validate() const {
-  auto check = [](bool ok, const char* field, const std::string& what) {
-    if (!ok) throw Error(what, {"", 0, 0, std::string("perception.stereo.stereo.") + field});
-  };
-  auto in = [](double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; };
-  check(in(min_disparity, 0, 100), "min_disparity", "must be in [0, 100] px");
-  check(in(max_reprojection, 0.01, 100), "max_reprojection", "must be in [0.01, 100] px");
-  check(in(min_depth, 0.001, 1), "min_depth", "must be in [0.001, 1] m");
-  check(in(max_range, 0.1, 100), "max_range", "must be in [0.1, 100] m");
-  check(in(pixel_noise, 0.01, 20), "pixel_noise", "must be in [0.01, 20] px");
-  check(in(size_tolerance, 0.01, 1), "size_tolerance", "must be in [0.01, 1]");
+  const FieldCheck check("perception.stereo.stereo");
+  check.in_range("min_disparity", min_disparity, Interval::closed(0, 100), "px");
+  check.in_range("max_reprojection", max_reprojection, Interval::closed(0.01, 100), "px");
+  check.in_range("min_depth", min_depth, Interval::closed(0.001, 1), "m");
+  check.in_range("max_range", max_range, Interval::closed(0.1, 100), "m");
+  check.in_range("pixel_noise", pixel_noise, Interval::closed(0.01, 20), "px");
+  check.in_range("size_tolerance", size_tolerance, Interval::closed(0.01, 1));
 }
 
 const char* to_string(StereoReject r) {

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/limits.h"
 #include "core/resources.h"
 #include "core/rng.h"
 #include "support/test_support.h"
@@ -130,7 +131,7 @@ TEST(EyeCalibration, ErrorsFromFilesNameTheFile) {
     EXPECT_NE(std::string(e.what()).find("bad.ini:2:4"), std::string::npos) << e.what();
   }
   EXPECT_THROW(parse_eye_calibration(kPlain, "x.ini", 8, 240), Error);
-  EXPECT_THROW(parse_eye_calibration(std::string(kMaxEyeCalibrationBytes + 1, '#'), "big.ini"),
+  EXPECT_THROW(parse_eye_calibration(std::string(limits::kMaxFileBytes + 1, '#'), "big.ini"),
                Error);
 }
 
