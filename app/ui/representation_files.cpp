@@ -26,12 +26,10 @@ std::string install(World& world, const std::filesystem::path& path, Representat
   const LoadedRepresentation loaded =
       read_representation_for(path, format, world.skin(), world.pps().params());
   try {
-    world.pps().set_representation(loaded.body);
+    world.set_representation(loaded.body);  // its parameters come with it, the threshold included
   } catch (const Error& e) {
     throw e.with_file(path.string());
   }
-  // The file brought its own parameters (threshold included): the controller follows them.
-  world.set_pps_params(world.pps().params());
   std::string text = std::string(verb) + " " + std::to_string(loaded.body.total_samples()) +
                      " samples (" + loaded.summary + ") from " + path.string();
   for (const Warning& w : loaded.warnings) text += "; warning: " + w.text();

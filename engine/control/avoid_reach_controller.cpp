@@ -59,8 +59,11 @@ std::optional<ControlMode> control_mode_from(std::string_view name) {
   return std::nullopt;
 }
 
-void AvoidReachParams::validate() const {
+void validate_vote_threshold(double threshold) {
   kControl.in_range("threshold", threshold, Interval::closed(0, 0.999));
+}
+
+void AvoidReachParams::validate() const {
   kControl.in_range("speed", speed, Interval::closed(1e-4, 1.0), "m/s");
   kControl.require(weighting == VoteWeighting::WeightedMean || weighting == VoteWeighting::Paper,
                    "weighting", "unknown weighting");
@@ -107,8 +110,10 @@ void AvoidReachController::go_idle() {
 }
 
 const JointVector& AvoidReachController::update(const RobotModel& robot, const JointVector& q,
-                                                std::span<const ControlPart> parts, double dt) {
+                                                std::span<const ControlPart> parts,
+                                                double threshold, double dt) {
   kControl.require(std::isfinite(dt) && dt > 0, "dt", "the time step must be positive");
+  validate_vote_threshold(threshold);
   command_.setZero();
   AvoidReachStatus& s = status_;
   s.mode = mode_;
@@ -127,7 +132,7 @@ const JointVector& AvoidReachController::update(const RobotModel& robot, const J
   if (voters_.size() < parts.size()) voters_.resize(parts.size());
   s.votes.resize(parts.size());
   for (std::size_t i = 0; i < parts.size(); ++i) {
-    s.votes[i] = vote_part(parts[i].taxels, params_.threshold, params_.weighting, &voters_[i]);
+    s.votes[i] = vote_part(parts[i].taxels, threshold, params_.weighting, &voters_[i]);
     s.ignored_taxels += s.votes[i].ignored;
   }
   s.ignored_total += static_cast<std::uint64_t>(s.ignored_taxels);

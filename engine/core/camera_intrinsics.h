@@ -43,4 +43,10 @@ struct CameraIntrinsics {
   bool operator==(const CameraIntrinsics&) const = default;
 };
 
+// The two eyes' (icubEyes.ini's CAMERA_CALIBRATION_LEFT / _RIGHT).
+struct StereoIntrinsics {
+  CameraIntrinsics left, right;
+  bool operator==(const StereoIntrinsics&) const = default;
+};
+
 }  // namespace periskin

@@ -35,11 +35,6 @@
 
 namespace periskin {
 
-struct StereoIntrinsics {
-  CameraIntrinsics left, right;
-  bool operator==(const StereoIntrinsics&) const = default;
-};
-
 // `image_width` x `image_height`: the size of the eye images the intrinsics are for.
 StereoIntrinsics parse_eye_calibration(std::string_view text, const std::string& file_name,
                                        int image_width = 320, int image_height = 240);

@@ -12,22 +12,10 @@
 #include <cstdint>
 #include <optional>
 
-#include "core/camera_intrinsics.h"
-#include "core/image.h"
 #include "perception/perception.h"
 #include "perception/stereo_pipeline.h"
 
 namespace periskin {
-
-// A pair of eye images rendered at `stamp` (from the TRUE eye poses) with what the
-// robot believes of the cameras that took them.
-struct EyeImages {
-  double stamp = 0;
-  const Image* left = nullptr;
-  const Image* right = nullptr;
-  Iso3 believed_left = Iso3::Identity(), believed_right = Iso3::Identity();
-  CameraIntrinsics left_intrinsics, right_intrinsics;
-};
 
 struct StereoPerceptionParams {
   double rate = 30.0;  // Hz, eye images per second (the iCub's cameras)
@@ -48,9 +36,9 @@ class StereoPerception final : public Perception {
   std::string name() const override { return "stereo"; }
 
   // The simulated time of the next pair it needs (always: the eyes never close).
-  std::optional<double> images_due() const { return next_due_; }
+  std::optional<double> images_due() const override { return next_due_; }
   // A pair (its stamp should be the due time; a late or early one is used all the same).
-  void take_images(const EyeImages& images);
+  void take_images(const EyeImages& images) override;
 
   const StereoPipeline& pipeline() const { return pipeline_; }
   const StereoPerceptionParams& params() const { return params_; }

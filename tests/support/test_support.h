@@ -33,6 +33,10 @@ struct CommandResult {
 };
 CommandResult run_command(const std::string& command);
 
+// The field (SourceLocation::field) of the periskin::Error that `f` throws, or
+// `none` when it throws nothing.
+std::string error_field(const std::function<void()>& f, const std::string& none = "(no error)");
+
 // The Error `f` throws; a test failure (and an empty Error) when it throws none.
 Error error_of(const std::function<void()>& f);
 
