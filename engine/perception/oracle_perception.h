@@ -25,6 +25,7 @@ class OraclePerception final : public Perception {
   void update(double time, std::span<const TrueObject> truth, Rng& rng) override;
   const std::vector<TrackedObject>& objects() const override { return objects_; }
   std::string name() const override { return "oracle"; }
+  bool knows_object_ids() const override { return true; }
   const OracleParams& params() const { return params_; }
 
  private:

@@ -62,6 +62,9 @@ class Perception {
   // The latest estimate of every visible object.
   virtual const std::vector<TrackedObject>& objects() const = 0;
   virtual std::string name() const = 0;
+  // True when objects() carry the simulation's own object ids (the oracle); the others
+  // number their own tracks, and a touch is paired with what they see by place.
+  virtual bool knows_object_ids() const { return false; }
 
   // The simulated time of the next pair of eye images it needs; none when it does not
   // look (the oracle).

@@ -3,10 +3,11 @@
 // [SECTION] Between ticks
 #include "sim/tick.h"
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 
-#include "core/error.h"
 #include "physics/physics_world.h"
 
 namespace periskin {
@@ -25,8 +26,8 @@ bool due(double time, double next) {
 void step(const WorldModel& model, WorldState& state, WorldSources sources) {
   move_objects(model, state, sources.body);
   advance_body(model, state, sources.body);
-  perceive(model, state, sources.perception, sources.body);
-  sense_touch(model, state, sources.body);
+  perceive(model, state, sources.perception, sources.body, sources.eyes);
+  sense_touch(model, state, sources.body, sources.perception);
   update_peripersonal_space(model, state);
   update_control(model, state);
   record_probes(model, state);
@@ -53,19 +54,56 @@ void advance_body(const WorldModel& model, WorldState& state, BodySource& body) 
   if (const auto q = body.measured_joints()) set_joints(model, state, *q, BodyMotion::Move);
 }
 
-void perceive(const WorldModel&, WorldState& state, Perception& perception,
-              const BodySource& body) {
+void perceive(const WorldModel& model, WorldState& state, Perception& perception,
+              const BodySource& body, EyeImageSource* eyes) {
   std::vector<TrueObject> truth;
   if (const PhysicsWorld* objects = body.physics())
     for (const ObjectState& o : objects->objects())
       truth.push_back({o.id, o.pose.translation(), o.linear_velocity, o.bounding_radius});
   perception.update(state.time, truth, state.rng);
+  if (const auto due_at = perception.images_due(); eyes && due_at && due(state.time, *due_at)) {
+    // Rendered now, at the first tick at or after the due time: the images show this tick.
+    Image left, right;
+    eyes->render_eyes(true_eye_view(model, state, body, state.time), left, right);
+    perception.take_images(eye_images(model, state, state.time, left, right));
+    ++state.counters.eye_pairs;
+  }
   state.perceived.clear();
   for (const TrackedObject& t : perception.objects())
     state.perceived.push_back({t.id, t.position, t.velocity, t.radius});
 }
 
-void sense_touch(const WorldModel& model, WorldState& state, const BodySource& body) {
+namespace {
+// The perceived object nearest the touched taxels (believed body), within kTouchGate
+// of its surface (of its centre when its radius is unknown).
+std::optional<int> perceived_near_touch(const WorldModel& model, const WorldState& state,
+                                        std::size_t p, std::span<const int> slots) {
+  const SkinPart& part = model.skin.parts()[p];
+  Vec3 sum = Vec3::Zero();
+  int n = 0;
+  for (int slot : slots)
+    if (const Taxel* t = part.taxel_at_slot(slot)) {
+      sum += t->position;
+      ++n;
+    }
+  if (n == 0 || state.perceived.empty()) return std::nullopt;
+  const Vec3 touch = state.believed.part_pose(p) * (sum / n);
+  std::optional<int> best;
+  double best_gap = kTouchGate;
+  for (const PerceivedObject& o : state.perceived) {
+    if (!is_finite(o)) continue;
+    const double gap = (o.position - touch).norm() - std::max(o.radius, 0.0);
+    if (gap <= best_gap) {
+      best_gap = gap;
+      best = o.id;
+    }
+  }
+  return best;
+}
+}  // namespace
+
+void sense_touch(const WorldModel& model, WorldState& state, const BodySource& body,
+                 const Perception& perception) {
   std::set<std::pair<int, std::size_t>> now;
   for (const SkinContact& c : body.contacts()) {
     state.movers.on_contact(c, model.robot);
@@ -81,8 +119,16 @@ void sense_touch(const WorldModel& model, WorldState& state, const BodySource& b
     std::string text = "object " + std::to_string(c.object) + " touched " +
                        model.skin.parts()[*p].name + " (" + std::to_string(c.slots.size()) +
                        " taxels)";
-    if (model.learning) {
-      const LearningReport r = state.pps.on_contact(state.time, *p, c.object, c.slots);
+    std::optional<int> seen = c.object;
+    if (!perception.knows_object_ids()) {
+      seen = perceived_near_touch(model, state, *p, c.slots);
+      if (!seen) {
+        ++state.counters.unseen_touches;
+        text += ": no perceived object near the touch";
+      }
+    }
+    if (model.learning && seen) {
+      const LearningReport r = state.pps.on_contact(state.time, *p, *seen, c.slots);
       if (r.learned) {
         ++state.counters.learned_events;
         text += ": learned " + std::to_string(r.positive_examples) + " positive, " +
@@ -183,13 +229,12 @@ void update_believed_body(const WorldModel& model, WorldState& state) {
                         state.link_poses);
 }
 
-EyePoses eye_poses(const RobotModel& robot, std::span<const Iso3> link_poses) {
-  const auto pose = [&](const char* link) {
-    const auto index = robot.link_index(link);
-    if (!index) throw Error(std::string("the robot has no eye link ") + link);
-    return link_poses[static_cast<std::size_t>(*index)];
-  };
-  return {pose("l_eye"), pose("r_eye")};
+EyeView true_eye_view(const WorldModel& model, const WorldState& state, const BodySource& body,
+                      double stamp) {
+  std::vector<ObjectState> objects;
+  if (const PhysicsWorld* physics = body.physics()) objects = physics->objects();
+  return {stamp, eye_poses(model.robot, state.link_poses), model.cameras,
+          eye_scene(model.robot, state.link_poses, objects)};
 }
 
 EyeImages eye_images(const WorldModel& model, const WorldState& state, double stamp,

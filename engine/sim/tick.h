@@ -19,6 +19,7 @@
 
 #include "perception/perception.h"
 #include "sim/body_source.h"
+#include "sim/eye_view.h"
 #include "sim/object_movers.h"
 #include "sim/world_model.h"
 #include "sim/world_state.h"
@@ -29,6 +30,9 @@ namespace periskin {
 struct WorldSources {
   BodySource& body;
   Perception& perception;
+  // The host's renderer of the eye images; without one a perception that looks sees
+  // nothing (StereoPerception counts the pairs that never came).
+  EyeImageSource* eyes = nullptr;
 };
 
 // ---- [SECTION] Step ----------------------------------------------------------------------------
@@ -53,17 +57,27 @@ void move_objects(const WorldModel& model, WorldState& state, BodySource& body);
 void advance_body(const WorldModel& model, WorldState& state, BodySource& body);
 
 // 3. The perception sees the simulated objects (none with a real body) at its own rate.
-//    Reads  state.time; the objects' true states.
-//    Writes the perception's objects, state.perceived, rng (its noise).
+//    When it looks through the eyes and a pair is due, the eye image source renders
+//    the true eye view and the perception takes the pair with the believed eye poses.
+//    Reads  model.robot, model.cameras; state.time, link_poses (true), believed; the
+//           objects' true states.
+//    Writes the perception's objects, state.perceived, counters.eye_pairs, rng (its noise).
 void perceive(const WorldModel& model, WorldState& state, Perception& perception,
-              const BodySource& body);
+              const BodySource& body, EyeImageSource* eyes = nullptr);
 
 // 4. The body's contacts: approaches learn they touched (or bumped), and each new
 //    contact of an object with a part (its onset) is counted, logged and, with
-//    learning on, turned into examples for that part.
-//    Reads  model.robot, model.skin, model.learning; the body's contacts; state.touching.
+//    learning on, turned into examples for that part, from what was perceived of the
+//    object that touched: the perceived object of the same id when the perception
+//    reports the simulation's ids (the oracle), else the perceived object nearest the
+//    touched taxels on the believed body within kTouchGate of its surface (the eyes
+//    number their own tracks; the robot pairs a skin event with the object it sees).
+//    Reads  model.robot, model.skin, model.learning; the body's contacts; state.touching,
+//           believed, perceived; perception.knows_object_ids().
 //    Writes state.movers (outcomes), touching, counters, log, pps (counts, learners).
-void sense_touch(const WorldModel& model, WorldState& state, const BodySource& body);
+inline constexpr double kTouchGate = 0.15;  // m
+void sense_touch(const WorldModel& model, WorldState& state, const BodySource& body,
+                 const Perception& perception);
 
 // 5. The peripersonal space on the believed body: the virtual taxels move with it,
 //    the learners buffer what they see (learning on), and every kTaxelPeriod the
@@ -97,13 +111,9 @@ void update_believed_body(const WorldModel& model, WorldState& state);
 // What the movers act on now: the body's simulated objects (which it must have).
 MoverContext mover_context(const WorldModel& model, WorldState& state, PhysicsWorld& objects);
 
-// The eye cameras' frames in the root frame (x right, y down, z ahead: the links
-// l_eye / r_eye), from a set of link poses: the true ones to render from, the
-// believed ones to triangulate with.
-struct EyePoses {
-  Iso3 left = Iso3::Identity(), right = Iso3::Identity();
-};
-EyePoses eye_poses(const RobotModel& robot, std::span<const Iso3> link_poses);
+// The true view of the eyes at `stamp`: what an EyeImageSource renders.
+EyeView true_eye_view(const WorldModel& model, const WorldState& state, const BodySource& body,
+                      double stamp);
 // A pair of eye images rendered at `stamp` from the true eye poses, with what the
 // robot believes of the cameras (its believed eye poses, the model's intrinsics).
 EyeImages eye_images(const WorldModel& model, const WorldState& state, double stamp,

@@ -41,22 +41,6 @@ Vec4f control_arrow_colour(ControlMode mode) {
 }
 
 namespace {
-ViewShape::Kind view_kind(BodyShape::Kind k) {
-  switch (k) {
-    case BodyShape::Kind::Box:
-      return ViewShape::Kind::Box;
-    case BodyShape::Kind::Cylinder:
-      return ViewShape::Kind::Cylinder;
-    case BodyShape::Kind::Sphere:
-      return ViewShape::Kind::Sphere;
-    case BodyShape::Kind::Capsule:
-      return ViewShape::Kind::Capsule;
-    case BodyShape::Kind::Ellipsoid:
-      return ViewShape::Kind::Ellipsoid;
-  }
-  return ViewShape::Kind::Box;
-}
-
 bool is_selected(const ViewOptions& o, SkinPartId part, int slot) {
   return std::find(o.selected.begin(), o.selected.end(), TaxelRef{part, slot}) != o.selected.end();
 }
@@ -106,33 +90,9 @@ SceneView build_scene_view(const World& world, const ViewOptions& options) {
   view.show_floor = options.show_floor;
   view.floor_z = -world.robot().root_height();
 
-  if (options.show_body) {
-    const auto& shapes = world.robot().shapes();
-    view.shapes.reserve(shapes.size());
-    for (std::size_t i = 0; i < shapes.size(); ++i) {
-      const BodyShape& s = shapes[i];
-      ViewShape v;
-      v.kind = view_kind(s.kind);
-      v.pose = world.link_pose(s.link) * s.local;
-      v.size = s.size;
-      v.color = s.color;
-      v.pick_id = static_cast<int>(i);
-      view.shapes.push_back(v);
-    }
-  }
-
+  if (options.show_body) add_body_shapes(world.robot(), world.link_poses(), view);
   // Objects, drawn from the same primitives they collide with.
-  for (const ObjectState& o : world.objects()) {
-    for (const ObjectPrimitive& prim : object_primitives(o.shape, o.size)) {
-      ViewShape v;
-      v.kind = view_kind(prim.kind);
-      v.pose = o.pose * prim.local;
-      v.size = prim.size;
-      v.color = o.color;
-      v.pick_id = kObjectPickBase + o.id;
-      view.shapes.push_back(v);
-    }
-  }
+  add_object_shapes(world.objects(), view);
 
   const auto& parts = world.skin().parts();
   const auto& state = world.skin_state();

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "sim/scene.h"
+#include "sim/scene_shapes.h"
 #include "sim/scene_view.h"
 #include "sim/world.h"
 
@@ -44,9 +45,6 @@ struct ViewOptions {
   // All parts visible, everything else from the scene.
   static ViewOptions from_scene(const SceneDescription& scene);
 };
-
-// ViewShape::pick_id of objects: kObjectPickBase + object id (body shapes use their index).
-inline constexpr int kObjectPickBase = 1 << 20;
 
 // skinGui colours: idle grey, green with activation, red with touch (pressure wins).
 Vec4f taxel_colour(double activation, double pressure);

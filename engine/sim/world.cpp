@@ -245,7 +245,7 @@ void World::set_pps_params(const PpsParams& params) {
 
 // ---- [SECTION] Time ----------------------------------------------------------------------------
 void World::step() {
-  periskin::step(model_, state_, WorldSources{*body_, *perception_});
+  periskin::step(model_, state_, WorldSources{*body_, *perception_, eyes_});
 }
 
 void World::step_for(double seconds) {

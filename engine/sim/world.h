@@ -36,7 +36,7 @@
 #include "robot/robot_model.h"
 #include "sim/body_source.h"
 #include "sim/scene.h"
-#include "sim/tick.h"
+#include "sim/eye_view.h"
 #include "sim/world_model.h"
 #include "sim/world_state.h"
 #include "skin/skin_model.h"
@@ -141,6 +141,11 @@ class World {
   std::optional<double> eye_images_due() const { return perception_->images_due(); }
   void take_eye_images(double stamp, const Image& left, const Image& right);
   EyePoses true_eye_poses() const { return eye_poses(model_.robot, state_.link_poses); }
+  // The host's renderer of the eye images (it must outlive the World or be unset with
+  // nullptr): every tick at which the perception needs a pair, the tick renders it
+  // through the source and hands it over (sim/eye_view.h). None by default.
+  void set_eye_image_source(EyeImageSource* source) { eyes_ = source; }
+  EyeImageSource* eye_image_source() const { return eyes_; }
 
   const SkinPps& pps() const { return state_.pps; }
   // Replaces the learned representation (SkinPps::set_representation; a file's
@@ -197,6 +202,7 @@ class World {
   WorldState state_;
   std::unique_ptr<BodySource> body_;
   std::unique_ptr<Perception> perception_;
+  EyeImageSource* eyes_ = nullptr;  // the host's
 };
 
 }  // namespace periskin

@@ -38,6 +38,8 @@ struct WorldCounters {
   std::uint64_t approaches = 0, approach_touches = 0, approach_misses = 0;
   std::uint64_t throws = 0;
   std::uint64_t refusals = 0;
+  std::uint64_t eye_pairs = 0;       // pairs of eye images rendered for the perception
+  std::uint64_t unseen_touches = 0;  // contact onsets with no perceived object near them
 };
 
 }  // namespace periskin

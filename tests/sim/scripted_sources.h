@@ -66,9 +66,13 @@ class ScriptedPerception final : public Perception {
   }
   const std::vector<TrackedObject>& objects() const override { return objects_; }
   std::string name() const override { return "scripted"; }
+  bool knows_object_ids() const override { return simulation_ids; }
 
   // By tick number (1 = first): the objects from then on.
   std::map<std::uint64_t, std::vector<TrackedObject>> script;
+  // Whether the scripted objects carry the simulation's ids (as the oracle's do) or
+  // their own (as the eyes' tracks do).
+  bool simulation_ids = true;
   std::uint64_t ticks = 0;
   std::size_t truth_seen = 0;
 

@@ -145,7 +145,7 @@ TEST(Tick, SenseTouchLearnsAtTheOnsetOfAContact) {
     for (std::uint64_t tick : {1, 2, 4}) body.script[tick] = {c};
     for (int i = 0; i < 4; ++i) {
       body.advance(WorldModel::kTimeStep);
-      sense_touch(r.model, r.state, body);
+      sense_touch(r.model, r.state, body, r.oracle);
     }
     // Onsets at ticks 1 and 4; tick 2 continues the first contact.
     EXPECT_EQ(r.state.counters.contacts, 2u);
@@ -155,6 +155,160 @@ TEST(Tick, SenseTouchLearnsAtTheOnsetOfAContact) {
         << "the second onset finds the buffer consumed";
     EXPECT_EQ(r.state.pps.part(torso).total_samples() > 0, learning);
   }
+}
+
+// A perception that numbers its own tracks (the eyes): the touch goes to the perceived
+// object nearest the touched taxels on the believed body, within kTouchGate.
+TEST(Tick, SenseTouchPairsATouchWithWhatItSeesByPlaceWhenTheIdsAreNotTheSimulations) {
+  for (const double far : {0.0, kTouchGate + 0.05}) {
+    Rig r;
+    const std::size_t torso = r.part(SkinPartId::Torso);
+    update_peripersonal_space(r.model, r.state);
+    for (int i = 0; i < 1000; ++i) {
+      r.advance_clock();
+      // Track 42 flies in to the taxel; track 43 stays half a metre out.
+      r.state.perceived = as_perceived({in_front_of(r.state, torso, far + 0.15 - 0.00015 * i, 42),
+                                        in_front_of(r.state, torso, 0.5, 43)});
+      update_peripersonal_space(r.model, r.state);
+    }
+    testing::ScriptedBody body(skin());
+    body.part_of = testing::part_indices(skin());
+    SkinContact c;
+    c.object = 1;  // the simulation's id: neither track's
+    c.part = SkinPartId::Torso;
+    c.slots = {r.state.pps.virtual_ids(torso)[0]};
+    body.script[1] = {c};
+    body.advance(WorldModel::kTimeStep);
+    testing::ScriptedPerception eyes;
+    eyes.simulation_ids = false;
+    sense_touch(r.model, r.state, body, eyes);
+    EXPECT_EQ(r.state.counters.contacts, 1u);
+    if (far == 0.0) {
+      EXPECT_EQ(r.state.counters.learned_events, 1u) << "track 42 is at the taxel";
+      EXPECT_EQ(r.state.counters.unseen_touches, 0u);
+      EXPECT_GT(r.state.pps.part(torso).total_samples(), 0u);
+    } else {
+      EXPECT_EQ(r.state.counters.learned_events, 0u) << "no track within the gate";
+      EXPECT_EQ(r.state.counters.unseen_touches, 1u);
+      EXPECT_NE(r.state.log.events().back().text.find("no perceived object near the touch"),
+                std::string::npos);
+    }
+  }
+  // The oracle's ids are the simulation's: no track of id 1, nothing learned, nothing
+  // paired by place (the oracle's runs are as they were).
+  Rig r;
+  const std::size_t torso = r.part(SkinPartId::Torso);
+  update_peripersonal_space(r.model, r.state);
+  for (int i = 0; i < 1000; ++i) {
+    r.advance_clock();
+    r.state.perceived = as_perceived({in_front_of(r.state, torso, 0.15 - 0.00015 * i, 42)});
+    update_peripersonal_space(r.model, r.state);
+  }
+  testing::ScriptedBody body(skin());
+  body.part_of = testing::part_indices(skin());
+  SkinContact c;
+  c.object = 1;
+  c.part = SkinPartId::Torso;
+  c.slots = {r.state.pps.virtual_ids(torso)[0]};
+  body.script[1] = {c};
+  body.advance(WorldModel::kTimeStep);
+  sense_touch(r.model, r.state, body, r.oracle);
+  EXPECT_EQ(r.state.counters.learned_events, 0u);
+  EXPECT_EQ(r.state.counters.unseen_touches, 0u);
+}
+
+// A perception that looks: at the first tick at or after each due time the eye image
+// source renders the TRUE eye view, and the perception gets the pair with the BELIEVED
+// eye poses and the model's intrinsics.
+class LookingPerception final : public Perception {
+ public:
+  void update(double, std::span<const TrueObject>, Rng&) override {}
+  const std::vector<TrackedObject>& objects() const override { return none_; }
+  std::string name() const override { return "looking"; }
+  std::optional<double> images_due() const override { return due_; }
+  void take_images(const EyeImages& e) override {
+    taken.push_back(e);
+    left_value = e.left->pixel(0, 0)[0];
+    due_ += 1.0 / 30;
+  }
+  std::vector<EyeImages> taken;
+  std::uint8_t left_value = 0;
+
+ private:
+  double due_ = 0.010;
+  std::vector<TrackedObject> none_;
+};
+
+class PaintingEyes final : public EyeImageSource {
+ public:
+  void render_eyes(const EyeView& view, Image& left, Image& right) override {
+    views.push_back(view);
+    left = Image(view.cameras.left.width, view.cameras.left.height);
+    right = Image(view.cameras.right.width, view.cameras.right.height);
+    left.pixel(0, 0)[0] = 77;
+  }
+  std::vector<EyeView> views;
+};
+
+TEST(Tick, PerceiveRendersTheTrueEyeViewAndHandsOverTheBelievedEyePoses) {
+  Rig r;
+  const auto vergence = robot().joint_index("eyes_vergence");
+  ASSERT_TRUE(vergence);
+  r.model.errors.joint_offsets[*vergence] = deg2rad(2);
+  r.model.cameras.left.fx = 230;
+  update_believed_body(r.model, r.state);
+  ObjectSpec o;
+  o.gravity = false;
+  o.pose = Iso3(Eigen::Translation3d(Vec3(-0.4, 0.0, 0.3)));
+  ASSERT_TRUE(r.physics().add_object(o).added());
+  LookingPerception looking;
+  PaintingEyes eyes;
+  for (int i = 0; i < 50; ++i) {
+    r.advance_clock();
+    perceive(r.model, r.state, looking, r.body, &eyes);
+  }
+  // Due at 10 ms and 43.3 ms: rendered at ticks 10 and 44.
+  ASSERT_EQ(looking.taken.size(), 2u);
+  ASSERT_EQ(eyes.views.size(), 2u);
+  EXPECT_EQ(r.state.counters.eye_pairs, 2u);
+  EXPECT_NEAR(looking.taken[0].stamp, 0.010, 1e-9);
+  EXPECT_NEAR(looking.taken[1].stamp, 0.044, 1e-9);
+  EXPECT_EQ(eyes.views[1].stamp, looking.taken[1].stamp);
+  EXPECT_EQ(looking.left_value, 77);
+
+  const EyePoses truth = eye_poses(robot(), r.state.link_poses);
+  const EyePoses believed = eye_poses(robot(), r.state.believed.link_poses());
+  EXPECT_TRUE(eyes.views[1].eyes.left.isApprox(truth.left));
+  EXPECT_TRUE(eyes.views[1].eyes.right.isApprox(truth.right));
+  EXPECT_TRUE(looking.taken[1].believed_left.isApprox(believed.left));
+  EXPECT_TRUE(looking.taken[1].believed_right.isApprox(believed.right));
+  EXPECT_GT(Eigen::AngleAxisd(looking.taken[1].believed_left.linear() *
+                              truth.left.linear().transpose())
+                .angle(),
+            deg2rad(0.9))
+      << "the vergence offset turns each believed eye by half of it";
+  EXPECT_EQ(looking.taken[1].left_intrinsics.fx, 230);
+  EXPECT_EQ(eyes.views[1].cameras.left.fx, 230);
+
+  // What the eyes see: the body without its head, the object, the floor.
+  const int head = *robot().link_index("head");
+  std::size_t body_shapes = 0;
+  for (const BodyShape& s : robot().shapes())
+    if (s.link != head && s.link != *robot().link_index("l_eye") &&
+        s.link != *robot().link_index("r_eye"))
+      ++body_shapes;
+  EXPECT_LT(body_shapes, robot().shapes().size());
+  EXPECT_EQ(eyes.views[1].scene.shapes.size(), body_shapes + 1);
+  EXPECT_TRUE(eyes.views[1].scene.taxels.empty());
+
+  // Without a source nothing is rendered (a stereo perception counts what never came).
+  LookingPerception blind;
+  for (int i = 0; i < 50; ++i) {
+    r.advance_clock();
+    perceive(r.model, r.state, blind, r.body);
+  }
+  EXPECT_TRUE(blind.taken.empty());
+  EXPECT_EQ(r.state.counters.eye_pairs, 2u);
 }
 
 TEST(Tick, ThePeripersonalSpaceSitsOnTheBelievedBodyAndEvaluatesAtTheSkinsRate) {
@@ -300,6 +454,30 @@ TEST(Tick, AScriptedBodyTeachesWhatTheSimulatedBodyTaught) {
       EXPECT_EQ(a[p].representation(i).negative_counts(), b[p].representation(i).negative_counts());
     }
   EXPECT_GT(replay.pps.representation().total_samples(), 0u);
+
+  // The same objects under the perception's own track numbers: every touch is paired
+  // with its track by place, and the tick learns the same again.
+  testing::ScriptedPerception tracks;
+  tracks.simulation_ids = false;
+  for (auto [tick, objects] : perception.script) {
+    for (TrackedObject& t : objects) t.id += 100;
+    tracks.script[tick] = objects;
+  }
+  WorldState renumbered(model, PpsParams{}, 7);
+  update_peripersonal_space(model, renumbered);
+  testing::ScriptedBody again(skin());
+  again.part_of = body.part_of;
+  again.script = body.script;
+  while (renumbered.ticks < sim.state.ticks)
+    step(model, renumbered, WorldSources{again, tracks});
+  EXPECT_EQ(renumbered.counters.learned_events, sim.state.counters.learned_events);
+  EXPECT_EQ(renumbered.counters.unseen_touches, 0u);
+  const auto& c = renumbered.pps.representation().parts();
+  for (std::size_t p = 0; p < a.size(); ++p)
+    for (int i = 0; i < a[p].size(); ++i) {
+      EXPECT_EQ(a[p].representation(i).positive_counts(), c[p].representation(i).positive_counts());
+      EXPECT_EQ(a[p].representation(i).negative_counts(), c[p].representation(i).negative_counts());
+    }
 }
 
 }  // namespace
