@@ -7,6 +7,7 @@
 periskin_add_layer(render
   SOURCES
     camera.cpp
+    camera_clamp.cpp
     draw_order.cpp
     eye_camera.cpp
     framebuffer.cpp
@@ -15,6 +16,7 @@ periskin_add_layer(render
     image.cpp
     mesh.cpp
     picking.cpp
+    render_options.cpp
     renderer.cpp
     shader_program.cpp
     shader_source.cpp

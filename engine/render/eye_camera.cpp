@@ -32,7 +32,8 @@ CameraFrame pinhole_camera_frame(const Iso3& pose, const CameraIntrinsics& k, do
   f.eye = pose.translation();
   f.forward = pose.linear().col(2);
   f.right = pose.linear().col(0);
-  f.pixels_per_metre = k.fy / 0.5;  // the objects the eyes follow are about half a metre away
+  f.pixels_per_metre_at_unit = k.fy;
+  f.detail_distance = 0.5;  // the objects the eyes follow are about half a metre away
   return f;
 }
 
@@ -116,7 +117,7 @@ struct EyeRenderer::Target {
 };
 
 EyeRenderer::EyeRenderer(Renderer& renderer) : renderer_(renderer) {
-  options_.shadows = false;
+  options_.quality = RenderQuality::Fast;
 }
 
 EyeRenderer::~EyeRenderer() = default;

@@ -24,8 +24,9 @@ namespace periskin {
 CameraFrame pinhole_camera_frame(const Iso3& pose, const CameraIntrinsics& intrinsics,
                                  double near_clip = 0.01, double far_clip = 20.0);
 
-// Renders eye images with one Renderer. Cheap on llvmpipe: single-sampled, no shadows
-// (RenderOptions), framebuffers kept between calls.
+// Renders eye images with one Renderer. Cheap on llvmpipe: the fast quality level
+// (single-sampled, no shadow map, vertex lighting: render_options.h), framebuffers
+// kept between calls.
 class EyeRenderer {
  public:
   // Needs the renderer's GL context current whenever it is used.

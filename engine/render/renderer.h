@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "render/camera.h"
+#include "render/render_options.h"
 #include "sim/scene_view.h"
 
 namespace periskin {
@@ -18,17 +19,15 @@ struct CameraFrame {
   Vec3 eye = Vec3::Zero();             // position, world frame
   Vec3 forward = -Vec3::UnitZ();       // viewing direction, unit
   Vec3 right = Vec3::UnitX();          // unit
-  // Image scale (px per m) where detail matters: picks the taxel discs' level of detail.
-  double pixels_per_metre = 100;
+  // One metre in pixels at one metre from the eye, in an image of the frame's height
+  // (the point-sprite taxels' size), and the distance where detail matters (the
+  // taxel discs' level of detail: the orbit's target).
+  double pixels_per_metre_at_unit = 100;
+  double detail_distance = 1;  // m
 };
+
 // The orbit camera's frame for a width x height image.
 CameraFrame camera_frame(const Camera& camera, int width, int height);
-
-// What a render may leave out to be cheap (the eye cameras render several
-// images per simulated second on llvmpipe).
-struct RenderOptions {
-  bool shadows = true;  // the key light's shadow map
-};
 
 class Renderer {
  public:
@@ -41,9 +40,12 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  // Clears and draws the scene into the bound framebuffer of size width x height.
-  // Non-finite or degenerate items of the scene are skipped; a bad size or
-  // camera throws Error, as does any GL error raised while drawing.
+  // Clears and draws the scene into the bound framebuffer of size width x height,
+  // at the options' quality level (render_options.h; the level's multisampling is
+  // the bound framebuffer's, see msaa_samples_for). Non-finite or degenerate items
+  // of the scene are skipped; a bad size, camera or option throws Error, as does
+  // any GL error raised while drawing. The fast level's programs are compiled on
+  // its first frame.
   //
   // GL state on return, so that Dear ImGui (or anything) can draw on top: the
   // framebuffer bound on entry is bound again (GL_FRAMEBUFFER, both targets),
@@ -55,8 +57,10 @@ class Renderer {
   // for alpha; clear colour the background's bottom colour. The framebuffer's
   // alpha is 1 everywhere, its colours are sRGB-encoded by the shaders (no
   // GL_FRAMEBUFFER_SRGB needed or set).
-  void render(const SceneView& scene, const Camera& camera, int width, int height);
-  // Same from a camera given by its matrices (throws Error when they are not finite).
+  void render(const SceneView& scene, const Camera& camera, int width, int height,
+              const RenderOptions& options = {});
+  // Same from a camera given by its matrices, made for a width x height image
+  // (throws Error when they are not finite).
   void render(const SceneView& scene, const CameraFrame& camera, int width, int height,
               const RenderOptions& options = {});
 
