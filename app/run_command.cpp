@@ -7,6 +7,8 @@
 //   taxels.csv           time, then D, activation and pressure of every logged taxel
 //   events.csv           contacts, learning, refusals
 //   shot-<t>.png         screenshots at the scene's [run] screenshots times
+//   eyes-<t>.png         with [perception] mode = "stereo": both eye images at those times
+//                        with what the stereo pipeline made of them (the paper's Fig. 4)
 //   control.png          with a controller on: the paper's Fig. 10/11 (distance and
 //                        activation of the voting taxels, commanded motion, touches)
 //   summary.md           what ran, how fast, what was learned, how each approach ended;
@@ -26,15 +28,18 @@
 
 #include "app/cli/args.h"
 #include "app/cli/control_figure.h"
+#include "app/cli/eye_figure.h"
 #include "app/cli/progress.h"
 #include "app/cli/scene_messages.h"
 #include "app/command.h"
 #include "app/ui/app_state.h"
+#include "app/ui/eye_cameras.h"
 #include "app/ui/headless.h"
 #include "core/file_io.h"
 #include "core/limits.h"
 #include "core/resources.h"
 #include "pps/ini_format.h"
+#include "perception/stereo_perception.h"
 #include "pps/pps_file.h"
 
 namespace periskin::app {
@@ -51,6 +56,17 @@ std::string quoted(const std::string& s) {
   std::string out = "\"";
   for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
   return out + "\"";
+}
+
+// Both eyes with what the pipeline made of them, at the screenshot time `time`.
+void write_eye_figure(const std::filesystem::path& out, double time, const RenderedEyes& eyes,
+                      const StereoPipeline& pipeline, const std::string& scene_name) {
+  std::ostringstream name, title;
+  name << "eyes-" << std::fixed << std::setprecision(1) << time << ".png";
+  title << scene_name << ": the robot's eyes at " << std::fixed << std::setprecision(2)
+        << eyes.stamp() << " s";
+  write_png(out / name.str(), stereo_figure(eyes.left(), eyes.right(), pipeline.overlay(Eye::Left),
+                                            pipeline.overlay(Eye::Right), title.str()));
 }
 
 int run_main(const std::vector<std::string>& argv) {
@@ -113,8 +129,23 @@ int run_main(const std::vector<std::string>& argv) {
 
   std::vector<double> shots = scene.run.screenshots;
   std::sort(shots.begin(), shots.end());
+  // The robot's eyes look through this run's GL context.
+  const auto* stereo = dynamic_cast<const StereoPerception*>(&world.perception());
   std::unique_ptr<HeadlessRenderer> renderer;
-  if (!shots.empty()) renderer = std::make_unique<HeadlessRenderer>(scene.run.screenshot_ui);
+  if (!shots.empty() || stereo)
+    renderer = std::make_unique<HeadlessRenderer>(scene.run.screenshot_ui);
+  std::unique_ptr<RenderedEyes> eyes;
+  if (stereo) {
+    eyes = std::make_unique<RenderedEyes>(renderer->renderer());
+    world.set_eye_image_source(eyes.get());
+  }
+  // The perception error at every pair: the distance of each simulated object to the
+  // nearest perceived one (none perceived: the object is counted as not tracked).
+  struct PerceptionError {
+    double time = 0, error = 0;
+  };
+  std::vector<PerceptionError> errors;
+  std::uint64_t untracked = 0, pairs_seen = 0;
 
   const bool controlled = scene.control_mode != ControlMode::Off;
   ControlTrace trace(scene.run.log_period);
@@ -171,10 +202,24 @@ int run_main(const std::vector<std::string>& argv) {
       std::ostringstream name;
       name << "shot-" << std::fixed << std::setprecision(1) << shots[next_shot] << ".png";
       write_png(out / name.str(), renderer->render(state, width, height));
+      if (eyes && eyes->pairs() > 0)
+        write_eye_figure(out, shots[next_shot], *eyes, stereo->pipeline(), scene.name);
       ++next_shot;
     }
     world.step();
     if (controlled) trace.record(world);
+    if (eyes && eyes->pairs() != pairs_seen) {
+      pairs_seen = eyes->pairs();
+      for (const ObjectState& o : world.objects()) {
+        double best = std::numeric_limits<double>::infinity();
+        for (const TrackedObject& t : world.perceived_objects())
+          best = std::min(best, (t.position - o.pose.translation()).norm());
+        if (std::isfinite(best))
+          errors.push_back({world.time(), best});
+        else
+          ++untracked;
+      }
+    }
     if (tick % 500 == 499) {
       flush_logs();
       progress.update(world.time());
@@ -188,6 +233,8 @@ int run_main(const std::vector<std::string>& argv) {
     std::ostringstream name;
     name << "shot-" << std::fixed << std::setprecision(1) << shots[next_shot] << ".png";
     write_png(out / name.str(), renderer->render(state, width, height));
+    if (eyes && eyes->pairs() > 0)
+      write_eye_figure(out, shots[next_shot], *eyes, stereo->pipeline(), scene.name);
     ++next_shot;
   }
   flush_logs();
@@ -248,6 +295,50 @@ int run_main(const std::vector<std::string>& argv) {
       md << "; the smallest distance kept by the others: " << std::setprecision(3) << 100 * closest
          << " cm";
     md << ".\n";
+  }
+  if (stereo) {
+    const StereoCounters& k = stereo->pipeline().counters();
+    md << "\n## Perception: the robot's eyes\n\n"
+       << "- eye pairs: " << eyes->pairs() << " rendered, " << stereo->missed_pairs()
+       << " missed; measurements: " << k.measurements << "; tracks: " << k.tracks_started
+       << " started, " << k.tracks_lost << " lost\n"
+       << "- rejected: " << k.rejected() << " (not finite " << k.rejected_non_finite
+       << ", out of view " << k.rejected_out_of_view << ", behind " << k.rejected_behind
+       << ", disparity too small " << k.rejected_small_disparity << ", reprojection "
+       << k.rejected_reprojection << ", out of range " << k.rejected_out_of_range
+       << ", partly hidden " << k.rejected_occluded << ", gate " << k.rejected_gate << ")\n";
+    double sum = 0, worst = 0;
+    for (const PerceptionError& e : errors) {
+      sum += e.error;
+      worst = std::max(worst, e.error);
+    }
+    md << "- perception error (each object to the nearest perceived one, every pair): ";
+    if (errors.empty())
+      md << "nothing perceived";
+    else
+      md << "mean " << std::setprecision(3) << 100 * sum / static_cast<double>(errors.size())
+         << " cm, max " << 100 * worst << " cm over " << errors.size() << " samples";
+    md << "; " << untracked << " samples without a perceived object\n";
+    if (!world.approach_outcomes().empty()) {
+      md << "\n| # | target | perception error, mean [cm] | max [cm] | samples |\n"
+         << "|---|---|---|---|---|\n";
+      int i = 0;
+      for (const ApproachOutcome& a : world.approach_outcomes()) {
+        double s = 0, m = 0;
+        int n = 0;
+        for (const PerceptionError& e : errors)
+          if (e.time >= a.start && e.time <= a.end) {
+            s += e.error;
+            m = std::max(m, e.error);
+            ++n;
+          }
+        md << "| " << ++i << " | " << skin_part_name(a.part) << ":" << a.slot << " | ";
+        if (n > 0)
+          md << std::setprecision(3) << 100 * s / n << " | " << 100 * m << " | " << n << " |\n";
+        else
+          md << "- | - | 0 |\n";
+      }
+    }
   }
   if (controlled) md << "\n![control](control.png)\n";
   md << "\nRun completed: every output this run writes is in place.\n";

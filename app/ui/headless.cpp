@@ -96,4 +96,9 @@ void HeadlessRenderer::draw(AppState& state, int width, int height, FrameTimes* 
   glFinish();
 }
 
+Renderer& HeadlessRenderer::renderer() {
+  impl_->context->make_current();
+  return *impl_->renderer;
+}
+
 }  // namespace periskin::app

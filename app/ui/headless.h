@@ -7,6 +7,7 @@
 #include "app/ui/app_state.h"
 #include "app/ui/frame.h"
 #include "core/image.h"
+#include "render/renderer.h"
 
 namespace periskin::app {
 
@@ -27,6 +28,8 @@ class HeadlessRenderer {
   // time of each pass (glFinish after each).
   void draw(AppState& state, int width, int height, FrameTimes* profile = nullptr);
   std::string description() const;
+  // The renderer, with the context current (the robot's eyes draw with it).
+  Renderer& renderer();
 
  private:
   struct Impl;

@@ -13,6 +13,7 @@
 #include "app/ui/interaction.h"
 #include "app/ui/panel_layout.h"
 #include "core/error.h"
+#include "perception/stereo_perception.h"
 #include "skin/position_file.h"
 
 namespace periskin::app {
@@ -368,6 +369,18 @@ void draw_status_bar(AppState& state, double now) {
       ImGui::TextDisabled("|");
       ImGui::SameLine();
       ImGui::Text("%zu object%s", n, n == 1 ? "" : "s");
+    }
+    if (const auto* eyes = dynamic_cast<const StereoPerception*>(&state.world->perception())) {
+      // The robot's eyes: their rate, what they measured and refused, whether they track.
+      const StereoCounters& k = eyes->pipeline().counters();
+      ImGui::SameLine();
+      ImGui::TextDisabled("|");
+      ImGui::SameLine();
+      ImGui::Text("eyes %.0f Hz: %llu pairs, %llu measured, %llu rejected, %s", eyes->params().rate,
+                  static_cast<unsigned long long>(k.pairs),
+                  static_cast<unsigned long long>(k.measurements),
+                  static_cast<unsigned long long>(k.rejected()),
+                  eyes->objects().empty() ? "no track" : "tracking");
     }
     if (const auto learned = state.world->counters().learned_events; learned > 0) {
       ImGui::SameLine();

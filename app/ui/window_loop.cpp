@@ -12,6 +12,7 @@
 #include <chrono>
 
 #include "app/ui/autosave.h"
+#include "app/ui/eye_cameras.h"
 #include "app/ui/frame.h"
 #include "render/framebuffer.h"
 #include "render/renderer.h"
@@ -120,6 +121,7 @@ struct WindowLoop::Impl {
   WindowLoopOptions options;
   CallbackTarget callbacks;
   std::unique_ptr<Renderer> renderer;
+  std::unique_ptr<RenderedEyes> eyes;  // the robot's, drawn with the window's renderer
   std::unique_ptr<Framebuffer> multisampled;  // high: the frame is drawn here, then resolved
   RedrawPolicy policy;
   Clock::time_point start = Clock::now(), last_step = start;
@@ -153,6 +155,7 @@ WindowLoop::WindowLoop(AppState& state, Window& window, const WindowLoopOptions&
 
   window.make_current();
   impl_->renderer = std::make_unique<Renderer>();
+  impl_->eyes = std::make_unique<RenderedEyes>(*impl_->renderer);
   state.ui.renderer = window.description();
   state.ui.software_gl = is_software_gl(state.ui.renderer);
   state.ui.quality.reset(options.quality, state.ui.software_gl);
@@ -161,6 +164,9 @@ WindowLoop::WindowLoop(AppState& state, Window& window, const WindowLoopOptions&
 
 WindowLoop::~WindowLoop() {
   impl_->window.make_current();
+  if (state_.world && state_.world->eye_image_source() == impl_->eyes.get())
+    state_.world->set_eye_image_source(nullptr);
+  impl_->eyes.reset();
   impl_->multisampled.reset();
   impl_->renderer.reset();
   ImGui_ImplOpenGL3_Shutdown();
@@ -209,6 +215,9 @@ bool WindowLoop::iterate() {
       m.stepped_once ? std::chrono::duration<double>(frame_start - m.last_step).count() : 0.0;
   m.last_step = frame_start;
   m.stepped_once = true;
+  // A stereo perception's eye pairs are rendered during the steps (a loaded scene brings a
+  // new World, so the source is set every frame).
+  state.world->set_eye_image_source(m.eyes.get());
   state.stepper.advance(*state.world, wall_dt, std::clamp(0.5 * wall_dt, 0.03, 0.2));
   const double t = now();
   if (state.autosave && state.autosave->tick(*state.world, t))

@@ -11,6 +11,8 @@ void BodyErrors::validate() const {
   for (const auto& [id, e] : part_errors)
     if (!e.matrix().allFinite())
       throw Error("belief error of " + std::string(skin_part_name(id)) + " must be finite");
+  if (!left_camera_error.matrix().allFinite() || !right_camera_error.matrix().allFinite())
+    throw Error("belief camera errors must be finite");
 }
 
 void BelievedBody::update(const RobotModel& robot, const SkinModel& skin,

@@ -21,13 +21,17 @@
 namespace periskin {
 
 // ---- [SECTION] Errors --------------------------------------------------------------------------
-// [belief] in a scene. Room for more: camera extrinsics and an eye-encoder offset
-// join here when the eyes see.
+// [belief] in a scene.
 struct BodyErrors {
   JointVector joint_offsets = JointVector::Zero();  // rad, believed = true + offset
                                                     // ([belief.joints] name = degrees)
   std::map<SkinPartId, Iso3> part_errors;           // believed taxel = link * error * taxel
                                            // ([belief.parts] part = [dx, dy, dz], m, link frame)
+  // Where the robot believes its cameras sit on its eye links: believed camera = believed
+  // eye link * error ([belief.cameras] left / right = [dx, dy, dz] m and left_rotation /
+  // right_rotation = [rx, ry, rz], a rotation vector in degrees, camera frame). The
+  // eye-encoder offsets are joint offsets of eyes_tilt / eyes_version / eyes_vergence.
+  Iso3 left_camera_error = Iso3::Identity(), right_camera_error = Iso3::Identity();
 
   // Throws Error naming what is not finite.
   void validate() const;

@@ -256,7 +256,17 @@ void read_perception(TomlTable& root, SceneDescription& d) {
   auto t = root.get_table("perception");
   if (!t) return;
   OracleParams& p = d.perception;
-  if (auto v = t->get_number("rate", 1, 1000)) p.rate = *v;
+  if (auto v = t->get_string("mode")) {
+    if (*v == "oracle")
+      d.perception_mode = PerceptionMode::Oracle;
+    else if (*v == "stereo")
+      d.perception_mode = PerceptionMode::Stereo;
+    else
+      throw t->error("mode", "expected \"oracle\" or \"stereo\", got \"" + *v + "\"");
+  }
+  // The eyes' cameras stream at most 120 Hz (StereoPerceptionParams).
+  const double max_rate = d.perception_mode == PerceptionMode::Stereo ? 120 : 1000;
+  if (auto v = t->get_number("rate", 1, max_rate)) p.rate = *v;
   if (auto v = t->get_number("position_noise", 0, 1)) p.position_noise = *v;
   if (auto v = t->get_number("velocity_noise", 0, 10)) p.velocity_noise = *v;
   if (auto v = t->get_vec3("offset")) {
@@ -303,6 +313,25 @@ void read_belief(TomlTable& root, const RobotModel& robot, SceneDescription& d) 
       d.belief.part_errors[*id] = Iso3(Eigen::Translation3d(offset));
     }
     parts->finish();
+  }
+  if (auto cameras = t->get_table("cameras")) {
+    auto read_camera = [&](const std::string& eye, Iso3& error) {
+      if (auto v = cameras->get_vec3(eye + "_rotation")) {
+        if (v->norm() > 10)
+          throw cameras->error(eye + "_rotation",
+                               "a rotation of more than 10 degrees is not a calibration error");
+        if (v->norm() > 0)
+          error.linear() = Eigen::AngleAxisd(deg2rad(v->norm()), v->normalized()).matrix();
+      }
+      if (auto v = cameras->get_vec3(eye)) {
+        if (v->norm() > 0.2)
+          throw cameras->error(eye, "an offset of more than 0.2 m is not a calibration error");
+        error.translation() = *v;
+      }
+    };
+    read_camera("left", d.belief.left_camera_error);
+    read_camera("right", d.belief.right_camera_error);
+    cameras->finish();
   }
   t->finish();
 }
@@ -465,6 +494,10 @@ SceneDescription load_scene(const std::filesystem::path& path, const RobotModel&
   SceneDescription d = parse_scene(read_text_file(path), path.string(), robot);
   check_scene(d, robot);
   return d;
+}
+
+const char* to_string(PerceptionMode mode) {
+  return mode == PerceptionMode::Stereo ? "stereo" : "oracle";
 }
 
 }  // namespace periskin

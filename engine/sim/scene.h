@@ -90,6 +90,11 @@ struct RunSpec {                    // [run] (periskin run)
   bool stop_after_showers = true;
 };
 
+// What the robot perceives objects with: the simulation's truth through the oracle's
+// error model, or its own eyes (the stereo pipeline on the rendered eye images).
+enum class PerceptionMode { Oracle, Stereo };
+const char* to_string(PerceptionMode mode);
+
 struct SceneDescription {
   std::filesystem::path file;     // where it was read from ("" when from text)
   std::string name = "Untitled";  // [scene] name
@@ -103,6 +108,7 @@ struct SceneDescription {
   std::filesystem::path pps_file;               // [pps] load = "learned.pps" or ".ini"
   bool learning = true;                         // [pps] learning = true
   OracleParams perception;                      // [perception]
+  PerceptionMode perception_mode = PerceptionMode::Oracle;  // [perception] mode
   PhysicsParams physics;                        // [physics]
   BodyErrors belief;                            // [belief] (believed_body.h)
   ControlMode control_mode = ControlMode::Off;  // [control] mode = "off" | "avoid" | "reach"

@@ -240,8 +240,13 @@ EyeView true_eye_view(const WorldModel& model, const WorldState& state, const Bo
 EyeImages eye_images(const WorldModel& model, const WorldState& state, double stamp,
                      const Image& left, const Image& right) {
   const EyePoses believed = eye_poses(model.robot, state.believed.link_poses());
-  return {stamp,         &left,       &right, believed.left, believed.right,
-          model.cameras.left, model.cameras.right};
+  return {stamp,
+          &left,
+          &right,
+          believed.left * model.errors.left_camera_error,
+          believed.right * model.errors.right_camera_error,
+          model.cameras.left,
+          model.cameras.right};
 }
 
 MoverContext mover_context(const WorldModel& model, WorldState& state, PhysicsWorld& objects) {

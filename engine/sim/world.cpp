@@ -11,6 +11,7 @@
 #include <limits>
 
 #include "core/error.h"
+#include "perception/stereo_perception.h"
 #include "sim/bullet_body.h"
 #include "sim/scene_check.h"
 #include "sim/tick.h"
@@ -26,6 +27,11 @@ World::World(const SceneDescription& scene)
   state_.controller.set_params(scene.control);
   state_.controller.set_mode(scene.control_mode);
   state_.gaze.set_params(scene.gaze);
+  if (scene.perception_mode == PerceptionMode::Stereo) {
+    StereoPerceptionParams eyes;
+    eyes.rate = scene.perception.rate;
+    set_perception(std::make_unique<StereoPerception>(eyes, scene.seed));
+  }
 
   JointVector q = model_.robot.posture(scene.robot.posture);
   for (const auto& [joint, value] : scene.robot.joints) q[joint] = value;

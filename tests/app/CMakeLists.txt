@@ -88,3 +88,10 @@ add_dependencies(app_gui_command_test periskin)
 periskin_add_test(app_gui_controller_test
   SOURCES gui_controller_test.cpp
   LIBS periskin_app)
+
+# ---- The robot's eyes in a World: the tick renders them through the app's RenderedEyes
+# (headless EGL), the stereo perception tracks a simulated ball
+periskin_add_test(app_eyes_test
+  SOURCES eyes_test.cpp
+  LIBS periskin_app
+  LABELS gl)

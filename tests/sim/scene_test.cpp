@@ -188,6 +188,42 @@ log = ["r_hand:101"]
   EXPECT_EQ(d.probes.size(), 1u);
 }
 
+// The robot's eyes: the perception mode and what the robot gets wrong about its cameras.
+TEST(Scene, PerceptionModeAndCameraErrors) {
+  const SceneDescription oracle = parse_scene("", "s.toml", robot());
+  EXPECT_EQ(oracle.perception_mode, PerceptionMode::Oracle);
+  EXPECT_TRUE(oracle.belief.left_camera_error.isApprox(Iso3::Identity()));
+  const SceneDescription d = parse_scene(R"(
+[perception]
+mode = "stereo"
+rate = 30
+[belief.joints]
+eyes_vergence = 1.5
+[belief.cameras]
+left = [0.03, 0.0, 0.0]
+right_rotation = [0.0, 2.0, 0.0]
+)",
+                                         "s.toml", robot());
+  EXPECT_EQ(d.perception_mode, PerceptionMode::Stereo);
+  EXPECT_STREQ(to_string(d.perception_mode), "stereo");
+  EXPECT_NEAR(d.belief.joint_offsets[*robot().joint_index("eyes_vergence")], deg2rad(1.5), 1e-12);
+  EXPECT_TRUE(d.belief.left_camera_error.translation().isApprox(Vec3(0.03, 0, 0)));
+  EXPECT_TRUE(d.belief.left_camera_error.linear().isApprox(Mat3::Identity()));
+  EXPECT_TRUE(d.belief.right_camera_error.translation().isZero());
+  EXPECT_NEAR(Eigen::AngleAxisd(d.belief.right_camera_error.linear()).angle(), deg2rad(2), 1e-12);
+  EXPECT_TRUE(Eigen::AngleAxisd(d.belief.right_camera_error.linear()).axis().isApprox(Vec3::UnitY()));
+
+  EXPECT_EQ(parse_error("[perception]\nmode = \"sonar\"\n").where().field, "perception.mode");
+  EXPECT_EQ(parse_error("[perception]\nmode = \"stereo\"\nrate = 500\n").where().field,
+            "perception.rate");
+  EXPECT_EQ(parse_error("[belief.cameras]\nleft = [0, 0, 0.5]\n").where().field,
+            "belief.cameras.left");
+  EXPECT_EQ(parse_error("[belief.cameras]\nright_rotation = [0, 20, 0]\n").where().field,
+            "belief.cameras.right_rotation");
+  EXPECT_EQ(parse_error("[belief.cameras]\ncentre = [0, 0, 0]\n").where().field,
+            "belief.cameras.centre");
+}
+
 TEST(Scene, LearningAndControlErrorsNameTheField) {
   EXPECT_EQ(parse_error("[pps]\nmodality = \"3D\"\n").where().field, "pps.modality");
   EXPECT_EQ(parse_error("[pps]\nd_range = [0.2, -0.1]\n").where().field, "pps.d_range");
