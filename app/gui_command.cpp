@@ -21,6 +21,7 @@
 #include "app/cli/args.h"
 #include "app/cli/scene_messages.h"
 #include "app/command.h"
+#include "app/window_run.h"
 #include "app/ui/app_state.h"
 #include "app/ui/autosave.h"
 #include "app/ui/frame.h"
@@ -62,6 +63,7 @@ void write_report(const std::filesystem::path& file, const AppState& state, int 
   std::ostringstream out;
   out << "frames=" << frames << "\n"
       << "fps=" << state.ui.fps << "\n"
+      << "frame_cpu_ms=" << state.ui.frame_cpu_ms << "\n"
       << "quality=" << state.ui.quality.describe() << "\n"
       << "renderer=" << state.ui.renderer << "\n"
       << "help=" << state.ui.help << "\n"
@@ -111,13 +113,26 @@ int gui_main(const std::vector<std::string>& argv) {
 
   AppState state = AppState::load(scene_file);
   print_scene_messages("gui", state.scene);
-  if (autosave_on) {
-    state.autosave = make_autosave(state, args.flag("restore"), 0.0);
-    if (state.autosave && !args.flag("restore") && state.autosave->available())
-      state.message(
-          "an autosave of this scene exists: Parameters > Restore the autosave (or --restore)", 0.0,
-          10.0);
-  }
+  if (autosave_on) open_autosave(state, args.flag("restore"));
+  return run_window(state, WindowRun{width, height, frames, screenshot, report, quality});
+}
+
+}  // namespace
+
+void open_autosave(AppState& state, bool restore) {
+  state.autosave = make_autosave(state, restore, 0.0);
+  if (state.autosave && !restore && state.autosave->available())
+    state.message(
+        "an autosave of this scene exists: Parameters > Restore the autosave (or --restore)", 0.0,
+        10.0);
+}
+
+int run_window(AppState& state, const WindowRun& run) {
+  const int width = run.width, height = run.height;
+  const auto& frames = run.frames;
+  const auto& screenshot = run.screenshot;
+  const auto& report = run.report;
+  const QualityChoice quality = run.quality;
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
   // No samples of its own: high draws into a multisampled framebuffer (window_loop.h).
@@ -169,6 +184,7 @@ int gui_main(const std::vector<std::string>& argv) {
   return exit_code;
 }
 
+namespace {
 const CommandRegistration kGui({"gui", "the interactive app (the default: periskin [SCENE.toml])",
                                 gui_main});
 

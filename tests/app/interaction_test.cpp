@@ -128,6 +128,13 @@ TEST_F(InteractionTest, FunctionKeysTogglePanels) {
   EXPECT_TRUE(state_.ui.controller_panel);
   press(GLFW_KEY_F10);
   EXPECT_FALSE(state_.ui.controller_panel);
+  ASSERT_FALSE(state_.ui.connect_panel);
+  press(GLFW_KEY_K, /*ctrl=*/true);
+  EXPECT_TRUE(state_.ui.connect_panel);
+  press(GLFW_KEY_K);  // K alone is no shortcut
+  EXPECT_TRUE(state_.ui.connect_panel);
+  press(GLFW_KEY_K, /*ctrl=*/true);
+  EXPECT_FALSE(state_.ui.connect_panel);
 }
 
 TEST_F(InteractionTest, MCyclesTheControllerModeOffAvoidReach) {
@@ -212,6 +219,7 @@ TEST_F(InteractionTest, TheHelpListsEveryShortcutKey) {
                               "M",
                               "F1",
                               "F2 ... F10",
+                              "Ctrl+K",
                               "Tab",
                               "Ctrl+P",
                               "Ctrl+A",
