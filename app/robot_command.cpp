@@ -142,6 +142,9 @@ int run_headless(AppState& state, const Headless& h, const std::string& command)
     write_png(*h.screenshot, renderer.render(state, h.width, h.height));
   }
 
+  // The outputs register on the session's worker: the summary says how that ended (a name
+  // server that never answers is given up on after its timeout).
+  robot.wait_for_outputs(std::chrono::milliseconds(3000));
   const RobotFeed& feed = robot.feed();
   std::ostringstream md;
   md << "# periskin " << command << ": " << state.scene.name << "\n\n"
@@ -156,6 +159,7 @@ int run_headless(AppState& state, const Headless& h, const std::string& command)
      << "; learned events: " << world.counters().learned_events << "\n";
   if (const RobotOutputs* o = robot.outputs()) md << "- served: " << o->events_port_name() << " and skinGui\n";
   if (!robot.outputs_error().empty()) md << "- " << robot.outputs_error() << "\n";
+  if (robot.outputs_state() == OutputsState::Registering) md << "- outputs: still registering\n";
   if (const RobotLink* link = feed.link()) {
     md << "\n| port | kind | state | messages | rate [Hz] | connects | last message | last error |\n"
        << "|---|---|---|---|---|---|---|---|\n";

@@ -161,6 +161,8 @@ void draw_connect_panel(AppState& state, double now) {
     ImGui::Text("serving %s", out->events_port_name().c_str());
     ImGui::SameLine();
     ImGui::TextDisabled("+ skinGui, %zu reader%s", readers, readers == 1 ? "" : "s");
+  } else if (state.robot->outputs_state() == OutputsState::Registering) {
+    ImGui::TextColored(kWait, "registering the outputs at the name server...");
   } else if (!state.robot->outputs_error().empty()) {
     ImGui::TextColored(kWait, "%s", state.robot->outputs_error().c_str());
   }

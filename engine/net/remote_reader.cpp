@@ -35,15 +35,17 @@ RemoteReader::RemoteReader(RemoteReaderOptions options)
 
 RemoteReader::~RemoteReader() { stop(); }
 
-void RemoteReader::stop() {
+void RemoteReader::request_stop() {
   {
     std::lock_guard lock(mutex_);
-    if (stopping_.exchange(true)) {
-      // already stopping; fall through to join
-    }
+    stopping_ = true;
   }
   wake_.notify_all();
   Socket::interrupt_descriptor(live_fd_.load());
+}
+
+void RemoteReader::stop() {
+  request_stop();
   if (thread_.joinable()) thread_.join();
   queue_.close();
   set_state(LinkState::Stopped);

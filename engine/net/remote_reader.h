@@ -84,6 +84,8 @@ class RemoteReader {
   BoundedQueue<Received>& messages() { return queue_; }
   ReaderStatus status() const;
   const RemoteReaderOptions& options() const { return options_; }
+  // Asks the thread to stop without waiting for it; stop() then joins it.
+  void request_stop();
   void stop();
 
  private:

@@ -46,6 +46,9 @@ RobotLink::RobotLink(RobotLinkOptions options, const SkinModel& skin) : options_
 }
 
 RobotLink::~RobotLink() {
+  // All asked first, then joined: a name server that does not answer costs one timeout in
+  // total, not one per port.
+  for (auto& l : links_) l.reader->request_stop();
   for (auto& l : links_) l.reader->stop();
 }
 

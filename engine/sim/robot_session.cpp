@@ -4,6 +4,11 @@
 
 #include <algorithm>
 #include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <functional>
+#include <mutex>
+#include <thread>
 
 #include "core/error.h"
 #include "sim/world.h"
@@ -61,13 +66,68 @@ double wall_seconds() {
 }
 }  // namespace
 
+// The session's name-server work, one task at a time in the order asked (so the old outputs
+// are unregistered before the new ones register under the same names). The thread holds a
+// shared_ptr to this: when the session goes before the work is done, it finishes on its own.
+struct RobotSession::Worker {
+  std::mutex mutex;
+  std::condition_variable changed;
+  std::deque<std::function<void()>> tasks;
+  bool busy = false;
+  bool quitting = false;
+  // The registration asked for last (a newer connect or disconnect makes older ones stale).
+  std::uint64_t generation = 0;
+  bool result_ready = false;
+  std::unique_ptr<RobotOutputs> result;
+  std::string result_error;
+  std::thread thread;
+
+  void post(std::function<void()> task) {
+    {
+      std::lock_guard lock(mutex);
+      tasks.push_back(std::move(task));
+    }
+    changed.notify_all();
+  }
+  bool idle() const { return tasks.empty() && !busy; }
+
+  static void run(const std::shared_ptr<Worker>& self) {
+    std::unique_lock lock(self->mutex);
+    for (;;) {
+      self->changed.wait(lock, [&] { return self->quitting || !self->tasks.empty(); });
+      if (self->tasks.empty()) return;  // quitting, nothing left
+      std::function<void()> task = std::move(self->tasks.front());
+      self->tasks.pop_front();
+      self->busy = true;
+      lock.unlock();
+      task();
+      task = nullptr;  // what it owned goes here, off the lock
+      lock.lock();
+      self->busy = false;
+      self->changed.notify_all();
+    }
+  }
+};
+
 RobotSession::RobotSession(std::shared_ptr<RobotFeed> feed, RobotSessionOptions options)
-    : feed_(std::move(feed)), options_(std::move(options)) {}
+    : feed_(std::move(feed)), options_(std::move(options)), worker_(std::make_shared<Worker>()) {
+  worker_->thread = std::thread([w = worker_] { Worker::run(w); });
+}
 
 RobotSession::~RobotSession() {
   stop_recording();
-  outputs_.reset();  // unregisters the outputs before the readers go
-  feed_->disconnect();
+  close_outputs();  // unregisters the outputs before the readers go
+  stop_readers();
+  std::unique_lock lock(worker_->mutex);
+  worker_->quitting = true;
+  worker_->changed.notify_all();
+  const bool done = worker_->changed.wait_for(lock, kExitWait, [&] { return worker_->idle(); });
+  lock.unlock();
+  if (done) {
+    worker_->thread.join();
+  } else {
+    worker_->thread.detach();  // it owns what it still works on
+  }
 }
 
 std::unique_ptr<RobotSession> RobotSession::connect(World& world, RobotLinkOptions link,
@@ -90,19 +150,75 @@ std::unique_ptr<RobotSession> RobotSession::replay(World& world, const std::file
 }
 
 void RobotSession::open_outputs() {
-  outputs_.reset();
-  outputs_error_.clear();
+  close_outputs();
   if (!options_.serve_outputs) return;
-  try {
-    outputs_ = std::make_unique<RobotOutputs>(options_.outputs);
-  } catch (const Error& e) {
-    // The name server is not there (yet): the readers keep trying on their own; the outputs
-    // come with the next connect.
-    outputs_error_ = std::string("outputs not served: ") + e.what();
+  outputs_state_ = OutputsState::Registering;
+  std::uint64_t generation = 0;
+  {
+    std::lock_guard lock(worker_->mutex);
+    generation = worker_->generation;
   }
+  worker_->post([w = worker_.get(), generation, options = options_.outputs] {
+    {
+      std::lock_guard lock(w->mutex);
+      if (w->generation != generation || w->quitting) return;  // asked and then given up
+    }
+    std::unique_ptr<RobotOutputs> outputs;
+    std::string error;
+    try {
+      outputs = std::make_unique<RobotOutputs>(options);
+    } catch (const Error& e) {
+      // The name server is not there (yet): the readers keep trying on their own; the outputs
+      // come with the next connect.
+      error = std::string("outputs not served: ") + e.what();
+    }
+    std::lock_guard lock(w->mutex);
+    if (w->generation != generation) return;  // stale: unregistered as `outputs` goes
+    w->result_ready = true;
+    w->result = std::move(outputs);
+    w->result_error = std::move(error);
+  });
+}
+
+void RobotSession::close_outputs() {
+  std::unique_ptr<RobotOutputs> stale;
+  {
+    std::lock_guard lock(worker_->mutex);
+    ++worker_->generation;
+    worker_->result_ready = false;
+    stale = std::move(worker_->result);
+  }
+  if (stale) worker_->post([o = std::shared_ptr<RobotOutputs>(std::move(stale))]() mutable { o.reset(); });
+  if (outputs_) worker_->post([o = std::shared_ptr<RobotOutputs>(std::move(outputs_))]() mutable { o.reset(); });
+  outputs_error_.clear();
+  outputs_state_ = OutputsState::Off;
+}
+
+void RobotSession::stop_readers() {
+  if (std::unique_ptr<RobotLink> link = feed_->release_link())
+    worker_->post([l = std::shared_ptr<RobotLink>(std::move(link))]() mutable { l.reset(); });
+}
+
+void RobotSession::poll() {
+  std::lock_guard lock(worker_->mutex);
+  if (!worker_->result_ready) return;
+  worker_->result_ready = false;
+  outputs_ = std::move(worker_->result);
+  outputs_error_ = std::move(worker_->result_error);
+  outputs_state_ = outputs_ ? OutputsState::Served : OutputsState::Failed;
+}
+
+bool RobotSession::wait_for_outputs(std::chrono::milliseconds timeout) {
+  if (outputs_state_ == OutputsState::Registering) {
+    std::unique_lock lock(worker_->mutex);
+    worker_->changed.wait_for(lock, timeout, [&] { return worker_->result_ready; });
+  }
+  poll();
+  return outputs_state_ != OutputsState::Registering;
 }
 
 void RobotSession::publish(const World& world) {
+  poll();
   if (!outputs_ || world.time() + 1e-9 < next_publish_) return;
   next_publish_ = world.time() + options_.publish_period;
   outputs_->publish_events(part_activation_events(world, world.pps().params().threshold),
@@ -113,13 +229,14 @@ void RobotSession::publish(const World& world) {
 }
 
 void RobotSession::disconnect() {
-  outputs_.reset();
-  feed_->disconnect();
+  close_outputs();
+  stop_readers();
 }
 
 void RobotSession::connect(std::optional<RobotLinkOptions> link) {
   if (!feed_->is_live()) return;
-  outputs_.reset();
+  close_outputs();
+  stop_readers();
   feed_->connect(std::move(link));
   options_.outputs.name_server = feed_->link_options()->name_server;
   open_outputs();

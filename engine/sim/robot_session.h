@@ -1,11 +1,15 @@
 // A World on a robot, as `periskin connect` / `periskin replay` and the Connect panel run it:
 // the feed plugged in as the World's body and perception (sim/robot_source.h), Periskin's
 // outputs served on the robot's network (sim/robot_outputs.h) while connected, and recording.
+// Everything that talks to the name server (registering the outputs, unregistering them,
+// stopping the readers) runs on a worker thread of the session, in the order asked: an
+// unreachable name server never stalls the thread that ticks and draws.
 //
 // [SECTION] Outputs   what a World publishes: pps_events_aggreg lists, skinGui frames
 // [SECTION] Session   RobotSession
 #pragma once
 
+#include <chrono>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -39,8 +43,16 @@ struct RobotSessionOptions {
   double publish_period = 0.02;  // s of World time between publications (50 Hz)
 };
 
+// Where the outputs' registration stands (the Connect panel shows it).
+enum class OutputsState { Off, Registering, Served, Failed };
+
 class RobotSession {
  public:
+  // What the destructor waits, in total, for the unregistrations and the readers to finish
+  // (a name server that answers takes milliseconds); past it the worker is left to finish on
+  // its own while the process exits.
+  static constexpr std::chrono::milliseconds kExitWait{1000};
+
   // Plugs the live robot into `world` (its readers start connecting on their own threads).
   static std::unique_ptr<RobotSession> connect(World& world, RobotLinkOptions link,
                                                RobotSessionOptions options);
@@ -51,16 +63,24 @@ class RobotSession {
 
   RobotFeed& feed() { return *feed_; }
   const RobotFeed& feed() const { return *feed_; }
-  // Null when not served (disconnected, a replay without a name server, or the name server
-  // refused: outputs_error() says why).
+  // Null when not served (disconnected, a replay without a name server, still registering, or
+  // the name server refused: outputs_error() says why). Updated by publish() and poll().
   const RobotOutputs* outputs() const { return outputs_.get(); }
   const std::string& outputs_error() const { return outputs_error_; }
+  OutputsState outputs_state() const { return outputs_state_; }
+  // Takes the worker's finished registration, if any. Never blocks.
+  void poll();
+  // Waits up to `timeout` for the registration asked for last to finish (a headless run before
+  // its summary; never the window). True when it did.
+  bool wait_for_outputs(std::chrono::milliseconds timeout);
 
-  // After the World stepped: publishes when a publication is due (World time). Never blocks
-  // (each reader of an output has its own queue).
+  // After the World stepped: takes a finished registration, then publishes when a publication
+  // is due (World time). Never blocks (each reader of an output has its own queue).
   void publish(const World& world);
 
-  // Live robot: closes / opens the readers and the outputs.
+  // Live robot: closes / opens the readers and the outputs. Both return at once: the old
+  // outputs are unregistered and the old readers stopped on the worker, then the new outputs
+  // registered there (outputs_state() is Registering until then).
   void disconnect();
   void connect(std::optional<RobotLinkOptions> link = std::nullopt);
   // Live robot: one dataDumper log per port under `directory` (RobotLink::start_recording).
@@ -69,13 +89,18 @@ class RobotSession {
   bool recording() const;
 
  private:
+  struct Worker;
   RobotSession(std::shared_ptr<RobotFeed> feed, RobotSessionOptions options);
   void open_outputs();
+  void close_outputs();
+  void stop_readers();
 
   std::shared_ptr<RobotFeed> feed_;
   RobotSessionOptions options_;
+  std::shared_ptr<Worker> worker_;  // shared with its thread, which may outlive the session
   std::unique_ptr<RobotOutputs> outputs_;
   std::string outputs_error_;
+  OutputsState outputs_state_ = OutputsState::Off;
   double next_publish_ = 0;
 };
 

@@ -96,6 +96,9 @@ class RobotFeed {
   // when given (another name server or robot prefix).
   void disconnect();
   void connect(std::optional<RobotLinkOptions> options = std::nullopt);
+  // disconnect() that hands the readers over instead of stopping them here (their stop waits
+  // for a name server query in flight: the caller stops them on a thread of its own).
+  std::unique_ptr<RobotLink> release_link() { return std::move(link_); }
   bool connected() const { return link_ != nullptr; }
   // True while connected and every port is connected (a replay: always).
   bool all_connected() const;

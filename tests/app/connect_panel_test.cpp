@@ -1,11 +1,16 @@
 // The Connect panel and its actions on the fake iCub (tests/net/fake_icub.h), drawn in ImGui
 // frames without GL as the window draws them between ticks: connecting, losing the robot
 // (the frames go on, the panel and status bar say so), finding it again, disconnecting,
-// recording; and the panel on the simulation, before any robot.
+// recording; a name server that accepts and never answers stalls neither connecting nor
+// disconnecting nor closing; and the panel on the simulation, before any robot.
 #include <gtest/gtest.h>
 #include <imgui_internal.h>  // FindWindowByName
 
+#include <atomic>
 #include <cstdio>
+#include <mutex>
+#include <thread>
+#include <vector>
 
 #include "app/ui/panels.h"
 #include "app/ui/user_actions.h"
@@ -104,6 +109,110 @@ TEST(ConnectPanel, LosingTheRobotShowsWhileTheAppTicksAndItsReturnResumesTheFram
   connect_robot(s, 0.0);  // the same session connects again
   ASSERT_TRUE(frames_until(s, frames, [&] { return feed.summary().find(": 4/11") != std::string::npos; }))
       << feed.summary();
+}
+
+// A name server on the network that is there but never answers (a hung host, a full link): it
+// accepts every connection and holds it open without a byte, so every request to it runs into
+// its timeout rather than being refused.
+class SilentNameServer {
+ public:
+  SilentNameServer() : listener_(net::Listener::listen()), thread_([this] { run(); }) {}
+  ~SilentNameServer() {
+    stop_ = true;
+    listener_.interrupt();
+    thread_.join();
+  }
+  net::Endpoint endpoint() const { return {"127.0.0.1", listener_.port()}; }
+  std::size_t accepted() {
+    std::lock_guard lock(mutex_);
+    return held_.size();
+  }
+
+ private:
+  void run() {
+    while (!stop_) {
+      if (auto socket = listener_.accept(net::Duration(100))) {
+        std::lock_guard lock(mutex_);
+        held_.push_back(std::move(*socket));
+      }
+    }
+  }
+  net::Listener listener_;
+  std::atomic<bool> stop_{false};
+  std::mutex mutex_;
+  std::vector<net::Socket> held_;
+  std::thread thread_;
+};
+
+double seconds_since(net::Clock::time_point t0) {
+  return std::chrono::duration<double>(net::Clock::now() - t0).count();
+}
+
+TEST(ConnectPanel, ANameServerThatNeverAnswersStallsNeitherConnectNorDisconnectNorClosing) {
+  SilentNameServer names;
+  testing::ImGuiFrames frames;
+  AppState s = testing::app_state(kScene);
+  std::snprintf(s.ui.connect.name_server, sizeof s.ui.connect.name_server, "%s",
+                names.endpoint().to_string().c_str());
+  // Every request to it waits this long before it fails.
+  const double timeout = std::chrono::duration<double>(net::PortOptions{}.timeout).count();
+  ASSERT_EQ(timeout, 2.0);
+
+  auto t0 = net::Clock::now();
+  connect_robot(s, 0.0);
+  const double connect_s = seconds_since(t0);
+  ASSERT_NE(s.robot, nullptr) << s.ui.connect.last_error;
+  EXPECT_LT(connect_s, 0.25 * timeout);
+  EXPECT_EQ(s.robot->outputs_state(), OutputsState::Registering);
+  EXPECT_EQ(s.robot->outputs(), nullptr);
+
+  // The app ticks and draws while the registration waits on the silent server, which did take
+  // the connection (it is not a refusal), and the panel shows how it ended.
+  double longest_frame = 0;
+  auto frame = [&] {
+    const auto f0 = net::Clock::now();
+    s.world->step_for(0.016);
+    s.robot->publish(*s.world);
+    frames.frame([&] { draw_panels(s, 0.0); });
+    longest_frame = std::max(longest_frame, seconds_since(f0));
+  };
+  const auto until = net::Clock::now() + std::chrono::seconds(20);
+  while (s.robot->outputs_state() == OutputsState::Registering && net::Clock::now() < until) frame();
+  EXPECT_GT(names.accepted(), 0u);
+  EXPECT_EQ(s.robot->outputs_state(), OutputsState::Failed);
+  EXPECT_NE(s.robot->outputs_error().find("outputs not served"), std::string::npos) << s.robot->outputs_error();
+  EXPECT_LT(longest_frame, 0.25 * timeout);
+
+  t0 = net::Clock::now();
+  disconnect_robot(s, 0.0);
+  const double disconnect_s = seconds_since(t0);
+  EXPECT_LT(disconnect_s, 0.25 * timeout);
+  EXPECT_FALSE(s.robot->feed().connected());
+  EXPECT_EQ(s.robot->outputs_state(), OutputsState::Off);
+  frame();
+
+  // Connecting again, then disconnecting while the registration is still in flight.
+  t0 = net::Clock::now();
+  connect_robot(s, 0.0);
+  const double reconnect_s = seconds_since(t0);
+  EXPECT_EQ(s.robot->outputs_state(), OutputsState::Registering);
+  frame();
+  t0 = net::Clock::now();
+  disconnect_robot(s, 0.0);
+  const double disconnect_pending_s = seconds_since(t0);
+  EXPECT_LT(reconnect_s, 0.25 * timeout);
+  EXPECT_LT(disconnect_pending_s, 0.25 * timeout);
+
+  // Quitting waits for the worker at most RobotSession::kExitWait in total.
+  connect_robot(s, 0.0);
+  t0 = net::Clock::now();
+  s.robot.reset();
+  const double close_s = seconds_since(t0);
+  const double exit_wait = std::chrono::duration<double>(RobotSession::kExitWait).count();
+  EXPECT_LT(close_s, exit_wait + 0.25 * timeout);
+  std::printf("silent name server (timeout %.1f s): connect %.4f s, longest frame %.4f s, disconnect %.4f s, "
+              "reconnect %.4f s, disconnect while registering %.4f s, close %.3f s\n",
+              timeout, connect_s, longest_frame, disconnect_s, reconnect_s, disconnect_pending_s, close_s);
 }
 
 }  // namespace
