@@ -52,6 +52,7 @@ std::string run_summary(const World& world, const RunDescription& run) {
          << " cm";
     md << ".\n";
   }
+  md << run.perception;
   if (run.controlled) md << "\n![control](control.png)\n";
   md << "\nRun completed: every output this run writes is in place.\n";
   return md.str();

@@ -17,6 +17,7 @@ struct RunDescription {
   std::uint64_t seed = 1;
   double wall = 0;          // s the run took (wall clock)
   bool controlled = false;  // a controller ran: the summary shows control.png
+  std::string perception;   // markdown after the approaches (the eyes' section; empty: none)
 };
 
 std::string run_summary(const World& world, const RunDescription& run);

@@ -9,7 +9,9 @@
 //
 // A perception that looks through the robot's eyes says when it needs the next pair
 // of eye images (images_due); the host that owns GL renders them from the true eye
-// poses at exactly that simulated time and hands them back (take_images).
+// poses at exactly that simulated time and the World hands them back (take_images)
+// with what the robot BELIEVES of the cameras that took them: the perception
+// triangulates with the believed eye poses, as the robot can know no others.
 #pragma once
 
 #include <optional>
@@ -17,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "core/camera_intrinsics.h"
 #include "core/image.h"
 #include "core/math.h"
 #include "core/rng.h"
@@ -40,6 +43,17 @@ struct TrackedObject {
   double stamp = 0;    // s, time of the measurement
 };
 
+// A pair of eye images rendered at `stamp` (from the TRUE eye poses) with the
+// robot's BELIEVED eye poses (camera frames in the root frame: x right, y down,
+// z ahead) and the intrinsics it believes the cameras have.
+struct EyeImages {
+  double stamp = 0;
+  const Image* left = nullptr;
+  const Image* right = nullptr;
+  Iso3 believed_left = Iso3::Identity(), believed_right = Iso3::Identity();
+  CameraIntrinsics left_intrinsics, right_intrinsics;
+};
+
 class Perception {
  public:
   virtual ~Perception() = default;
@@ -48,12 +62,16 @@ class Perception {
   // The latest estimate of every visible object.
   virtual const std::vector<TrackedObject>& objects() const = 0;
   virtual std::string name() const = 0;
+  // True when objects() carry the simulation's own object ids (the oracle); the others
+  // number their own tracks, and a touch is paired with what they see by place.
+  virtual bool knows_object_ids() const { return false; }
 
   // The simulated time of the next pair of eye images it needs; none when it does not
   // look (the oracle).
   virtual std::optional<double> images_due() const { return std::nullopt; }
-  // The left and right eye images rendered at `stamp` (s).
-  virtual void take_images(double /*stamp*/, const Image& /*left*/, const Image& /*right*/) {}
+  // The pair that was due (a late or early one is used all the same); ignored by a
+  // perception that does not look.
+  virtual void take_images(const EyeImages& /*images*/) {}
 };
 
 }  // namespace periskin

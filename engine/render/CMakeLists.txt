@@ -9,6 +9,7 @@ periskin_add_layer(render
     camera.cpp
     camera_clamp.cpp
     draw_order.cpp
+    eye_camera.cpp
     framebuffer.cpp
     gl.cpp
     gl_context.cpp

@@ -23,6 +23,7 @@
 #include <cmath>
 #include <map>
 #include <tuple>
+#include <utility>
 
 #include "core/error.h"
 #include "core/resources.h"
@@ -236,7 +237,7 @@ struct Renderer::Impl {
   bool solid_for(const ViewShape& s, SolidDraw& out);
   void arrow_solids(const ViewArrow& a, std::vector<SolidDraw>& out);
   void set_lighting(const ShaderProgram& p) const;
-  void setup_frame(const SceneView& scene, const Camera& camera);
+  void setup_frame(const SceneView& scene, const CameraFrame& camera);
   void shadow_pass(const std::vector<SolidDraw>& casters, double floor_z);
   void draw_solids(const std::vector<SolidDraw>& solids);
   void draw_translucent_solid(const SolidDraw& solid);
@@ -471,19 +472,16 @@ void Renderer::Impl::set_lighting(const ShaderProgram& p) const {
   set(p, "u_view_projection", view_projection);
 }
 
-void Renderer::Impl::setup_frame(const SceneView& scene, const Camera& camera) {
-  const double aspect = double(width) / double(height);
-  view_projection = (camera.projection(aspect) * camera.view()).cast<float>();
-  eye = camera.eye().cast<float>();
-  pixels_per_metre_at_unit = float(height / (2 * std::tan(camera.fovy / 2)));
-  taxel_pixels_per_metre = float(pixels_per_metre_at_unit / camera.distance);
+void Renderer::Impl::setup_frame(const SceneView& scene, const CameraFrame& camera) {
+  view_projection = (camera.projection * camera.view).cast<float>();
+  eye = camera.eye.cast<float>();
+  pixels_per_metre_at_unit = float(camera.pixels_per_metre_at_unit);
+  taxel_pixels_per_metre = float(pixels_per_metre_at_unit / camera.detail_distance);
   // The key light is fixed in the world: above, in front of the robot and to
   // its right (upper left of the front view), so the body shades and casts
   // its shadow behind it. The fill follows the camera, from its right.
   key_dir = Vec3f(-0.50f, 0.42f, 0.76f).normalized();
-  const Vec3 f = (camera.target - camera.eye()).normalized();
-  const Vec3 right = Vec3(std::sin(camera.azimuth), -std::cos(camera.azimuth), 0);
-  fill_dir = (-f + 0.8 * right + Vec3(0, 0, 0.35)).normalized().cast<float>();
+  fill_dir = (-camera.forward + 0.8 * camera.right + Vec3(0, 0, 0.35)).normalized().cast<float>();
 
   Vec4f bg = scene.background;
   if (!bg.allFinite()) bg = SceneView{}.background;
@@ -952,11 +950,38 @@ class PassClock {
 };
 }  // namespace
 
-void Renderer::render(const SceneView& scene, const Camera& camera, int width, int height,
-                      const RenderOptions& options) {
+CameraFrame camera_frame(const Camera& camera, int width, int height) {
+  CameraFrame f;
+  f.view = camera.view();
+  f.projection = camera.projection(double(width) / double(height));
+  f.eye = camera.eye();
+  f.forward = (camera.target - camera.eye()).normalized();
+  f.right = Vec3(std::sin(camera.azimuth), -std::cos(camera.azimuth), 0);
+  f.pixels_per_metre_at_unit = height / (2 * std::tan(camera.fovy / 2));
+  f.detail_distance = camera.distance;
+  return f;
+}
+
+namespace {
+void check_size(int width, int height) {
   if (width <= 0 || height <= 0 || width > 16384 || height > 16384)
     throw Error("render size " + std::to_string(width) + "x" + std::to_string(height) +
                 " is out of range (1..16384)");
+}
+
+// The size the scene is drawn at: the fast level may draw it smaller, into its own
+// target, upscaled at the end.
+std::pair<int, int> scene_size(int width, int height, const RenderOptions& options) {
+  if (options.quality != RenderQuality::Fast || !(options.resolution_scale < 1.0f))
+    return {width, height};
+  return {std::max(1, int(std::lround(width * double(options.resolution_scale)))),
+          std::max(1, int(std::lround(height * double(options.resolution_scale))))};
+}
+}  // namespace
+
+void Renderer::render(const SceneView& scene, const Camera& camera, int width, int height,
+                      const RenderOptions& options) {
+  check_size(width, height);
   if (!all_finite(camera.target) || !std::isfinite(camera.distance) ||
       !std::isfinite(camera.azimuth) || !std::isfinite(camera.elevation) ||
       !std::isfinite(camera.fovy) || camera.distance <= 0 || camera.fovy <= 0 ||
@@ -964,6 +989,20 @@ void Renderer::render(const SceneView& scene, const Camera& camera, int width, i
     throw Error(
         "camera is invalid (non-finite, non-positive distance, fovy outside (0, pi) or bad clip "
         "planes)");
+  check_options(options);
+  // The frame of the size the scene is drawn at (its aspect and pixel scale).
+  const auto [w, h] = scene_size(width, height, options);
+  render(scene, camera_frame(camera, w, h), width, height, options);
+}
+
+void Renderer::render(const SceneView& scene, const CameraFrame& given, int width, int height,
+                      const RenderOptions& options) {
+  check_size(width, height);
+  if (!all_finite(given.view) || !all_finite(given.projection) || !all_finite(given.eye) ||
+      !all_finite(given.forward) || !all_finite(given.right) ||
+      !std::isfinite(given.pixels_per_metre_at_unit) || !std::isfinite(given.detail_distance) ||
+      given.detail_distance <= 0)
+    throw Error("camera frame is invalid (non-finite matrices or vectors)");
   check_options(options);
   Impl& r = *impl_;
   if (r.sized_meshes.size() > kMaxCachedMeshes) {  // e.g. animated sizes: start over, stay bounded
@@ -979,13 +1018,9 @@ void Renderer::render(const SceneView& scene, const Camera& camera, int width, i
 
   GLint target_fbo = 0;
   glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target_fbo);
-  // The fast level may draw the scene smaller, into its own target, upscaled at the end.
   const bool scaled = r.fast && options.resolution_scale < 1.0f;
-  r.width =
-      scaled ? std::max(1, int(std::lround(width * double(options.resolution_scale)))) : width;
-  r.height =
-      scaled ? std::max(1, int(std::lround(height * double(options.resolution_scale)))) : height;
-  r.setup_frame(scene, camera);
+  std::tie(r.width, r.height) = scene_size(width, height, options);
+  r.setup_frame(scene, given);
 
   std::vector<SolidDraw> opaque;
   opaque.reserve(scene.shapes.size() + 2 * scene.arrows.size());
@@ -1061,7 +1096,7 @@ void Renderer::render(const SceneView& scene, const Camera& camera, int width, i
   clock.mark(&PassTimes::lines);
 
   // Translucent: back to front, depth-tested, no depth writes.
-  const auto order = translucent_draw_order(scene, camera.eye(), camera.target - camera.eye());
+  const auto order = translucent_draw_order(scene, given.eye, given.forward);
   if (!order.empty()) {
     glEnable(GL_BLEND);
     glDepthMask(GL_FALSE);

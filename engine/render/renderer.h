@@ -11,6 +11,24 @@
 
 namespace periskin {
 
+// A camera as the renderer draws from it: the orbit Camera and the robot's eye
+// cameras (render/eye_camera.h) both become one of these.
+struct CameraFrame {
+  Mat4 view = Mat4::Identity();        // world -> GL eye space (x right, y up, looking along -z)
+  Mat4 projection = Mat4::Identity();  // GL eye space -> clip space
+  Vec3 eye = Vec3::Zero();             // position, world frame
+  Vec3 forward = -Vec3::UnitZ();       // viewing direction, unit
+  Vec3 right = Vec3::UnitX();          // unit
+  // One metre in pixels at one metre from the eye, in an image of the frame's height
+  // (the point-sprite taxels' size), and the distance where detail matters (the
+  // taxel discs' level of detail: the orbit's target).
+  double pixels_per_metre_at_unit = 100;
+  double detail_distance = 1;  // m
+};
+
+// The orbit camera's frame for a width x height image.
+CameraFrame camera_frame(const Camera& camera, int width, int height);
+
 class Renderer {
  public:
   // Needs a current GL 3.3 core context, and is used with that context only
@@ -40,6 +58,10 @@ class Renderer {
   // alpha is 1 everywhere, its colours are sRGB-encoded by the shaders (no
   // GL_FRAMEBUFFER_SRGB needed or set).
   void render(const SceneView& scene, const Camera& camera, int width, int height,
+              const RenderOptions& options = {});
+  // Same from a camera given by its matrices, made for a width x height image
+  // (throws Error when they are not finite).
+  void render(const SceneView& scene, const CameraFrame& camera, int width, int height,
               const RenderOptions& options = {});
 
  private:

@@ -96,6 +96,9 @@ class RobotFeed {
   // when given (another name server or robot prefix).
   void disconnect();
   void connect(std::optional<RobotLinkOptions> options = std::nullopt);
+  // disconnect() that hands the readers over instead of stopping them here (their stop waits
+  // for a name server query in flight: the caller stops them on a thread of its own).
+  std::unique_ptr<RobotLink> release_link() { return std::move(link_); }
   bool connected() const { return link_ != nullptr; }
   // True while connected and every port is connected (a replay: always).
   bool all_connected() const;
@@ -167,6 +170,8 @@ class RobotPerception final : public Perception {
   void update(double time, std::span<const TrueObject> truth, Rng& rng) override;
   const std::vector<TrackedObject>& objects() const override { return objects_; }
   std::string name() const override;
+  // RobotBody names each contact's object after the one seen nearest it: the ids match.
+  bool knows_object_ids() const override { return true; }
 
  private:
   std::shared_ptr<RobotFeed> feed_;

@@ -11,6 +11,7 @@
 #include <limits>
 
 #include "core/error.h"
+#include "perception/stereo_perception.h"
 #include "sim/bullet_body.h"
 #include "sim/scene_check.h"
 #include "sim/tick.h"
@@ -26,6 +27,11 @@ World::World(const SceneDescription& scene)
   state_.controller.set_params(scene.control);
   state_.controller.set_mode(scene.control_mode);
   state_.gaze.set_params(scene.gaze);
+  if (scene.perception_mode == PerceptionMode::Stereo) {
+    StereoPerceptionParams eyes;
+    eyes.rate = scene.perception.rate;
+    set_perception(std::make_unique<StereoPerception>(eyes, scene.seed));
+  }
 
   JointVector q = model_.robot.posture(scene.robot.posture);
   for (const auto& [joint, value] : scene.robot.joints) q[joint] = value;
@@ -218,7 +224,7 @@ void World::set_perception_params(const OracleParams& p) {
 }
 
 void World::take_eye_images(double stamp, const Image& left, const Image& right) {
-  perception_->take_images(stamp, left, right);
+  perception_->take_images(eye_images(model_, state_, stamp, left, right));
 }
 
 void World::set_representation(const BodyRepresentation& body) {
@@ -245,7 +251,7 @@ void World::set_pps_params(const PpsParams& params) {
 
 // ---- [SECTION] Time ----------------------------------------------------------------------------
 void World::step() {
-  periskin::step(model_, state_, WorldSources{*body_, *perception_});
+  periskin::step(model_, state_, WorldSources{*body_, *perception_, eyes_});
 }
 
 void World::step_for(double seconds) {

@@ -14,6 +14,7 @@
 #include <optional>
 #include <vector>
 
+#include "core/camera_intrinsics.h"
 #include "robot/robot_model.h"
 #include "sim/believed_body.h"
 #include "sim/scene.h"
@@ -36,6 +37,9 @@ struct WorldModel {
   std::vector<int> part_links;  // per skin part: the index of its link in robot.links()
   BodyErrors errors;            // the believed body's ([belief])
   bool learning = true;         // contacts teach the representation ([pps] learning)
+  // The eye cameras' intrinsics: the eye images are rendered through them and the
+  // robot believes them exactly (its errors are in the cameras' poses, BodyErrors).
+  StereoIntrinsics cameras;
 
   // Replaces the skin model and indexes its part links (throws Error as the constructor).
   void set_skin(SkinModel next);

@@ -68,9 +68,9 @@ periskin_add_test(app_robot_command_test
 target_compile_definitions(app_robot_command_test PRIVATE PERISKIN_BIN="$<TARGET_FILE:periskin>")
 add_dependencies(app_robot_command_test periskin)
 
-# periskin experiment (no GL) and the shared flag parser.
+# periskin experiment (no GL), the shared flag parser and the eye figure.
 periskin_add_test(app_experiment_test
-  SOURCES experiment_command_test.cpp args_test.cpp
+  SOURCES experiment_command_test.cpp args_test.cpp eye_figure_test.cpp
   LIBS periskin_app)
 target_compile_definitions(app_experiment_test PRIVATE PERISKIN_BIN="$<TARGET_FILE:periskin>")
 add_dependencies(app_experiment_test periskin)
@@ -112,3 +112,10 @@ periskin_add_test(app_lesson_screenshot_test
   SOURCES lesson_screenshot_test.cpp
   LIBS periskin_app periskin_screenshot_check
   LABELS "gl;screenshot")
+
+# ---- The robot's eyes in a World: the tick renders them through the app's RenderedEyes
+# (headless EGL), the stereo perception tracks a simulated ball
+periskin_add_test(app_eyes_test
+  SOURCES eyes_test.cpp
+  LIBS periskin_app
+  LABELS gl)

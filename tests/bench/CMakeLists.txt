@@ -37,3 +37,8 @@ periskin_add_bench(gui_bench LIBS periskin_app)
 
 # net: decoding 384-double skin frames (frame decoder + fast path) against a memcpy of the same bytes
 periskin_add_bench(net_bench LIBS periskin_net)
+
+# perception: the stereo pipeline per pair of eye images on one core, the optical flow alone,
+# the rendering of an eye pair, and a fixed OpenCV reference to quote them against
+periskin_add_bench(perception_bench LIBS periskin_eye_rig opencv_core opencv_imgproc)
+target_include_directories(perception_bench SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
