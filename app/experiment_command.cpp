@@ -5,18 +5,24 @@
 //   periskin experiment paper [--out DIR] [--seed N]
 //                                              every configuration of Figs. 6, 7, 8,
 //                                              the figures and a Markdown report
+//   periskin experiment journal --data FILE [--out DIR]
+//                                              the journal's real-robot events through
+//                                              Periskin's learner, against its counts
 //
 // The Monte Carlo itself lives in engine/pps (single_taxel_model.h) so that it is
 // unit-tested; this file parses flags, shows progress, and writes CSV, PNG and
 // Markdown. Bad flags print a message and exit with code 2.
 //
 // [SECTION] CSV
-// [SECTION] Figures   [SECTION] single-taxel  [SECTION] paper   [SECTION] Registration
+// [SECTION] Figures   [SECTION] single-taxel  [SECTION] paper   [SECTION] threshold
+// [SECTION] journal
+// [SECTION] Registration
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
@@ -27,7 +33,11 @@
 #include "app/command.h"
 #include "core/error.h"
 #include "core/file_io.h"
+#include "core/json.h"
 #include "plot/figure.h"
+#include "pps/ini_format.h"
+#include "pps/journal_replay.h"
+#include "pps/representation.h"
 #include "pps/single_taxel_model.h"
 
 namespace periskin::app {
@@ -289,6 +299,39 @@ std::string fixed(double v, int decimals = 3) {
   return buf;
 }
 
+// The shape of a smoothed curve, relative to its peak: its values at both ends of the
+// range, how wide it stays above half the peak, and how many local maxima stand out.
+struct BumpShape {
+  double low_end = 0, high_end = 0, half_width = 0;
+  int maxima = 0;
+};
+
+BumpShape bump_shape(const std::vector<double>& grid, const std::vector<double>& curve) {
+  BumpShape b;
+  if (curve.empty()) return b;
+  const double peak = *std::max_element(curve.begin(), curve.end());
+  if (!(peak > 0)) return b;
+  b.low_end = curve.front() / peak;
+  b.high_end = curve.back() / peak;
+  const double step = grid.size() > 1 ? grid[1] - grid[0] : 0.0;
+  for (double v : curve) b.half_width += v >= 0.5 * peak ? step : 0.0;
+  // A local maximum counts when it rises 0.02 (of the peak) above the lowest point on
+  // each side before the curve climbs higher again.
+  constexpr double kProminence = 0.02;
+  const std::size_t n = curve.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool top = (i == 0 || curve[i] >= curve[i - 1]) && (i + 1 == n || curve[i] > curve[i + 1]);
+    if (!top) continue;
+    double left = curve[i], right = curve[i];
+    for (std::size_t j = i; j-- > 0 && curve[j] <= curve[i];) left = std::min(left, curve[j]);
+    for (std::size_t j = i + 1; j < n && curve[j] <= curve[i]; ++j) right = std::min(right, curve[j]);
+    const bool rises_left = i == 0 || curve[i] - left >= kProminence * peak;
+    const bool rises_right = i + 1 == n || curve[i] - right >= kProminence * peak;
+    if (rises_left && rises_right) ++b.maxima;
+  }
+  return b;
+}
+
 int run_paper(const std::vector<std::string>& argv) {
   const Args args(argv, {{"out", true, ""}, {"seed", true, ""}}, /*allow_positional=*/false);
   if (args.help()) {
@@ -383,11 +426,12 @@ int run_paper(const std::vector<std::string>& argv) {
   const double rms_ca_far = rms_difference(c_far, a_far);
   const double max_a = *std::max_element(a.mean_curve.begin(), a.mean_curve.end());
   const double max_c = *std::max_element(c.mean_curve.begin(), c.mean_curve.end());
-  // Checks, with the tolerances stated in the report: peaks within 3 cm of the offset;
-  // 10 events at least 3x more spread across trials than 1000; the noisy 1000-event
-  // mean closer to the ideal than the noise-free 10-event mean.
-  const bool ok_minus = std::abs(peak_minus + 0.08) <= 0.03;
-  const bool ok_plus = std::abs(peak_plus - 0.08) <= 0.03;
+  // Checks, with the tolerances stated in the report: peaks within one bin (1.5 cm) of
+  // the offset; 10 events at least 3x more spread across trials than 1000; the noisy
+  // 1000-event mean closer to the ideal than the noise-free 10-event mean.
+  constexpr double kOneBin = 0.015;
+  const bool ok_minus = std::abs(peak_minus + 0.08) <= kOneBin;
+  const bool ok_plus = std::abs(peak_plus - 0.08) <= kOneBin;
   const bool ok_spread = spread_b >= 3.0 * spread_a;
   const bool ok_rms = rms_ca < rms_ba;
 
@@ -401,27 +445,49 @@ int run_paper(const std::vector<std::string>& argv) {
       "z in [0.2, 0.3] m, land on the skin plane with a Gaussian spread of 5 cm around the taxel, "
       "at a constant speed uniform in [5, 15] cm/s, observed every 50 ms and buffered for 3 s. "
       "Objects that land on no virtual taxel teach nothing. The representation is Periskin's: "
-      "kernels at the bin centres and the probability normalisation (activation in [0, 1]); the "
-      "receptive field is a 40-degree cone, 20 cm long, 3 cm wide at the skin, continued below the "
-      "skin as a cylinder of the same width. An \"event\" is one fired object.\n\n";
+      "kernels at the bin centres averaged over the sampled bins (no pull toward 0 from the "
+      "empty bins beyond the contact), falling off like the kernel where the data end, and the "
+      "paper's normalisation (the curve divided by its peak). The receptive field is the "
+      "model's: a 40-degree cone, 20 cm long, 3 cm wide at the skin, continued below the skin "
+      "as a cylinder of the same width (the paper does not give the MATLAB model's field; the "
+      "2015 robot code's wider one is shown for Fig. 7 too). An \"event\" is one fired "
+      "object.\n\n";
 
   md += "## Fig. 6: number of bins and Parzen sigma (100 events)\n\n![Fig. 6](fig6.png)\n\n";
   md +=
-      "| configuration | fired | contacts | on the taxel | smoothed peak D [m] "
-      "|\n|---|---|---|---|---|\n";
+      "With sigma = 4 bin widths the paper shows one broad bump. Check: the curve has a single "
+      "maximum (no other local maximum higher than 0.02 above its surroundings), falls on both "
+      "sides of it (both ends of the range at most 0.95 of the peak) and stays above half its "
+      "peak over at least three kernel sigmas (or 10 cm, a third of the range, when that is "
+      "less).\n\n";
+  md +=
+      "| configuration | fired | contacts | on the taxel | smoothed peak D [m] | at -0.1 m | at "
+      "0.2 m | width above half the peak [m] | local maxima | check: one broad bump "
+      "|\n|---|---|---|---|---|---|---|---|---|---|\n";
+  bool ok_bump = true;
   for (const auto& r : ran)
     if (r.pc.figure == "6") {
       const auto& t = r.result.trials[0];
+      const BumpShape shape = bump_shape(r.result.grid, t.curve);
+      const bool broad = r.pc.config.sigma_bins >= 4.0;
+      // Broad: wider than three kernel sigmas (or 10 cm, a third of the range).
+      const double sigma_m = r.pc.config.sigma_bins * r.pc.config.effective_params().d_bin_width();
+      const bool ok = !broad || (shape.maxima == 1 && shape.low_end <= 0.95 &&
+                                 shape.high_end <= 0.95 &&
+                                 shape.half_width >= std::min(0.10, 3 * sigma_m));
+      ok_bump &= ok;
       md += "| " + r.pc.title + " | " + std::to_string(t.fired) + " | " +
             std::to_string(t.contacts) + " | " + std::to_string(t.central_contacts) + " | " +
-            fixed(peak_position(r.result.grid, t.curve)) + " |\n";
+            fixed(peak_position(r.result.grid, t.curve)) + " | " + fixed(shape.low_end, 2) +
+            " | " + fixed(shape.high_end, 2) + " | " + fixed(shape.half_width) + " | " +
+            std::to_string(shape.maxima) + " | " + (broad ? (ok ? "yes" : "NO") : "-") + " |\n";
     }
   md += "\n## Fig. 7: systematic error of -8 cm and +8 cm\n\n![Fig. 7](fig7.png)\n\n";
   md +=
       "The figure shows trial 1; the peaks below are also taken over 10 trials of 100 events.\n\n";
   md +=
       "| offset | peak of f (trial 1) [m] | smoothed peak (trial 1) [m] | peak of the 10-trial "
-      "mean [m] | per-trial peaks, mean +- std [m] | check: within 3 cm of the offset "
+      "mean [m] | per-trial peaks, mean +- std [m] | check: within one bin (1.5 cm) of the offset "
       "|\n|---|---|---|---|---|---|\n";
   md += "| -8 cm | " + fixed(f_peak_position(minus8, 0)) + " | " +
         fixed(peak_position(minus8.grid, minus8.trials[0].curve)) + " | " + fixed(peak_minus) +
@@ -430,6 +496,19 @@ int run_paper(const std::vector<std::string>& argv) {
   md += "| +8 cm | " + fixed(f_peak_position(plus8, 0)) + " | " +
         fixed(peak_position(plus8.grid, plus8.trials[0].curve)) + " | " + fixed(peak_plus) + " | " +
         fixed(m_plus) + " +- " + fixed(s_plus) + " | " + (ok_plus ? "yes" : "NO") + " |\n";
+  {
+    const SingleTaxelResult& om = find("fig7_offset_minus8cm_original_rf");
+    const SingleTaxelResult& op = find("fig7_offset_plus8cm_original_rf");
+    const double pm = peak_position(om.grid, om.mean_curve), pp = peak_position(op.grid, op.mean_curve);
+    md += "\nWith the 2015 robot code's field (`original`: 50 degrees from the normal, mirrored "
+          "below the skin, 7 cm wide at the skin) the peaks of the 10-trial means lie at " +
+          fixed(pm) + " m (-8 cm offset; within one bin: " +
+          (std::abs(pm + 0.08) <= kOneBin ? "yes" : "no") + ") and " + fixed(pp) +
+          " m (+8 cm; within one bin: " + (std::abs(pp - 0.08) <= kOneBin ? "yes" : "no") +
+          "): below the skin that field reaches the neighbouring taxels 4 cm away, whose "
+          "contacts land in the central taxel's field at D = -sqrt(0.04^2 + 0.08^2) = -8.9 cm "
+          "as negatives. Informational, not a check.\n";
+  }
   md += "\n## Fig. 8: number of events and noise (10 trials each)\n\n![Fig. 8](fig8.png)\n\n";
   md +=
       "| configuration | mean std across trials | max std | peak of the mean [m] | RMS difference "
@@ -454,18 +533,368 @@ int run_paper(const std::vector<std::string>& argv) {
       "curves on a 1 mm grid, mean and std), `_trials.csv` (contacts and peak per trial).\n";
   write_file_atomic(out / "report.md", md);
 
-  std::printf("Fig. 7 peaks: %.3f m (-8 cm offset), %.3f m (+8 cm offset)\n", peak_minus,
-              peak_plus);
+  std::printf("Fig. 7 peaks: %.3f m (-8 cm offset), %.3f m (+8 cm offset)%s\n", peak_minus,
+              peak_plus, ok_bump ? "" : "; Fig. 6: a sigma-4 curve is not one broad bump");
   std::printf("Fig. 8 spread: %.3f (1000 events) vs %.3f (10 events); RMS noisy - clean: %.3f\n",
               spread_a, spread_b, rms_ca);
   std::printf("wrote %s/report.md and fig6.png, fig7.png, fig8.png\n", out.string().c_str());
-  return ok_minus && ok_plus && ok_spread && ok_rms ? kExitOk : kExitFailure;
+  return ok_minus && ok_plus && ok_spread && ok_rms && ok_bump ? kExitOk : kExitFailure;
+}
+
+// ---- [SECTION] threshold -----------------------------------------------------------------------
+const char* kThresholdHelp =
+    "usage: periskin experiment threshold [--out PNG] [--seed N] [--events N]\n"
+    "                                     [--ini FILE --taxel PART:ID]\n"
+    "\n"
+    "Two meanings of 0.4: the single-taxel Monte Carlo's counts (20 bins, sigma 1 bin, the 2015\n"
+    "code's receptive field) smoothed into the probability curve and the peak-one curve (the\n"
+    "original's), with the threshold 0.4 and where an approaching object crosses it on each.\n"
+    "\n"
+    "  --out PNG     the figure (default two-meanings-of-0.4.png)\n"
+    "  --seed N      random seed (default 1)\n"
+    "  --events N    objects fired (default 1000)\n"
+    "  --ini FILE    take the counts of one taxel of an original .ini file instead\n"
+    "  --taxel P:ID  that taxel, e.g. r_hand:101 (with --ini)\n";
+
+// The largest D (nearest to where an approach starts) at which `curve` reaches `level`.
+double first_crossing(const std::vector<double>& grid, const std::vector<double>& curve,
+                      double level) {
+  for (std::size_t g = grid.size(); g-- > 0;)
+    if (curve[g] >= level) return grid[g];
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+int run_threshold(const std::vector<std::string>& argv) {
+  const Args args(argv,
+                  {{"out", true, ""},
+                   {"seed", true, ""},
+                   {"events", true, ""},
+                   {"ini", true, ""},
+                   {"taxel", true, ""}},
+                  /*allow_positional=*/false);
+  if (args.help()) {
+    std::fputs(kThresholdHelp, stdout);
+    return kExitOk;
+  }
+  SingleTaxelConfig c;
+  c.events = static_cast<int>(args.integer("events", 10, 1'000'000).value_or(1000));
+  c.seed = static_cast<std::uint64_t>(args.integer("seed", 0, (1LL << 62)).value_or(1));
+  // The 2015 code's field: 7 cm wide at the skin, it sees the neighbours' approaches too.
+  c.pps.rf.preset = RfPreset::Original;
+  const fs::path out = args.value("out").value_or("two-meanings-of-0.4.png");
+  const auto ini = args.value("ini");
+  const auto taxel = args.value("taxel");
+  if (ini.has_value() != taxel.has_value()) throw UsageError("--ini and --taxel go together");
+
+  // The counts, their bins and where they come from.
+  SingleTaxelResult r;
+  std::vector<std::uint32_t> positive, negative;
+  std::string source;
+  PpsParams p = c.effective_params();
+  if (ini) {
+    const auto colon = taxel->find(':');
+    if (colon == std::string::npos) throw UsageError("--taxel: expected PART:ID, e.g. r_hand:101");
+    const std::string part_name = taxel->substr(0, colon);
+    int id = -1;
+    try {
+      id = std::stoi(taxel->substr(colon + 1));
+    } catch (const std::exception&) {
+      throw UsageError("--taxel: expected PART:ID, e.g. r_hand:101");
+    }
+    const BodyRepresentation body = import_ini_file(*ini, p);
+    const PartRepresentation* part = body.find(part_name);
+    if (!part || part->index_of(id) < 0)
+      throw UsageError("--taxel: " + *taxel + " is not in " + *ini);
+    const Representation& rep = part->by_id(id);
+    if (rep.modality() != Modality::D1) throw UsageError("--taxel: a 1D representation is needed");
+    p = rep.params();
+    positive = rep.positive_counts();
+    negative = rep.negative_counts();
+    source = "taxel " + *taxel + " of " + fs::path(*ini).filename().string();
+    c.bins = p.d_bins;
+    c.pps = p;
+    const BinAxis axis{p.d_min, p.d_max, p.d_bins};
+    for (int b = 0; b < p.d_bins; ++b) r.bin_centres.push_back(axis.centre(b));
+    for (int g = 0; g <= 300; ++g)  // the last point exactly d_max (inside the range)
+      r.grid.push_back(g == 300 ? p.d_max : p.d_min + (p.d_max - p.d_min) * g / 300.0);
+    r.config = c;
+    SingleTaxelTrial t;
+    t.positive = positive;
+    t.negative = negative;
+    t.frequency = rep.frequencies();
+    t.curve.assign(r.grid.size(), 0.0);
+    r.trials.push_back(t);
+  } else {
+    r = run_single_taxel(c);
+    positive = r.trials.front().positive;
+    negative = r.trials.front().negative;
+    source = "single-taxel Monte Carlo (" + std::to_string(c.events) + " objects), the 2015 field";
+  }
+  p.normalisation = Normalisation::Probability;
+  Representation1D prob(p);
+  prob.set_counts(positive, negative);
+  p.normalisation = Normalisation::PeakOne;
+  Representation1D peak(p);
+  peak.set_counts(positive, negative);
+  std::vector<double> a, b;
+  for (double d : r.grid) {
+    a.push_back(prob.activation(d));
+    b.push_back(peak.activation(d));
+  }
+  const double cross_a = first_crossing(r.grid, a, 0.4), cross_b = first_crossing(r.grid, b, 0.4);
+
+  plot::Figure fig(1000, 620, 1, 1);
+  fig.title = "Two meanings of 0.4: the same counts, two normalisations";
+  plot::Panel& panel = fig.panel(0, 0);
+  bars_panel(panel, r, 0, source + ", sigma = 1 bin");
+  panel.series.pop_back();  // bars_panel's curve: both are drawn below
+  panel.add(plot::Line{r.grid, b, kCurve, 2.5, false, "peak one (the original's): 0.4 of the peak"});
+  panel.add(plot::Line{r.grid, a, kMean, 2.5, false, "probability: a 40% chance of contact"});
+  panel.add(plot::HLine{0.4, plot::Color::hex(0x444444), 1.5, true, "threshold 0.4"});
+  // 0.4 on the peak-one curve, read on the probability scale: 0.4 of this taxel's peak.
+  const double peak_probability = *std::max_element(a.begin(), a.end());
+  char level[120];
+  std::snprintf(level, sizeof level, "0.4 of the peak on the probability scale: %.2f",
+                0.4 * peak_probability);
+  panel.add(plot::HLine{0.4 * peak_probability, kMean, 1.2, true, level});
+  // Where an approaching object crosses 0.4 on each curve (when not already at the far end).
+  const double far = p.d_max - p.d_bin_width();
+  const auto crossing = [&](double x, plot::Color color, const char* what) {
+    char label[96];
+    if (std::isfinite(x) && x < far) {
+      std::snprintf(label, sizeof label, "%s crosses 0.4 at D = %.1f cm", what, x * 100);
+      panel.add(plot::VLine{x, color, 1.2, true, label});
+    }
+  };
+  crossing(cross_b, kCurve, "peak one");
+  crossing(cross_a, kMean, "probability");
+  fig.save_png(out);
+  std::printf("peak one crosses 0.4 at D = %.3f m, probability at D = %.3f m; wrote %s\n",
+              cross_b, cross_a, out.string().c_str());
+  return kExitOk;
+}
+
+// ---- [SECTION] journal -------------------------------------------------------------------------
+const char* kJournalHelp =
+    "usage: periskin experiment journal --data FILE [--out DIR]\n"
+    "\n"
+    "The journal follow-up's real-robot learning (PLoS ONE 2016; the data in\n"
+    "../shared/data/margin-of-safety/learning_process.json): every stored event of the four\n"
+    "inner-forearm taxels goes through Periskin's learner in the journal's setting (2D, 8 x 4\n"
+    "bins over [-0.1, 0.2] m x [0, 1.2] s, the 2015 receptive field, every recorded sample,\n"
+    "3 s buffers), session by session (E1: its first event, E4: its first four, E53: all\n"
+    "53), and the counts are compared with the journal's posH and negH taxel by taxel.\n"
+    "\n"
+    "  --data FILE  the JSON file (required)\n"
+    "  --out DIR    output directory (default experiment-journal)\n"
+    "\n"
+    "writes DIR/report.md, counts.csv (every bin: stored and replayed counts) and fig9.png\n"
+    "(D x TTC maps of the file's taxels 2 and 4, the journal's \"taxel 3\" and \"taxel 4\",\n"
+    "after 1, 4 and 53 events: stored, replayed)\n";
+
+struct JournalComparison {
+  std::string session;
+  int events_fed = 0;
+  std::vector<JournalTaxel> stored;
+  std::vector<JournalReplayTaxel> replayed;
+  PpsParams params;
+};
+
+std::uint64_t sum_counts(const std::vector<std::uint32_t>& v) {
+  std::uint64_t s = 0;
+  for (auto x : v) s += x;
+  return s;
+}
+
+std::uint64_t abs_difference(const std::vector<std::uint32_t>& a,
+                             const std::vector<std::uint32_t>& b) {
+  std::uint64_t s = 0;
+  for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i)
+    s += a[i] > b[i] ? a[i] - b[i] : b[i] - a[i];
+  return s;
+}
+
+// A perceptual colour scale for activations in [0, 1] (dark blue -> teal -> yellow).
+plot::Color heat(double v) {
+  static const double stops[5][3] = {
+      {0.10, 0.10, 0.35}, {0.13, 0.35, 0.65}, {0.15, 0.62, 0.60}, {0.55, 0.80, 0.30},
+      {0.99, 0.90, 0.15}};
+  v = std::clamp(v, 0.0, 1.0) * 4.0;
+  const int i = std::min(3, static_cast<int>(v));
+  const double t = v - i;
+  const auto c = [&](int k) {
+    return static_cast<std::uint8_t>(
+        std::lround(255.0 * (stops[i][k] + t * (stops[i + 1][k] - stops[i][k]))));
+  };
+  return plot::Color{c(0), c(1), c(2), 255};
+}
+
+// A D x TTC panel of the smoothed, peak-one curve of these counts (the journal's view).
+void journal_panel(plot::Panel& p, const PpsParams& params, const std::vector<std::uint32_t>& pos,
+                   const std::vector<std::uint32_t>& neg, const std::string& title) {
+  Representation r(params);
+  r.set_counts(pos, neg);
+  p.title = title;
+  p.x_label = "D [m]";
+  p.y_label = "TTC [s]";
+  p.x_range = plot::Range{params.d_min, params.d_max};
+  p.y_range = plot::Range{params.ttc_min, params.ttc_max};
+  p.legend = plot::LegendPlace::None;
+  p.grid = false;
+  plot::Cells cells;
+  constexpr int kN = 48, kM = 24;
+  for (int i = 0; i < kN; ++i)
+    for (int j = 0; j < kM; ++j) {
+      const double d0 = params.d_min + (params.d_max - params.d_min) * i / kN;
+      const double d1 = params.d_min + (params.d_max - params.d_min) * (i + 1) / kN;
+      const double t0 = params.ttc_min + (params.ttc_max - params.ttc_min) * j / kM;
+      const double t1 = params.ttc_min + (params.ttc_max - params.ttc_min) * (j + 1) / kM;
+      cells.x0.push_back(d0);
+      cells.x1.push_back(d1);
+      cells.y0.push_back(t0);
+      cells.y1.push_back(t1);
+      cells.fill.push_back(heat(r.activation(0.5 * (d0 + d1), 0.5 * (t0 + t1))));
+    }
+  p.add(cells);
+  const std::uint64_t n = sum_counts(pos) + sum_counts(neg);
+  p.add(plot::Text{params.d_min + 0.01, params.ttc_max - 0.08,
+                   std::to_string(n) + " samples", plot::Color::hex(0xffffff), 13,
+                   plot::HAlign::Left});
+}
+
+// What report.md says about the differences (also in the README, "The journal's
+// real-robot learning").
+const char* kJournalFindings =
+    "## What the journal counted\n\n"
+    "- **The events.** E53's histograms learned from 53 events: the 16 stored with E53 and "
+    "the 37 stored with E1 (the same day's other recording). Their outcomes give exactly the "
+    "journal's positive / negative event counts of E53 on all four taxels (43 / 10, 5 / 48, "
+    "1 / 52, 13 / 40), which the table shows. E1 and E4 are the histograms after the first "
+    "1 and 4 of those events in the journal's own order, which is not the stored one: the "
+    "first stored event touched taxel 4 only, the journal's first touched taxels 1 and 4.\n"
+    "- **One trajectory for the four taxels.** The journal's four histograms of a session are "
+    "nearly the same sample for sample (E1: 12, 12, 12, 11 samples; E53: 632, 627, 627, 619), "
+    "although the stored trajectories place the object 2 to 6 cm apart in the four taxels' "
+    "frames and give them very different numbers of samples in range (the replay's column). "
+    "The journal binned each visual event in frames that were nearly one (four taxels of one "
+    "triangle module, 6.4 mm apart, rather than the stored frames of four modules).\n"
+    "- **Samples at the skin.** The journal's E53 holds, on taxel 1, 157 samples at D in "
+    "[-2.5, 5] cm with TTC < 0.3 s; the stored trajectories, which end at the contact with the "
+    "object's centre 2.5 to 8 cm from the taxel, give 6. The journal's module counted the "
+    "object at the skin (D measured to its surface: the later code's z minus the tracker's "
+    "radius, which the file does not keep) and around the contact, at its own rate (the "
+    "stored rows are the 10 Hz dump).\n\n"
+    "Beyond the skin (D >= 5 cm) the replay's counts follow the journal's within about 20% "
+    "bin by bin on taxel 1, where both see the same trajectories. The counts are not equal; "
+    "the differences above are conventions of the journal's code read from the data, not "
+    "from the code (its learning script is not published).\n";
+
+int run_journal(const std::vector<std::string>& argv) {
+  const Args args(argv, {{"data", true, ""}, {"out", true, ""}}, /*allow_positional=*/false);
+  if (args.help()) {
+    std::fputs(kJournalHelp, stdout);
+    return kExitOk;
+  }
+  const auto data = args.value("data");
+  if (!data) throw UsageError("--data FILE is required");
+  const fs::path out = args.value("out").value_or("experiment-journal");
+  const std::vector<JournalSession> sessions = read_journal_sessions(read_json_file(*data));
+
+  std::vector<JournalComparison> runs;
+  for (const JournalSession& s : sessions) {
+    JournalComparison c;
+    c.session = s.name;
+    c.stored = s.taxels;
+    c.params = journal_params(s);
+    std::vector<std::vector<JournalTrajectory>> events = s.events;
+    // A session that learned from more events than it stores (E53: 53 learned, 16 stored)
+    // also learned from the session whose events make up the difference (E1's 37).
+    for (const JournalSession& other : sessions) {
+      if (static_cast<int>(events.size()) >= s.events_learned) break;
+      if (other.name != s.name && !other.events.empty() &&
+          other.events.front().size() == s.taxels.size() &&
+          static_cast<int>(s.events.size() + other.events.size()) == s.events_learned)
+        events.insert(events.begin(), other.events.begin(), other.events.end());
+    }
+    if (static_cast<int>(events.size()) > s.events_learned) events.resize(s.events_learned);
+    c.events_fed = static_cast<int>(events.size());
+    c.replayed = replay_journal(events, c.params);
+    runs.push_back(std::move(c));
+  }
+
+  // counts.csv
+  std::string csv = "session,taxel,d_bin,ttc_bin,stored_pos,stored_neg,replayed_pos,replayed_neg\n";
+  for (const auto& r : runs)
+    for (std::size_t k = 0; k < r.stored.size(); ++k)
+      for (int i = 0; i < r.params.d_bins; ++i)
+        for (int j = 0; j < r.params.ttc_bins; ++j) {
+          const std::size_t b = static_cast<std::size_t>(i * r.params.ttc_bins + j);
+          row(csv, r.session, std::to_string(k + 1), std::to_string(i), std::to_string(j),
+              std::to_string(r.stored[k].positive[b]), std::to_string(r.stored[k].negative[b]),
+              std::to_string(r.replayed[k].positive[b]), std::to_string(r.replayed[k].negative[b]));
+        }
+  write_file_atomic(out / "counts.csv", csv);
+
+  // fig9.png: the journal's Fig. 9 columns, its "taxel 3" and "taxel 4" (the second and
+  // fourth of the file), after each session.
+  const std::size_t shown_taxels[2] = {1, 3};
+  plot::Figure fig(1700, 1250, static_cast<int>(runs.size()), 4);
+  fig.title = "Journal Fig. 9: D x TTC after 1, 4 and 53 events, stored counts vs Periskin's "
+              "replay (peak one, sigma 0.75 bin; dark blue 0 to yellow 1)";
+  for (std::size_t r = 0; r < runs.size(); ++r)
+    for (int c = 0; c < 2; ++c) {
+      const std::size_t k = std::min(shown_taxels[c], runs[r].stored.size() - 1);
+      const std::string name = runs[r].session + " taxel " + std::to_string(k + 1);
+      journal_panel(fig.panel(static_cast<int>(r), 2 * c), runs[r].params, runs[r].stored[k].positive,
+                    runs[r].stored[k].negative, name + ": journal");
+      journal_panel(fig.panel(static_cast<int>(r), 2 * c + 1), runs[r].params,
+                    runs[r].replayed[k].positive, runs[r].replayed[k].negative,
+                    name + ": Periskin");
+    }
+  fig.save_png(out / "fig9.png");
+
+  // report.md
+  std::string md = "# The journal's real-robot learning through Periskin's learner\n\n";
+  md += "Produced by `periskin experiment journal --data " + *data +
+        "`. Every stored event of the four inner-forearm taxels is fed through `PartLearner` "
+        "in the journal's setting: 2D, 8 x 4 bins over [-0.1, 0.2] m x [0, 1.2] s, the 2015 "
+        "receptive field (`original`), D to the object's centre (the data give no radius), every "
+        "recorded sample (about 10 Hz), 3 s buffers; each taxel on its own, with its own "
+        "trajectory (the data give the object in each taxel's frame); a contact on it makes "
+        "positives, a contact elsewhere negatives. E1 and E4 learn from the first 1 and 4 events "
+        "of their session; E53 from 53: its own 16 and the 37 stored with E1.\n\n";
+  md += "![Fig. 9](fig9.png)\n\n";
+  md += "| session | events fed | taxel | samples: journal | samples: Periskin | positive / negative "
+        "events: journal | Periskin | sum of abs. bin differences (pos + neg) |\n"
+        "|---|---|---|---|---|---|---|---|\n";
+  bool all_equal = true;
+  for (const auto& r : runs)
+    for (std::size_t k = 0; k < r.stored.size(); ++k) {
+      const auto& st = r.stored[k];
+      const auto& rp = r.replayed[k];
+      const std::uint64_t diff =
+          abs_difference(st.positive, rp.positive) + abs_difference(st.negative, rp.negative);
+      all_equal &= diff == 0;
+      md += "| " + r.session + " | " + std::to_string(r.events_fed) + " | " +
+            std::to_string(k + 1) + " | " +
+            std::to_string(sum_counts(st.positive) + sum_counts(st.negative)) + " | " +
+            std::to_string(sum_counts(rp.positive) + sum_counts(rp.negative)) + " | " +
+            std::to_string(st.positive_events) + " / " + std::to_string(st.negative_events) +
+            " | " + std::to_string(rp.positive_events) + " / " +
+            std::to_string(rp.negative_events) + " | " + std::to_string(diff) + " |\n";
+    }
+  md += "\nCounts equal for every taxel: " + std::string(all_equal ? "yes" : "**no**") + ".\n\n";
+  md += kJournalFindings;
+  write_file_atomic(out / "report.md", md);
+  std::printf("wrote %s/{report.md, counts.csv, fig9.png}; counts equal: %s\n",
+              out.string().c_str(), all_equal ? "yes" : "no");
+  return kExitOk;
 }
 
 // ---- [SECTION] Registration --------------------------------------------------------------------
 const char* kHelp =
-    "usage: periskin experiment <single-taxel|paper> [flags]   ('--help' after either for its "
-    "flags)\n";
+    "usage: periskin experiment <single-taxel|paper|threshold|journal> [flags]   ('--help' after "
+    "any for its flags)\n";
 
 int experiment(const std::vector<std::string>& args) {
   if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
@@ -476,6 +905,8 @@ int experiment(const std::vector<std::string>& args) {
   try {
     if (args[0] == "single-taxel") return run_single_taxel(rest);
     if (args[0] == "paper") return run_paper(rest);
+    if (args[0] == "journal") return run_journal(rest);
+    if (args[0] == "threshold") return run_threshold(rest);
     std::fprintf(stderr, "periskin experiment: unknown experiment '%s'\n%s", args[0].c_str(),
                  kHelp);
     return kExitBadInput;
@@ -487,7 +918,7 @@ int experiment(const std::vector<std::string>& args) {
 }
 
 const CommandRegistration kRegistration{
-    {"experiment", "the paper's Monte Carlo experiments (single-taxel, paper)", experiment}};
+    {"experiment", "the paper's experiments (single-taxel, paper, journal)", experiment}};
 
 }  // namespace
 }  // namespace periskin::app

@@ -3,6 +3,7 @@
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
 
+#include <algorithm>
 #include <cfloat>
 
 #include "app/ui/panels.h"
@@ -13,13 +14,10 @@ namespace periskin::app {
 namespace {
 // The cones drawn are the receptive fields the peripersonal space uses.
 void sync_receptive_field(AppState& state) {
-  const ReceptiveFieldParams& rf = state.world->pps().params().rf;
-  state.view.receptive_field.half_angle = rf.half_angle;
-  state.view.receptive_field.extent = rf.extent;
-  state.view.receptive_field.apex_offset = rf.apex_offset;
+  state.view.receptive_field.params = state.world->pps().params();
 }
 
-// The inspected taxel's cone stands out from the other selected taxels' cones.
+// The inspected taxel's cones stand out from the other selected taxels' cones.
 void highlight_inspected_cone(const AppState& state, SceneView& view) {
   const auto ref = state.inspected();
   if (!ref || view.cones.empty()) return;
@@ -28,11 +26,16 @@ void highlight_inspected_cone(const AppState& state, SceneView& view) {
   if (!part || !taxel) return;
   const Vec3 pos = state.world->taxel_position(*part, *taxel);
   const Vec3 nrm = state.world->taxel_normal(*part, *taxel);
-  const Vec3f apex = (pos - nrm * state.view.receptive_field.apex_offset).cast<float>();
+  const std::vector<ViewCone> mine =
+      receptive_field_cones(ReceptiveField(state.view.receptive_field.params), pos, nrm);
+  const bool others = view.cones.size() > mine.size();
   for (ViewCone& c : view.cones) {
-    if ((c.apex - apex).norm() < 1e-4f) {
+    const bool inspected = std::any_of(mine.begin(), mine.end(), [&](const ViewCone& m) {
+      return (c.apex - m.apex).norm() < 1e-4f && (c.axis - m.axis).norm() < 1e-4f;
+    });
+    if (inspected) {
       c.color = Vec4f(0.45f, 0.95f, 0.35f, 0.30f);
-    } else if (view.cones.size() > 1) {
+    } else if (others) {
       c.color.w() *= 0.6f;
     }
   }

@@ -47,14 +47,25 @@ void live_parameters(AppState& state, double now) {
     p.normalisation = norm == 0 ? Normalisation::Probability : Normalisation::PeakOne;
     changed = true;
   }
-  v = static_cast<float>(rad2deg(p.rf.half_angle));
-  label("RF half angle");
-  if (ImGui::SliderFloat("##angle", &v, 5.0f, 85.0f, "%.0f deg"))
-    p.rf.half_angle = deg2rad(v), changed = true;
-  v = static_cast<float>(p.rf.extent * 100);
-  label("RF extent");
-  if (ImGui::SliderFloat("##extent", &v, 2.0f, 60.0f, "%.0f cm"))
-    p.rf.extent = v / 100.0, changed = true;
+  int preset = static_cast<int>(p.rf.preset);
+  label("receptive field");
+  if (ImGui::Combo("##rf", &preset,
+                   "original (2015: 50 deg, 7 cm at the skin)\0later (square, 14 cm)\0custom\0")) {
+    p.rf.preset = static_cast<RfPreset>(preset);
+    changed = true;
+  }
+  if (p.rf.preset == RfPreset::Custom) {
+    v = static_cast<float>(rad2deg(p.rf.half_angle));
+    label("RF half angle");
+    if (ImGui::SliderFloat("##angle", &v, 5.0f, 85.0f, "%.0f deg"))
+      p.rf.half_angle = deg2rad(v), changed = true;
+    v = static_cast<float>(p.rf.extent * 100);
+    label("RF extent");
+    if (ImGui::SliderFloat("##extent", &v, 2.0f, 60.0f, "%.0f cm"))
+      p.rf.extent = v / 100.0, changed = true;
+  } else {
+    ImGui::TextDisabled("reaches %.0f cm, as the D range", p.d_max * 100);
+  }
   v = static_cast<float>(p.buffer_length);
   label("buffer length");
   if (ImGui::SliderFloat("##buffer", &v, 0.2f, 10.0f, "%.1f s"))

@@ -1,5 +1,6 @@
 periskin_add_layer(core
-  SOURCES error.cpp file_io.cpp image.cpp resources.cpp rng.cpp text_scanner.cpp
+  SOURCES error.cpp file_io.cpp image.cpp json.cpp object_surface.cpp resources.cpp rng.cpp
+          text_scanner.cpp
   PUBLIC_LIBS Eigen3::Eigen
   PRIVATE_LIBS PkgConfig::STB)
 target_compile_definitions(periskin_core PRIVATE PERISKIN_SOURCE_DIR="${PERISKIN_SOURCE_DIR}")

@@ -43,6 +43,7 @@ void OraclePerception::update(double time, std::span<const TrueObject> truth, Rn
     if (params_.velocity_noise > 0)
       for (int k = 0; k < 3; ++k) o.velocity[k] += rng.gaussian(0, params_.velocity_noise);
     o.radius = params_.radius_known ? t.radius : -1.0;
+    if (params_.radius_known && params_.shape_known) o.surface = t.surface;
     objects_.push_back(o);
   }
 }

@@ -13,6 +13,9 @@ struct OracleParams {
   double velocity_noise = 0.0;  // m/s, sigma per component
   Vec3 offset = Vec3::Zero();   // m, systematic error added to every position (world frame)
   bool radius_known = true;     // false: report radius -1, as the original code did
+  // true (with radius_known): also report the object's surface (a cube's faces, a toy's
+  // balls), so that D is measured to it; false: the radius only (the later code).
+  bool shape_known = true;
   double max_range = 3.0;       // m from the root: farther objects are not seen
 
   // Throws Error naming the field ("perception.rate", ...) for absurd values.

@@ -12,16 +12,23 @@
 #include <vector>
 
 #include "core/math.h"
+#include "core/object_surface.h"
 #include "core/rng.h"
 
 namespace periskin {
 
 // An object as the simulation knows it (true state, world frame).
 struct TrueObject {
+  TrueObject() = default;
+  TrueObject(int id_, const Vec3& position_, const Vec3& velocity_, double radius_,
+             const ObjectSurface& surface_ = {})
+      : id(id_), position(position_), velocity(velocity_), radius(radius_), surface(surface_) {}
+
   int id = 0;
   Vec3 position = Vec3::Zero();  // centre, m
   Vec3 velocity = Vec3::Zero();  // m/s
   double radius = 0;             // m, bounding sphere
+  ObjectSurface surface;         // its real surface (Kind::Point when not given)
 };
 
 // An object as perception reports it (believed, world frame).
@@ -31,6 +38,8 @@ struct TrackedObject {
   Vec3 velocity = Vec3::Zero();
   double radius = -1;  // m; negative when perception does not know it
   double stamp = 0;    // s, time of the measurement
+  // Its surface when perception knows the shape (D is then measured to it).
+  ObjectSurface surface;
 };
 
 class Perception {

@@ -61,33 +61,22 @@ std::vector<ObjectPrimitive> object_primitives(ObjectShape shape, double size) {
   return {};
 }
 
-namespace {
-// Distance from p (primitive frame) to one primitive, 0 inside.
-double primitive_distance(const ObjectPrimitive& prim, const Vec3& p) {
-  switch (prim.kind) {
-    case BodyShape::Kind::Sphere:
-      return std::max(0.0, p.norm() - prim.size.x());
-    case BodyShape::Kind::Box: {
-      const Vec3 q = p.cwiseAbs() - 0.5 * prim.size;
-      return q.cwiseMax(0.0).norm();
-    }
-    case BodyShape::Kind::Cylinder: {  // the toy's bar: constant radius prim.size.x()
-      const double radial = std::max(0.0, std::hypot(p.x(), p.y()) - prim.size.x());
-      const double axial = std::max(0.0, std::abs(p.z()) - 0.5 * prim.size.z());
-      return std::hypot(radial, axial);
-    }
-    default:  // not used by objects; a bounding sphere of the largest size
-      return std::max(0.0, p.norm() - prim.size.maxCoeff());
+ObjectSurface object_surface(ObjectShape shape, double size, const Mat3& rotation) {
+  switch (shape) {
+    case ObjectShape::Sphere:
+      return ObjectSurface::sphere(size);
+    case ObjectShape::Cube:
+      return ObjectSurface::box(Vec3::Constant(0.5 * size), rotation);
+    case ObjectShape::Toy:
+      return ObjectSurface::dumbbell(kToyBall * size, kToyOffset * size, kToyBar * size, rotation);
   }
+  return ObjectSurface::point();
 }
-}  // namespace
 
 double object_surface_distance(ObjectShape shape, double size, const Iso3& pose, const Vec3& point) {
-  const Vec3 local = pose.inverse() * point;
-  double best = std::numeric_limits<double>::infinity();
-  for (const ObjectPrimitive& prim : object_primitives(shape, size))
-    best = std::min(best, primitive_distance(prim, prim.local.inverse() * local));
-  return best;
+  const Vec3 p = point - pose.translation();
+  const SurfaceQuery q = object_surface(shape, size, pose.linear()).query(p);
+  return q.inside ? 0.0 : (q.nearest - p).norm();
 }
 
 double object_bounding_radius(ObjectShape shape, double size) {

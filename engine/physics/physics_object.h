@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/math.h"
+#include "core/object_surface.h"
 #include "robot/robot_model.h"
 
 namespace periskin {
@@ -47,6 +48,9 @@ double object_inner_radius(ObjectShape shape, double size);
 // it): the ball radius; half the edge for the cube; the end ball's radius for the toy.
 double object_curvature_radius(ObjectShape shape, double size);
 
+// The object's surface (the primitives above) oriented by `rotation` (object -> world),
+// for perception and the peripersonal space, which know nothing of Bullet.
+ObjectSurface object_surface(ObjectShape shape, double size, const Mat3& rotation);
 // Distance (m) from `point` (world frame) to the surface of an object of `shape`
 // and `size` at `pose`; 0 when the point is inside. Exact for spheres, boxes and
 // the toy's bar (a capped cylinder).

@@ -75,6 +75,9 @@ Range Panel::shown_x_range() const {
             e.add(v.to);
           } else if constexpr (std::is_same_v<T, Text>) {
             e.add(v.x);
+          } else if constexpr (std::is_same_v<T, Cells>) {
+            e.add(v.x0);
+            e.add(v.x1);
           }
         },
         s);
@@ -99,6 +102,9 @@ Range Panel::shown_y_range() const {
             e.add(v.y);
           } else if constexpr (std::is_same_v<T, Text>) {
             e.add(v.y);
+          } else if constexpr (std::is_same_v<T, Cells>) {
+            e.add(v.y0);
+            e.add(v.y1);
           }
         },
         s);
@@ -229,6 +235,20 @@ void draw_series(Canvas& cv, const Font& font, const Mapper& m, const Series& s)
         } else if constexpr (std::is_same_v<T, Text>) {
           if (std::isfinite(v.x) && std::isfinite(v.y))
             cv.text(font, v.text, m.x(v.x), m.y(v.y), v.size, v.color, v.align, VAlign::Middle);
+        } else if constexpr (std::is_same_v<T, Cells>) {
+          const std::size_t n =
+              std::min({v.x0.size(), v.x1.size(), v.y0.size(), v.y1.size(), v.fill.size()});
+          for (std::size_t i = 0; i < n; ++i) {
+            const double xa = m.x(std::clamp(v.x0[i], L.xr.min, L.xr.max));
+            const double xb = m.x(std::clamp(v.x1[i], L.xr.min, L.xr.max));
+            const double ya = m.y(std::clamp(v.y0[i], L.yr.min, L.yr.max));
+            const double yb = m.y(std::clamp(v.y1[i], L.yr.min, L.yr.max));
+            if (!std::isfinite(xa + xb + ya + yb)) continue;
+            // Whole pixels, so that neighbouring cells meet without an anti-aliased seam.
+            const auto px = [](double q) { return std::floor(q + 0.5); };
+            cv.fill_rect(px(std::min(xa, xb)), px(std::min(ya, yb)), px(std::max(xa, xb)),
+                         px(std::max(ya, yb)), v.fill[i]);
+          }
         }
       },
       s);
@@ -274,6 +294,8 @@ void draw_legend(Canvas& cv, const Font& font, const FontSizes& fs, const Panel&
             cv.stroke_rect(sx0, cy - 6, sx1, cy + 6, 1.0, v.edge);
           } else if constexpr (std::is_same_v<T, Band> || std::is_same_v<T, XSpan>) {
             cv.fill_rect(sx0, cy - 6, sx1, cy + 6, v.fill);
+          } else if constexpr (std::is_same_v<T, Cells>) {
+            if (!v.fill.empty()) cv.fill_rect(sx0, cy - 6, sx1, cy + 6, v.fill.back());
           } else if constexpr (std::is_same_v<T, Line> || std::is_same_v<T, HLine> ||
                                std::is_same_v<T, VLine>) {
             const Point seg[2] = {{sx0, cy}, {sx1, cy}};

@@ -70,6 +70,12 @@ struct XSpan {
   Color fill = Color::hex(0xd62728, 50);
   std::string label;
 };
+// Filled rectangles [x0, x1] x [y0, y1] (data units), e.g. a heat map of D x TTC.
+struct Cells {
+  std::vector<double> x0, x1, y0, y1;
+  std::vector<Color> fill;
+  std::string label;
+};
 // Text at a data position.
 struct Text {
   double x = 0, y = 0;
@@ -81,7 +87,7 @@ struct Text {
 
 enum class LegendPlace { None, TopRight, TopLeft, BottomRight, BottomLeft };
 
-using Series = std::variant<Bars, Line, Band, HLine, VLine, XSpan, Text>;
+using Series = std::variant<Bars, Line, Band, HLine, VLine, XSpan, Text, Cells>;
 
 struct Panel {
   std::string title;

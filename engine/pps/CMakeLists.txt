@@ -13,4 +13,5 @@ periskin_add_layer(pps
     pps_file.cpp
     ini_format.cpp
     single_taxel_model.cpp
+    journal_replay.cpp
   DEPS core)

@@ -21,17 +21,17 @@ TaxelBatch TaxelBatch::for_virtual_taxels(const PartRepresentation& part,
 }
 
 void TaxelBatch::clear() {
-  for (auto* v : {&px_, &py_, &pz_, &nx_, &ny_, &nz_}) v->clear();
+  for (auto* v : {&px_, &py_, &pz_, &nx_, &ny_, &nz_, &ax_, &ay_, &az_}) v->clear();
   rep_.clear();
 }
 
 void TaxelBatch::reserve(std::size_t n) {
-  for (auto* v : {&px_, &py_, &pz_, &nx_, &ny_, &nz_}) v->reserve(n);
+  for (auto* v : {&px_, &py_, &pz_, &nx_, &ny_, &nz_, &ax_, &ay_, &az_}) v->reserve(n);
   rep_.reserve(n);
 }
 
 void TaxelBatch::add(const Vec3& position, const Vec3& normal, int representation) {
-  for (auto* v : {&px_, &py_, &pz_, &nx_, &ny_, &nz_}) v->push_back(0.0);
+  for (auto* v : {&px_, &py_, &pz_, &nx_, &ny_, &nz_, &ax_, &ay_, &az_}) v->push_back(0.0);
   rep_.push_back(representation);
   set_pose(rep_.size() - 1, position, normal);
 }
@@ -46,6 +46,10 @@ void TaxelBatch::set_pose(std::size_t i, const Vec3& position, const Vec3& norma
   nx_[i] = n.x();
   ny_[i] = n.y();
   nz_[i] = n.z();
+  const Vec3 x = len > 0 ? Vec3(frame_from_z(n).col(0)) : Vec3::Zero();
+  ax_[i] = x.x();
+  ay_[i] = x.y();
+  az_[i] = x.z();
 }
 
 TaxelPose TaxelBatch::pose(std::size_t i) const {
@@ -57,20 +61,18 @@ namespace {
 // Objects as structure-of-arrays, the radius already resolved (0 when unknown or unused).
 struct ObjectArrays {
   std::vector<double> x, y, z, vx, vy, vz, r;
-  std::vector<int> index;  // into the caller's span
+  std::vector<const PerceivedObject*> shaped;  // the object when its surface is used, else null
+  std::vector<int> index;                      // into the caller's span
 };
 
-struct Geometry {
-  double tan2, apex, extent, depth;
-  bool cylinder_below;
-  double cylinder_r2;                   // (apex tan)^2: the RF's radius at the skin, squared
-  double sector_above2, sector_below2;  // (apex + extent)^2, (apex + depth)^2
+struct Ranges {
   double d_min, d_max, t_min, t_max;
 };
 
-template <RfShape Shape, bool TwoD, bool TrackBest>
-void evaluate_kernel(const Geometry& g, const std::vector<const ActivationTable*>& tables,
-                     const TaxelBatch& taxels, const ObjectArrays& obj, float* out, int* best_out) {
+template <bool TwoD, bool TrackBest>
+void evaluate_kernel(const RfGeometry& g, const Ranges& range,
+                     const std::vector<const ActivationTable*>& tables, const TaxelBatch& taxels,
+                     const ObjectArrays& obj, float* out, int* best_out) {
   const std::size_t n = taxels.size();
   const std::size_t m = obj.x.size();
   const double* px = taxels.px();
@@ -79,6 +81,9 @@ void evaluate_kernel(const Geometry& g, const std::vector<const ActivationTable*
   const double* nx = taxels.nx();
   const double* ny = taxels.ny();
   const double* nz = taxels.nz();
+  const double* tx_x = taxels.ax();
+  const double* tx_y = taxels.ay();
+  const double* tx_z = taxels.az();
   const int* reps = taxels.representations();
   const double* ox = obj.x.data();
   const double* oy = obj.y.data();
@@ -87,6 +92,7 @@ void evaluate_kernel(const Geometry& g, const std::vector<const ActivationTable*
   const double* ovy = obj.vy.data();
   const double* ovz = obj.vz.data();
   const double* orad = obj.r.data();
+  const bool square = g.preset == RfPreset::Later;
   constexpr double kInf = std::numeric_limits<double>::infinity();
 
   for (std::size_t i = 0; i < n; ++i) {
@@ -98,36 +104,48 @@ void evaluate_kernel(const Geometry& g, const std::vector<const ActivationTable*
       const double tx = px[i], ty = py[i], tz = pz[i];
       const double ax = nx[i], ay = ny[i], az = nz[i];
       for (std::size_t j = 0; j < m; ++j) {
-        const double dx = ox[j] - tx - orad[j] * ax;
-        const double dy = oy[j] - ty - orad[j] * ay;
-        const double dz = oz[j] - tz - orad[j] * az;
-        const double h = dx * ax + dy * ay + dz * az;  // height of the surface along the normal
-        const double dd = dx * dx + dy * dy + dz * dz;
-        const double radial2 = dd - h * h;  // the same for the centre: the shift is along the normal
-        // Membership is tested on the centre (receptive_field.h), D on the surface.
-        const double hc = h + orad[j];
-        const double ah = std::abs(hc);
-        const double from_apex = ah + g.apex;
-        bool inside;
-        if (hc < 0.0 && g.cylinder_below) {
-          inside = ah <= g.depth && radial2 <= g.cylinder_r2;
+        // The centre relative to the taxel: membership (receptive_field.h).
+        const double cx = ox[j] - tx, cy = oy[j] - ty, cz = oz[j] - tz;
+        const double hc = cx * ax + cy * ay + cz * az;
+        double dx, dy, dz, dd, D, extent, radial2;
+        if (const PerceivedObject* shaped = obj.shaped[j]) {
+          const ObjectDisplacement md =
+              measure_object(Vec3(tx, ty, tz), Vec3(ax, ay, az), *shaped, true);
+          dx = md.d.x();
+          dy = md.d.y();
+          dz = md.d.z();
+          dd = md.d.squaredNorm();
+          D = md.distance;
+          extent = shaped->surface.extent_along(Vec3(-ax, -ay, -az));
+          radial2 = std::max(0.0, cx * cx + cy * cy + cz * cz - hc * hc);
         } else {
-          inside = radial2 <= from_apex * from_apex * g.tan2;
-          if constexpr (Shape == RfShape::Cone) {
-            inside &= ah <= (hc >= 0.0 ? g.extent : g.depth);
-          } else {
-            inside &=
-                radial2 + from_apex * from_apex <= (hc >= 0.0 ? g.sector_above2 : g.sector_below2);
-          }
+          // Radius-only objects: D to the centre moved toward the skin by the radius.
+          dx = cx - orad[j] * ax;
+          dy = cy - orad[j] * ay;
+          dz = cz - orad[j] * az;
+          const double h = dx * ax + dy * ay + dz * az;
+          dd = dx * dx + dy * dy + dz * dz;
+          radial2 = dd - h * h;  // the same for the centre: the shift is along the normal
+          const double dist = std::sqrt(dd);
+          D = h < 0.0 ? -dist : dist;
+          extent = orad[j];
         }
-        const double dist = std::sqrt(dd);
-        const double D = h < 0.0 ? -dist : dist;
-        inside &= D >= g.d_min && D <= g.d_max;
+        double mx = 0.0, my = 0.0;
+        if (square) {
+          const double ex = tx_x[i], ey = tx_y[i], ez = tx_z[i];
+          mx = cx * ex + cy * ey + cz * ez;
+          // y axis = normal x x axis
+          const double yx = ay * ez - az * ey, yy = az * ex - ax * ez, yz = ax * ey - ay * ex;
+          my = cx * yx + cy * yy + cz * yz;
+        }
+        const double mz = square ? hc - extent : hc;
+        bool inside = rf_contains(g, mx, my, radial2, mz);
+        inside &= D >= range.d_min && D <= range.d_max;
         double a;
         if constexpr (TwoD) {
           const double dv = dx * ovx[j] + dy * ovy[j] + dz * ovz[j];
           const double ttc = dv != 0.0 ? -dd / dv : (dd == 0.0 ? 0.0 : kInf);
-          inside &= ttc >= g.t_min && ttc <= g.t_max;
+          inside &= ttc >= range.t_min && ttc <= range.t_max;
           if (!inside) continue;
           a = tab.lookup_2d(D, ttc);
         } else {
@@ -145,13 +163,14 @@ void evaluate_kernel(const Geometry& g, const std::vector<const ActivationTable*
   }
 }
 
-template <RfShape Shape, bool TwoD>
-void dispatch_best(const Geometry& g, const std::vector<const ActivationTable*>& tables,
-                   const TaxelBatch& taxels, const ObjectArrays& obj, float* out, int* best) {
+template <bool TwoD>
+void dispatch_best(const RfGeometry& g, const Ranges& range,
+                   const std::vector<const ActivationTable*>& tables, const TaxelBatch& taxels,
+                   const ObjectArrays& obj, float* out, int* best) {
   if (best)
-    evaluate_kernel<Shape, TwoD, true>(g, tables, taxels, obj, out, best);
+    evaluate_kernel<TwoD, true>(g, range, tables, taxels, obj, out, best);
   else
-    evaluate_kernel<Shape, TwoD, false>(g, tables, taxels, obj, out, nullptr);
+    evaluate_kernel<TwoD, false>(g, range, tables, taxels, obj, out, nullptr);
 }
 
 }  // namespace
@@ -189,6 +208,7 @@ EvaluationStats evaluate_activations(const PartRepresentation& part, const Taxel
     obj.vy.push_back(o.velocity.y());
     obj.vz.push_back(o.velocity.z());
     obj.r.push_back(p.use_object_radius && o.radius > 0 ? o.radius : 0.0);
+    obj.shaped.push_back(p.use_object_radius && o.surface.known() ? &o : nullptr);
     obj.index.push_back(static_cast<int>(j));
   }
   stats.objects_used = static_cast<int>(obj.x.size());
@@ -196,34 +216,13 @@ EvaluationStats evaluate_activations(const PartRepresentation& part, const Taxel
   std::vector<const ActivationTable*> tables(part.size());
   for (int k = 0; k < part.size(); ++k) tables[k] = &part.representation(k).table();
 
-  Geometry g{};
-  const double t = std::tan(p.rf.half_angle);
-  g.tan2 = t * t;
-  g.apex = p.rf.apex_offset;
-  g.extent = p.rf.extent;
-  g.depth = p.rf.depth;
-  g.cylinder_below = p.rf.below_skin == BelowSkin::Cylinder;
-  g.cylinder_r2 = g.apex * g.apex * g.tan2;
-  g.sector_above2 = (p.rf.apex_offset + p.rf.extent) * (p.rf.apex_offset + p.rf.extent);
-  g.sector_below2 = (p.rf.apex_offset + p.rf.depth) * (p.rf.apex_offset + p.rf.depth);
-  g.d_min = p.d_min;
-  g.d_max = p.d_max;
-  g.t_min = p.ttc_min;
-  g.t_max = p.ttc_max;
-
+  const RfGeometry g(p);
+  const Ranges range{p.d_min, p.d_max, p.ttc_min, p.ttc_max};
   int* best = best_object.empty() ? nullptr : best_object.data();
-  const bool two_d = p.modality == Modality::D2;
-  if (p.rf.shape == RfShape::Cone) {
-    if (two_d)
-      dispatch_best<RfShape::Cone, true>(g, tables, taxels, obj, out.data(), best);
-    else
-      dispatch_best<RfShape::Cone, false>(g, tables, taxels, obj, out.data(), best);
-  } else {
-    if (two_d)
-      dispatch_best<RfShape::SphericalSector, true>(g, tables, taxels, obj, out.data(), best);
-    else
-      dispatch_best<RfShape::SphericalSector, false>(g, tables, taxels, obj, out.data(), best);
-  }
+  if (p.modality == Modality::D2)
+    dispatch_best<true>(g, range, tables, taxels, obj, out.data(), best);
+  else
+    dispatch_best<false>(g, range, tables, taxels, obj, out.data(), best);
   return stats;
 }
 

@@ -11,9 +11,12 @@
 //   for (i...) batch.set_pose(i, p_i, n_i);
 //   evaluate_activations(part, batch, objects, activations);
 //
-// Inside, the taxels are stored as structure-of-arrays and the loop uses only the
-// normal (D, TTC and the RF are symmetric about it); TTC uses d . v, which needs no
-// frame change at all. The activation comes from each representation's table.
+// Inside, the taxels are stored as structure-of-arrays and the loop uses the normal
+// (D, TTC and the round fields are symmetric about it) and, for the Later preset's
+// square section only, the frame's x and y axes (TaxelFrame::from_pose's); TTC uses
+// d . v, which needs no frame change at all. Objects whose surface is known are
+// measured to it (measure_object); the others the fast way (centre, or centre minus
+// radius along the normal). The activation comes from each representation's table.
 #pragma once
 
 #include <cstddef>
@@ -52,10 +55,14 @@ class TaxelBatch {
   const double* nx() const { return nx_.data(); }
   const double* ny() const { return ny_.data(); }
   const double* nz() const { return nz_.data(); }
+  // The x axis of TaxelFrame::from_pose(pose(i)) (its y axis is normal x this).
+  const double* ax() const { return ax_.data(); }
+  const double* ay() const { return ay_.data(); }
+  const double* az() const { return az_.data(); }
   const int* representations() const { return rep_.data(); }
 
  private:
-  std::vector<double> px_, py_, pz_, nx_, ny_, nz_;
+  std::vector<double> px_, py_, pz_, nx_, ny_, nz_, ax_, ay_, az_;
   std::vector<int> rep_;
 };
 

@@ -71,20 +71,23 @@ void evaluate_activations_original(const PpsParams& params,
                                    std::span<const OriginalParzenEvaluator> evaluators,
                                    const TaxelBatch& taxels,
                                    std::span<const PerceivedObject> objects, std::span<float> out) {
-  const ReceptiveField rf(params.rf);
+  const ReceptiveField rf(params);
   for (std::size_t i = 0; i < taxels.size(); ++i) {
     const int rep = taxels.representation(i);
     double best = 0;
     if (rep >= 0) {
       const TaxelFrame frame = TaxelFrame::from_pose(taxels.pose(i));
+      const Vec3 normal = frame.rotation.col(2);
       for (const PerceivedObject& o : objects) {
         if (!is_finite(o)) continue;
         const Vec3 centre = point_in_taxel_frame(frame, o.position);
-        if (!rf.contains(centre)) continue;  // membership on the centre (receptive_field.h)
-        const Vec3 d = displacement_to_object(centre, o.radius, params.use_object_radius);
-        const double D = signed_distance(d);
-        const double ttc = time_to_contact(d, velocity_in_taxel_frame(frame, o.velocity));
-        best = std::max(best, evaluators[rep].activation(D, ttc));
+        // membership on the centre (receptive_field.h)
+        if (!rf.contains(centre, extent_toward_skin(o, normal, params.use_object_radius)))
+          continue;
+        const ObjectDisplacement m =
+            measure_object(frame.position, normal, o, params.use_object_radius);
+        const double ttc = time_to_contact(m.d, o.velocity);
+        best = std::max(best, evaluators[rep].activation(m.distance, ttc));
       }
     }
     out[i] = static_cast<float>(best);

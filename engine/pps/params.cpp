@@ -9,6 +9,22 @@ namespace periskin {
 std::string_view to_string(Modality m) {
   return m == Modality::D1 ? "1D" : "2D";
 }
+std::string_view to_string(RfPreset p) {
+  switch (p) {
+    case RfPreset::Original:
+      return "original";
+    case RfPreset::Later:
+      return "later";
+    case RfPreset::Custom:
+      return "custom";
+  }
+  return "custom";
+}
+std::optional<RfPreset> rf_preset_from_string(std::string_view s) {
+  for (const RfPreset p : {RfPreset::Original, RfPreset::Later, RfPreset::Custom})
+    if (to_string(p) == s) return p;
+  return std::nullopt;
+}
 std::string_view to_string(RfShape s) {
   return s == RfShape::Cone ? "cone" : "spherical_sector";
 }

@@ -2,7 +2,7 @@
 // the MuJoCo sense: it does not change while the simulation runs).
 //
 // Defaults follow the paper (Roncone et al. 2015) and ../shared/reference/pps-algorithm.md:
-// a 40-degree cone along the taxel normal, 20 cm long, the distance D binned over
+// a cone-shaped receptive field along the taxel normal, the distance D binned over
 // [-0.10, 0.20] m in 20 bins, Gaussian smoothing with sigma = one bin width, event
 // buffers of 3 s sampled every 50 ms, and a consumer threshold of 0.4.
 // `PpsParams::two_dimensional()` gives the D x TTC variant of the follow-up work
@@ -21,8 +21,25 @@
 
 namespace periskin {
 
-enum class Modality { D1, D2 };                // 1D: D only; 2D: D x time to contact
-enum class RfShape { Cone, SphericalSector };  // receptive-field volume above the skin
+enum class Modality { D1, D2 };  // 1D: D only; 2D: D x time to contact
+// The receptive-field geometry (reference "Receptive field"):
+//  Original: the 2015 code's (Taxel1D::insideRFCheck): x^2 + y^2 < (z / tan 40 deg)^2,
+//            the 40 degrees measured from the skin PLANE (a 50-degree half-angle from
+//            the normal), apex at the taxel, mirrored below the skin (z is squared);
+//            for |z| <= 2 bin widths also a cylinder of radius 2 bin widths / tan 40 deg
+//            (3.6 cm with 20 bins over 0.3 m), so about 7 cm wide at the skin. Tested
+//            on the object's centre; reach bounded by the D range.
+//  Later:    the later code's (taxelPWE): a 50-degree sector with its apex 0.0587 m
+//            below the taxel (7 cm half-width at the skin) and a square cross-section
+//            (|x|, |y| <= the half-width), bounded by the sphere about the apex through
+//            the end of the D range, mirrored below the skin with the apex above it.
+//            Tested on the centre moved toward the skin by the object's extent (the
+//            later code's z - radius).
+//  Custom:   the parametric cone or spherical sector of ReceptiveFieldParams.
+// For Original and Later the field reaches as far as the D range (a 45 cm .ini file
+// gives a 45 cm field); their shape does not depend on the Custom members.
+enum class RfPreset { Original, Later, Custom };
+enum class RfShape { Cone, SphericalSector };  // Custom: receptive-field volume above the skin
 // The receptive field below the skin (objects seemingly inside the body because of
 // model errors): the taxel's footprint extended inwards (Cylinder, default), or the
 // volume above mirrored (Mirrored, like the later code), which widens with depth
@@ -36,22 +53,26 @@ enum class BelowSkin { Cylinder, Mirrored };
 enum class Normalisation { Probability, PeakOne };
 
 std::string_view to_string(Modality m);       // "1D", "2D"
+std::string_view to_string(RfPreset p);       // "original", "later", "custom"
 std::string_view to_string(RfShape s);        // "cone", "spherical_sector"
 std::string_view to_string(Normalisation n);  // "probability", "peak_one"
 std::string_view to_string(BelowSkin b);      // "cylinder", "mirrored"
 std::optional<Modality> modality_from_string(std::string_view s);
 std::optional<RfShape> rf_shape_from_string(std::string_view s);
+std::optional<RfPreset> rf_preset_from_string(std::string_view s);
 std::optional<Normalisation> normalisation_from_string(std::string_view s);
 std::optional<BelowSkin> below_skin_from_string(std::string_view s);
 
-// The receptive field of one taxel, in its own frame (z = outward normal).
-// The volume's apex sits `apex_offset` below the taxel on the -z axis, so the RF is
+// The receptive field of one taxel, in its own frame (z = outward normal): a preset
+// (RfPreset), or the Custom geometry below. Custom: the volume's apex sits `apex_offset` below the taxel on the -z axis, so the RF is
 // already 2 * apex_offset * tan(half_angle) wide at the skin (default: about one
 // triangle module, 3 cm). Above the skin it reaches `extent` along z (cone) or
 // `apex_offset + extent` from the apex (spherical sector). Below the skin it goes
 // down to `depth` (see BelowSkin), so that objects seemingly "inside" the body
 // because of model errors still get (negative) distances.
 struct ReceptiveFieldParams {
+  RfPreset preset = RfPreset::Custom;
+  // Custom only:
   RfShape shape = RfShape::Cone;
   double half_angle = deg2rad(40.0);  // rad, measured from the normal
   double apex_offset = 0.018;         // m

@@ -21,6 +21,7 @@ std::string format_representation(const BodyRepresentation& body) {
     const PpsParams& p = part.params();
     s += "part " + part.name() + "\n";
     s += "modality " + std::string(to_string(p.modality)) + "\n";
+    s += "rf_preset " + std::string(to_string(p.rf.preset)) + "\n";
     s += "rf_shape " + std::string(to_string(p.rf.shape)) + "\n";
     s += "rf_half_angle_deg " + format_number(rad2deg(p.rf.half_angle)) + "\n";
     s += "rf_apex_offset " + format_number(p.rf.apex_offset) + "\n";
@@ -196,6 +197,13 @@ class Parser {
            if (!m) throw Error("expected 1D or 2D", sc_.location(line.tokens[1], field));
            p.modality = *m;
          }},
+        {"rf_preset",
+         [&] {
+           const auto r = rf_preset_from_string(word(line, field));
+           if (!r)
+             throw Error("expected original, later or custom", sc_.location(line.tokens[1], field));
+           p.rf.preset = *r;
+         }},
         {"rf_shape",
          [&] {
            const auto s = rf_shape_from_string(word(line, field));
@@ -264,6 +272,8 @@ class Parser {
   }
 
   PartRepresentation finish(PartBlock& b) {
+    // Files written before the presets existed spell their field out with rf_*.
+    if (!b.seen.count("rf_preset")) b.params.rf.preset = RfPreset::Custom;
     b.params.validate(sc_.location(*b.header));
     std::vector<int> ids;
     std::map<int, int> first_line;

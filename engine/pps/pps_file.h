@@ -5,7 +5,9 @@
 //   periskin_pps 1                       format name and version
 //   part l_forearm                       one block per skin part
 //   modality 1D
-//   rf_shape cone
+//   rf_preset original                   original, later or custom (absent: custom, as the
+//                                        files written before the presets existed meant)
+//   rf_shape cone                        the custom geometry (kept whatever the preset)
 //   rf_half_angle_deg 40
 //   ...                                  every PpsParams member (see format_representation)
 //   mapping (3 3 3 ... -1)               taxel2Repr, one int per slot

@@ -7,16 +7,22 @@
 // frame with rotation AND translation; velocities with the rotation only (the
 // original code translated velocities like points, which corrupts TTC).
 //
-// D, TTC and RF membership depend only on the normal (the RF is symmetric about
-// it), so TaxelPose and TaxelFrame give the same answers; the pose form is what
-// the batch evaluator uses in its hot loop.
+// D and TTC depend only on the normal; so does RF membership, except for the Later
+// preset's square cross-section, whose sides follow the frame's x and y axes
+// (TaxelFrame::from_pose picks them deterministically from the normal, and the
+// batch evaluator uses the same ones).
+//
+// [SECTION] Taxels and objects   [SECTION] D and TTC   [SECTION] Receptive field
+// [SECTION] Observation
 #pragma once
 
 #include "core/math.h"
+#include "core/object_surface.h"
 #include "pps/params.h"
 
 namespace periskin {
 
+// ---- [SECTION] Taxels and objects --------------------------------------------------------------
 struct TaxelPose {
   Vec3 position = Vec3::Zero();
   Vec3 normal = Vec3::UnitZ();  // unit, pointing out of the body
@@ -31,29 +37,51 @@ struct TaxelFrame {
 
 // What perception reports about one object, in the common frame.
 struct PerceivedObject {
+  PerceivedObject() = default;
+  PerceivedObject(int id_, const Vec3& position_, const Vec3& velocity_, double radius_,
+                  const ObjectSurface& surface_ = {})
+      : id(id_), position(position_), velocity(velocity_), radius(radius_), surface(surface_) {}
+
   int id = 0;                    // caller's identifier (stable over an approach)
   Vec3 position = Vec3::Zero();  // centre, m
   Vec3 velocity = Vec3::Zero();  // m/s
   double radius = -1.0;          // m; negative when unknown (the original's -1)
+  // Its surface when perception knows the shape (a cube, a toy): D is then measured
+  // to that surface. Kind::Point when only the radius (or nothing) is known.
+  ObjectSurface surface;
 };
 
-// True when position, velocity and radius are all finite.
+// True when position, velocity, radius and surface are all finite.
 bool is_finite(const PerceivedObject& object);
 
 // Point and velocity in the taxel frame. The velocity is rotated, never translated.
 Vec3 point_in_taxel_frame(const TaxelFrame& taxel, const Vec3& point);
 Vec3 velocity_in_taxel_frame(const TaxelFrame& taxel, const Vec3& velocity);
 
+// ---- [SECTION] D and TTC -----------------------------------------------------------------------
+// What D measures to, from a taxel at `taxel` with outward normal `normal` (common
+// frame), when the object's surface is used:
+//  - a known surface (PerceivedObject::surface): its point nearest to the taxel, so
+//    that a cube resting on the skin with a face or an edge gives D = 0 under it;
+//    a taxel inside the solid gets D = -(its depth);
+//  - a radius only: the centre moved toward the skin by the radius (the later code's
+//    convention, z - radius);
+//  - nothing (or use_surface false): the centre (the 2015 code and the paper).
+// `d` runs from the taxel to that point (0 for a taxel inside the solid).
+struct ObjectDisplacement {
+  Vec3 d = Vec3::Zero();
+  double distance = 0;  // D, m
+};
+ObjectDisplacement measure_object(const Vec3& taxel, const Vec3& normal,
+                                  const PerceivedObject& object, bool use_surface);
+
+// How far the object reaches from its centre toward the skin, along -normal: its
+// radius, its surface's extent along -normal, 0 when nothing is known or used.
+double extent_toward_skin(const PerceivedObject& object, const Vec3& normal, bool use_surface);
+
 // The displacement from the taxel to the object, in the taxel frame, with the
 // object's radius taken off its z component when the radius is known and used
-// (the later code's convention: D then measures to the object's surface).
-//
-// Receptive-field membership is tested on the object's CENTRE, not on this
-// displacement: the field is the volume where an object is seen by the taxel, and
-// a 6 cm cube whose centre is 3 cm above the skin is in the field of the taxels
-// under it. Testing the radius-shifted point instead would shrink every field by
-// the object's radius (the field is only 3 cm wide at the skin), so a large object
-// about to touch would leave every field and switch the taxels off.
+// (the later code's convention for a radius-only object).
 Vec3 displacement_to_object(const Vec3& centre_in_taxel_frame, double radius, bool use_radius);
 
 // D = sgn(d . z) |d| (paper eq. 1). An object exactly on the taxel plane (d . z = 0)
@@ -65,22 +93,92 @@ double signed_distance(const Vec3& d);
 // code returned 0 there, i.e. "contact now"). At d = 0 the object touches: 0.
 double time_to_contact(const Vec3& d, const Vec3& v);
 
-// The RF volume of ReceptiveFieldParams, in the taxel frame.
-class ReceptiveField {
- public:
-  explicit ReceptiveField(const ReceptiveFieldParams& p);
-  // d: displacement from the taxel to the object (taxel frame). Points on the
-  // boundary are inside.
-  bool contains(const Vec3& d) const;
-  // Radius of the RF cross-section at height z (|z| below the skin), 0 outside.
-  double radius_at(double z) const;
-  const ReceptiveFieldParams& params() const { return p_; }
+// ---- [SECTION] Receptive field -----------------------------------------------------------------
+// The resolved geometry of one RfPreset (with the D range and bin width it needs),
+// shared by ReceptiveField and the batch evaluator's hot loop.
+struct RfGeometry {
+  RfPreset preset = RfPreset::Custom;
+  // Original
+  double cone_slope2 = 0;  // (1 / tan 40 deg)^2: r^2 < z^2 cone_slope2
+  double cyl_height = 0;   // 2 bin widths
+  double cyl_r2 = 0;       // (2 bin widths / tan 40 deg)^2
+  double reach_above = 0;  // the D range: |p| <= d_max in front, <= -d_min behind
+  double reach_below = 0;
+  // Later (also uses reach_above / reach_below)
+  double tan_half = 0;      // tan 50 deg
+  double apex_offset = 0;   // 0.0587 m
+  double sphere_above2 = 0;  // (d_max + apex)^2
+  double sphere_below2 = 0;  // (-d_min + apex)^2
+  // Custom
+  ReceptiveFieldParams custom;
+  double custom_tan2 = 0, custom_cyl_r2 = 0, custom_sector_above2 = 0, custom_sector_below2 = 0;
 
- private:
-  ReceptiveFieldParams p_;
-  double tan_half_angle_ = 0;
+  explicit RfGeometry(const PpsParams& p);
+  RfGeometry() = default;
 };
 
+// Membership of the point (x, y, z) in the taxel frame; radial2 = x^2 + y^2 (passed in
+// so that callers that know it from the normal alone need not compute x and y, which
+// only the Later preset reads).
+inline bool rf_contains(const RfGeometry& g, double x, double y, double radial2, double z) {
+  switch (g.preset) {
+    case RfPreset::Original: {
+      // The 2015 test (strict, as it was written), then the reach bounded by the D range.
+      const bool cone = radial2 < z * z * g.cone_slope2;
+      const bool cyl = std::abs(z) <= g.cyl_height && radial2 < g.cyl_r2;
+      if (!(cone || cyl)) return false;
+      const double reach = z >= 0.0 ? g.reach_above : g.reach_below;
+      return radial2 + z * z <= reach * reach;
+    }
+    case RfPreset::Later: {
+      const double h = std::abs(z);
+      if (h > (z > 0.0 ? g.reach_above : g.reach_below)) return false;
+      const double from_apex = h + g.apex_offset;
+      if (radial2 + from_apex * from_apex > (z > 0.0 ? g.sphere_above2 : g.sphere_below2))
+        return false;
+      const double a = g.tan_half * from_apex;
+      return std::abs(x) <= a && std::abs(y) <= a;
+    }
+    case RfPreset::Custom: {
+      const ReceptiveFieldParams& p = g.custom;
+      if (z < 0.0 && p.below_skin == BelowSkin::Cylinder) return -z <= p.depth && radial2 <= g.custom_cyl_r2;
+      const double h = std::abs(z);
+      const double from_apex = h + p.apex_offset;
+      if (radial2 > from_apex * from_apex * g.custom_tan2) return false;
+      if (p.shape == RfShape::Cone) return h <= (z >= 0.0 ? p.extent : p.depth);
+      return radial2 + from_apex * from_apex <=
+             (z >= 0.0 ? g.custom_sector_above2 : g.custom_sector_below2);
+    }
+  }
+  return false;
+}
+
+// The RF volume of PpsParams::rf (its preset resolved with the D range), in the taxel frame.
+class ReceptiveField {
+ public:
+  explicit ReceptiveField(const PpsParams& p);
+  // Is an object in the field? `centre`: its centre in the taxel frame; `extent`: how
+  // far it reaches from the centre toward the skin (extent_toward_skin), which only
+  // the Later preset uses (it tests the centre moved down by it). Points on the
+  // boundary are inside (Original: as the 2015 code, strictly inside its cone and
+  // cylinder).
+  bool contains(const Vec3& centre, double extent = 0.0) const;
+  // Half-width of the cross-section at height z (|z| below the skin), 0 outside: the
+  // radius of a round section, half the side of the Later preset's square.
+  double radius_at(double z) const;
+  // The farthest point of the field from the taxel (for culling).
+  double reach() const;
+  // The field's extent above the skin along the normal, and below it.
+  double height_above() const;
+  double depth_below() const;
+  RfPreset preset() const { return g_.preset; }
+  const RfGeometry& geometry() const { return g_; }
+
+ private:
+  RfGeometry g_;
+};
+
+// ---- [SECTION] Observation ---------------------------------------------------------------------
 // An object related to one taxel.
 struct TaxelObservation {
   double distance = 0;  // D, m

@@ -18,20 +18,16 @@ namespace detail {
 
 // Gaussian weights w[p][b] = exp(-(x_p - c_b)^2 / (2 s^2) - log_scale[p]) from the
 // table points x_p to the bin centres c_b. Each row is scaled by its largest raw
-// weight (log_scale) so that a tiny sigma cannot underflow a whole row to zero;
-// the Probability normalisation cancels the scale, PeakOne multiplies it back.
+// weight so that a tiny sigma cannot underflow a whole row to zero; the smoothed
+// curve is a ratio of two sums over the same row, which cancels the scale.
 struct AxisKernels {
   int points = 1;
   int bins = 1;
-  std::vector<double> w;          // points x bins
-  std::vector<double> row_sum;    // sum_b w[p][b]
-  std::vector<double> log_scale;  // per point
+  std::vector<double> w;  // points x bins
 
   AxisKernels(const BinAxis& axis, int table_points, double sigma)
       : points(table_points), bins(axis.bins) {
     w.resize(static_cast<std::size_t>(points) * bins);
-    row_sum.resize(points);
-    log_scale.resize(points);
     const double step = points > 1 ? (axis.max - axis.min) / (points - 1) : 0.0;
     for (int p = 0; p < points; ++p) {
       const double x = points > 1 ? axis.min + p * step : axis.centre(0);
@@ -40,15 +36,10 @@ struct AxisKernels {
         const double u = (x - axis.centre(b)) / sigma;
         best = std::max(best, -0.5 * u * u);
       }
-      double s = 0;
       for (int b = 0; b < bins; ++b) {
         const double u = (x - axis.centre(b)) / sigma;
-        const double v = std::exp(-0.5 * u * u - best);
-        w[static_cast<std::size_t>(p) * bins + b] = v;
-        s += v;
+        w[static_cast<std::size_t>(p) * bins + b] = std::exp(-0.5 * u * u - best);
       }
-      row_sum[p] = s;
-      log_scale[p] = best;
     }
   }
 };
@@ -170,52 +161,96 @@ void Representation::clear() {
   rebuild();
 }
 
+namespace {
+// Gap (in kernel sigmas) from x to the interval [lo, hi] of a sampled bin.
+double gap_in_sigmas(double x, double lo, double hi, double sigma) {
+  const double g = x < lo ? lo - x : (x > hi ? x - hi : 0.0);
+  return g / sigma;
+}
+}  // namespace
+
 void Representation::rebuild() {
   f_ = frequencies();
   const auto& kd = *d_kernels_;
   const auto& kt = *ttc_kernels_;
   const int nd = d_axis_.bins, nt = ttc_axis_.bins;
   const int pd = kd.points, pt = kt.points;
+  const int min_samples = std::max(1, params_.min_bin_samples);
+  std::vector<std::uint8_t> sampled(static_cast<std::size_t>(nd) * nt);
+  std::vector<int> sampled_bins;
+  for (int b = 0; b < nd * nt; ++b) {
+    sampled[b] = positive_[b] + std::uint64_t{negative_[b]} >= static_cast<std::uint64_t>(min_samples);
+    if (sampled[b]) sampled_bins.push_back(b);
+  }
+  if (sampled_bins.empty()) {
+    std::fill(table_.values.begin(), table_.values.end(), 0.0f);
+    peak_ = 0.0;
+    return;
+  }
 
-  // tmp[i][q] = sum_j f[i][j] kt.w[q][j]  (the TTC axis first, then D: separable kernels)
-  std::vector<double> tmp(static_cast<std::size_t>(nd) * pt);
+  // Separable kernels, the TTC axis first: tmp_num[i][q] = sum_j s_ij f_ij kt[q][j] and
+  // tmp_den[i][q] = sum_j s_ij kt[q][j] (s = sampled), then the D axis.
+  std::vector<double> tmp_num(static_cast<std::size_t>(nd) * pt), tmp_den(tmp_num.size());
   for (int i = 0; i < nd; ++i)
     for (int q = 0; q < pt; ++q) {
-      double s = 0;
-      for (int j = 0; j < nt; ++j) s += f_[i * nt + j] * kt.w[static_cast<std::size_t>(q) * nt + j];
-      tmp[static_cast<std::size_t>(i) * pt + q] = s;
+      double sn = 0, sd = 0;
+      for (int j = 0; j < nt; ++j) {
+        const int b = i * nt + j;
+        if (!sampled[b]) continue;
+        const double k = kt.w[static_cast<std::size_t>(q) * nt + j];
+        sn += f_[b] * k;
+        sd += k;
+      }
+      tmp_num[static_cast<std::size_t>(i) * pt + q] = sn;
+      tmp_den[static_cast<std::size_t>(i) * pt + q] = sd;
     }
-  std::vector<double> num(static_cast<std::size_t>(pd) * pt);
+  const double sigma_d = params_.sigma_bins * d_axis_.width();
+  const double sigma_t = params_.sigma_bins * ttc_axis_.width();
+  const bool two_d = params_.modality == Modality::D2;
+  const double step_d = (d_axis_.max - d_axis_.min) / (pd - 1);
+  const double step_t = pt > 1 ? (ttc_axis_.max - ttc_axis_.min) / (pt - 1) : 0.0;
+  std::vector<double> curve(static_cast<std::size_t>(pd) * pt);
+  double peak = 0.0;
   for (int p = 0; p < pd; ++p)
     for (int q = 0; q < pt; ++q) {
-      double s = 0;
-      for (int i = 0; i < nd; ++i)
-        s += kd.w[static_cast<std::size_t>(p) * nd + i] * tmp[static_cast<std::size_t>(i) * pt + q];
-      num[static_cast<std::size_t>(p) * pt + q] = s;
-    }
-
-  if (params_.normalisation == Normalisation::Probability) {
-    for (int p = 0; p < pd; ++p)
-      for (int q = 0; q < pt; ++q) {
-        const double v =
-            num[static_cast<std::size_t>(p) * pt + q] / (kd.row_sum[p] * kt.row_sum[q]);
-        table_.values[static_cast<std::size_t>(p) * pt + q] =
-            static_cast<float>(std::clamp(v, 0.0, 1.0));
+      double num = 0, den = 0;
+      for (int i = 0; i < nd; ++i) {
+        const double k = kd.w[static_cast<std::size_t>(p) * nd + i];
+        num += k * tmp_num[static_cast<std::size_t>(i) * pt + q];
+        den += k * tmp_den[static_cast<std::size_t>(i) * pt + q];
       }
+      const double x = d_axis_.min + p * step_d;
+      const double y = ttc_axis_.min + q * step_t;
+      const double v = den > 0 ? num / den * reach_of_data(x, y, sampled_bins, sigma_d, sigma_t, two_d)
+                               : 0.0;
+      curve[static_cast<std::size_t>(p) * pt + q] = v;
+      peak = std::max(peak, v);
+    }
+  if (params_.normalisation == Normalisation::Probability) {
+    for (std::size_t k = 0; k < curve.size(); ++k)
+      table_.values[k] = static_cast<float>(std::clamp(curve[k], 0.0, 1.0));
     peak_ = 1.0;
     return;
   }
-  // PeakOne: the raw kernel sum (undo the row scaling), divided by its maximum over the grid.
-  double peak = 0;
-  for (int p = 0; p < pd; ++p)
-    for (int q = 0; q < pt; ++q) {
-      double& v = num[static_cast<std::size_t>(p) * pt + q];
-      v *= std::exp(kd.log_scale[p] + kt.log_scale[q]);
-      peak = std::max(peak, v);
-    }
   peak_ = peak;
-  for (std::size_t k = 0; k < num.size(); ++k)
-    table_.values[k] = peak > 0 ? static_cast<float>(std::clamp(num[k] / peak, 0.0, 1.0)) : 0.0f;
+  for (std::size_t k = 0; k < curve.size(); ++k)
+    table_.values[k] = peak > 0 ? static_cast<float>(std::clamp(curve[k] / peak, 0.0, 1.0)) : 0.0f;
+}
+
+double Representation::reach_of_data(double d, double ttc, const std::vector<int>& sampled_bins,
+                                     double sigma_d, double sigma_t, bool two_d) const {
+  const int nt = ttc_axis_.bins;
+  double best = std::numeric_limits<double>::infinity();
+  for (int b : sampled_bins) {
+    const int i = b / nt, j = b % nt;
+    const double gd = gap_in_sigmas(d, d_axis_.left_edge(i), d_axis_.left_edge(i + 1), sigma_d);
+    const double gt = two_d ? gap_in_sigmas(ttc, ttc_axis_.left_edge(j), ttc_axis_.left_edge(j + 1),
+                                            sigma_t)
+                            : 0.0;
+    best = std::min(best, gd * gd + gt * gt);
+    if (best == 0.0) break;
+  }
+  return std::exp(-0.5 * best);
 }
 
 double Representation::activation(double d, double ttc) const {
@@ -225,40 +260,36 @@ double Representation::activation(double d, double ttc) const {
   return table_.lookup_2d(d, ttc);
 }
 
-double Representation::numerator_exact(double d, double ttc, double* weight_sum,
-                                       double* log_scale) const {
+double Representation::smoothed(double d, double ttc) const {
+  if (!(d >= d_axis_.min && d <= d_axis_.max)) return 0.0;
+  const bool two_d = params_.modality == Modality::D2;
+  if (two_d && !(ttc >= ttc_axis_.min && ttc <= ttc_axis_.max)) return 0.0;
   const int nd = d_axis_.bins, nt = ttc_axis_.bins;
   const double sd = params_.sigma_bins * d_axis_.width();
   const double st = params_.sigma_bins * ttc_axis_.width();
-  const bool two_d = params_.modality == Modality::D2;
+  const int min_samples = std::max(1, params_.min_bin_samples);
+  std::vector<int> sampled_bins;
+  for (int b = 0; b < nd * nt; ++b)
+    if (positive_[b] + std::uint64_t{negative_[b]} >= static_cast<std::uint64_t>(min_samples))
+      sampled_bins.push_back(b);
+  if (sampled_bins.empty()) return 0.0;
   const auto exponent = [&](int i, int j) {
     const double u = (d - d_axis_.centre(i)) / sd;
     const double w = two_d ? (ttc - ttc_axis_.centre(j)) / st : 0.0;
     return -0.5 * (u * u + w * w);
   };
+  // Scaled by the largest kernel value so that a tiny sigma cannot underflow the sums.
   double best = -std::numeric_limits<double>::infinity();
-  for (int i = 0; i < nd; ++i)
-    for (int j = 0; j < nt; ++j) best = std::max(best, exponent(i, j));
+  for (int b : sampled_bins) best = std::max(best, exponent(b / nt, b % nt));
   double num = 0, den = 0;
-  for (int i = 0; i < nd; ++i)
-    for (int j = 0; j < nt; ++j) {
-      const double k = std::exp(exponent(i, j) - best);
-      num += f_[i * nt + j] * k;
-      den += k;
-    }
-  *weight_sum = den;
-  *log_scale = best;
-  return num;
-}
-
-double Representation::smoothed(double d, double ttc) const {
-  if (!(d >= d_axis_.min && d <= d_axis_.max)) return 0.0;
-  if (params_.modality == Modality::D2 && !(ttc >= ttc_axis_.min && ttc <= ttc_axis_.max))
-    return 0.0;
-  double den = 0, log_scale = 0;
-  const double num = numerator_exact(d, ttc, &den, &log_scale);
-  if (params_.normalisation == Normalisation::Probability) return den > 0 ? num / den : 0.0;
-  return peak_ > 0 ? std::min(1.0, num * std::exp(log_scale) / peak_) : 0.0;
+  for (int b : sampled_bins) {
+    const double k = std::exp(exponent(b / nt, b % nt) - best);
+    num += f_[b] * k;
+    den += k;
+  }
+  const double v = den > 0 ? num / den * reach_of_data(d, ttc, sampled_bins, sd, st, two_d) : 0.0;
+  if (params_.normalisation == Normalisation::Probability) return std::clamp(v, 0.0, 1.0);
+  return peak_ > 0 ? std::min(1.0, v / peak_) : 0.0;
 }
 
 namespace {

@@ -8,16 +8,26 @@
 // [SECTION] Representation     counts, f, smoothing, activation (1D or 2D)
 // [SECTION] Representation1D / Representation2D   typed conveniences
 //
-// Smoothing: Gaussian kernels at the bin CENTRES (the original code put them at
-// the left edges), sigma = PpsParams::sigma_bins bin widths per axis. With
-// Normalisation::Probability the curve is the kernel-weighted average of f over
-// all bins (empty bins count as f = 0, as in the original), so it stays a
-// probability of contact in [0, 1] and the threshold 0.4 keeps its meaning
-// "40% chance of contact". Normalisation::PeakOne rescales the kernel sum to peak
-// at 1 like the original code. Queries interpolate the table linearly (bilinearly
-// in 2D) and never re-evaluate the kernel sum; the table is fine enough (8 points
-// per sigma in 1D, 4 in 2D) that it stays within about 0.01 of the exact curve
-// (smoothed()).
+// Smoothing (paper eqs. 3-4): Gaussian kernels at the bin CENTRES (the original
+// code put them at the left edges), sigma = PpsParams::sigma_bins bin widths per
+// axis, averaged over the SAMPLED bins only (those holding at least
+// max(1, min_bin_samples) samples):
+//
+//   s(x) = [sum_b K(x - c_b) f_b / sum_b K(x - c_b)] * exp(-g(x)^2 / 2),  b sampled,
+//
+// where g(x) is the distance, in kernel sigmas, from x to the nearest sampled bin.
+// Inside the data the curve is the kernel-weighted average of f, with no pull
+// toward 0 from the empty bins beyond the data's edge (every learning trajectory
+// ends at contact, so the bins nearer than the contact are empty: counting them as
+// f = 0, as the original's kernel sum did, moved a +8 cm offset's peak to +10 cm);
+// beyond the data it falls off like the kernel, to 0 where the data do not reach.
+// Normalisation::Probability keeps s as it is, a probability of contact in [0, 1];
+// Normalisation::PeakOne (the original code's) divides it by its maximum, so the
+// curve peaks at 1 whatever the data say and the threshold 0.4 means "40% of this
+// taxel's own peak" (README, "Two meanings of 0.4"). Queries interpolate the table
+// linearly (bilinearly in 2D) and never re-evaluate the kernel sum; the table is
+// fine enough (8 points per sigma in 1D, 4 in 2D) that it stays within about 0.01 of
+// the exact curve (smoothed()).
 #pragma once
 
 #include <cstdint>
@@ -128,14 +138,16 @@ class Representation {
 
  private:
   void rebuild();
-  double numerator_exact(double d, double ttc, double* weight_sum, double* log_scale) const;
+  // exp(-g^2 / 2), g the distance in kernel sigmas from (d, ttc) to the nearest sampled bin.
+  double reach_of_data(double d, double ttc, const std::vector<int>& sampled_bins, double sigma_d,
+                       double sigma_t, bool two_d) const;
 
   PpsParams params_;
   BinAxis d_axis_, ttc_axis_;
   std::vector<std::uint32_t> positive_, negative_;
   std::vector<double> f_;  // frequencies, refreshed with the table
   std::shared_ptr<const detail::AxisKernels> d_kernels_, ttc_kernels_;
-  double peak_ = 0.0;  // PeakOne: maximum of the kernel sum over the table grid
+  double peak_ = 0.0;  // PeakOne: maximum of the smoothed curve over the table grid
   ActivationTable table_;
 };
 

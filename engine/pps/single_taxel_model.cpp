@@ -222,6 +222,13 @@ double max_spread(const SingleTaxelResult& r) {
   return r.std_curve.empty() ? 0.0 : *std::max_element(r.std_curve.begin(), r.std_curve.end());
 }
 
+PpsParams paper_model_params() {
+  PpsParams p;
+  p.rf.preset = RfPreset::Custom;  // the Monte Carlo model's cone (single_taxel_model.h)
+  p.normalisation = Normalisation::PeakOne;
+  return p;
+}
+
 std::vector<PaperConfiguration> paper_configurations(std::uint64_t seed) {
   std::vector<PaperConfiguration> out;
   const auto fmt = [](double v) {
@@ -236,6 +243,7 @@ std::vector<PaperConfiguration> paper_configurations(std::uint64_t seed) {
       p.figure = "6";
       p.key = "fig6_bins" + std::to_string(bins) + "_sigma" + (sigma == 4.0 ? "4" : "0.25");
       p.title = "nbins = " + std::to_string(bins) + ", sigma = " + fmt(sigma) + " bin widths";
+      p.config.pps = paper_model_params();
       p.config.events = 100;
       p.config.bins = bins;
       p.config.sigma_bins = sigma;
@@ -247,17 +255,26 @@ std::vector<PaperConfiguration> paper_configurations(std::uint64_t seed) {
     p.figure = "7";
     p.key = offset < 0 ? "fig7_offset_minus8cm" : "fig7_offset_plus8cm";
     p.title = std::string(offset < 0 ? "-8" : "+8") + " cm systematic error";
+    p.config.pps = paper_model_params();
     p.config.events = 100;
     p.config.trials = 10;
     p.config.offset = offset;
     p.config.seed = seed + 1;
     out.push_back(p);
+    // The same with the 2015 robot code's wider field, for comparison (report.md).
+    PaperConfiguration o = p;
+    o.figure = "7o";
+    o.key += "_original_rf";
+    o.title += ", the 2015 code's field";
+    o.config.pps.rf.preset = RfPreset::Original;
+    out.push_back(o);
   }
   {
     PaperConfiguration a;
     a.figure = "8";
     a.key = "fig8a_1000_events";
     a.title = "a) 1000 events, no noise";
+    a.config.pps = paper_model_params();
     a.config.events = 1000;
     a.config.trials = 10;
     a.config.seed = seed + 2;

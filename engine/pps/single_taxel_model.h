@@ -103,8 +103,17 @@ struct PaperConfiguration {
   SingleTaxelConfig config;
 };
 // Fig. 6: 100 events, bins {8, 48} x sigma {4, 0.25}; Fig. 7: offset -8 / +8 cm
-// (100 events, 20 bins, sigma 1, 10 trials so that the peak can be checked);
-// Fig. 8: 10 trials each of a) 1000 events, b) 10 events, c) 1000 events with noise.
+// (100 events, 20 bins, sigma 1, 10 trials so that the peak can be checked), and the
+// same with the 2015 robot code's field (figure "7o"); Fig. 8: 10 trials each of
+// a) 1000 events, b) 10 events, c) 1000 events with noise. All with the paper's
+// normalisation (peak one) and the model's own cone (paper_model_params()).
 std::vector<PaperConfiguration> paper_configurations(std::uint64_t seed);
+// The Monte Carlo model's representation: the paper's peak-one curve, and its own
+// receptive field, a 40-degree cone 3 cm wide at the skin continued below it as a
+// cylinder (the Custom preset's defaults): the paper does not give the MATLAB model's
+// field, and with the 2015 robot code's wider, mirrored one the contacts on the
+// neighbouring taxels 4 cm away fall into the central taxel's field at the -8 cm
+// offset (report.md shows that run too).
+PpsParams paper_model_params();
 
 }  // namespace periskin

@@ -200,14 +200,42 @@ void read_pps(TomlTable& root, SceneDescription& d) {
     if (!n) throw t->error("normalisation", "expected \"probability\" or \"peak_one\"");
     p.normalisation = *n;
   }
+  std::optional<RfPreset> preset;
+  if (auto v = t->get_string("rf")) {
+    preset = rf_preset_from_string(*v);
+    if (!preset) throw t->error("rf", "expected \"original\", \"later\" or \"custom\"");
+  }
+  // The parametric keys describe the custom field: they imply rf = "custom" and
+  // contradict a preset.
+  bool custom_key = false;
+  const auto custom_only = [&](const char* key) {
+    custom_key = true;
+    if (preset && *preset != RfPreset::Custom)
+      throw t->error(key, std::string("applies to rf = \"custom\" only (rf = \"") +
+                              std::string(to_string(*preset)) + "\")");
+  };
   if (auto v = t->get_string("rf_shape")) {
+    custom_only("rf_shape");
     const auto r = rf_shape_from_string(*v);
     if (!r) throw t->error("rf_shape", "expected \"cone\" or \"spherical_sector\"");
     p.rf.shape = *r;
   }
-  if (auto v = t->get_number("rf_angle", 1, 89)) p.rf.half_angle = deg2rad(*v);
-  if (auto v = t->get_number("rf_extent", 0.01, 1.0)) p.rf.extent = *v;
-  if (auto v = t->get_number("rf_apex_offset", 0, 0.2)) p.rf.apex_offset = *v;
+  if (auto v = t->get_number("rf_angle", 1, 89)) {
+    custom_only("rf_angle");
+    p.rf.half_angle = deg2rad(*v);
+  }
+  if (auto v = t->get_number("rf_extent", 0.01, 1.0)) {
+    custom_only("rf_extent");
+    p.rf.extent = *v;
+  }
+  if (auto v = t->get_number("rf_apex_offset", 0, 0.2)) {
+    custom_only("rf_apex_offset");
+    p.rf.apex_offset = *v;
+  }
+  if (preset)
+    p.rf.preset = *preset;
+  else if (custom_key)
+    p.rf.preset = RfPreset::Custom;
   if (auto v = read_range(*t, "d_range", -1, 2)) std::tie(p.d_min, p.d_max) = *v;
   if (auto v = t->get_int("d_bins", 1, 1000)) p.d_bins = static_cast<int>(*v);
   if (auto v = read_range(*t, "ttc_range", 0, 60)) std::tie(p.ttc_min, p.ttc_max) = *v;
@@ -238,6 +266,7 @@ void read_perception(TomlTable& root, SceneDescription& d) {
     p.offset = *v;
   }
   if (auto v = t->get_bool("radius_known")) p.radius_known = *v;
+  if (auto v = t->get_bool("shape_known")) p.shape_known = *v;
   t->finish();
 }
 

@@ -12,7 +12,51 @@ ViewOptions ViewOptions::from_scene(const SceneDescription& scene) {
   o.show_floor = scene.view.floor;
   o.show_receptive_fields = scene.skin.show_receptive_fields;
   o.selected = scene.skin.selected;
+  o.receptive_field.params = scene.pps;
   return o;
+}
+
+namespace {
+// A cylinder as a cone whose apex is far away (ViewCone has no cylinders of its own).
+constexpr double kFarApex = 50.0;  // m
+}  // namespace
+
+std::vector<ViewCone> receptive_field_cones(const ReceptiveField& field, const Vec3& position,
+                                            const Vec3& normal) {
+  std::vector<ViewCone> cones;
+  const RfGeometry& g = field.geometry();
+  const double top = field.height_above();
+  const auto cone = [&](double apex_below, double half_angle, double from, double to) {
+    ViewCone c;
+    c.apex = (position - normal * apex_below).cast<float>();
+    c.axis = normal.cast<float>();
+    c.start = static_cast<float>(apex_below + from);
+    c.length = static_cast<float>(apex_below + to);
+    c.half_angle = static_cast<float>(half_angle);
+    cones.push_back(c);
+  };
+  switch (g.preset) {
+    case RfPreset::Custom:
+      cone(g.custom.apex_offset, g.custom.half_angle, 0.0, top);
+      break;
+    case RfPreset::Later:
+      cone(g.apex_offset, std::atan(g.tan_half), 0.0, top);
+      break;
+    case RfPreset::Original: {
+      const double h = std::min(g.cyl_height, top), r = std::sqrt(g.cyl_r2);
+      // The cylinder from its top down to the skin, so that its flat end lies on the skin.
+      ViewCone c;
+      c.apex = (position + normal * (h + kFarApex)).cast<float>();
+      c.axis = (-normal).cast<float>();
+      c.start = static_cast<float>(kFarApex);
+      c.length = static_cast<float>(kFarApex + h);
+      c.half_angle = static_cast<float>(std::atan(r / (kFarApex + h)));
+      cones.push_back(c);
+      cone(0.0, std::atan(std::sqrt(g.cone_slope2)), h, top);  // 50 degrees from the normal
+      break;
+    }
+  }
+  return cones;
 }
 
 Vec4f taxel_colour(double activation, double pressure) {
@@ -161,14 +205,8 @@ SceneView build_scene_view(const World& world, const ViewOptions& options) {
         view.taxels.push_back(vt);
       }
       if (selected && options.show_receptive_fields) {
-        const auto& rf = options.receptive_field;
-        ViewCone c;
-        c.apex = (pos - nrm * rf.apex_offset).cast<float>();
-        c.axis = nrm.cast<float>();
-        c.start = static_cast<float>(rf.apex_offset);
-        c.length = static_cast<float>(rf.apex_offset + rf.extent);
-        c.half_angle = static_cast<float>(rf.half_angle);
-        view.cones.push_back(c);
+        const ReceptiveField field(options.receptive_field.params);
+        for (const ViewCone& c : receptive_field_cones(field, pos, nrm)) view.cones.push_back(c);
       }
     }
   }

@@ -13,13 +13,20 @@
 
 namespace periskin {
 
-// The shape of a receptive field as drawn: a cone along the taxel normal whose
-// apex sits `apex_offset` below the skin, reaching `extent` above it.
+// The receptive field drawn for the selected taxels: ReceptiveField(params), the
+// field the peripersonal space uses (the app keeps it in step with the World's).
 struct ReceptiveFieldShape {
-  double half_angle = deg2rad(40.0);
-  double extent = 0.20;        // m above the skin
-  double apex_offset = 0.018;  // m below the skin (RF ~ one triangle wide at the skin)
+  PpsParams params;
 };
+
+// The cones that draw `field` for a taxel at `position` with outward `normal` (world
+// frame), as solids of revolution along the normal: Custom as its cone; Later as its
+// 50-degree cone from the apex 5.9 cm below (the square section drawn round, through
+// its sides); Original as its near-skin cylinder (drawn from its top down to the skin)
+// under its 50-degree cone from the taxel. The cones run to the field's height; the
+// rounding of the top by the D range is not drawn.
+std::vector<ViewCone> receptive_field_cones(const ReceptiveField& field, const Vec3& position,
+                                            const Vec3& normal);
 
 struct ViewOptions {
   std::set<SkinPartId> visible_parts;  // parts whose taxels are drawn

@@ -51,6 +51,67 @@ TEST(ExperimentCommand, PaperWritesTheReportWithItsChecks) {
   EXPECT_GT(read_png(dir / "fig8.png").width, 1000);
 }
 
+TEST(ExperimentCommand, PaperChecksFigSevenToOneBinAndFigSixsBump) {
+  testing::TempDir dir;
+  ASSERT_EQ(run("paper --out " + dir.path().string()), 0);
+  const std::string report = read_text_file(dir / "report.md");
+  EXPECT_NE(report.find("within one bin (1.5 cm) of the offset"), std::string::npos);
+  EXPECT_EQ(report.find("| NO |"), std::string::npos) << report;
+  EXPECT_NE(report.find("check: one broad bump"), std::string::npos);
+  EXPECT_NE(report.find("the 2015 robot code's field"), std::string::npos);
+}
+
+TEST(ExperimentCommand, ThresholdDrawsBothCurves) {
+  testing::TempDir dir;
+  std::string out;
+  ASSERT_EQ(run("threshold --events 200 --out " + (dir / "t.png").string(), &out), 0) << out;
+  EXPECT_NE(out.find("peak one crosses 0.4"), std::string::npos) << out;
+  EXPECT_GT(read_png(dir / "t.png").width, 800);
+  EXPECT_EQ(run("threshold --taxel r_hand:101", &out), 2);  // --ini missing
+}
+
+// A journal file the test writes: one session, one event on two taxels.
+std::string journal_fixture() {
+  const auto item = [](int outcome, double x) {
+    return "{\"Pos\":[[" + std::to_string(x) + ",0,0.1],[" + std::to_string(x) +
+           ",0,0.05],[" + std::to_string(x) + ",0,0.01]],\"Vel\":[[0,0,-0.5],[0,0,-0.5],[0,0,-0.4]],"
+           "\"PosRaw\":[[1.0,0,0,0.1],[1.1,0,0,0.05],[1.2,0,0,0.01]],\"Outcome\":" +
+           std::to_string(outcome) + "}";
+  };
+  std::string zeros = "[";
+  for (int i = 0; i < 8; ++i) zeros += std::string(i ? "," : "") + "[0,0,0,0]";
+  zeros += "]";
+  const std::string taxel = "{\"extX\":[-0.1,0.2],\"extY\":[0,1.2],\"nSamplX\":8,\"nSamplY\":4,"
+                            "\"posH\":" + zeros + ",\"negH\":" + zeros + ",\"posEv\":0,\"negEv\":1}";
+  return "{\"S\":{\"nEvents\":1,\"evnts\":{\"_cell_dims\":[1,2],\"items\":[" + item(1, 0.0) + "," +
+         item(-1, 0.02) + "]},\"taxels\":{\"items\":[" + taxel + "," + taxel + "]}}}";
+}
+
+TEST(ExperimentCommand, JournalComparesTheCountsAndDrawsFigNine) {
+  testing::TempDir dir;
+  write_file_atomic(dir / "j.json", journal_fixture());
+  std::string out;
+  ASSERT_EQ(run("journal --data " + (dir / "j.json").string() + " --out " + (dir / "o").string(),
+                &out),
+            0)
+      << out;
+  EXPECT_NE(out.find("counts equal: no"), std::string::npos) << out;  // the fixture stores zeros
+  const std::string report = read_text_file(dir / "o" / "report.md");
+  EXPECT_NE(report.find("| S | 1 | 1 | 0 | 3 |"), std::string::npos) << report;
+  const std::string csv = read_text_file(dir / "o" / "counts.csv");
+  EXPECT_EQ(csv.substr(0, 7), "session");
+  EXPECT_GT(read_png(dir / "o" / "fig9.png").width, 1000);
+}
+
+TEST(ExperimentCommand, JournalBadInputIsLocated) {
+  testing::TempDir dir;
+  std::string out;
+  EXPECT_EQ(run("journal", &out), 2);  // --data is required
+  write_file_atomic(dir / "bad.json", "{\"S\": [1, 2,]}");
+  EXPECT_EQ(run("journal --data " + (dir / "bad.json").string(), &out), 2);
+  EXPECT_NE(out.find("bad.json:1:"), std::string::npos) << out;
+}
+
 TEST(ExperimentCommand, BadFlagsExitWith2) {
   std::string out;
   EXPECT_EQ(run("single-taxel --events 0", &out), 2);

@@ -1,3 +1,4 @@
 periskin_add_test(core_test
-  SOURCES error_test.cpp file_io_test.cpp image_test.cpp rng_test.cpp text_scanner_test.cpp
+  SOURCES error_test.cpp file_io_test.cpp image_test.cpp json_test.cpp object_surface_test.cpp rng_test.cpp
+          text_scanner_test.cpp
   LIBS periskin_core)

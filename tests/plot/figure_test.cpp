@@ -83,6 +83,35 @@ TEST(Figure, SeriesLandWhereTheAxesSay) {
   EXPECT_GT(outside[1], 245);
 }
 
+TEST(Figure, CellsFillTheirRectangles) {
+  REQUIRE_DEFAULT_FONT();
+  Figure fig(600, 400);
+  Panel& p = fig.panel(0, 0);
+  p.x_range = Range{0.0, 10.0};
+  p.y_range = Range{0.0, 1.0};
+  p.legend = LegendPlace::None;
+  p.grid = false;
+  p.add(Cells{{1.0, 5.0}, {3.0, 9.0}, {0.0, 0.5}, {0.5, 1.0},
+              {Color::hex(0x00ff00), Color::hex(0xff00ff)}, ""});
+  const Image img = fig.render();
+  const Figure::Rect r = fig.plot_area(0, 0);
+  const auto at = [&](double x, double y) {
+    return img.pixel(static_cast<int>(r.x0 + x / 10.0 * (r.x1 - r.x0)),
+                     static_cast<int>(r.y1 - y * (r.y1 - r.y0)));
+  };
+  EXPECT_GT(at(2.0, 0.25)[1], 245);  // the first cell: green
+  EXPECT_LT(at(2.0, 0.25)[0], 10);
+  EXPECT_GT(at(7.0, 0.75)[0], 245);  // the second: magenta
+  EXPECT_LT(at(7.0, 0.75)[1], 10);
+  EXPECT_GT(at(2.0, 0.75)[1], 245);  // neither: white
+  EXPECT_GT(at(2.0, 0.75)[0], 245);
+  // Automatic ranges cover the cells.
+  Panel q;
+  q.add(Cells{{-1.0}, {2.0}, {0.5}, {3.5}, {Color::hex(0)}, ""});
+  EXPECT_LE(q.shown_x_range().min, -1.0);
+  EXPECT_GE(q.shown_y_range().max, 3.5);
+}
+
 TEST(Figure, AutomaticRangesCoverTheData) {
   Panel p;
   p.add(Line{{-3.0, 7.0}, {0.2, 0.9}, Color{}, 1.0, false, ""});

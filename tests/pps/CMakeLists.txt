@@ -6,6 +6,7 @@ periskin_add_test(pps_test
     part_representation_test.cpp
     activation_evaluator_test.cpp
     original_parzen_test.cpp
+    journal_replay_test.cpp
     event_learner_test.cpp
     text_support_test.cpp
     pps_file_test.cpp

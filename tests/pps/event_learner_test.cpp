@@ -53,7 +53,7 @@ TEST(PartLearner, ScriptedFallGivesPositivesForTheTouchedTaxelAndNegativesForThe
   // contact; taxel 0 sees the object in its RF while z <= 0.2 (D = z); taxel 1 sees it
   // while it is inside its cone (lateral 5 cm), at D = sqrt(0.05^2 + z^2); samples out of
   // the D range are not counted.
-  const ReceptiveField rf(s.part.params().rf);
+  const ReceptiveField rf(s.part.params());
   const BinAxis axis{-0.1, 0.2, 20};
   std::vector<std::uint32_t> pos0(20, 0), neg1(20, 0);
   int in0 = 0, in1 = 0, buffered = 0;

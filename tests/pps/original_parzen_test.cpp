@@ -31,24 +31,30 @@ TEST(OriginalParzen, KernelsAtLeftEdgesRescaledToPeakOne) {
   EXPECT_EQ(empty.activation(1.0), 0.0);
 }
 
-TEST(OriginalParzen, PeakOneRepresentationIsTheSameCurveShiftedByHalfABin) {
+TEST(OriginalParzen, InsideTheDataThePeakOneCurveIsTheOriginalShiftedByHalfABin) {
+  // With every bin sampled, away from the range's ends (where the original's kernel sum
+  // runs out of bins), the two curves differ only by the half-bin shift of the kernel
+  // centres and by a constant factor.
   Rng rng(5);
   PpsParams p;
   p.normalisation = Normalisation::PeakOne;
   std::vector<std::uint32_t> pos(20), neg(20);
   for (int b = 0; b < 20; ++b) {
-    pos[b] = static_cast<std::uint32_t>(rng.uniform_int(0, 30));
+    pos[b] = static_cast<std::uint32_t>(rng.uniform_int(1, 30));
     neg[b] = static_cast<std::uint32_t>(rng.uniform_int(0, 30));
   }
   Representation1D ours(p);
   ours.set_counts(pos, neg);
   const OriginalParzenEvaluator ref(p, pos, neg);
   const double half = 0.5 * p.d_bin_width();
+  double lo = 1e9, hi = 0;
   for (int k = 0; k <= 100; ++k) {
-    const double x = -0.1 + 0.28 * k / 100.0;
-    // Both peak at 1; their maxima are searched on different grids, hence the tolerance.
-    EXPECT_NEAR(ours.smoothed(x + half), ref.activation(x), 0.02) << x;
+    const double x = -0.1 + 4 * p.d_bin_width() + 0.3 * 0.6 * k / 100.0;  // 4 bins in
+    const double ratio = ours.smoothed(x + half) / ref.activation(x);
+    lo = std::min(lo, ratio);
+    hi = std::max(hi, ratio);
   }
+  EXPECT_LT(hi / lo, 1.02);
 }
 
 TEST(OriginalParzen, TwoDimensional) {

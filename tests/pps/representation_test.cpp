@@ -79,36 +79,81 @@ TEST(Representation, CountsAndFrequency) {
   EXPECT_DOUBLE_EQ(s.frequency(1), 1.0);
 }
 
+// f = (1, 0.25, -): bins 0 and 1 sampled, bin 2 empty; kernel centres 0.5, 1.5, 2.5,
+// sigma 1. The curve averages f over the sampled bins and falls off like the kernel
+// beyond the last sampled bin's edge (x = 2).
+double hand_curve(double x) {
+  const double k0 = std::exp(-0.5 * (x - 0.5) * (x - 0.5));
+  const double k1 = std::exp(-0.5 * (x - 1.5) * (x - 1.5));
+  const double beyond = std::max(0.0, x - 2.0);
+  return (k0 * 1.0 + k1 * 0.25) / (k0 + k1) * std::exp(-0.5 * beyond * beyond);
+}
+
 TEST(Representation, SmoothingMatchesHandComputedProbability) {
   Representation1D r(unit_params());
-  r.set_counts({5, 0, 0}, {0, 0, 0});  // f = (1, 0, 0), kernel centres 0.5, 1.5, 2.5, sigma 1
-  const double e05 = std::exp(-0.5), e2 = std::exp(-2.0);
-  EXPECT_NEAR(r.smoothed(0.5), 1.0 / (1.0 + e05 + e2), 1e-12);
-  EXPECT_NEAR(r.smoothed(1.5), e05 / (e05 + 1.0 + e05), 1e-12);
-  const double e1125 = std::exp(-1.125), e3125 = std::exp(-3.125);  // x = 0: u = 0.5, 1.5, 2.5
-  EXPECT_NEAR(r.smoothed(0.0), std::exp(-0.125) / (std::exp(-0.125) + e1125 + e3125), 1e-12);
-  // The table interpolates the same curve.
-  for (double x : {0.0, 0.5, 1.0, 1.5, 2.2, 3.0})
-    EXPECT_NEAR(r.activation(x), r.smoothed(x), 2e-3) << x;
+  r.set_counts({5, 1, 0}, {0, 3, 0});
+  for (double x : {0.0, 0.5, 1.0, 1.5, 2.0, 2.5, 3.0}) {
+    EXPECT_NEAR(r.smoothed(x), hand_curve(x), 1e-12) << x;
+    EXPECT_NEAR(r.activation(x), r.smoothed(x), 2e-3) << x;  // the table, the same curve
+  }
+  // Inside the data the empty bin does not pull the curve toward 0: at the middle of the
+  // last sampled bin it is the average of the two sampled bins only.
+  const double e05 = std::exp(-0.5);
+  EXPECT_NEAR(r.smoothed(1.5), (e05 + 0.25) / (e05 + 1.0), 1e-12);
 }
 
 TEST(Representation, SmoothingMatchesHandComputedPeakOne) {
   Representation1D r(unit_params(Normalisation::PeakOne));
-  r.set_counts({1, 1, 0}, {0, 3, 0});  // f = (1, 0.25, 0)
-  // Raw curve g(x) = exp(-(x-0.5)^2/2) + 0.25 exp(-(x-1.5)^2/2): its maximum over the table
-  // grid (8 points per bin) is found by brute force on the same grid.
-  const auto g = [](double x) {
-    return std::exp(-0.5 * (x - 0.5) * (x - 0.5)) + 0.25 * std::exp(-0.5 * (x - 1.5) * (x - 1.5));
-  };
+  r.set_counts({5, 1, 0}, {0, 3, 0});
+  // The same curve divided by its maximum over the table grid (8 points per bin).
   double peak = 0;
-  for (int k = 0; k <= 24; ++k) peak = std::max(peak, g(k / 8.0));
+  for (int k = 0; k <= 24; ++k) peak = std::max(peak, hand_curve(k / 8.0));
   for (double x : {0.0, 0.5, 1.5, 2.9}) {
-    EXPECT_NEAR(r.smoothed(x), g(x) / peak, 1e-12) << x;
-    EXPECT_NEAR(r.activation(x), g(x) / peak, 2e-3) << x;
+    EXPECT_NEAR(r.smoothed(x), hand_curve(x) / peak, 1e-12) << x;
+    EXPECT_NEAR(r.activation(x), hand_curve(x) / peak, 2e-3) << x;
   }
   double table_max = 0;
   for (float v : r.table().values) table_max = std::max(table_max, static_cast<double>(v));
   EXPECT_FLOAT_EQ(table_max, 1.0f);  // the original normalisation: peaks at 1
+}
+
+TEST(Representation, NoEdgeBiasThePeakStaysInTheFirstSampledBin) {
+  // What every learning trajectory leaves: nothing nearer than the contact (here +8 cm,
+  // bin 12 of [-0.1, 0.2] in 20 bins), f highest at the contact and lower beyond.
+  for (Normalisation n : {Normalisation::Probability, Normalisation::PeakOne}) {
+    PpsParams p;
+    p.normalisation = n;
+    Representation1D r(p);
+    std::vector<std::uint32_t> pos(20, 0), neg(20, 0);
+    for (int b = 12; b < 20; ++b) {
+      pos[b] = b == 12 ? 60 : 30;
+      neg[b] = b == 12 ? 40 : 70;
+    }
+    r.set_counts(pos, neg);
+    double best = -1, at = 0;
+    for (int k = 0; k <= 3000; ++k) {
+      const double d = -0.1 + 0.3 * k / 3000.0;
+      if (r.smoothed(d) > best) best = r.smoothed(d), at = d;
+    }
+    // In the first sampled bin [0.08, 0.095], or a few mm before it where the fall-off
+    // starts (quadratically: flat at the data's edge).
+    EXPECT_GE(at, 0.08 - 0.004) << to_string(n);
+    EXPECT_LE(at, 0.095) << to_string(n);
+    // 0 where the data do not reach: two bins below the contact little, four bins below
+    // nothing at all.
+    EXPECT_LT(r.activation(0.05), 0.2 * best) << to_string(n);
+    EXPECT_LT(r.activation(0.02), 1e-3) << to_string(n);
+  }
+}
+
+TEST(Representation, BinsBelowTheMinimumCountAsUnsampled) {
+  PpsParams p = unit_params();
+  p.min_bin_samples = 10;
+  Representation1D r(p);
+  r.set_counts({20, 1, 0}, {20, 2, 0});  // bin 1 holds 3 samples: not enough
+  EXPECT_NEAR(r.smoothed(0.5), 0.5, 1e-12);
+  EXPECT_NEAR(r.smoothed(1.5), 0.5 * std::exp(-0.125), 1e-12);  // beyond the data
+  EXPECT_EQ(r.frequency(1), 0.0);
 }
 
 TEST(Representation, ActivationIsAProbabilityAndZeroOutsideTheRange) {

@@ -174,17 +174,21 @@ TEST(PaperConfigurations, CoverFigures678) {
   }
   EXPECT_EQ(keys, (std::vector<std::string>{
                       "fig6_bins8_sigma4", "fig6_bins8_sigma0.25", "fig6_bins48_sigma4",
-                      "fig6_bins48_sigma0.25", "fig7_offset_minus8cm", "fig7_offset_plus8cm",
-                      "fig8a_1000_events", "fig8b_10_events", "fig8c_1000_events_noise"}));
+                      "fig6_bins48_sigma0.25", "fig7_offset_minus8cm",
+                      "fig7_offset_minus8cm_original_rf", "fig7_offset_plus8cm",
+                      "fig7_offset_plus8cm_original_rf", "fig8a_1000_events", "fig8b_10_events",
+                      "fig8c_1000_events_noise"}));
   EXPECT_EQ(cs[0].config.events, 100);
   EXPECT_EQ(cs[2].config.bins, 48);
   EXPECT_EQ(cs[1].config.sigma_bins, 0.25);
   EXPECT_EQ(cs[4].config.offset, -0.08);
-  EXPECT_EQ(cs[6].config.trials, 10);
-  EXPECT_EQ(cs[7].config.events, 10);
-  EXPECT_EQ(cs[8].config.position_noise, 0.02);
-  EXPECT_EQ(cs[8].config.velocity_noise, 0.05);
-  EXPECT_EQ(cs[8].config.seed, cs[6].config.seed);  // 8c = 8a's trajectories plus noise
+  EXPECT_EQ(cs[5].config.pps.rf.preset, RfPreset::Original);
+  EXPECT_EQ(cs[8].config.trials, 10);
+  EXPECT_EQ(cs[9].config.events, 10);
+  EXPECT_EQ(cs[10].config.position_noise, 0.02);
+  EXPECT_EQ(cs[10].config.velocity_noise, 0.05);
+  EXPECT_EQ(cs[10].config.seed, cs[8].config.seed);  // 8c = 8a's trajectories plus noise
+  for (const auto& c : cs) EXPECT_EQ(c.config.pps.normalisation, Normalisation::PeakOne) << c.key;
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "core/resources.h"
+#include "sim/world.h"
+#include "support/test_support.h"
 
 namespace periskin {
 namespace {
@@ -112,6 +114,24 @@ TEST(Scene, WrongTypesAndRangesAreErrors) {
   EXPECT_EQ(parse_error("[camera]\ntarget = [1, 2]\n").where().field, "camera.target");
   EXPECT_EQ(parse_error("[view]\npanels = [\"robots\"]\n").where().field, "view.panels");
   EXPECT_EQ(parse_error("scene = 3\n").where().field, "scene");
+}
+
+TEST(Scene, ReceptiveFieldPresets) {
+  EXPECT_EQ(parse_scene("[pps]\nrf = \"original\"\n", "s.toml", robot()).pps.rf.preset,
+            RfPreset::Original);
+  EXPECT_EQ(parse_scene("[pps]\nrf = \"later\"\n", "s.toml", robot()).pps.rf.preset,
+            RfPreset::Later);
+  // The parametric keys describe the custom field.
+  const SceneDescription c = parse_scene("[pps]\nrf_angle = 30\n", "s.toml", robot());
+  EXPECT_EQ(c.pps.rf.preset, RfPreset::Custom);
+  EXPECT_NEAR(c.pps.rf.half_angle, deg2rad(30), 1e-12);
+  Error e = parse_error("[pps]\nrf = \"original\"\nrf_angle = 30\n");
+  EXPECT_EQ(e.where().line, 3);
+  EXPECT_NE(std::string(e.what()).find("custom"), std::string::npos) << e.what();
+  e = parse_error("[pps]\nrf = \"wide\"\n");
+  EXPECT_EQ(e.where().line, 2);
+  const SceneDescription shape = parse_scene("[perception]\nshape_known = false\n", "s.toml", robot());
+  EXPECT_FALSE(shape.perception.shape_known);
 }
 
 TEST(Scene, ReadsTheLearningAndControlSections) {
@@ -230,6 +250,53 @@ TEST(TaxelRef, ParsesAndPrints) {
   EXPECT_FALSE(parse_taxel_ref("torso:-1"));
   EXPECT_FALSE(parse_taxel_ref("torso:1x"));
   EXPECT_FALSE(parse_taxel_ref("l_hand:192"));
+}
+
+
+// Every real skinGui position file works as a scene's calibration of its part, as the
+// original loads them: the hand files' fingertip slots carry no positions, so nothing
+// reports to their representatives and the palm keeps its five virtual taxels.
+TEST(SceneRealFiles, EveryRealPositionFileIsASceneCalibration) {
+  const std::pair<const char*, const char*> files[] = {
+      {"l_hand", "left_hand_V2_1.txt"},        {"r_hand", "right_hand_V2_1.txt"},
+      {"l_forearm", "left_forearm_V2.txt"},    {"r_forearm", "right_forearm_V2.txt"},
+      {"l_forearm", "left_forearm_mesh.txt"},  {"r_forearm", "right_forearm_mesh.txt"},
+      {"l_forearm", "left_forearm_nomesh.txt"}, {"r_forearm", "right_forearm_nomesh.txt"},
+      {"l_upper_arm", "left_arm_mesh.txt"},    {"torso", "torso.txt"}};
+  for (const auto& [part, file] : files) {
+    PERISKIN_REQUIRE_SHARED(path, std::string("icub-skin-positions/") + file);
+    const std::string text =
+        std::string("[skin.calibration]\n") + part + " = \"" + path.string() + "\"\n";
+    const SceneDescription d = parse_scene(text, "calibrated.toml", robot());
+    try {
+      const World w(d);
+      const SkinPart* sp = w.skin().find(*skin_part_from_name(part));
+      ASSERT_NE(sp, nullptr) << file;
+      EXPECT_EQ(sp->source, path.string()) << file;
+      const PartRepresentation* rep = w.pps().representation().find(part);
+      ASSERT_NE(rep, nullptr) << file;
+      EXPECT_GT(rep->size(), 0) << file;
+      for (int id : rep->ids()) {
+        bool reported = false;
+        for (const Taxel& t : sp->taxels) reported |= rep->representation_of_slot(t.slot) >= 0 &&
+                                                      rep->ids()[rep->representation_of_slot(t.slot)] == id;
+        EXPECT_TRUE(reported) << file << ": virtual taxel " << id << " has no taxel";
+      }
+    } catch (const Error& e) {
+      ADD_FAILURE() << file << ": " << e.what();
+    }
+  }
+}
+
+TEST(SceneRealFiles, ThePalmsKeepTheirFiveVirtualTaxels) {
+  PERISKIN_REQUIRE_SHARED(left, "icub-skin-positions/left_hand_V2_1.txt");
+  PERISKIN_REQUIRE_SHARED(right, "icub-skin-positions/right_hand_V2_1.txt");
+  const SceneDescription d = parse_scene("[skin.calibration]\nl_hand = \"" + left.string() +
+                                             "\"\nr_hand = \"" + right.string() + "\"\n",
+                                         "palms.toml", robot());
+  const World w(d);
+  EXPECT_EQ(w.pps().representation().find("l_hand")->ids(), (std::vector<int>{99, 101, 109, 122, 134}));
+  EXPECT_EQ(w.pps().representation().find("r_hand")->ids(), (std::vector<int>{101, 103, 118, 124, 137}));
 }
 
 }  // namespace

@@ -46,9 +46,37 @@ TEST(ViewBuilder, SelectedTaxelIsHighlightedWithItsReceptiveField) {
   EXPECT_TRUE(v.cones[0].axis.cast<double>().isApprox(nrm, 1e-6));
   const Vec3 skin_point = v.cones[0].apex.cast<double>() + v.cones[0].start * nrm;
   EXPECT_LT((skin_point - pos).norm(), 1e-5);
-  EXPECT_NEAR(v.cones[0].length - v.cones[0].start, o.receptive_field.extent, 1e-6);
+  EXPECT_NEAR(v.cones[0].length - v.cones[0].start, o.receptive_field.params.rf.extent, 1e-6);
   o.show_receptive_fields = false;
   EXPECT_TRUE(build_scene_view(w, o).cones.empty());
+}
+
+TEST(ViewBuilder, TheOriginalFieldIsDrawnAsItsCylinderUnderItsCone) {
+  PpsParams p;
+  p.rf.preset = RfPreset::Original;
+  const ReceptiveField field(p);
+  const Vec3 pos(0.1, -0.2, 0.3), n = Vec3(1, 2, 2).normalized();
+  const std::vector<ViewCone> cones = receptive_field_cones(field, pos, n);
+  ASSERT_EQ(cones.size(), 2u);
+  // The radius a cone draws at height z above the skin (the apex along its axis).
+  const auto radius = [&](const ViewCone& c, double z) {
+    const Vec3 apex = c.apex.cast<double>();
+    const double s = (pos + n * z - apex).dot(c.axis.cast<double>());
+    return s * std::tan(double(c.half_angle));
+  };
+  const auto height = [&](const ViewCone& c, float along) {
+    return (c.apex.cast<double>() + along * c.axis.cast<double>() - pos).dot(n);
+  };
+  // The cylinder: 2 bins high, its flat end on the skin, its radius that of the field.
+  EXPECT_NEAR(height(cones[0], cones[0].length), 0.0, 1e-5);
+  EXPECT_NEAR(height(cones[0], cones[0].start), 2 * p.d_bin_width(), 1e-5);
+  EXPECT_NEAR(radius(cones[0], 0.0), field.radius_at(0.0), 1e-4);
+  EXPECT_NEAR(radius(cones[0], 0.02), field.radius_at(0.02), 1e-4);
+  // The cone from the taxel, 50 degrees from the normal, up to the end of the D range.
+  EXPECT_NEAR(cones[1].half_angle, deg2rad(50.0), 1e-6);
+  EXPECT_LT((cones[1].apex.cast<double>() - pos).norm(), 1e-6);
+  EXPECT_NEAR(height(cones[1], cones[1].length), 0.2, 1e-5);
+  EXPECT_NEAR(radius(cones[1], 0.1), field.radius_at(0.1), 1e-4);
 }
 
 TEST(ViewBuilder, ColoursFollowSkinGui) {

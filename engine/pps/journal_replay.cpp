@@ -1,0 +1,200 @@
+#include "pps/journal_replay.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "core/error.h"
+#include "pps/event_learner.h"
+#include "pps/part_representation.h"
+
+namespace periskin {
+
+// ---- [SECTION] Data ----------------------------------------------------------------------------
+namespace {
+
+int integer(const JsonValue& v, int lo, int hi) {
+  const double x = v.as_number();
+  if (!(x >= lo && x <= hi) || x != std::floor(x))
+    v.fail("expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+           "], got " + std::to_string(x));
+  return static_cast<int>(x);
+}
+
+std::vector<Vec3> rows3(const JsonValue& v) {
+  const auto& rows = v.as_array();
+  if (rows.size() > static_cast<std::size_t>(kMaxJournalSamples))
+    v.fail("more than " + std::to_string(kMaxJournalSamples) + " samples");
+  std::vector<Vec3> out;
+  for (const JsonValue& r : rows) {
+    const std::vector<double> x = r.as_numbers();
+    if (x.size() != 3) r.fail("expected 3 numbers (x y z), got " + std::to_string(x.size()));
+    out.emplace_back(x[0], x[1], x[2]);
+  }
+  return out;
+}
+
+// Counts of an 8 x 4 (rows x columns) matrix, row-major, non-negative integers.
+std::vector<std::uint32_t> counts(const JsonValue& v, int rows, int cols) {
+  const auto m = v.as_matrix();
+  if (static_cast<int>(m.size()) != rows || (rows > 0 && static_cast<int>(m[0].size()) != cols))
+    v.fail("expected " + std::to_string(rows) + " x " + std::to_string(cols) + " counts");
+  std::vector<std::uint32_t> out;
+  for (const auto& row : m)
+    for (double x : row) {
+      if (!(x >= 0 && x <= 1e9) || x != std::floor(x)) v.fail("counts are non-negative integers");
+      out.push_back(static_cast<std::uint32_t>(x));
+    }
+  return out;
+}
+
+JournalTrajectory trajectory(const JsonValue& item) {
+  JournalTrajectory t;
+  t.position = rows3(item.at("Pos"));
+  t.velocity = rows3(item.at("Vel"));
+  if (t.position.size() != t.velocity.size())
+    item.at("Vel").fail("Vel has " + std::to_string(t.velocity.size()) + " rows, Pos " +
+                        std::to_string(t.position.size()));
+  t.touched = integer(item.at("Outcome"), -1, 1) > 0;
+  // The recorded clock: the raw rows' first column. The filtered rows may hold a couple
+  // more samples than the raw ones; they end at the contact, a sample period apart.
+  const auto raw = item.at("PosRaw").as_matrix();
+  double period = 0.1;
+  if (raw.size() >= 2 && raw.front().size() >= 1) {
+    const double span = raw.back()[0] - raw.front()[0];
+    if (std::isfinite(span) && span > 0) period = span / static_cast<double>(raw.size() - 1);
+  }
+  const double end = raw.empty() || raw.back().empty() ? 0.0 : raw.back()[0];
+  const std::size_t n = t.position.size();
+  for (std::size_t k = 0; k < n; ++k)
+    t.time.push_back(end - static_cast<double>(n - 1 - k) * period);
+  return t;
+}
+
+// A MATLAB cell array [events x taxels], items in column-major order.
+std::vector<std::vector<JournalTrajectory>> cell_events(const JsonValue& cell) {
+  const std::vector<double> dims = cell.at("_cell_dims").as_numbers();
+  if (dims.size() != 2) cell.at("_cell_dims").fail("expected [events, taxels]");
+  const int events = integer(cell.at("_cell_dims").as_array()[0], 0, kMaxJournalEvents);
+  const int taxels = integer(cell.at("_cell_dims").as_array()[1], 1, 64);
+  const auto& items = cell.at("items").as_array();
+  if (items.size() != static_cast<std::size_t>(events) * taxels)
+    cell.at("items").fail("expected " + std::to_string(events * taxels) + " items (" +
+                          std::to_string(events) + " x " + std::to_string(taxels) + "), got " +
+                          std::to_string(items.size()));
+  std::vector<std::vector<JournalTrajectory>> out(static_cast<std::size_t>(events));
+  for (int e = 0; e < events; ++e)
+    for (int k = 0; k < taxels; ++k)
+      out[static_cast<std::size_t>(e)].push_back(
+          trajectory(items[static_cast<std::size_t>(k) * events + e]));
+  return out;
+}
+
+}  // namespace
+
+std::vector<JournalSession> read_journal_sessions(const JsonValue& root) {
+  std::vector<JournalSession> sessions;
+  std::map<std::string, const JsonValue*> stored_events;
+  for (const std::string& name : root.keys()) {
+    const JsonValue& s = root.at(name);
+    JournalSession js;
+    js.name = name;
+    (void)integer(s.at("nEvents"), 0, kMaxJournalEvents);  // the session's, not the learned
+    const auto& taxels = s.at("taxels").at("items").as_array();
+    if (taxels.empty()) s.at("taxels").fail("a session needs at least one taxel");
+    const JsonValue& t0 = taxels.front();
+    js.layout = PpsParams::two_dimensional();
+    const std::vector<double> ext_d = t0.at("extX").as_numbers(), ext_t = t0.at("extY").as_numbers();
+    if (ext_d.size() != 2 || ext_t.size() != 2) t0.fail("extX and extY are [min max]");
+    js.layout.d_min = ext_d[0];
+    js.layout.d_max = ext_d[1];
+    js.layout.ttc_min = ext_t[0];
+    js.layout.ttc_max = ext_t[1];
+    js.layout.d_bins = integer(t0.at("nSamplX"), 1, 1000);
+    js.layout.ttc_bins = integer(t0.at("nSamplY"), 1, 1000);
+    js.layout.validate(t0.where());
+    for (const JsonValue& t : taxels) {
+      JournalTaxel jt;
+      jt.positive = counts(t.at("posH"), js.layout.d_bins, js.layout.ttc_bins);
+      jt.negative = counts(t.at("negH"), js.layout.d_bins, js.layout.ttc_bins);
+      jt.positive_events = integer(t.at("posEv"), 0, kMaxJournalEvents);
+      jt.negative_events = integer(t.at("negEv"), 0, kMaxJournalEvents);
+      js.events_learned = std::max(js.events_learned, jt.positive_events + jt.negative_events);
+      js.taxels.push_back(std::move(jt));
+    }
+    const JsonValue& ev = s.at("evnts");
+    if (ev.is_object()) {
+      js.events = cell_events(ev);
+      stored_events[name] = &ev;
+      for (const auto& e : js.events)
+        if (e.size() != js.taxels.size())
+          ev.fail("events of " + std::to_string(e.size()) + " taxels for " +
+                  std::to_string(js.taxels.size()) + " taxels");
+    }
+    sessions.push_back(std::move(js));
+  }
+  // "IDENTICAL_TO_E1 (removed to save space)": the events of the session named there.
+  for (JournalSession& js : sessions) {
+    const JsonValue& ev = root.at(js.name).at("evnts");
+    if (!ev.is_string()) continue;
+    const std::string& note = ev.as_string();
+    const std::string prefix = "IDENTICAL_TO_";
+    if (note.rfind(prefix, 0) != 0) ev.fail("expected the events or 'IDENTICAL_TO_<session>'");
+    const std::string other = note.substr(prefix.size(), note.find(' ') - prefix.size());
+    const auto it = std::find_if(sessions.begin(), sessions.end(),
+                                 [&](const JournalSession& o) { return o.name == other; });
+    if (it == sessions.end() || it->events.empty())
+      ev.fail("refers to session '" + other + "', which stores no events");
+    js.events = it->events;
+  }
+  return sessions;
+}
+
+// ---- [SECTION] Replay --------------------------------------------------------------------------
+PpsParams journal_params(const JournalSession& session) {
+  PpsParams p = session.layout;
+  p.modality = Modality::D2;
+  p.rf.preset = RfPreset::Original;
+  p.sample_step = 0.01;  // below the data's period: every recorded sample is taken
+  p.buffer_length = 3.0;
+  p.sigma_bins = 0.75;  // the journal's plots
+  p.use_object_radius = false;  // the data give the object's centre only
+  return p;
+}
+
+std::vector<JournalReplayTaxel> replay_journal(
+    const std::vector<std::vector<JournalTrajectory>>& events, const PpsParams& params) {
+  const std::size_t taxels = events.empty() ? 0 : events.front().size();
+  std::vector<JournalReplayTaxel> out(taxels);
+  // Each taxel alone (its trajectory is in its own frame), with a second taxel far away
+  // that stands for "the rest of the part": touched when this one is not.
+  const std::vector<int> mapping{0, 1};
+  const TaxelPose poses[2] = {{Vec3::Zero(), Vec3::UnitZ()}, {Vec3(100, 0, 0), Vec3::UnitZ()}};
+  for (std::size_t k = 0; k < taxels; ++k) {
+    PartRepresentation part("journal", params, mapping, {0, 1});
+    PartLearner learner(part);
+    double clock = 0.0;  // events one after the other on one clock, 10 s apart
+    int object = 0;
+    for (const auto& event : events) {
+      if (event.size() != taxels) throw Error("an event holds another number of taxels");
+      const JournalTrajectory& t = event[k];
+      ++object;
+      learner.clear();
+      const double start = clock - (t.time.empty() ? 0.0 : t.time.front());
+      for (std::size_t i = 0; i < t.position.size(); ++i) {
+        const PerceivedObject o(object, t.position[i], t.velocity[i], -1.0);
+        learner.observe(start + t.time[i], poses, std::span(&o, 1));
+      }
+      const double contact = start + (t.time.empty() ? 0.0 : t.time.back());
+      const int touched[1] = {t.touched ? 0 : 1};
+      learner.learn_contact(contact, object, touched, part);
+      (t.touched ? out[k].positive_events : out[k].negative_events) += 1;
+      clock = contact + 10.0;
+    }
+    out[k].positive = part.representation(0).positive_counts();
+    out[k].negative = part.representation(0).negative_counts();
+  }
+  return out;
+}
+
+}  // namespace periskin
