@@ -21,17 +21,17 @@ TaxelBatch TaxelBatch::for_virtual_taxels(const PartRepresentation& part,
 }
 
 void TaxelBatch::clear() {
-  for (auto* v : {&px_, &py_, &pz_, &nx_, &ny_, &nz_, &ax_, &ay_, &az_}) v->clear();
+  for (auto* v : {&px_, &py_, &pz_, &nx_, &ny_, &nz_, &ax_, &ay_, &az_, &vx_, &vy_, &vz_}) v->clear();
   rep_.clear();
 }
 
 void TaxelBatch::reserve(std::size_t n) {
-  for (auto* v : {&px_, &py_, &pz_, &nx_, &ny_, &nz_, &ax_, &ay_, &az_}) v->reserve(n);
+  for (auto* v : {&px_, &py_, &pz_, &nx_, &ny_, &nz_, &ax_, &ay_, &az_, &vx_, &vy_, &vz_}) v->reserve(n);
   rep_.reserve(n);
 }
 
 void TaxelBatch::add(const Vec3& position, const Vec3& normal, int representation) {
-  for (auto* v : {&px_, &py_, &pz_, &nx_, &ny_, &nz_, &ax_, &ay_, &az_}) v->push_back(0.0);
+  for (auto* v : {&px_, &py_, &pz_, &nx_, &ny_, &nz_, &ax_, &ay_, &az_, &vx_, &vy_, &vz_}) v->push_back(0.0);
   rep_.push_back(representation);
   set_pose(rep_.size() - 1, position, normal);
 }
@@ -50,6 +50,12 @@ void TaxelBatch::set_pose(std::size_t i, const Vec3& position, const Vec3& norma
   ax_[i] = x.x();
   ay_[i] = x.y();
   az_[i] = x.z();
+}
+
+void TaxelBatch::set_velocity(std::size_t i, const Vec3& velocity) {
+  vx_[i] = velocity.x();
+  vy_[i] = velocity.y();
+  vz_[i] = velocity.z();
 }
 
 TaxelPose TaxelBatch::pose(std::size_t i) const {
@@ -85,6 +91,9 @@ void evaluate_kernel(const RfGeometry& g, const Ranges& range,
   const double* tx_y = taxels.ay();
   const double* tx_z = taxels.az();
   const int* reps = taxels.representations();
+  const double* tvx = taxels.vx();
+  const double* tvy = taxels.vy();
+  const double* tvz = taxels.vz();
   const double* ox = obj.x.data();
   const double* oy = obj.y.data();
   const double* oz = obj.z.data();
@@ -143,7 +152,9 @@ void evaluate_kernel(const RfGeometry& g, const Ranges& range,
         inside &= D >= range.d_min && D <= range.d_max;
         double a;
         if constexpr (TwoD) {
-          const double dv = dx * ovx[j] + dy * ovy[j] + dz * ovz[j];
+          // The object's velocity relative to the taxel's point on its moving link.
+          const double dv =
+              dx * (ovx[j] - tvx[i]) + dy * (ovy[j] - tvy[i]) + dz * (ovz[j] - tvz[i]);
           const double ttc = dv != 0.0 ? -dd / dv : (dd == 0.0 ? 0.0 : kInf);
           inside &= ttc >= range.t_min && ttc <= range.t_max;
           if (!inside) continue;

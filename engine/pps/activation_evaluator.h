@@ -42,6 +42,9 @@ class TaxelBatch {
   void add(const Vec3& position, const Vec3& normal, int representation);
   void set_pose(std::size_t i, const Vec3& position, const Vec3& normal);
   void set_pose(std::size_t i, const TaxelPose& pose) { set_pose(i, pose.position, pose.normal); }
+  // The velocity of taxel i's point on its moving link (0 until set): TTC is computed from
+  // the object's velocity relative to it.
+  void set_velocity(std::size_t i, const Vec3& velocity);
   void set_representation(std::size_t i, int representation) { rep_[i] = representation; }
 
   std::size_t size() const { return rep_.size(); }
@@ -59,10 +62,13 @@ class TaxelBatch {
   const double* ax() const { return ax_.data(); }
   const double* ay() const { return ay_.data(); }
   const double* az() const { return az_.data(); }
+  const double* vx() const { return vx_.data(); }
+  const double* vy() const { return vy_.data(); }
+  const double* vz() const { return vz_.data(); }
   const int* representations() const { return rep_.data(); }
 
  private:
-  std::vector<double> px_, py_, pz_, nx_, ny_, nz_, ax_, ay_, az_;
+  std::vector<double> px_, py_, pz_, nx_, ny_, nz_, ax_, ay_, az_, vx_, vy_, vz_;
   std::vector<int> rep_;
 };
 

@@ -36,10 +36,14 @@ void PartLearner::drop_old(Buffer& b, double time) const {
 }
 
 void PartLearner::observe(double time, std::span<const TaxelPose> virtual_taxels,
-                          std::span<const PerceivedObject> objects) {
+                          std::span<const PerceivedObject> objects,
+                          std::span<const Vec3> taxel_velocities) {
   if (static_cast<int>(virtual_taxels.size()) != taxels_)
     throw Error("learner expects " + std::to_string(taxels_) + " virtual taxel poses, got " +
                 std::to_string(virtual_taxels.size()));
+  if (!taxel_velocities.empty() && static_cast<int>(taxel_velocities.size()) != taxels_)
+    throw Error("learner expects " + std::to_string(taxels_) + " taxel velocities, got " +
+                std::to_string(taxel_velocities.size()));
   if (!std::isfinite(time)) {
     rejected_ += objects.size();
     return;
@@ -47,6 +51,7 @@ void PartLearner::observe(double time, std::span<const TaxelPose> virtual_taxels
   bool poses_finite = true;
   for (const auto& p : virtual_taxels)
     poses_finite &= p.position.allFinite() && p.normal.allFinite();
+  for (const Vec3& v : taxel_velocities) poses_finite &= v.allFinite();
 
   for (const PerceivedObject& o : objects) {
     if (!poses_finite || !is_finite(o)) {
@@ -74,7 +79,9 @@ void PartLearner::observe(double time, std::span<const TaxelPose> virtual_taxels
     s.inside.resize(taxels_);
     bool any_inside = false;
     for (int k = 0; k < taxels_; ++k) {
-      const TaxelObservation ob = periskin::observe(virtual_taxels[k], o, params_);
+      const TaxelObservation ob = periskin::observe(
+          virtual_taxels[k], o, params_,
+          taxel_velocities.empty() ? Vec3::Zero() : taxel_velocities[static_cast<std::size_t>(k)]);
       s.distance[k] = ob.distance;
       s.ttc[k] = ob.ttc;
       s.inside[k] = ob.inside ? 1 : 0;

@@ -44,9 +44,12 @@ class PartLearner {
   explicit PartLearner(const PartRepresentation& part);
 
   // Call every tick (any rate; samples are taken every sample_step). `virtual_taxels`
-  // must hold part.size() poses in the order of part.ids() (throws Error otherwise).
+  // must hold part.size() poses in the order of part.ids() (throws Error otherwise);
+  // `taxel_velocities`, empty or as many, the velocities of those taxels' points on their
+  // moving link (TTC is relative to them).
   void observe(double time, std::span<const TaxelPose> virtual_taxels,
-               std::span<const PerceivedObject> objects);
+               std::span<const PerceivedObject> objects,
+               std::span<const Vec3> taxel_velocities = {});
 
   // Object `object_id` touched the part on the virtual taxels `touched_ids` (ids as in
   // part.ids(), e.g. from part.touched_virtual_ids(contacted slots)). Learns into

@@ -86,7 +86,8 @@ void evaluate_activations_original(const PpsParams& params,
           continue;
         const ObjectDisplacement m =
             measure_object(frame.position, normal, o, params.use_object_radius);
-        const double ttc = time_to_contact(m.d, o.velocity);
+        const Vec3 taxel_velocity(taxels.vx()[i], taxels.vy()[i], taxels.vz()[i]);
+        const double ttc = time_to_contact(m.d, o.velocity - taxel_velocity);
         best = std::max(best, evaluators[rep].activation(m.distance, ttc));
       }
     }

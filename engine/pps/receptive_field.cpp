@@ -168,13 +168,13 @@ double ReceptiveField::depth_below() const {
 
 // ---- [SECTION] Observation ---------------------------------------------------------------------
 TaxelObservation observe(const TaxelFrame& taxel, const PerceivedObject& object,
-                         const PpsParams& params) {
+                         const PpsParams& params, const Vec3& taxel_velocity) {
   const Vec3 normal = taxel.rotation.col(2);
   const ObjectDisplacement m =
       measure_object(taxel.position, normal, object, params.use_object_radius);
   TaxelObservation o;
   o.distance = m.distance;
-  o.ttc = time_to_contact(m.d, object.velocity);
+  o.ttc = time_to_contact(m.d, object.velocity - taxel_velocity);
   const ReceptiveField rf(params);
   o.inside = rf.contains(point_in_taxel_frame(taxel, object.position),
                          extent_toward_skin(object, normal, params.use_object_radius));
@@ -182,8 +182,8 @@ TaxelObservation observe(const TaxelFrame& taxel, const PerceivedObject& object,
 }
 
 TaxelObservation observe(const TaxelPose& taxel, const PerceivedObject& object,
-                         const PpsParams& params) {
-  return observe(TaxelFrame::from_pose(taxel), object, params);
+                         const PpsParams& params, const Vec3& taxel_velocity) {
+  return observe(TaxelFrame::from_pose(taxel), object, params, taxel_velocity);
 }
 
 }  // namespace periskin

@@ -186,9 +186,12 @@ struct TaxelObservation {
   bool inside = false;  // inside the RF
 };
 
+// `taxel_velocity`: the velocity of the taxel's point on its moving link (common frame).
+// TTC uses the object's velocity relative to it, so that an arm moving away from a still
+// object sees it receding, and one moving toward it sees it approaching.
 TaxelObservation observe(const TaxelPose& taxel, const PerceivedObject& object,
-                         const PpsParams& params);
+                         const PpsParams& params, const Vec3& taxel_velocity = Vec3::Zero());
 TaxelObservation observe(const TaxelFrame& taxel, const PerceivedObject& object,
-                         const PpsParams& params);
+                         const PpsParams& params, const Vec3& taxel_velocity = Vec3::Zero());
 
 }  // namespace periskin

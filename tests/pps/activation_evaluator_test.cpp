@@ -23,23 +23,33 @@ PartRepresentation random_part(const PpsParams& p, int n, Rng& rng) {
   return part;
 }
 
-PerceivedObject random_object(Rng& rng, int id) {
+PerceivedObject random_object(Rng& rng, int id, bool shaped = false) {
   PerceivedObject o;
   o.id = id;
   o.position = Vec3(rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2), rng.uniform(-0.12, 0.25));
   o.velocity = Vec3(rng.gaussian(0, 0.1), rng.gaussian(0, 0.1), rng.gaussian(-0.2, 0.1));
   o.radius = rng.uniform() < 0.5 ? -1.0 : rng.uniform(0.0, 0.04);
+  if (shaped) {
+    const Mat3 r =
+        Eigen::AngleAxisd(rng.uniform(0, 6.28), Vec3(rng.gaussian(), rng.gaussian(), 1).normalized())
+            .toRotationMatrix();
+    o.surface = id % 3 == 0   ? ObjectSurface::box(Vec3(0.02, 0.03, 0.015), r)
+                : id % 3 == 1 ? ObjectSurface::dumbbell(0.012, 0.018, 0.0045, r)
+                              : ObjectSurface::sphere(0.025);
+    o.radius = o.surface.bounding_radius();
+  }
   return o;
 }
 
 // The scalar path the batch evaluator must agree with.
 float expected_activation(const PartRepresentation& part, const TaxelPose& pose, int rep,
-                          const std::vector<PerceivedObject>& objects, int* best) {
+                          const std::vector<PerceivedObject>& objects, int* best,
+                          const Vec3& taxel_velocity = Vec3::Zero()) {
   double a = 0;
   *best = -1;
   for (std::size_t j = 0; j < objects.size(); ++j) {
     if (!is_finite(objects[j])) continue;
-    const TaxelObservation ob = observe(pose, objects[j], part.params());
+    const TaxelObservation ob = observe(pose, objects[j], part.params(), taxel_velocity);
     if (!ob.inside) continue;
     const double v = part.representation(rep).activation(ob.distance, ob.ttc);
     if (v > a) {
@@ -50,20 +60,26 @@ float expected_activation(const PartRepresentation& part, const TaxelPose& pose,
   return static_cast<float>(a);
 }
 
-void check_against_scalar(const PpsParams& params, std::uint64_t seed) {
+void check_against_scalar(const PpsParams& params, std::uint64_t seed, bool shaped = false,
+                          bool moving_taxels = false) {
   Rng rng(seed);
   const PartRepresentation part = random_part(params, 6, rng);
   TaxelBatch batch;
   std::vector<TaxelPose> poses;
+  std::vector<Vec3> velocities;
   for (int i = 0; i < 300; ++i) {
     const Vec3 n = Vec3(rng.gaussian(0, 0.3), rng.gaussian(0, 0.3), 1.0).normalized();
     poses.push_back(
         {Vec3(rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1), rng.uniform(-0.02, 0.02)), n});
     batch.add(poses.back().position, poses.back().normal * 2.0,
               i % 7 == 6 ? -1 : i % 6);  // unnormalised on purpose
+    velocities.push_back(moving_taxels ? Vec3(rng.gaussian(0, 0.1), rng.gaussian(0, 0.1),
+                                              rng.gaussian(0, 0.1))
+                                       : Vec3::Zero());
+    batch.set_velocity(batch.size() - 1, velocities.back());
   }
   std::vector<PerceivedObject> objects;
-  for (int j = 0; j < 5; ++j) objects.push_back(random_object(rng, j));
+  for (int j = 0; j < 5; ++j) objects.push_back(random_object(rng, j, shaped));
   std::vector<float> out(batch.size());
   std::vector<int> best(batch.size());
   const EvaluationStats stats = evaluate_activations(part, batch, objects, out, best);
@@ -74,7 +90,8 @@ void check_against_scalar(const PpsParams& params, std::uint64_t seed) {
     const float want =
         batch.representation(i) < 0
             ? 0.0f
-            : expected_activation(part, poses[i], batch.representation(i), objects, &want_best);
+            : expected_activation(part, poses[i], batch.representation(i), objects, &want_best,
+                                  velocities[i]);
     ASSERT_NEAR(out[i], want, 1e-6) << "taxel " << i;
     if (want > 0) {
       EXPECT_EQ(best[i], want_best);
@@ -84,6 +101,45 @@ void check_against_scalar(const PpsParams& params, std::uint64_t seed) {
     }
   }
   EXPECT_GT(active, 20);  // the comparison is not vacuous
+}
+
+TEST(ActivationEvaluator, MatchesTheScalarPathForEveryPreset) {
+  for (RfPreset preset : {RfPreset::Original, RfPreset::Later}) {
+    PpsParams p;
+    p.rf.preset = preset;
+    check_against_scalar(p, 11);
+    PpsParams two = PpsParams::two_dimensional();
+    two.rf.preset = preset;
+    two.ttc_max = 3.0;
+    check_against_scalar(two, 2);
+  }
+}
+
+TEST(ActivationEvaluator, MatchesTheScalarPathForShapedObjectsAndMovingTaxels) {
+  for (RfPreset preset : {RfPreset::Original, RfPreset::Later, RfPreset::Custom}) {
+    PpsParams p = PpsParams::two_dimensional();
+    p.rf.preset = preset;
+    p.ttc_max = 3.0;
+    check_against_scalar(p, 21, /*shaped=*/true, /*moving_taxels=*/true);
+  }
+}
+
+TEST(ActivationEvaluator, AnArmMovingAwayFromAStillObjectSeesItRecede) {
+  // 2D: the activation needs a TTC in [0, 1.2] s.
+  PpsParams p = PpsParams::two_dimensional();
+  p.rf.preset = RfPreset::Original;
+  PartRepresentation part("test", p, {}, {3});
+  std::vector<std::uint32_t> pos(p.bin_count(), 5), neg(p.bin_count(), 5);
+  part.representation(0).set_counts(pos, neg);
+  TaxelBatch batch = TaxelBatch::for_virtual_taxels(part, std::vector<TaxelPose>{TaxelPose{}});
+  const PerceivedObject still(1, Vec3(0, 0, 0.08), Vec3::Zero(), -1.0);
+  std::vector<float> out(1);
+  batch.set_velocity(0, Vec3(0, 0, 0.1));  // toward it: TTC 0.8 s
+  evaluate_activations(part, batch, std::span(&still, 1), out);
+  EXPECT_GT(out[0], 0.1f);
+  batch.set_velocity(0, Vec3(0, 0, -0.1));  // away from it: TTC -0.8 s, receding
+  evaluate_activations(part, batch, std::span(&still, 1), out);
+  EXPECT_EQ(out[0], 0.0f);
 }
 
 TEST(ActivationEvaluator, MatchesTheScalarPath1DCone) {

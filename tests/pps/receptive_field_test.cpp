@@ -371,5 +371,27 @@ TEST(MeasureObject, ExtentTowardTheSkin) {
   EXPECT_NEAR(extent_toward_skin(o, Vec3::UnitZ(), true), 0.03 * std::sqrt(2.0), 1e-12);
 }
 
+
+// ---- time to contact from the relative velocity
+
+TEST(Observe, TimeToContactIsRelativeToTheMovingTaxel) {
+  PerceivedObject still;  // a still object 10 cm in front of the taxel
+  still.position = Vec3(0, 0, 0.1);
+  const PpsParams p;
+  // The arm moves away from it at 10 cm/s: the object recedes, TTC -1 s (not "never").
+  const TaxelObservation away = observe(TaxelPose{}, still, p, Vec3(0, 0, -0.1));
+  EXPECT_NEAR(away.ttc, -1.0, 1e-12);
+  // Toward it: contact in 1 s, though the object itself does not move.
+  EXPECT_NEAR(observe(TaxelPose{}, still, p, Vec3(0, 0, 0.1)).ttc, 1.0, 1e-12);
+  // Without the taxel's velocity, a still object never arrives.
+  EXPECT_TRUE(std::isinf(observe(TaxelPose{}, still, p).ttc));
+  // An object carried along with the arm never arrives either.
+  PerceivedObject carried = still;
+  carried.velocity = Vec3(0, 0, -0.1);
+  EXPECT_TRUE(std::isinf(observe(TaxelPose{}, carried, p, Vec3(0, 0, -0.1)).ttc));
+  // D does not depend on the velocities.
+  EXPECT_DOUBLE_EQ(away.distance, 0.1);
+}
+
 }  // namespace
 }  // namespace periskin
