@@ -75,7 +75,7 @@ struct Ranges {
   double d_min, d_max, t_min, t_max;
 };
 
-template <bool TwoD, bool TrackBest>
+template <RfPreset Preset, bool TwoD, bool TrackBest>
 void evaluate_kernel(const RfGeometry& g, const Ranges& range,
                      const std::vector<const ActivationTable*>& tables, const TaxelBatch& taxels,
                      const ObjectArrays& obj, float* out, int* best_out) {
@@ -101,7 +101,7 @@ void evaluate_kernel(const RfGeometry& g, const Ranges& range,
   const double* ovy = obj.vy.data();
   const double* ovz = obj.vz.data();
   const double* orad = obj.r.data();
-  const bool square = g.preset == RfPreset::Later;
+  constexpr bool square = Preset == RfPreset::Later;
   constexpr double kInf = std::numeric_limits<double>::infinity();
 
   for (std::size_t i = 0; i < n; ++i) {
@@ -140,7 +140,7 @@ void evaluate_kernel(const RfGeometry& g, const Ranges& range,
           extent = orad[j];
         }
         double mx = 0.0, my = 0.0;
-        if (square) {
+        if constexpr (square) {
           const double ex = tx_x[i], ey = tx_y[i], ez = tx_z[i];
           mx = cx * ex + cy * ey + cz * ez;
           // y axis = normal x x axis
@@ -148,7 +148,7 @@ void evaluate_kernel(const RfGeometry& g, const Ranges& range,
           my = cx * yx + cy * yy + cz * yz;
         }
         const double mz = square ? hc - extent : hc;
-        bool inside = rf_contains(g, mx, my, radial2, mz);
+        bool inside = rf_contains_as<Preset>(g, mx, my, radial2, mz);
         inside &= D >= range.d_min && D <= range.d_max;
         double a;
         if constexpr (TwoD) {
@@ -174,14 +174,28 @@ void evaluate_kernel(const RfGeometry& g, const Ranges& range,
   }
 }
 
-template <bool TwoD>
+template <RfPreset Preset, bool TwoD>
 void dispatch_best(const RfGeometry& g, const Ranges& range,
                    const std::vector<const ActivationTable*>& tables, const TaxelBatch& taxels,
                    const ObjectArrays& obj, float* out, int* best) {
   if (best)
-    evaluate_kernel<TwoD, true>(g, range, tables, taxels, obj, out, best);
+    evaluate_kernel<Preset, TwoD, true>(g, range, tables, taxels, obj, out, best);
   else
-    evaluate_kernel<TwoD, false>(g, range, tables, taxels, obj, out, nullptr);
+    evaluate_kernel<Preset, TwoD, false>(g, range, tables, taxels, obj, out, nullptr);
+}
+
+template <bool TwoD>
+void dispatch_preset(const RfGeometry& g, const Ranges& range,
+                     const std::vector<const ActivationTable*>& tables, const TaxelBatch& taxels,
+                     const ObjectArrays& obj, float* out, int* best) {
+  switch (g.preset) {
+    case RfPreset::Original:
+      return dispatch_best<RfPreset::Original, TwoD>(g, range, tables, taxels, obj, out, best);
+    case RfPreset::Later:
+      return dispatch_best<RfPreset::Later, TwoD>(g, range, tables, taxels, obj, out, best);
+    case RfPreset::Custom:
+      return dispatch_best<RfPreset::Custom, TwoD>(g, range, tables, taxels, obj, out, best);
+  }
 }
 
 }  // namespace
@@ -231,9 +245,9 @@ EvaluationStats evaluate_activations(const PartRepresentation& part, const Taxel
   const Ranges range{p.d_min, p.d_max, p.ttc_min, p.ttc_max};
   int* best = best_object.empty() ? nullptr : best_object.data();
   if (p.modality == Modality::D2)
-    dispatch_best<true>(g, range, tables, taxels, obj, out.data(), best);
+    dispatch_preset<true>(g, range, tables, taxels, obj, out.data(), best);
   else
-    dispatch_best<false>(g, range, tables, taxels, obj, out.data(), best);
+    dispatch_preset<false>(g, range, tables, taxels, obj, out.data(), best);
   return stats;
 }
 

@@ -16,6 +16,8 @@
 // [SECTION] Observation
 #pragma once
 
+#include <cmath>
+
 #include "core/math.h"
 #include "core/object_surface.h"
 #include "pps/params.h"
@@ -119,36 +121,45 @@ struct RfGeometry {
 
 // Membership of the point (x, y, z) in the taxel frame; radial2 = x^2 + y^2 (passed in
 // so that callers that know it from the normal alone need not compute x and y, which
-// only the Later preset reads).
+// only the Later preset reads). The preset as a template argument for the hot loop.
+template <RfPreset P>
+inline bool rf_contains_as(const RfGeometry& g, double x, double y, double radial2, double z) {
+  if constexpr (P == RfPreset::Original) {
+    // The 2015 test (strict, as it was written), then the reach bounded by the D range.
+    const bool cone = radial2 < z * z * g.cone_slope2;
+    const bool cyl = std::abs(z) <= g.cyl_height && radial2 < g.cyl_r2;
+    if (!(cone || cyl)) return false;
+    const double reach = z >= 0.0 ? g.reach_above : g.reach_below;
+    return radial2 + z * z <= reach * reach;
+  } else if constexpr (P == RfPreset::Later) {
+    const double h = std::abs(z);
+    if (h > (z > 0.0 ? g.reach_above : g.reach_below)) return false;
+    const double from_apex = h + g.apex_offset;
+    if (radial2 + from_apex * from_apex > (z > 0.0 ? g.sphere_above2 : g.sphere_below2))
+      return false;
+    const double a = g.tan_half * from_apex;
+    return std::abs(x) <= a && std::abs(y) <= a;
+  } else {
+    const ReceptiveFieldParams& p = g.custom;
+    if (z < 0.0 && p.below_skin == BelowSkin::Cylinder)
+      return -z <= p.depth && radial2 <= g.custom_cyl_r2;
+    const double h = std::abs(z);
+    const double from_apex = h + p.apex_offset;
+    if (radial2 > from_apex * from_apex * g.custom_tan2) return false;
+    if (p.shape == RfShape::Cone) return h <= (z >= 0.0 ? p.extent : p.depth);
+    return radial2 + from_apex * from_apex <=
+           (z >= 0.0 ? g.custom_sector_above2 : g.custom_sector_below2);
+  }
+}
+
 inline bool rf_contains(const RfGeometry& g, double x, double y, double radial2, double z) {
   switch (g.preset) {
-    case RfPreset::Original: {
-      // The 2015 test (strict, as it was written), then the reach bounded by the D range.
-      const bool cone = radial2 < z * z * g.cone_slope2;
-      const bool cyl = std::abs(z) <= g.cyl_height && radial2 < g.cyl_r2;
-      if (!(cone || cyl)) return false;
-      const double reach = z >= 0.0 ? g.reach_above : g.reach_below;
-      return radial2 + z * z <= reach * reach;
-    }
-    case RfPreset::Later: {
-      const double h = std::abs(z);
-      if (h > (z > 0.0 ? g.reach_above : g.reach_below)) return false;
-      const double from_apex = h + g.apex_offset;
-      if (radial2 + from_apex * from_apex > (z > 0.0 ? g.sphere_above2 : g.sphere_below2))
-        return false;
-      const double a = g.tan_half * from_apex;
-      return std::abs(x) <= a && std::abs(y) <= a;
-    }
-    case RfPreset::Custom: {
-      const ReceptiveFieldParams& p = g.custom;
-      if (z < 0.0 && p.below_skin == BelowSkin::Cylinder) return -z <= p.depth && radial2 <= g.custom_cyl_r2;
-      const double h = std::abs(z);
-      const double from_apex = h + p.apex_offset;
-      if (radial2 > from_apex * from_apex * g.custom_tan2) return false;
-      if (p.shape == RfShape::Cone) return h <= (z >= 0.0 ? p.extent : p.depth);
-      return radial2 + from_apex * from_apex <=
-             (z >= 0.0 ? g.custom_sector_above2 : g.custom_sector_below2);
-    }
+    case RfPreset::Original:
+      return rf_contains_as<RfPreset::Original>(g, x, y, radial2, z);
+    case RfPreset::Later:
+      return rf_contains_as<RfPreset::Later>(g, x, y, radial2, z);
+    case RfPreset::Custom:
+      return rf_contains_as<RfPreset::Custom>(g, x, y, radial2, z);
   }
   return false;
 }
