@@ -25,6 +25,14 @@ std::optional<RfPreset> rf_preset_from_string(std::string_view s) {
     if (to_string(p) == s) return p;
   return std::nullopt;
 }
+std::string_view to_string(TaxelFields f) {
+  return f == TaxelFields::Virtual ? "virtual" : "every_taxel";
+}
+std::optional<TaxelFields> taxel_fields_from_string(std::string_view s) {
+  if (s == "virtual") return TaxelFields::Virtual;
+  if (s == "every_taxel") return TaxelFields::EveryTaxel;
+  return std::nullopt;
+}
 std::string_view to_string(RfShape s) {
   return s == RfShape::Cone ? "cone" : "spherical_sector";
 }

@@ -40,6 +40,12 @@ enum class Modality { D1, D2 };  // 1D: D only; 2D: D x time to contact
 // gives a 45 cm field); their shape does not depend on the Custom members.
 enum class RfPreset { Original, Later, Custom };
 enum class RfShape { Cone, SphericalSector };  // Custom: receptive-field volume above the skin
+// Which taxels have a receptive field of their own:
+//  Virtual:    the virtual taxels only (the triangle centres, paper II-A.1): a module's
+//              taxels all show and vote with its centre's activation, as in the paper;
+//  EveryTaxel: every taxel, at its own pose, reading its virtual taxel's representation
+//              (closes the gaps between the centres when the fields are narrow).
+enum class TaxelFields { Virtual, EveryTaxel };
 // The receptive field below the skin (objects seemingly inside the body because of
 // model errors): the taxel's footprint extended inwards (Cylinder, default), or the
 // volume above mirrored (Mirrored, like the later code), which widens with depth
@@ -54,12 +60,14 @@ enum class Normalisation { Probability, PeakOne };
 
 std::string_view to_string(Modality m);       // "1D", "2D"
 std::string_view to_string(RfPreset p);       // "original", "later", "custom"
+std::string_view to_string(TaxelFields f);    // "virtual", "every_taxel"
 std::string_view to_string(RfShape s);        // "cone", "spherical_sector"
 std::string_view to_string(Normalisation n);  // "probability", "peak_one"
 std::string_view to_string(BelowSkin b);      // "cylinder", "mirrored"
 std::optional<Modality> modality_from_string(std::string_view s);
 std::optional<RfShape> rf_shape_from_string(std::string_view s);
 std::optional<RfPreset> rf_preset_from_string(std::string_view s);
+std::optional<TaxelFields> taxel_fields_from_string(std::string_view s);
 std::optional<Normalisation> normalisation_from_string(std::string_view s);
 std::optional<BelowSkin> below_skin_from_string(std::string_view s);
 
@@ -84,6 +92,7 @@ struct ReceptiveFieldParams {
 struct PpsParams {
   Modality modality = Modality::D1;
   ReceptiveFieldParams rf;
+  TaxelFields fields = TaxelFields::EveryTaxel;
 
   // Range and bins of the signed distance D (m).
   double d_min = -0.10;

@@ -22,6 +22,7 @@ std::string format_representation(const BodyRepresentation& body) {
     s += "part " + part.name() + "\n";
     s += "modality " + std::string(to_string(p.modality)) + "\n";
     s += "rf_preset " + std::string(to_string(p.rf.preset)) + "\n";
+    s += "fields " + std::string(to_string(p.fields)) + "\n";
     s += "rf_shape " + std::string(to_string(p.rf.shape)) + "\n";
     s += "rf_half_angle_deg " + format_number(rad2deg(p.rf.half_angle)) + "\n";
     s += "rf_apex_offset " + format_number(p.rf.apex_offset) + "\n";
@@ -204,6 +205,12 @@ class Parser {
              throw Error("expected original, later or custom", sc_.location(line.tokens[1], field));
            p.rf.preset = *r;
          }},
+        {"fields",
+         [&] {
+           const auto f = taxel_fields_from_string(word(line, field));
+           if (!f) throw Error("expected virtual or every_taxel", sc_.location(line.tokens[1], field));
+           p.fields = *f;
+         }},
         {"rf_shape",
          [&] {
            const auto s = rf_shape_from_string(word(line, field));
@@ -274,6 +281,7 @@ class Parser {
   PartRepresentation finish(PartBlock& b) {
     // Files written before the presets existed spell their field out with rf_*.
     if (!b.seen.count("rf_preset")) b.params.rf.preset = RfPreset::Custom;
+    if (!b.seen.count("fields")) b.params.fields = TaxelFields::EveryTaxel;
     b.params.validate(sc_.location(*b.header));
     std::vector<int> ids;
     std::map<int, int> first_line;

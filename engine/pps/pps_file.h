@@ -7,6 +7,7 @@
 //   modality 1D
 //   rf_preset original                   original, later or custom (absent: custom, as the
 //                                        files written before the presets existed meant)
+//   fields virtual                       virtual or every_taxel (absent: every_taxel)
 //   rf_shape cone                        the custom geometry (kept whatever the preset)
 //   rf_half_angle_deg 40
 //   ...                                  every PpsParams member (see format_representation)

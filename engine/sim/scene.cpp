@@ -200,6 +200,11 @@ void read_pps(TomlTable& root, SceneDescription& d) {
     if (!n) throw t->error("normalisation", "expected \"probability\" or \"peak_one\"");
     p.normalisation = *n;
   }
+  if (auto v = t->get_string("fields")) {
+    const auto f = taxel_fields_from_string(*v);
+    if (!f) throw t->error("fields", "expected \"virtual\" or \"every_taxel\"");
+    p.fields = *f;
+  }
   std::optional<RfPreset> preset;
   if (auto v = t->get_string("rf")) {
     preset = rf_preset_from_string(*v);

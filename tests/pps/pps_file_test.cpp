@@ -89,18 +89,22 @@ TEST(PpsFile, KeepsTheReceptiveFieldPresetAndReadsOlderFilesAsCustom) {
   BodyRepresentation body = sample_body();
   PpsParams p = body.parts()[0].params();
   p.rf.preset = RfPreset::Later;
+  p.fields = TaxelFields::Virtual;
   body.add(PartRepresentation("r_hand", p, {-1, 4, 4}, {4}));
   const std::string text = format_representation(body);
   EXPECT_NE(text.find("rf_preset later"), std::string::npos);
   const BodyRepresentation back = parse_representation(text, "again.pps");
   EXPECT_EQ(back.find("r_hand")->params().rf.preset, RfPreset::Later);
+  EXPECT_EQ(back.find("r_hand")->params().fields, TaxelFields::Virtual);
   // A file written before the presets existed spells its field out: custom.
   std::string old = text;
-  for (std::size_t at; (at = old.find("rf_preset ")) != std::string::npos;)
-    old.erase(at, old.find('\n', at) - at + 1);
+  for (const char* key : {"rf_preset ", "fields "})
+    for (std::size_t at; (at = old.find(key)) != std::string::npos;)
+      old.erase(at, old.find('\n', at) - at + 1);
   const BodyRepresentation older = parse_representation(old, "old.pps");
   for (const auto& part : older.parts())
     EXPECT_EQ(part.params().rf.preset, RfPreset::Custom) << part.name();
+  for (const auto& part : older.parts()) EXPECT_EQ(part.params().fields, TaxelFields::EveryTaxel);
   std::string bad = text;
   bad.replace(bad.find("rf_preset later"), 15, "rf_preset wide");
   EXPECT_THROW(parse_representation(bad, "bad.pps"), Error);

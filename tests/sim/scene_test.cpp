@@ -130,6 +130,9 @@ TEST(Scene, ReceptiveFieldPresets) {
   EXPECT_NE(std::string(e.what()).find("custom"), std::string::npos) << e.what();
   e = parse_error("[pps]\nrf = \"wide\"\n");
   EXPECT_EQ(e.where().line, 2);
+  EXPECT_EQ(parse_scene("[pps]\nfields = \"virtual\"\n", "s.toml", robot()).pps.fields,
+            TaxelFields::Virtual);
+  EXPECT_EQ(parse_error("[pps]\nfields = \"some\"\n").where().line, 2);
   const SceneDescription shape = parse_scene("[perception]\nshape_known = false\n", "s.toml", robot());
   EXPECT_FALSE(shape.perception.shape_known);
 }
