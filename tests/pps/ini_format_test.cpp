@@ -1,5 +1,6 @@
 #include "pps/ini_format.h"
 #include "pps/original_parzen.h"
+#include "pps/receptive_field.h"
 
 #include <gtest/gtest.h>
 
@@ -94,6 +95,23 @@ TEST(IniFormat, BaseParametersFillWhatTheFileDoesNotCarry) {
   EXPECT_EQ(body.parts()[0].params().sigma_bins, 0.75);
   EXPECT_EQ(body.parts()[0].params().rf.half_angle, deg2rad(50));
   EXPECT_EQ(body.parts()[0].params().d_bins, 4);  // from the file
+}
+
+TEST(IniFormat, TheFieldReachesAsFarAsTheFilesRange) {
+  // A 45 cm file (the later demos' range) gives a field that reaches 45 cm.
+  std::string text = read_text_file(fixture("small_1d.ini"));
+  const std::size_t at = text.find("ext");
+  text.replace(at, text.find('\n', at) - at, "ext (-0.05 0.45)");
+  for (RfPreset preset : {RfPreset::Original, RfPreset::Later}) {
+    PpsParams base;
+    base.rf.preset = preset;
+    const BodyRepresentation body = import_ini(text, "45cm.ini", base);
+    const ReceptiveField rf(body.parts()[0].params());
+    EXPECT_DOUBLE_EQ(rf.height_above(), 0.45);
+    EXPECT_TRUE(rf.contains(Vec3(0, 0, 0.44)));
+    EXPECT_FALSE(rf.contains(Vec3(0, 0, 0.46)));
+    EXPECT_DOUBLE_EQ(rf.depth_below(), 0.05);
+  }
 }
 
 struct BadIni {
