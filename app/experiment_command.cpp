@@ -446,8 +446,9 @@ int run_paper(const std::vector<std::string>& argv) {
       "at a constant speed uniform in [5, 15] cm/s, observed every 50 ms and buffered for 3 s. "
       "Objects that land on no virtual taxel teach nothing. The representation is Periskin's: "
       "kernels at the bin centres averaged over the sampled bins (no pull toward 0 from the "
-      "empty bins beyond the contact), falling off like the kernel where the data end, and the "
-      "paper's normalisation (the curve divided by its peak). The receptive field is the "
+      "empty bins beyond the contact), falling off like the kernel where the data end and toward "
+      "the ends of the range (past them nothing is recorded: f = 0, as in the original's sum), "
+      "and the paper's normalisation (the curve divided by its peak). The receptive field is the "
       "model's: a 40-degree cone, 20 cm long, 3 cm wide at the skin, continued below the skin "
       "as a cylinder of the same width (the paper does not give the MATLAB model's field; the "
       "2015 robot code's wider one is shown for Fig. 7 too). An \"event\" is one fired "
@@ -658,7 +659,7 @@ int run_threshold(const std::vector<std::string>& argv) {
                 0.4 * peak_probability);
   panel.add(plot::HLine{0.4 * peak_probability, kMean, 1.2, true, level});
   // Where an approaching object crosses 0.4 on each curve (when not already at the far end).
-  const double far = p.d_max - p.d_bin_width();
+  const double far = p.d_max - 0.25 * p.d_bin_width();
   const auto crossing = [&](double x, plot::Color color, const char* what) {
     char label[96];
     if (std::isfinite(x) && x < far) {

@@ -148,7 +148,7 @@ void evaluate_kernel(const RfGeometry& g, const Ranges& range,
           my = cx * yx + cy * yy + cz * yz;
         }
         const double mz = square ? hc - extent : hc;
-        bool inside = rf_contains_as<Preset>(g, mx, my, radial2, mz);
+        bool inside = rf_contains_as<Preset>(g, mx, my, radial2, mz, extent);
         inside &= D >= range.d_min && D <= range.d_max;
         double a;
         if constexpr (TwoD) {

@@ -104,7 +104,7 @@ ReceptiveField::ReceptiveField(const PpsParams& p) : g_(p) {}
 bool ReceptiveField::contains(const Vec3& centre, double extent) const {
   Vec3 q = centre;
   if (g_.preset == RfPreset::Later) q.z() -= extent;
-  return rf_contains(g_, q.x(), q.y(), q.x() * q.x() + q.y() * q.y(), q.z());
+  return rf_contains(g_, q.x(), q.y(), q.x() * q.x() + q.y() * q.y(), q.z(), extent);
 }
 
 double ReceptiveField::radius_at(double z) const {

@@ -121,15 +121,19 @@ struct RfGeometry {
 
 // Membership of the point (x, y, z) in the taxel frame; radial2 = x^2 + y^2 (passed in
 // so that callers that know it from the normal alone need not compute x and y, which
-// only the Later preset reads). The preset as a template argument for the hot loop.
+// only the Later preset reads). `extent`: how far the object reaches from that point
+// toward the taxel (Original: the reach is bounded by the D range, i.e. by the
+// object's near side, not its centre). The preset as a template argument for the hot
+// loop. The Later preset's caller moves the point down by the extent itself.
 template <RfPreset P>
-inline bool rf_contains_as(const RfGeometry& g, double x, double y, double radial2, double z) {
+inline bool rf_contains_as(const RfGeometry& g, double x, double y, double radial2, double z,
+                           double extent = 0.0) {
   if constexpr (P == RfPreset::Original) {
     // The 2015 test (strict, as it was written), then the reach bounded by the D range.
     const bool cone = radial2 < z * z * g.cone_slope2;
     const bool cyl = std::abs(z) <= g.cyl_height && radial2 < g.cyl_r2;
     if (!(cone || cyl)) return false;
-    const double reach = z >= 0.0 ? g.reach_above : g.reach_below;
+    const double reach = (z >= 0.0 ? g.reach_above : g.reach_below) + extent;
     return radial2 + z * z <= reach * reach;
   } else if constexpr (P == RfPreset::Later) {
     const double h = std::abs(z);
@@ -152,10 +156,11 @@ inline bool rf_contains_as(const RfGeometry& g, double x, double y, double radia
   }
 }
 
-inline bool rf_contains(const RfGeometry& g, double x, double y, double radial2, double z) {
+inline bool rf_contains(const RfGeometry& g, double x, double y, double radial2, double z,
+                        double extent = 0.0) {
   switch (g.preset) {
     case RfPreset::Original:
-      return rf_contains_as<RfPreset::Original>(g, x, y, radial2, z);
+      return rf_contains_as<RfPreset::Original>(g, x, y, radial2, z, extent);
     case RfPreset::Later:
       return rf_contains_as<RfPreset::Later>(g, x, y, radial2, z);
     case RfPreset::Custom:
@@ -169,10 +174,10 @@ class ReceptiveField {
  public:
   explicit ReceptiveField(const PpsParams& p);
   // Is an object in the field? `centre`: its centre in the taxel frame; `extent`: how
-  // far it reaches from the centre toward the skin (extent_toward_skin), which only
-  // the Later preset uses (it tests the centre moved down by it). Points on the
-  // boundary are inside (Original: as the 2015 code, strictly inside its cone and
-  // cylinder).
+  // far it reaches from the centre toward the skin (extent_toward_skin): the Later
+  // preset tests the centre moved down by it, the Original one ends its reach where the
+  // object's near side leaves the D range. Points on the boundary are inside
+  // (Original: as the 2015 code, strictly inside its cone and cylinder).
   bool contains(const Vec3& centre, double extent = 0.0) const;
   // Half-width of the cross-section at height z (|z| below the skin), 0 outside: the
   // radius of a round section, half the side of the Later preset's square.

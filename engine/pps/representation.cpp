@@ -20,14 +20,19 @@ namespace detail {
 // table points x_p to the bin centres c_b. Each row is scaled by its largest raw
 // weight so that a tiny sigma cannot underflow a whole row to zero; the smoothed
 // curve is a ratio of two sums over the same row, which cancels the scale.
+// `beyond[p]`: the same weights summed over the bins past both ends of the axis (as many
+// as the kernel reaches), where no sample is ever recorded; `inside[p]`: over the bins.
 struct AxisKernels {
   int points = 1;
   int bins = 1;
   std::vector<double> w;  // points x bins
+  std::vector<double> beyond, inside;
 
-  AxisKernels(const BinAxis& axis, int table_points, double sigma)
+  AxisKernels(const BinAxis& axis, int table_points, double sigma, int beyond_bins)
       : points(table_points), bins(axis.bins) {
     w.resize(static_cast<std::size_t>(points) * bins);
+    beyond.assign(points, 0.0);
+    inside.assign(points, 0.0);
     const double step = points > 1 ? (axis.max - axis.min) / (points - 1) : 0.0;
     for (int p = 0; p < points; ++p) {
       const double x = points > 1 ? axis.min + p * step : axis.centre(0);
@@ -39,7 +44,13 @@ struct AxisKernels {
       for (int b = 0; b < bins; ++b) {
         const double u = (x - axis.centre(b)) / sigma;
         w[static_cast<std::size_t>(p) * bins + b] = std::exp(-0.5 * u * u - best);
+        inside[p] += w[static_cast<std::size_t>(p) * bins + b];
       }
+      for (int k = 0; k < beyond_bins; ++k)
+        for (const int b : {bins + k, -1 - k}) {
+          const double u = (x - axis.centre(b)) / sigma;
+          beyond[p] += std::exp(-0.5 * u * u - best);
+        }
     }
   }
 };
@@ -47,6 +58,11 @@ struct AxisKernels {
 }  // namespace detail
 
 namespace {
+
+// Bins past the end of an axis that the kernel still reaches (4 sigmas).
+int bins_beyond(double sigma_bins) {
+  return static_cast<int>(std::ceil(4.0 * sigma_bins)) + 1;
+}
 
 // Table points per axis: `per_sigma` points per kernel sigma, at least 2 per bin,
 // and not more than `max_points` in all.
@@ -74,10 +90,11 @@ Representation::Representation(const PpsParams& params) : params_(params) {
   const int dp =
       table_points(d_axis_.bins, params_.sigma_bins, two_d ? 4 : 8, two_d ? 2048 : 1 << 16);
   const int tp = two_d ? table_points(ttc_axis_.bins, params_.sigma_bins, 4, 512) : 1;
-  d_kernels_ =
-      std::make_shared<detail::AxisKernels>(d_axis_, dp, params_.sigma_bins * d_axis_.width());
-  ttc_kernels_ =
-      std::make_shared<detail::AxisKernels>(ttc_axis_, tp, params_.sigma_bins * ttc_axis_.width());
+  const int beyond = bins_beyond(params_.sigma_bins);
+  d_kernels_ = std::make_shared<detail::AxisKernels>(d_axis_, dp,
+                                                     params_.sigma_bins * d_axis_.width(), beyond);
+  ttc_kernels_ = std::make_shared<detail::AxisKernels>(
+      ttc_axis_, tp, params_.sigma_bins * ttc_axis_.width(), two_d ? beyond : 0);
 
   table_.d_min = d_axis_.min;
   table_.d_max = d_axis_.max;
@@ -219,6 +236,9 @@ void Representation::rebuild() {
         num += k * tmp_num[static_cast<std::size_t>(i) * pt + q];
         den += k * tmp_den[static_cast<std::size_t>(i) * pt + q];
       }
+      // Past the ends of each axis nothing is ever recorded (the field ends at the end
+      // of the D range): those bins count as f = 0, as in the original's kernel sum.
+      den += kd.beyond[p] * (kt.inside[q] + kt.beyond[q]) + kd.inside[p] * kt.beyond[q];
       const double x = d_axis_.min + p * step_d;
       const double y = ttc_axis_.min + q * step_t;
       const double v = den > 0 ? num / den * reach_of_data(x, y, sampled_bins, sigma_d, sigma_t, two_d)
@@ -280,13 +300,20 @@ double Representation::smoothed(double d, double ttc) const {
   };
   // Scaled by the largest kernel value so that a tiny sigma cannot underflow the sums.
   double best = -std::numeric_limits<double>::infinity();
-  for (int b : sampled_bins) best = std::max(best, exponent(b / nt, b % nt));
+  for (int i = 0; i < nd; ++i)
+    for (int j = 0; j < nt; ++j) best = std::max(best, exponent(i, j));
   double num = 0, den = 0;
   for (int b : sampled_bins) {
     const double k = std::exp(exponent(b / nt, b % nt) - best);
     num += f_[b] * k;
     den += k;
   }
+  // The bins past both ends of each axis: f = 0 (nothing is ever recorded there).
+  const int beyond = bins_beyond(params_.sigma_bins);
+  const int t_beyond = two_d ? beyond : 0;
+  for (int i = -beyond; i < nd + beyond; ++i)
+    for (int j = -t_beyond; j < nt + t_beyond; ++j)
+      if (i < 0 || i >= nd || j < 0 || j >= nt) den += std::exp(exponent(i, j) - best);
   const double v = den > 0 ? num / den * reach_of_data(d, ttc, sampled_bins, sd, st, two_d) : 0.0;
   if (params_.normalisation == Normalisation::Probability) return std::clamp(v, 0.0, 1.0);
   return peak_ > 0 ? std::min(1.0, v / peak_) : 0.0;

@@ -13,9 +13,13 @@
 // axis, averaged over the SAMPLED bins only (those holding at least
 // max(1, min_bin_samples) samples):
 //
-//   s(x) = [sum_b K(x - c_b) f_b / sum_b K(x - c_b)] * exp(-g(x)^2 / 2),  b sampled,
+//   s(x) = [sum_b K(x - c_b) f_b / (sum_b K(x - c_b) + sum_e K(x - c_e))] * exp(-g(x)^2 / 2),
 //
-// where g(x) is the distance, in kernel sigmas, from x to the nearest sampled bin.
+// b over the sampled bins, e over the bins past both ends of each axis (as far as the
+// kernel reaches), where nothing is ever recorded and which count as f = 0 as in the
+// original's kernel sum, so that the curve falls off toward the ends of the range (an
+// object entering the field at its far end meets a rising activation, not a step);
+// g(x) is the distance, in kernel sigmas, from x to the nearest sampled bin.
 // Inside the data the curve is the kernel-weighted average of f, with no pull
 // toward 0 from the empty bins beyond the data's edge (every learning trajectory
 // ends at contact, so the bins nearer than the contact are empty: counting them as

@@ -349,6 +349,9 @@ void read_showers(TomlTable& root, SceneDescription& d) {
     if (auto v = t.get_number("start", 0, 1e6)) s.start = *v;
     if (auto v = read_range(t, "speed", 0.001, 2)) std::tie(a.speed_min, a.speed_max) = *v;
     if (auto v = t.get_number("spread", 0, 0.5)) a.landing_sigma = *v;
+    if (auto v = t.get_number("start_spread", 0, 1.0)) a.start_spread = *v;
+    if (auto v = read_range(t, "start_distance", 0.05, 2))
+      std::tie(a.start_distance_min, a.start_distance_max) = *v;
     if (auto v = t.get_number("gap", 0, 60)) s.request.gap = *v;
     if (auto v = t.get_number("hold", 0, 10)) a.hold = *v;
     read_object_kind(t, a.object.shape, a.object.size, a.object.mass, a.object.color);

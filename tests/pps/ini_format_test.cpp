@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "core/file_io.h"
 #include "core/resources.h"
 #include "support/test_support.h"
@@ -201,41 +203,58 @@ INSTANTIATE_TEST_SUITE_P(PpsLearned, RealIniFiles,
                                            "taxels1D_45cmRF_skinV2_empty.ini",
                                            "taxels1D_empty.ini"));
 
-// The real learned 1D file at the far end of the range (D = 0.2 m), peak-one: the 2015
-// code's curve is below 0.4 on at least three quarters of the learned taxels, but only
-// because its kernel sum runs out of bins at the end of the range; the data there hold
-// f at 40-80% of the taxel's peak, which the curve without edge bias keeps (README,
-// "Smoothing"; the report lists both fractions).
+// The real learned files at the far end of the range, peak-one (the paper's setting): at
+// least three quarters of the learned taxels are below 0.4, as with the 2015 code's
+// curve, because the field ends there (the curve falls off toward the range's end, while
+// the data's near edge keeps no bias).
 TEST(IniFormat, RealLearnedTaxelsAtTheFarEndOfTheRange) {
   PERISKIN_REQUIRE_SHARED(path, "pps-learned/taxels1D_learned_rightHandLeftForearm.ini");
   PpsParams base;
   base.normalisation = Normalisation::PeakOne;
   const BodyRepresentation body = import_ini_file(path, base);
-  int learned = 0, quiet_original = 0, quiet_ours = 0, raised = 0;
+  int learned = 0, quiet_original = 0, quiet_ours = 0;
   for (const auto& part : body.parts())
     for (int k = 0; k < part.size(); ++k) {
       const Representation& r = part.representation(k);
       if (r.total_samples() == 0) continue;
       ++learned;
       const PpsParams& p = r.params();
-      const double far = p.d_max - 0.25 * p.d_bin_width();
+      const double far = p.d_max;  // the far end of the range
       const OriginalParzenEvaluator original(p, r.positive_counts(), r.negative_counts());
       const double a_original = original.activation(far), a_ours = r.activation(far);
       quiet_original += a_original < p.threshold;
       quiet_ours += a_ours < p.threshold;
-      raised += a_ours >= a_original - 1e-9;
-      // No pull toward 0 at the range's end: the last bin's f relative to the peak.
-      const double f_last = r.frequency(p.d_bins - 1);
-      double f_peak = 0;
-      for (int b = 0; b < p.d_bins; ++b) f_peak = std::max(f_peak, r.frequency(b));
-      if (f_peak > 0 && r.positive_counts().back() + r.negative_counts().back() >= 20) {
-        EXPECT_GT(a_ours, 0.5 * f_last / f_peak) << part.name() << " " << part.ids()[k];
-      }
     }
   ASSERT_EQ(learned, 10);
   EXPECT_GE(4 * quiet_original, 3 * learned);
-  EXPECT_EQ(raised, learned);
-  EXPECT_LE(quiet_ours, learned / 2);  // measured: 2 of 10
+  EXPECT_GE(4 * quiet_ours, 3 * learned) << quiet_ours << " of " << learned;
+}
+
+TEST(IniFormat, RealLearnedFilesAreQuietAtTheFarEndOfTheRange) {
+  for (const char* file : {"taxels1D_learned_rightHandLeftForearm.ini",
+                           "taxels2D_learned_rightHandLeftForearm.ini",
+                           "taxels1D_45cmRF_skinV2_perfect_all.ini"}) {
+    PERISKIN_REQUIRE_SHARED(path, std::string("pps-learned/") + file);
+    PpsParams base;
+    base.normalisation = Normalisation::PeakOne;
+    const BodyRepresentation body = import_ini_file(path, base);
+    int learned = 0, quiet = 0, quiet_original = 0;
+    for (const auto& part : body.parts())
+      for (int k = 0; k < part.size(); ++k) {
+        const Representation& r = part.representation(k);
+        if (r.total_samples() == 0) continue;
+        ++learned;
+        const PpsParams& p = r.params();
+        // The far end of the range: in 2D far in distance and in time.
+        const double far_d = p.d_max, far_t = p.ttc_max;
+        const OriginalParzenEvaluator original(p, r.positive_counts(), r.negative_counts());
+        quiet += r.activation(far_d, far_t) < p.threshold;
+        quiet_original += original.activation(far_d, far_t) < p.threshold;
+      }
+    std::printf("%s: %d of %d quiet (the 2015 curve: %d)\n", file, quiet, learned, quiet_original);
+    ASSERT_GT(learned, 0) << file;
+    EXPECT_GE(4 * quiet, 3 * learned) << file << ": " << quiet << " of " << learned;
+  }
 }
 
 TEST(IniFormat, RealLearnedFileHasTheExpectedShape) {

@@ -298,8 +298,12 @@ TEST(ReceptiveFieldLater, TestsTheCentreMovedDownByTheObjectsExtent) {
   const ReceptiveField rf(with_preset(RfPreset::Later));
   EXPECT_FALSE(rf.contains(Vec3(0, 0, 0.21)));
   EXPECT_TRUE(rf.contains(Vec3(0, 0, 0.21), 0.02));  // a 2 cm ball whose bottom is at 19 cm
+  // The 2015 cone is tested on the centre; its reach (the D range) ends where the object's
+  // near side leaves the range.
   const ReceptiveField original(with_preset(RfPreset::Original));
-  EXPECT_FALSE(original.contains(Vec3(0, 0, 0.21), 0.02));  // the 2015 code: the centre
+  EXPECT_TRUE(original.contains(Vec3(0, 0, 0.21), 0.02));
+  EXPECT_FALSE(original.contains(Vec3(0, 0, 0.23), 0.02));
+  EXPECT_FALSE(original.contains(Vec3(0.04, 0, 0.02), 0.02));  // outside the cylinder: centre
 }
 
 TEST(ReceptiveFieldPresets, EveryPointOfTheFieldIsWithinItsReach) {

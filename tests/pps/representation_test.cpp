@@ -79,14 +79,24 @@ TEST(Representation, CountsAndFrequency) {
   EXPECT_DOUBLE_EQ(s.frequency(1), 1.0);
 }
 
+// Bins past both ends of the range [0, 3], where no object is ever recorded: f = 0 for
+// the kernel average (5 on each side for sigma 1: the kernel's reach).
+double past_the_end(double x) {
+  double s = 0;
+  for (int k = 0; k < 5; ++k)
+    for (double c : {3.5 + k, -0.5 - k}) s += std::exp(-0.5 * (x - c) * (x - c));
+  return s;
+}
+
 // f = (1, 0.25, -): bins 0 and 1 sampled, bin 2 empty; kernel centres 0.5, 1.5, 2.5,
-// sigma 1. The curve averages f over the sampled bins and falls off like the kernel
-// beyond the last sampled bin's edge (x = 2).
+// sigma 1. The curve averages f over the sampled bins and the bins past the range's
+// end, and falls off like the kernel beyond the last sampled bin's edge (x = 2).
 double hand_curve(double x) {
   const double k0 = std::exp(-0.5 * (x - 0.5) * (x - 0.5));
   const double k1 = std::exp(-0.5 * (x - 1.5) * (x - 1.5));
   const double beyond = std::max(0.0, x - 2.0);
-  return (k0 * 1.0 + k1 * 0.25) / (k0 + k1) * std::exp(-0.5 * beyond * beyond);
+  return (k0 * 1.0 + k1 * 0.25) / (k0 + k1 + past_the_end(x)) *
+         std::exp(-0.5 * beyond * beyond);
 }
 
 TEST(Representation, SmoothingMatchesHandComputedProbability) {
@@ -97,9 +107,9 @@ TEST(Representation, SmoothingMatchesHandComputedProbability) {
     EXPECT_NEAR(r.activation(x), r.smoothed(x), 2e-3) << x;  // the table, the same curve
   }
   // Inside the data the empty bin does not pull the curve toward 0: at the middle of the
-  // last sampled bin it is the average of the two sampled bins only.
+  // last sampled bin it averages the two sampled bins (and the far-away range end).
   const double e05 = std::exp(-0.5);
-  EXPECT_NEAR(r.smoothed(1.5), (e05 + 0.25) / (e05 + 1.0), 1e-12);
+  EXPECT_NEAR(r.smoothed(1.5), (e05 + 0.25) / (e05 + 1.0 + past_the_end(1.5)), 1e-12);
 }
 
 TEST(Representation, SmoothingMatchesHandComputedPeakOne) {
@@ -146,13 +156,28 @@ TEST(Representation, NoEdgeBiasThePeakStaysInTheFirstSampledBin) {
   }
 }
 
+TEST(Representation, TheCurveFallsOffTowardTheEndOfTheRange) {
+  // Uniform data over the whole range: flat inside, half way down at both ends (the
+  // field ends there: nothing is recorded beyond).
+  PpsParams p;
+  Representation1D r(p);
+  r.set_counts(std::vector<std::uint32_t>(20, 30), std::vector<std::uint32_t>(20, 70));
+  EXPECT_NEAR(r.smoothed(0.05), 0.3, 1e-3);
+  EXPECT_NEAR(r.smoothed(0.2), 0.3 * 0.5, 0.02);
+  EXPECT_NEAR(r.smoothed(-0.1), 0.3 * 0.5, 0.02);
+  // An object entering the field at its far end meets a rising activation, not a step.
+  EXPECT_LT(r.activation(0.199), 0.6 * r.activation(0.15));
+}
+
 TEST(Representation, BinsBelowTheMinimumCountAsUnsampled) {
   PpsParams p = unit_params();
   p.min_bin_samples = 10;
   Representation1D r(p);
   r.set_counts({20, 1, 0}, {20, 2, 0});  // bin 1 holds 3 samples: not enough
-  EXPECT_NEAR(r.smoothed(0.5), 0.5, 1e-12);
-  EXPECT_NEAR(r.smoothed(1.5), 0.5 * std::exp(-0.125), 1e-12);  // beyond the data
+  EXPECT_NEAR(r.smoothed(0.5), 0.5 / (1.0 + past_the_end(0.5)), 1e-12);
+  EXPECT_NEAR(r.smoothed(1.5),  // beyond the data
+              0.5 * std::exp(-0.5) / (std::exp(-0.5) + past_the_end(1.5)) * std::exp(-0.125),
+              1e-12);
   EXPECT_EQ(r.frequency(1), 0.0);
 }
 
