@@ -130,6 +130,15 @@ TEST(Scene, ReceptiveFieldPresets) {
   EXPECT_NE(std::string(e.what()).find("custom"), std::string::npos) << e.what();
   e = parse_error("[pps]\nrf = \"wide\"\n");
   EXPECT_EQ(e.where().line, 2);
+  const SceneDescription wide = parse_scene(
+      "[[showers]]\npart = \"l_forearm\"\nstart_spread = 0.3\nstart_distance = [0.3, 0.4]\n",
+      "s.toml", robot());
+  EXPECT_EQ(wide.showers.at(0).request.approach.start_spread, 0.3);
+  EXPECT_EQ(wide.showers.at(0).request.approach.start_distance_max, 0.4);
+  EXPECT_EQ(parse_error("[[showers]]\npart = \"l_forearm\"\nstart_distance = [0.4, 0.3]\n")
+                .where()
+                .line,
+            3);
   EXPECT_EQ(parse_scene("[pps]\nfields = \"virtual\"\n", "s.toml", robot()).pps.fields,
             TaxelFields::Virtual);
   EXPECT_EQ(parse_error("[pps]\nfields = \"some\"\n").where().line, 2);
