@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 
 #include "core/error.h"
 #include "pps/event_learner.h"
@@ -94,7 +93,6 @@ std::vector<std::vector<JournalTrajectory>> cell_events(const JsonValue& cell) {
 
 std::vector<JournalSession> read_journal_sessions(const JsonValue& root) {
   std::vector<JournalSession> sessions;
-  std::map<std::string, const JsonValue*> stored_events;
   for (const std::string& name : root.keys()) {
     const JsonValue& s = root.at(name);
     JournalSession js;
@@ -125,7 +123,6 @@ std::vector<JournalSession> read_journal_sessions(const JsonValue& root) {
     const JsonValue& ev = s.at("evnts");
     if (ev.is_object()) {
       js.events = cell_events(ev);
-      stored_events[name] = &ev;
       for (const auto& e : js.events)
         if (e.size() != js.taxels.size())
           ev.fail("events of " + std::to_string(e.size()) + " taxels for " +
