@@ -205,8 +205,12 @@ SceneView build_scene_view(const World& world, const ViewOptions& options) {
         view.taxels.push_back(vt);
       }
       if (selected && options.show_receptive_fields) {
+        // The field is where the robot believes the taxel is (the peripersonal space's).
+        const Iso3& believed = world.believed().part_pose(p);
+        const Vec3 rf_pos = believed * t.position;
+        const Vec3 rf_nrm = (believed.linear() * t.normal).normalized();
         const ReceptiveField field(options.receptive_field.params);
-        for (const ViewCone& c : receptive_field_cones(field, pos, nrm)) view.cones.push_back(c);
+        for (const ViewCone& c : receptive_field_cones(field, rf_pos, rf_nrm)) view.cones.push_back(c);
       }
     }
   }

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cstdio>
 
+#include "core/error.h"
 #include "core/resources.h"
 
 namespace periskin::testing {
@@ -47,6 +48,25 @@ fs::path shared_data(const std::string& relative) {
   const fs::path p = shared / "data" / relative;
   std::error_code ec;
   return fs::exists(p, ec) ? p : fs::path();
+}
+
+std::string error_field(const std::function<void()>& f, const std::string& none) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.where().field;
+  }
+  return none;
+}
+
+Error error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no Error was thrown";
+  return Error("none");
 }
 
 }  // namespace periskin::testing
