@@ -13,6 +13,7 @@
 #include "app/ui/interaction.h"
 #include "app/ui/panel_layout.h"
 #include "core/error.h"
+#include "sim/scene_check.h"
 #include "skin/position_file.h"
 
 namespace periskin::app {
@@ -241,8 +242,13 @@ void draw_skin_panel(AppState& state, double now) {
     const SkinPartId id = ids[static_cast<std::size_t>(state.ui.position_file_part)];
     if (ImGui::Button("Import")) {
       try {
-        world.replace_skin_part(read_skin_position_file(state.ui.position_file, id));
-        state.message("imported " + std::string(state.ui.position_file), now);
+        SkinPart part = read_skin_position_file(state.ui.position_file, id);
+        std::vector<Warning> warnings;
+        drop_unplaceable_representatives(part, {}, &warnings);
+        world.replace_skin_part(std::move(part));
+        std::string text = "imported " + std::string(state.ui.position_file);
+        for (const Warning& w : warnings) text += "; " + w.message;
+        state.message(text, now, warnings.empty() ? 4.0 : 10.0);
       } catch (const Error& e) {
         state.message(e.what(), now, 10.0);
       }

@@ -29,7 +29,6 @@ std::filesystem::path named_file(const SceneDescription& scene, const std::files
 
 }  // namespace
 
-// ---- [SECTION] Files ---------------------------------------------------------------------------
 namespace {
 // "0-59, 96, 98-99"
 std::string slot_ranges(const std::vector<int>& slots) {
@@ -44,6 +43,9 @@ std::string slot_ranges(const std::vector<int>& slots) {
   return out;
 }
 
+}  // namespace
+
+// ---- [SECTION] Files ---------------------------------------------------------------------------
 // The peripersonal space gives every representative of taxel2Repr a virtual taxel, placed
 // on its own taxel or at the centre of the taxels that report to it. The real palm files
 // name fingertip representatives whose rows are all zeros; the original makes
@@ -74,9 +76,7 @@ void drop_unplaceable_representatives(SkinPart& part, const SourceLocation& wher
              "): ignored, as the original code does",
          where});
 }
-}  // namespace
 
-// ---- [SECTION] Files ---------------------------------------------------------------------------
 SkinModel scene_skin(const RobotModel& robot, const SceneDescription& scene,
                      std::vector<Warning>* warnings) {
   SkinModel skin = make_procedural_skin(robot);

@@ -27,6 +27,11 @@ namespace periskin {
 // fingertips) report to none, with a Warning at the scene's line (in `warnings`).
 SkinModel scene_skin(const RobotModel& robot, const SceneDescription& scene,
                      std::vector<Warning>* warnings = nullptr);
+// Slots of `part` that report to a representative with no taxel to stand on (no taxel
+// of its own, none reporting to it) report to none, as the original reads them; one
+// Warning at `where` names them. Whoever loads a position file calls it (scene_skin does).
+void drop_unplaceable_representatives(SkinPart& part, const SourceLocation& where,
+                                      std::vector<Warning>* warnings);
 
 // A representation read for a skin: the parts, fitted to it, and what the reader and the
 // fit had to say.

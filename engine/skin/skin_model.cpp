@@ -87,17 +87,6 @@ void SkinPart::reindex() {
   if (static_cast<int>(taxel2repr.size()) != num_slots)
     throw Error(where + ": taxel2repr has " + std::to_string(taxel2repr.size()) +
                 " entries, expected " + std::to_string(num_slots));
-  // A representative that no taxel of this skin reports to (the real hand files map the
-  // fingertip slots, whose rows are all zeros, to representatives 9, 21, ...) leaves the
-  // mapping: nothing could ever be seen or touched there, and the original code, which
-  // made representatives of the taxels it found, had none either.
-  std::vector<char> reported(static_cast<std::size_t>(num_slots), 0);
-  for (const Taxel& t : taxels) {
-    const int r = taxel2repr[static_cast<std::size_t>(t.slot)];
-    if (r >= 0 && r < num_slots) reported[static_cast<std::size_t>(r)] = 1;
-  }
-  for (int& r : taxel2repr)
-    if (r >= 0 && (r >= num_slots || !reported[static_cast<std::size_t>(r)])) r = -1;
   // A representative counts only when its own slot carries a taxel (the real hand
   // files name fingertip representatives whose rows are all zeros).
   virtual_taxels.clear();

@@ -70,9 +70,7 @@ struct SkinPart {
   // Triangle module of a slot (slot / 12).
   static int triangle_of(int slot) { return slot / 12; }
   // Rebuilds slot_to_taxel from taxels (call after editing taxels): sorts taxels by
-  // slot, fills taxel2repr from the taxels' representatives when it is empty, maps to
-  // -1 the slots whose representative no taxel reports to (a real hand file's
-  // fingertips without positions), sets
+  // slot, fills taxel2repr from the taxels' representatives when it is empty, sets
   // each taxel's representative from taxel2repr (-1 when that representative slot
   // carries no taxel) and rebuilds virtual_taxels (the representatives that are
   // taxels). Throws Error on a slot outside 0..num_slots-1, two taxels on one slot,

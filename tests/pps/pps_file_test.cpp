@@ -104,7 +104,20 @@ TEST(PpsFile, KeepsTheReceptiveFieldPresetAndReadsOlderFilesAsCustom) {
   for (const char* key : {"rf_preset ", "fields "})
     for (std::size_t at; (at = old.find(key)) != std::string::npos;)
       old.erase(at, old.find('\n', at) - at + 1);
-  const BodyRepresentation older = parse_representation(old, "old.pps");
+  // The checksum covers the deletion; a file written so (version 2 before the presets)
+  // carries the checksum of its own lines, the one the error gives.
+  std::string signed_old;
+  try {
+    parse_representation(old, "old.pps");
+    ADD_FAILURE() << "the checksum missed two deleted lines";
+  } catch (const Error& e) {
+    const std::string m = e.message(), tag = "write checksum ";
+    ASSERT_NE(m.find(tag), std::string::npos) << e.what();
+    const std::string sum = m.substr(m.find(tag) + tag.size(), 16);
+    const auto at = old.find("\nchecksum ") + 10;
+    signed_old = old.replace(at, old.find('\n', at) - at, sum);
+  }
+  const BodyRepresentation older = parse_representation(signed_old, "old.pps");
   for (const auto& part : older.parts())
     EXPECT_EQ(part.params().rf.preset, RfPreset::Custom) << part.name();
   for (const auto& part : older.parts()) EXPECT_EQ(part.params().fields, TaxelFields::EveryTaxel);
