@@ -716,21 +716,6 @@ std::uint64_t abs_difference(const std::vector<std::uint32_t>& a,
   return s;
 }
 
-// A perceptual colour scale for activations in [0, 1] (dark blue -> teal -> yellow).
-plot::Color heat(double v) {
-  static const double stops[5][3] = {
-      {0.10, 0.10, 0.35}, {0.13, 0.35, 0.65}, {0.15, 0.62, 0.60}, {0.55, 0.80, 0.30},
-      {0.99, 0.90, 0.15}};
-  v = std::clamp(v, 0.0, 1.0) * 4.0;
-  const int i = std::min(3, static_cast<int>(v));
-  const double t = v - i;
-  const auto c = [&](int k) {
-    return static_cast<std::uint8_t>(
-        std::lround(255.0 * (stops[i][k] + t * (stops[i + 1][k] - stops[i][k]))));
-  };
-  return plot::Color{c(0), c(1), c(2), 255};
-}
-
 // A D x TTC panel of the smoothed, peak-one curve of these counts (the journal's view).
 void journal_panel(plot::Panel& p, const PpsParams& params, const std::vector<std::uint32_t>& pos,
                    const std::vector<std::uint32_t>& neg, const std::string& title) {
@@ -743,21 +728,18 @@ void journal_panel(plot::Panel& p, const PpsParams& params, const std::vector<st
   p.y_range = plot::Range{params.ttc_min, params.ttc_max};
   p.legend = plot::LegendPlace::None;
   p.grid = false;
-  plot::Cells cells;
-  constexpr int kN = 48, kM = 24;
-  for (int i = 0; i < kN; ++i)
-    for (int j = 0; j < kM; ++j) {
-      const double d0 = params.d_min + (params.d_max - params.d_min) * i / kN;
-      const double d1 = params.d_min + (params.d_max - params.d_min) * (i + 1) / kN;
-      const double t0 = params.ttc_min + (params.ttc_max - params.ttc_min) * j / kM;
-      const double t1 = params.ttc_min + (params.ttc_max - params.ttc_min) * (j + 1) / kM;
-      cells.x0.push_back(d0);
-      cells.x1.push_back(d1);
-      cells.y0.push_back(t0);
-      cells.y1.push_back(t1);
-      cells.fill.push_back(heat(r.activation(0.5 * (d0 + d1), 0.5 * (t0 + t1))));
+  plot::Heatmap map;
+  map.x = plot::Range{params.d_min, params.d_max};
+  map.y = plot::Range{params.ttc_min, params.ttc_max};
+  map.cols = 48;
+  map.rows = 24;
+  for (int j = 0; j < map.rows; ++j)
+    for (int i = 0; i < map.cols; ++i) {
+      const double d = params.d_min + (params.d_max - params.d_min) * (i + 0.5) / map.cols;
+      const double t = params.ttc_min + (params.ttc_max - params.ttc_min) * (j + 0.5) / map.rows;
+      map.values.push_back(static_cast<float>(r.activation(d, t)));
     }
-  p.add(cells);
+  p.add(map);
   const std::uint64_t n = sum_counts(pos) + sum_counts(neg);
   p.add(plot::Text{params.d_min + 0.01, params.ttc_max - 0.08,
                    std::to_string(n) + " samples", plot::Color::hex(0xffffff), 13,

@@ -1,5 +1,6 @@
 # Renderer tests.
-#   render_test          no GL: camera math, meshes, draw order, picking, image comparison, shader text
+#   render_test          no GL: camera math, meshes, draw order, picking, image comparison, shader
+#                        text, render options
 #   render_gl_test       label "gl" (suites end in GLTest): EGL context, framebuffer, shaders,
 #                        renderer, screenshots against screenshots/render/, Dear ImGui on top
 #   render_window_test   label "gl;window": the GLFW window, run under xvfb-run when it exists
@@ -12,7 +13,7 @@ target_link_libraries(periskin_screenshot_check PUBLIC periskin_render periskin_
 
 periskin_add_test(render_test
   SOURCES camera_test.cpp draw_order_test.cpp image_test.cpp mesh_test.cpp picking_test.cpp
-          shader_source_test.cpp
+          render_options_test.cpp shader_source_test.cpp
   LIBS periskin_render)
 
 periskin_add_test(render_gl_test
@@ -28,7 +29,8 @@ target_link_libraries(render_window_test PRIVATE periskin_render periskin_test_s
 find_program(XVFB_RUN xvfb-run)
 if(XVFB_RUN)
   add_test(NAME WindowGLTest COMMAND ${XVFB_RUN} -a $<TARGET_FILE:render_window_test>)
-  set_tests_properties(WindowGLTest PROPERTIES LABELS "gl;window" TIMEOUT 120)
+  # One Xvfb at a time: two `xvfb-run -a` starting together may pick the same display.
+  set_tests_properties(WindowGLTest PROPERTIES LABELS "gl;window" TIMEOUT 120 RESOURCE_LOCK xvfb)
 endif()
 # Without any display the window must refuse cleanly (an Error, no crash).
 add_test(NAME WindowGLTest.NoDisplayIsAnError
