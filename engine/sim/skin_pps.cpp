@@ -154,6 +154,7 @@ void SkinPps::reset_parts() {
     for (std::size_t k = 0; k < p.local_positions.size(); ++k)
       p.poses.push_back({p.local_positions[k], p.local_normals[k]});
     p.batch = TaxelBatch::for_virtual_taxels(rep, p.poses);
+    p.velocities.assign(p.poses.size(), Vec3::Zero());
     p.activation.assign(p.poses.size(), 0.0f);
     p.best.assign(p.poses.size(), -1);
     p.taxel_poses.clear();
@@ -163,11 +164,13 @@ void SkinPps::reset_parts() {
       p.taxel_batch.add(p.taxel_local_positions[k], p.taxel_local_normals[k],
                         p.taxel_representations[k]);
     }
+    p.taxel_velocities.assign(p.taxel_poses.size(), Vec3::Zero());
     p.taxel_activation.assign(p.taxel_poses.size(), 0.0f);
     p.taxel_best.assign(p.taxel_poses.size(), -1);
     learners.emplace_back(rep);
   }
   learners_ = std::move(learners);
+  moving_ = false;
 }
 
 namespace {
@@ -190,6 +193,40 @@ void SkinPps::update_poses(std::span<const Iso3> part_poses) {
   }
 }
 
+void SkinPps::update_velocities(std::span<const Iso3> now, std::span<const Iso3> later,
+                                double dt) {
+  for (std::size_t p = 0; p < parts_.size(); ++p) {
+    Part& part = parts_[p];
+    const auto velocity = [&](const Vec3& local) {
+      return Vec3((later[p] * local - now[p] * local) / dt);
+    };
+    for (std::size_t k = 0; k < part.velocities.size(); ++k) {
+      part.velocities[k] = velocity(part.local_positions[k]);
+      part.batch.set_velocity(k, part.velocities[k]);
+    }
+    for (std::size_t k = 0; k < part.taxel_velocities.size(); ++k) {
+      part.taxel_velocities[k] = velocity(part.taxel_local_positions[k]);
+      part.taxel_batch.set_velocity(k, part.taxel_velocities[k]);
+    }
+  }
+  moving_ = true;
+}
+
+void SkinPps::clear_velocities() {
+  if (!moving_) return;
+  for (Part& part : parts_) {
+    for (std::size_t k = 0; k < part.velocities.size(); ++k) {
+      part.velocities[k].setZero();
+      part.batch.set_velocity(k, Vec3::Zero());
+    }
+    for (std::size_t k = 0; k < part.taxel_velocities.size(); ++k) {
+      part.taxel_velocities[k].setZero();
+      part.taxel_batch.set_velocity(k, Vec3::Zero());
+    }
+  }
+  moving_ = false;
+}
+
 void SkinPps::evaluate(std::span<const PerceivedObject> objects) {
   int rejected = 0;
   for (std::size_t p = 0; p < parts_.size(); ++p) {
@@ -203,7 +240,7 @@ void SkinPps::evaluate(std::span<const PerceivedObject> objects) {
 
 void SkinPps::observe(double time, std::span<const PerceivedObject> objects) {
   for (std::size_t p = 0; p < parts_.size(); ++p)
-    learners_[p].observe(time, parts_[p].poses, objects);
+    learners_[p].observe(time, parts_[p].poses, objects, parts_[p].velocities);
 }
 
 LearningReport SkinPps::on_contact(double time, std::size_t p, int object_id,
@@ -220,6 +257,16 @@ void SkinPps::evaluate_taxels(std::span<const Iso3> part_poses,
     Part& part = parts_[p];
     place(part_poses[p], part.taxel_local_positions, part.taxel_local_normals, part.taxel_poses,
           part.taxel_batch);
+    if (params_.fields == TaxelFields::Virtual) {
+      // The paper's fields, on the triangle centres: a module's taxels show its centre's.
+      for (std::size_t k = 0; k < part.taxel_representations.size(); ++k) {
+        const int r = part.taxel_representations[k];
+        const auto i = static_cast<std::size_t>(r);
+        part.taxel_activation[k] = r >= 0 ? part.activation[i] : 0.0f;
+        part.taxel_best[k] = r >= 0 ? part.best[i] : -1;
+      }
+      continue;
+    }
     evaluate_activations(this->part(p), part.taxel_batch, objects, part.taxel_activation,
                          part.taxel_best);
   }

@@ -4,12 +4,16 @@
 //
 // Virtual taxels are the representative taxels of each part (the ids of
 // taxel2Repr): they learn (one representation each) and are what the learners
-// observe. Every taxel has its own receptive field (paper, II-B), so activations
-// are ALSO evaluated per taxel: each taxel, at its own pose, reads the
-// representation of its virtual taxel. Near the skin the receptive fields are
-// narrow (3 cm wide at the skin), so the triangle centres alone leave gaps where
-// an object a centimetre away is in nobody's field; the per-taxel activations
-// close them. They are what the skin shows and what the controller votes with.
+// observe. Which taxels have a field is PpsParams::fields: with `virtual` (the
+// paper, II-A.1) only the triangle centres do, and every taxel of a module shows
+// and votes with its centre's activation; with `every_taxel` each taxel, at its own
+// pose, reads the representation of its virtual taxel (for narrow custom fields,
+// whose centres alone leave gaps). Either way the per-taxel activations are what
+// the skin shows and what the controller votes with.
+//
+// Time to contact is measured from the object's velocity relative to the taxel's
+// point on its moving link (update_velocities), so an arm moving away from a still
+// object sees it recede.
 //
 // D and TTC of one object at one virtual taxel are measured here and nowhere else
 // in the sim (observe_virtual): the inspector, the probes and the control trace
@@ -55,6 +59,11 @@ class SkinPps {
   // ---- per tick -------------------------------------------------------------------------
   // part_poses[p]: believed pose of part p's link (indexed like skin.parts()).
   void update_poses(std::span<const Iso3> part_poses);
+  // The velocity of every taxel's point on its moving link, from the part poses now
+  // (those of update_poses) and `dt` s later with the joints going on at their
+  // velocity. clear_velocities(): a still body (the velocities start at zero).
+  void update_velocities(std::span<const Iso3> now, std::span<const Iso3> later, double dt);
+  void clear_velocities();
   // Activations of every virtual taxel against `objects`.
   void evaluate(std::span<const PerceivedObject> objects);
   void observe(double time, std::span<const PerceivedObject> objects);
@@ -72,11 +81,13 @@ class SkinPps {
   const std::vector<int>& virtual_ids(std::size_t p) const { return part(p).ids(); }
   std::span<const TaxelPose> virtual_poses(std::size_t p) const { return parts_[p].poses; }
   std::span<const float> virtual_activations(std::size_t p) const { return parts_[p].activation; }
+  std::span<const Vec3> virtual_velocities(std::size_t p) const { return parts_[p].velocities; }
   // Index in the last evaluate()'s objects of the most activating object, -1 when none.
   std::span<const int> best_objects(std::size_t p) const { return parts_[p].best; }
 
   // ---- every taxel (a slower rate is fine: the iCub skin streams at 50 Hz) ------------------
-  // Activation of every taxel of every part at its own believed pose.
+  // Activation of every taxel of every part: at its own believed pose (every_taxel), or
+  // its virtual taxel's from the last evaluate() (virtual; call evaluate() first).
   void evaluate_taxels(std::span<const Iso3> part_poses, std::span<const PerceivedObject> objects);
   // Indexed like SkinPart::taxels of part p.
   std::span<const int> taxel_slots(std::size_t p) const { return parts_[p].taxel_slots; }
@@ -93,7 +104,7 @@ class SkinPps {
   // D, TTC and inside-the-RF of `object` at virtual taxel `index` of part p (believed pose).
   TaxelObservation observe_virtual(std::size_t p, std::size_t index,
                                    const PerceivedObject& object) const {
-    return periskin::observe(parts_[p].poses[index], object, params_);
+    return periskin::observe(parts_[p].poses[index], object, params_, parts_[p].velocities[index]);
   }
   // Every object seen from the virtual taxel that slot `slot` of part p reads, with the
   // activation it gives there; empty when the slot has no virtual taxel.
@@ -124,6 +135,7 @@ class SkinPps {
     std::size_t body_index = 0;
     std::vector<Vec3> local_positions, local_normals;  // virtual taxels, link frame
     std::vector<TaxelPose> poses;                      // believed, world frame
+    std::vector<Vec3> velocities;                      // of those points, world frame
     TaxelBatch batch;
     std::vector<float> activation;
     std::vector<int> best;
@@ -132,6 +144,7 @@ class SkinPps {
     std::vector<int> taxel_slots;
     std::vector<int> taxel_representations;  // the representation each taxel reads (-1: none)
     std::vector<TaxelPose> taxel_poses;
+    std::vector<Vec3> taxel_velocities;
     TaxelBatch taxel_batch;
     std::vector<float> taxel_activation;
     std::vector<int> taxel_best;
@@ -146,6 +159,7 @@ class SkinPps {
   std::vector<Part> parts_;
   std::vector<PartLearner> learners_;
   int objects_rejected_ = 0;
+  bool moving_ = false;  // some velocity is not zero
 };
 
 }  // namespace periskin

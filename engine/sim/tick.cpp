@@ -57,11 +57,12 @@ void perceive(const WorldModel&, WorldState& state, Perception& perception,
   std::vector<TrueObject> truth;
   if (const PhysicsWorld* objects = body.physics())
     for (const ObjectState& o : objects->objects())
-      truth.push_back({o.id, o.pose.translation(), o.linear_velocity, o.bounding_radius});
+      truth.push_back({o.id, o.pose.translation(), o.linear_velocity, o.bounding_radius,
+                       object_surface(o.shape, o.size, o.pose.linear())});
   perception.update(state.time, truth, state.rng);
   state.perceived.clear();
   for (const TrackedObject& t : perception.objects())
-    state.perceived.push_back({t.id, t.position, t.velocity, t.radius});
+    state.perceived.push_back({t.id, t.position, t.velocity, t.radius, t.surface});
 }
 
 void sense_touch(const WorldModel& model, WorldState& state, const BodySource& body) {
@@ -97,6 +98,17 @@ void update_peripersonal_space(const WorldModel& model, WorldState& state) {
   const std::vector<Iso3>& poses = state.believed.part_poses();
   SkinPps& pps = state.pps;
   pps.update_poses(poses);
+  if (state.joint_velocities.isZero()) {
+    pps.clear_velocities();
+  } else {
+    // Where the believed taxels will be a tick later at the joints' velocity: TTC is
+    // measured from the object's velocity relative to them.
+    const JointVector q = state.joints + state.joint_velocities * WorldModel::kTimeStep;
+    BelievedBody later;
+    later.update(model.robot, model.skin, model.part_links, model.errors, q,
+                 model.robot.link_poses(q));
+    pps.update_velocities(poses, later.part_poses(), WorldModel::kTimeStep);
+  }
   if (model.learning) pps.observe(state.time, state.perceived);
   // Activations at the skin's own rate (perception brings news at 30 Hz anyway):
   // what the skin shows and the controller votes with.

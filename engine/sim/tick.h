@@ -68,8 +68,9 @@ void sense_touch(const WorldModel& model, WorldState& state, const BodySource& b
 // 5. The peripersonal space on the believed body: the virtual taxels move with it,
 //    the learners buffer what they see (learning on), and every kTaxelPeriod the
 //    activations of the virtual taxels and of every taxel are evaluated.
-//    Reads  model.learning; state.believed, perceived, time.
-//    Writes state.pps (poses, buffers, activations), next_taxel_update, skin[].activation,
+//    Reads  model.robot, model.errors, model.learning; state.believed, joints,
+//           joint_velocities (the taxels' velocities, for TTC), perceived, time.
+//    Writes state.pps (poses, velocities, buffers, activations), next_taxel_update, skin[].activation,
 //           control_parts.
 void update_peripersonal_space(const WorldModel& model, WorldState& state);
 

@@ -205,10 +205,17 @@ SceneView build_scene_view(const World& world, const ViewOptions& options) {
         view.taxels.push_back(vt);
       }
       if (selected && options.show_receptive_fields) {
-        // The field is where the robot believes the taxel is (the peripersonal space's).
+        // The field is where the robot believes the taxel is (the peripersonal space's):
+        // on the taxel itself, or with the paper's fields on its module's centre.
         const Iso3& believed = world.believed().part_pose(p);
-        const Vec3 rf_pos = believed * t.position;
-        const Vec3 rf_nrm = (believed.linear() * t.normal).normalized();
+        Vec3 rf_pos = believed * t.position;
+        Vec3 rf_nrm = (believed.linear() * t.normal).normalized();
+        const int centre = world.pps().part(p).representation_of_slot(t.slot);
+        if (world.pps().params().fields == TaxelFields::Virtual && centre >= 0) {
+          const TaxelPose& v = world.pps().virtual_poses(p)[static_cast<std::size_t>(centre)];
+          rf_pos = v.position;
+          rf_nrm = v.normal.normalized();
+        }
         const ReceptiveField field(options.receptive_field.params);
         for (const ViewCone& c : receptive_field_cones(field, rf_pos, rf_nrm)) view.cones.push_back(c);
       }

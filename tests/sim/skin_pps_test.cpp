@@ -30,7 +30,9 @@ TEST(SkinPps, OneRepresentationPerVirtualTaxel) {
 }
 
 TEST(SkinPps, ActivatesTheTaxelAnObjectApproaches) {
-  SkinPps pps(skin(), PpsParams{});
+  PpsParams params;
+  params.fields = TaxelFields::EveryTaxel;
+  SkinPps pps(skin(), params);
   const std::size_t p = index_of(SkinPartId::Torso);
   std::vector<Iso3> poses(skin().parts().size(), Iso3::Identity());
   pps.update_poses(poses);
@@ -103,6 +105,43 @@ TEST(SkinPps, AMismatchedRepresentationIsRefusedAndNothingChanges) {
   alien.add(PartRepresentation::from_mapping("l_foot", PpsParams{}, std::vector<int>(384, -1)));
   EXPECT_THROW(pps.set_representation(alien, skin()), Error);
   EXPECT_EQ(pps.representation().find("torso")->total_samples(), 1u);
+}
+
+// With the paper's fields (virtual), only the triangle centres have one: every taxel of
+// a module shows its centre's activation, and a taxel whose module's centre sees
+// nothing shows nothing even when the object is before it.
+TEST(SkinPps, VirtualFieldsGiveEveryTaxelItsCentresActivation) {
+  PpsParams params;
+  params.fields = TaxelFields::Virtual;
+  SkinPps pps(skin(), params);
+  const std::size_t p = index_of(SkinPartId::Torso);
+  std::vector<Iso3> poses(skin().parts().size(), Iso3::Identity());
+  pps.update_poses(poses);
+  const TaxelPose pose = pps.virtual_poses(p)[0];
+  std::vector<PerceivedObject> objects{{1, pose.position, -0.1 * pose.normal, 0.01}};
+  double t = 0;
+  for (int i = 0; i < 40; ++i, t += 0.01) {
+    objects[0].position = pose.position + (0.2 - 0.005 * i) * pose.normal;
+    pps.observe(t, objects);
+  }
+  const std::vector<int> slots{pps.virtual_ids(p)[0]};
+  ASSERT_TRUE(pps.on_contact(t, p, 1, slots).learned);
+  objects[0].position = pose.position + 0.05 * pose.normal;
+  pps.evaluate(objects);
+  pps.evaluate_taxels(poses, objects);
+  const float centre = pps.virtual_activations(p)[0];
+  EXPECT_GT(centre, 0.5f);
+  const PartRepresentation& rep = pps.part(p);
+  const auto taxel_slots = pps.taxel_slots(p);
+  const auto act = pps.taxel_activations(p);
+  std::size_t module = 0;
+  for (std::size_t k = 0; k < taxel_slots.size(); ++k) {
+    const int r = rep.representation_of_slot(taxel_slots[k]);
+    const float expected = r < 0 ? 0.0f : pps.virtual_activations(p)[static_cast<std::size_t>(r)];
+    EXPECT_EQ(act[k], expected) << "slot " << taxel_slots[k];
+    module += r == 0;
+  }
+  EXPECT_GT(module, 1u);  // the module has more taxels than its centre, all at `centre`
 }
 
 }  // namespace

@@ -302,5 +302,57 @@ TEST(Tick, AScriptedBodyTeachesWhatTheSimulatedBodyTaught) {
   EXPECT_GT(replay.pps.representation().total_samples(), 0u);
 }
 
+// A cube is perceived with its surface (the oracle knows the shape): D is measured to
+// its faces, not to its bounding sphere.
+TEST(Tick, PerceiveCarriesTheObjectsSurface) {
+  Rig r;
+  ObjectSpec o;
+  o.shape = ObjectShape::Cube;
+  o.size = 0.04;
+  o.gravity = false;
+  o.pose = Iso3(Eigen::Translation3d(Vec3(-0.5, 0.1, 0.3)));
+  ASSERT_TRUE(r.body.physics()->add_object(o).added());
+  perceive(r.model, r.state, r.oracle, r.body);
+  ASSERT_EQ(r.state.perceived.size(), 1u);
+  EXPECT_EQ(r.state.perceived[0].surface.kind, ObjectSurface::Kind::Box);
+  EXPECT_NEAR(r.state.perceived[0].radius, 0.02 * std::sqrt(3.0), 1e-9);
+}
+
+// The forearm moves away from a still object at the elbow's velocity: its time to
+// contact is negative (receding), not "never"; the same object carried along with the
+// arm never arrives, and a still arm sees the still object never arrive.
+TEST(Tick, TimeToContactIsRelativeToTheMovingArm) {
+  Rig r;
+  const std::size_t p = r.part(SkinPartId::LeftForearm);
+  update_peripersonal_space(r.model, r.state);
+  const TaxelPose t = r.state.pps.virtual_poses(p)[0];
+  PerceivedObject still{1, t.position + 0.1 * t.normal, Vec3::Zero(), -1};
+  EXPECT_TRUE(std::isinf(r.state.pps.observe_virtual(p, 0, still).ttc));
+
+  r.state.joint_velocities[kLeftElbow] = 1.0;  // rad/s
+  update_peripersonal_space(r.model, r.state);
+  Vec3 v = r.state.pps.virtual_velocities(p)[0];
+  if (v.dot(t.normal) > 0) {  // the elbow turns the other way: away is the other sign
+    r.state.joint_velocities[kLeftElbow] = -1.0;
+    update_peripersonal_space(r.model, r.state);
+    v = r.state.pps.virtual_velocities(p)[0];
+  }
+  ASSERT_LT(v.dot(t.normal), -0.01);  // m/s along the normal, away from the object
+  const double ttc = r.state.pps.observe_virtual(p, 0, still).ttc;
+  EXPECT_LT(ttc, 0.0);
+  EXPECT_TRUE(std::isfinite(ttc));
+  const Vec3 d = still.position - t.position;
+  EXPECT_NEAR(ttc, -d.squaredNorm() / d.dot(-v), 1e-9);
+  PerceivedObject carried = still;
+  carried.velocity = v;
+  EXPECT_TRUE(std::isinf(r.state.pps.observe_virtual(p, 0, carried).ttc));
+
+  // The arm stops: the velocities are zero again.
+  r.state.joint_velocities.setZero();
+  update_peripersonal_space(r.model, r.state);
+  EXPECT_EQ(r.state.pps.virtual_velocities(p)[0], Vec3::Zero());
+  EXPECT_TRUE(std::isinf(r.state.pps.observe_virtual(p, 0, still).ttc));
+}
+
 }  // namespace
 }  // namespace periskin
