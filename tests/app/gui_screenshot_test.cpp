@@ -85,14 +85,15 @@ TEST(GuiScreenshotDeterminismGLTest, SameRunSamePixels) {
   EXPECT_EQ(ia.rgba, ib.rgba);
 }
 
-// The Controller panel on the avoidance demo, 15.3 s in: two approaches have
+// The Controller panel on the avoidance demo, 15.9 s in (D is measured to the cube's
+// faces, so it is seen nearer later than its bounding sphere was): two approaches have
 // ended (kept clear), the cube of the third has entered the receptive fields, ten taxels
 // vote and the forearm moves away at 10 cm/s. The picture must show what the status says: the panel
 // open, the arrow (from P along -N) and the voters outlined.
 TEST(GuiControllerScreenshotGLTest, AvoidanceWhileTheArmMoves) {
   app::AppState state = app::AppState::load(resource_file("scenes", "gui-avoidance.toml"));
   state.ui.controller_panel = true;  // F10
-  state.world->step_for(15.3);
+  state.world->step_for(15.9);
   const AvoidReachStatus& st = state.world->controller().status();
   ASSERT_EQ(st.mode, ControlMode::Avoid);
   ASSERT_EQ(st.phase, ControlPhase::Moving);
