@@ -76,8 +76,10 @@ void RobotFeed::take(const RobotSample& sample) {
     ++object_messages_;
     objects_.clear();
     int id = 1;
+    // The robot's visual events give a radius, never a shape: D goes to the centre
+    // moved toward the skin by the radius, as the later code's.
     for (const VisualEvent& e : *sample.objects)
-      objects_.push_back({id++, e.position, e.velocity, e.radius, time_});
+      objects_.push_back({id++, e.position, e.velocity, e.radius, time_, ObjectSurface{}});
     objects_time_ = time_;
     ++object_updates_;
   }
