@@ -205,14 +205,47 @@ void read_pps(TomlTable& root, SceneDescription& d) {
     if (!n) throw t->error("normalisation", "expected \"probability\" or \"peak_one\"");
     p.normalisation = *n;
   }
+  if (auto v = t->get_string("fields")) {
+    const auto f = taxel_fields_from_string(*v);
+    if (!f) throw t->error("fields", "expected \"virtual\" or \"every_taxel\"");
+    p.fields = *f;
+  }
+  std::optional<RfPreset> preset;
+  if (auto v = t->get_string("rf")) {
+    preset = rf_preset_from_string(*v);
+    if (!preset) throw t->error("rf", "expected \"original\", \"later\" or \"custom\"");
+  }
+  // The parametric keys describe the custom field: they imply rf = "custom" and
+  // contradict a preset.
+  bool custom_key = false;
+  const auto custom_only = [&](const char* key) {
+    custom_key = true;
+    if (preset && *preset != RfPreset::Custom)
+      throw t->error(key, std::string("applies to rf = \"custom\" only (rf = \"") +
+                              std::string(to_string(*preset)) + "\")");
+  };
   if (auto v = t->get_string("rf_shape")) {
+    custom_only("rf_shape");
     const auto r = rf_shape_from_string(*v);
     if (!r) throw t->error("rf_shape", "expected \"cone\" or \"spherical_sector\"");
     p.rf.shape = *r;
   }
-  if (auto v = t->get_number("rf_angle", 1, 89)) p.rf.half_angle = deg2rad(*v);
-  if (auto v = t->get_number("rf_extent", 0.01, 1.0)) p.rf.extent = *v;
-  if (auto v = t->get_number("rf_apex_offset", 0, 0.2)) p.rf.apex_offset = *v;
+  if (auto v = t->get_number("rf_angle", 1, 89)) {
+    custom_only("rf_angle");
+    p.rf.half_angle = deg2rad(*v);
+  }
+  if (auto v = t->get_number("rf_extent", 0.01, 1.0)) {
+    custom_only("rf_extent");
+    p.rf.extent = *v;
+  }
+  if (auto v = t->get_number("rf_apex_offset", 0, 0.2)) {
+    custom_only("rf_apex_offset");
+    p.rf.apex_offset = *v;
+  }
+  if (preset)
+    p.rf.preset = *preset;
+  else if (custom_key)
+    p.rf.preset = RfPreset::Custom;
   if (auto v = read_range(*t, "d_range", -1, 2)) std::tie(p.d_min, p.d_max) = *v;
   if (auto v = t->get_int("d_bins", 1, limits::kMaxDBins1D)) p.d_bins = static_cast<int>(*v);
   if (auto v = read_range(*t, "ttc_range", 0, 60)) std::tie(p.ttc_min, p.ttc_max) = *v;
@@ -274,6 +307,7 @@ void read_perception(TomlTable& root, SceneDescription& d) {
     p.offset = *v;
   }
   if (auto v = t->get_bool("radius_known")) p.radius_known = *v;
+  if (auto v = t->get_bool("shape_known")) p.shape_known = *v;
   t->finish();
 }
 
@@ -383,6 +417,9 @@ void read_showers(TomlTable& root, SceneDescription& d) {
     if (auto v = t.get_number("start", 0, 1e6)) s.start = *v;
     if (auto v = read_range(t, "speed", 0.001, 2)) std::tie(a.speed_min, a.speed_max) = *v;
     if (auto v = t.get_number("spread", 0, 0.5)) a.landing_sigma = *v;
+    if (auto v = t.get_number("start_spread", 0, 1.0)) a.start_spread = *v;
+    if (auto v = read_range(t, "start_distance", 0.05, 2))
+      std::tie(a.start_distance_min, a.start_distance_max) = *v;
     if (auto v = t.get_number("gap", 0, 60)) s.request.gap = *v;
     if (auto v = t.get_number("hold", 0, 10)) a.hold = *v;
     read_object_kind(t, a.object.shape, a.object.size, a.object.mass, a.object.color);

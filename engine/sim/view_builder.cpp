@@ -12,7 +12,51 @@ ViewOptions ViewOptions::from_scene(const SceneDescription& scene) {
   o.show_floor = scene.view.floor;
   o.show_receptive_fields = scene.skin.show_receptive_fields;
   o.selected = scene.skin.selected;
+  o.receptive_field.params = scene.pps;
   return o;
+}
+
+namespace {
+// A cylinder as a cone whose apex is far away (ViewCone has no cylinders of its own).
+constexpr double kFarApex = 50.0;  // m
+}  // namespace
+
+std::vector<ViewCone> receptive_field_cones(const ReceptiveField& field, const Vec3& position,
+                                            const Vec3& normal) {
+  std::vector<ViewCone> cones;
+  const RfGeometry& g = field.geometry();
+  const double top = field.height_above();
+  const auto cone = [&](double apex_below, double half_angle, double from, double to) {
+    ViewCone c;
+    c.apex = (position - normal * apex_below).cast<float>();
+    c.axis = normal.cast<float>();
+    c.start = static_cast<float>(apex_below + from);
+    c.length = static_cast<float>(apex_below + to);
+    c.half_angle = static_cast<float>(half_angle);
+    cones.push_back(c);
+  };
+  switch (g.preset) {
+    case RfPreset::Custom:
+      cone(g.custom.apex_offset, g.custom.half_angle, 0.0, top);
+      break;
+    case RfPreset::Later:
+      cone(g.apex_offset, std::atan(g.tan_half), 0.0, top);
+      break;
+    case RfPreset::Original: {
+      const double h = std::min(g.cyl_height, top), r = std::sqrt(g.cyl_r2);
+      // The cylinder from its top down to the skin, so that its flat end lies on the skin.
+      ViewCone c;
+      c.apex = (position + normal * (h + kFarApex)).cast<float>();
+      c.axis = (-normal).cast<float>();
+      c.start = static_cast<float>(kFarApex);
+      c.length = static_cast<float>(kFarApex + h);
+      c.half_angle = static_cast<float>(std::atan(r / (kFarApex + h)));
+      cones.push_back(c);
+      cone(0.0, std::atan(std::sqrt(g.cone_slope2)), h, top);  // 50 degrees from the normal
+      break;
+    }
+  }
+  return cones;
 }
 
 Vec4f taxel_colour(double activation, double pressure) {
@@ -121,18 +165,19 @@ SceneView build_scene_view(const World& world, const ViewOptions& options) {
         view.taxels.push_back(vt);
       }
       if (selected && options.show_receptive_fields) {
-        // The field is where the robot believes the taxel is (the peripersonal space's).
+        // The field is where the robot believes the taxel is (the peripersonal space's):
+        // on the taxel itself, or with the paper's fields on its module's centre.
         const Iso3& believed = world.believed().part_pose(p);
-        const Vec3 rf_pos = believed * t.position;
-        const Vec3 rf_nrm = (believed.linear() * t.normal).normalized();
-        const auto& rf = options.receptive_field;
-        ViewCone c;
-        c.apex = (rf_pos - rf_nrm * rf.apex_offset).cast<float>();
-        c.axis = rf_nrm.cast<float>();
-        c.start = static_cast<float>(rf.apex_offset);
-        c.length = static_cast<float>(rf.apex_offset + rf.extent);
-        c.half_angle = static_cast<float>(rf.half_angle);
-        view.cones.push_back(c);
+        Vec3 rf_pos = believed * t.position;
+        Vec3 rf_nrm = (believed.linear() * t.normal).normalized();
+        const int centre = world.pps().part(p).representation_of_slot(t.slot);
+        if (world.pps().params().fields == TaxelFields::Virtual && centre >= 0) {
+          const TaxelPose& v = world.pps().virtual_poses(p)[static_cast<std::size_t>(centre)];
+          rf_pos = v.position;
+          rf_nrm = v.normal.normalized();
+        }
+        const ReceptiveField field(options.receptive_field.params);
+        for (const ViewCone& c : receptive_field_cones(field, rf_pos, rf_nrm)) view.cones.push_back(c);
       }
     }
   }

@@ -1,6 +1,10 @@
 #include "pps/ini_format.h"
+#include "pps/original_parzen.h"
+#include "pps/receptive_field.h"
 
 #include <gtest/gtest.h>
+
+#include <cstdio>
 
 #include "core/file_io.h"
 #include "core/resources.h"
@@ -95,6 +99,23 @@ TEST(IniFormat, BaseParametersFillWhatTheFileDoesNotCarry) {
   EXPECT_EQ(body.parts()[0].params().d_bins, 4);  // from the file
 }
 
+TEST(IniFormat, TheFieldReachesAsFarAsTheFilesRange) {
+  // A 45 cm file (the later demos' range) gives a field that reaches 45 cm.
+  std::string text = read_text_file(fixture("small_1d.ini"));
+  const std::size_t at = text.find("ext");
+  text.replace(at, text.find('\n', at) - at, "ext (-0.05 0.45)");
+  for (RfPreset preset : {RfPreset::Original, RfPreset::Later}) {
+    PpsParams base;
+    base.rf.preset = preset;
+    const BodyRepresentation body = import_ini(text, "45cm.ini", base);
+    const ReceptiveField rf(body.parts()[0].params());
+    EXPECT_DOUBLE_EQ(rf.height_above(), 0.45);
+    EXPECT_TRUE(rf.contains(Vec3(0, 0, 0.44)));
+    EXPECT_FALSE(rf.contains(Vec3(0, 0, 0.46)));
+    EXPECT_DOUBLE_EQ(rf.depth_below(), 0.05);
+  }
+}
+
 struct BadIni {
   const char* what;
   std::string text;
@@ -181,6 +202,60 @@ INSTANTIATE_TEST_SUITE_P(PpsLearned, RealIniFiles,
                                            "taxels1D_45cmRF_skinV2_perfect_all.ini",
                                            "taxels1D_45cmRF_skinV2_empty.ini",
                                            "taxels1D_empty.ini"));
+
+// The real learned files at the far end of the range, peak-one (the paper's setting): at
+// least three quarters of the learned taxels are below 0.4, as with the 2015 code's
+// curve, because the field ends there (the curve falls off toward the range's end, while
+// the data's near edge keeps no bias).
+TEST(IniFormat, RealLearnedTaxelsAtTheFarEndOfTheRange) {
+  PERISKIN_REQUIRE_SHARED(path, "pps-learned/taxels1D_learned_rightHandLeftForearm.ini");
+  PpsParams base;
+  base.normalisation = Normalisation::PeakOne;
+  const BodyRepresentation body = import_ini_file(path, base);
+  int learned = 0, quiet_original = 0, quiet_ours = 0;
+  for (const auto& part : body.parts())
+    for (int k = 0; k < part.size(); ++k) {
+      const Representation& r = part.representation(k);
+      if (r.total_samples() == 0) continue;
+      ++learned;
+      const PpsParams& p = r.params();
+      const double far = p.d_max;  // the far end of the range
+      const OriginalParzenEvaluator original(p, r.positive_counts(), r.negative_counts());
+      const double a_original = original.activation(far), a_ours = r.activation(far);
+      quiet_original += a_original < p.threshold;
+      quiet_ours += a_ours < p.threshold;
+    }
+  ASSERT_EQ(learned, 10);
+  EXPECT_GE(4 * quiet_original, 3 * learned);
+  EXPECT_GE(4 * quiet_ours, 3 * learned) << quiet_ours << " of " << learned;
+}
+
+TEST(IniFormat, RealLearnedFilesAreQuietAtTheFarEndOfTheRange) {
+  for (const char* file : {"taxels1D_learned_rightHandLeftForearm.ini",
+                           "taxels2D_learned_rightHandLeftForearm.ini",
+                           "taxels1D_45cmRF_skinV2_perfect_all.ini"}) {
+    PERISKIN_REQUIRE_SHARED(path, std::string("pps-learned/") + file);
+    PpsParams base;
+    base.normalisation = Normalisation::PeakOne;
+    const BodyRepresentation body = import_ini_file(path, base);
+    int learned = 0, quiet = 0, quiet_original = 0;
+    for (const auto& part : body.parts())
+      for (int k = 0; k < part.size(); ++k) {
+        const Representation& r = part.representation(k);
+        if (r.total_samples() == 0) continue;
+        ++learned;
+        const PpsParams& p = r.params();
+        // The far end of the range: in 2D far in distance and in time.
+        const double far_d = p.d_max, far_t = p.ttc_max;
+        const OriginalParzenEvaluator original(p, r.positive_counts(), r.negative_counts());
+        quiet += r.activation(far_d, far_t) < p.threshold;
+        quiet_original += original.activation(far_d, far_t) < p.threshold;
+      }
+    std::printf("%s: %d of %d quiet (the 2015 curve: %d)\n", file, quiet, learned, quiet_original);
+    ASSERT_GT(learned, 0) << file;
+    EXPECT_GE(4 * quiet, 3 * learned) << file << ": " << quiet << " of " << learned;
+  }
+}
 
 TEST(IniFormat, RealLearnedFileHasTheExpectedShape) {
   PERISKIN_REQUIRE_SHARED(path, "pps-learned/taxels2D_learned_rightHandLeftForearm.ini");
