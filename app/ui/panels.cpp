@@ -17,6 +17,7 @@
 #include "app/ui/user_actions.h"
 #include "core/error.h"
 #include "perception/stereo_perception.h"
+#include "sim/scene_check.h"
 #include "skin/position_file.h"
 
 namespace periskin::app {
@@ -269,8 +270,13 @@ void draw_skin_panel(AppState& state, double now) {
     if (ImGui::Button("Import")) {
       try {
         note_unrecorded(state, "a skin position file");
-        world.replace_skin_part(read_skin_position_file(state.ui.position_file, id));
-        state.message("imported " + std::string(state.ui.position_file), now);
+        SkinPart part = read_skin_position_file(state.ui.position_file, id);
+        std::vector<Warning> warnings;
+        drop_unplaceable_representatives(part, {}, &warnings);
+        world.replace_skin_part(std::move(part));
+        std::string text = "imported " + std::string(state.ui.position_file);
+        for (const Warning& w : warnings) text += "; " + w.message;
+        state.message(text, now, warnings.empty() ? 4.0 : 10.0);
       } catch (const Error& e) {
         state.message(e.what(), now, 10.0);
       }

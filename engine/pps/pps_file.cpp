@@ -20,7 +20,8 @@ using pps_text::format_number;
 
 namespace {
 
-// Every parameter key, in the order they are written. Version 2 requires them all.
+// Every required parameter key, in the order they are written; version 2 requires them all.
+// rf_preset and fields are optional (absent: custom and every_taxel, what older files meant).
 constexpr const char* kParameterKeys[] = {
     "modality",    "rf_shape",      "rf_half_angle_deg", "rf_apex_offset",   "rf_extent",
     "rf_depth",    "rf_below_skin", "d_range",           "d_bins",           "ttc_range",
@@ -73,6 +74,8 @@ std::string format_representation(const BodyRepresentation& body) {
     const PpsParams& p = part.params();
     s += "part " + part.name() + "\n";
     s += "modality " + std::string(to_string(p.modality)) + "\n";
+    s += "rf_preset " + std::string(to_string(p.rf.preset)) + "\n";
+    s += "fields " + std::string(to_string(p.fields)) + "\n";
     s += "rf_shape " + std::string(to_string(p.rf.shape)) + "\n";
     s += "rf_half_angle_deg " + format_number(rad2deg(p.rf.half_angle)) + "\n";
     s += "rf_apex_offset " + format_number(p.rf.apex_offset) + "\n";
@@ -259,6 +262,10 @@ class Parser {
     const auto integer = [&] { return static_cast<int>(r.integer(-(1LL << 31), (1LL << 31) - 1)); };
     const std::map<std::string, std::function<void()>> setters = {
         {"modality", [&] { p.modality = named<Modality>(r, modality_from_string, "1D or 2D"); }},
+        {"rf_preset",
+         [&] { p.rf.preset = named<RfPreset>(r, rf_preset_from_string, "original, later or custom"); }},
+        {"fields",
+         [&] { p.fields = named<TaxelFields>(r, taxel_fields_from_string, "virtual or every_taxel"); }},
         {"rf_shape",
          [&] { p.rf.shape = named<RfShape>(r, rf_shape_from_string, "cone or spherical_sector"); }},
         {"rf_half_angle_deg", [&] { p.rf.half_angle = deg2rad(r.number()); }},
@@ -336,6 +343,10 @@ class Parser {
 
   PartRepresentation finish(PartBlock& b) {
     if (v2()) check_complete(b);
+    // Files written before the presets existed spell their field out with rf_* (custom) and
+    // learned on every taxel; both keys are optional, so those files keep their meaning.
+    if (!b.keys.has("rf_preset")) b.params.rf.preset = RfPreset::Custom;
+    if (!b.keys.has("fields")) b.params.fields = TaxelFields::EveryTaxel;
     b.params.validate(sc_.location(*b.header));
     const std::vector<int> ids = pps_text::taxel_ids(sc_, b.taxels, b.name);
     std::optional<PartRepresentation> part;

@@ -88,6 +88,44 @@ TEST(PpsFile, RoundTripKeepsParametersAndCounts) {
   EXPECT_EQ(format_representation(back), text);
 }
 
+TEST(PpsFile, KeepsTheReceptiveFieldPresetAndReadsOlderFilesAsCustom) {
+  BodyRepresentation body = sample_body();
+  PpsParams p = body.parts()[0].params();
+  p.rf.preset = RfPreset::Later;
+  p.fields = TaxelFields::Virtual;
+  body.add(PartRepresentation("r_hand", p, {-1, 4, 4}, {4}));
+  const std::string text = format_representation(body);
+  EXPECT_NE(text.find("rf_preset later"), std::string::npos);
+  const BodyRepresentation back = parse_representation(text, "again.pps");
+  EXPECT_EQ(back.find("r_hand")->params().rf.preset, RfPreset::Later);
+  EXPECT_EQ(back.find("r_hand")->params().fields, TaxelFields::Virtual);
+  // A file written before the presets existed spells its field out: custom.
+  std::string old = text;
+  for (const char* key : {"rf_preset ", "fields "})
+    for (std::size_t at; (at = old.find(key)) != std::string::npos;)
+      old.erase(at, old.find('\n', at) - at + 1);
+  // The checksum covers the deletion; a file written so (version 2 before the presets)
+  // carries the checksum of its own lines, the one the error gives.
+  std::string signed_old;
+  try {
+    parse_representation(old, "old.pps");
+    ADD_FAILURE() << "the checksum missed two deleted lines";
+  } catch (const Error& e) {
+    const std::string m = e.message(), tag = "write checksum ";
+    ASSERT_NE(m.find(tag), std::string::npos) << e.what();
+    const std::string sum = m.substr(m.find(tag) + tag.size(), 16);
+    const auto at = old.find("\nchecksum ") + 10;
+    signed_old = old.replace(at, old.find('\n', at) - at, sum);
+  }
+  const BodyRepresentation older = parse_representation(signed_old, "old.pps");
+  for (const auto& part : older.parts())
+    EXPECT_EQ(part.params().rf.preset, RfPreset::Custom) << part.name();
+  for (const auto& part : older.parts()) EXPECT_EQ(part.params().fields, TaxelFields::EveryTaxel);
+  std::string bad = text;
+  bad.replace(bad.find("rf_preset later"), 15, "rf_preset wide");
+  EXPECT_THROW(parse_representation(bad, "bad.pps"), Error);
+}
+
 TEST(PpsFile, SaveAndLoadThroughAFileAtomically) {
   testing::TempDir dir;
   const BodyRepresentation body = sample_body();
