@@ -276,6 +276,19 @@ TEST_P(LessonScriptTest, ChecksStayFalseUntilTheStudentActs) {
 
 INSTANTIATE_TEST_SUITE_P(Path, LessonScriptTest, ::testing::ValuesIn(kScripts), name_of);
 
+// Lesson 5's third step only asks the student to look, so its negative half is the lesson
+// without the error: a teacher who skips setting the offset (Shift+N) and runs the same
+// shower sees the positive examples start above zero, and the check stays false.
+TEST(LessonModelErrorsTest, CompensationNeedsTheError) {
+  AppState s = lesson_state("05-model-errors.toml");
+  ASSERT_TRUE(s.lesson->next(s, 0, /*skip=*/true));  // no offset set
+  shower(s, 9);
+  ASSERT_TRUE(run_until_done(s, 70.0)) << clauses_now(s);  // learned >= 8
+  ASSERT_TRUE(s.lesson->next(s, 0));
+  EXPECT_TRUE(stays_false(s, 30.0)) << clauses_now(s);
+  EXPECT_GT(lesson_context(s).inspected_contact_d, 0.0) << "contacts happen at D >= 0 without the error";
+}
+
 // Back and Restart, and Shift+N for a teacher who skips.
 TEST(LessonRunnerTest, BackRestartAndSkip) {
   AppState s = lesson_state("01-skin.toml");
