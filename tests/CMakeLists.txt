@@ -10,11 +10,18 @@ function(periskin_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} periskin_test_support GTest::gtest_main periskin_warnings)
-  set(props "")
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  # Labels are set by a CTest include file of our own that runs after the discovery: a list passed
+  # through gtest_discover_tests(PROPERTIES LABELS "a;b") is flattened on its way into the generated
+  # script and keeps only "a". The discovery leaves every test's name in ${name}_TESTS.
   if(T_LABELS)
-    set(props PROPERTIES LABELS "${T_LABELS}")
+    set(labels_file "${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake")
+    file(WRITE "${labels_file}"
+         "if(${name}_TESTS)\n"
+         "  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${T_LABELS}\")\n"
+         "endif()\n")
+    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${labels_file}")
   endif()
-  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} ${props})
 endfunction()
 
 add_subdirectory(support)
