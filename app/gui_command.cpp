@@ -33,6 +33,7 @@
 #include "app/ui/imgui_setup.h"
 #include "app/ui/lesson_runner.h"
 #include "app/ui/open_file.h"
+#include "app/ui/window_layout.h"
 #include "app/ui/session_record.h"
 #include "app/ui/video_recorder.h"
 #include "app/ui/window_loop.h"
@@ -215,6 +216,18 @@ int run_window(AppState& state, const WindowRun& run) {
   const auto& report = run.report;
   const auto& record_dir = run.record;
   const QualityChoice quality = run.quality;
+  const std::filesystem::path layout_file =
+      frames ? std::filesystem::path()
+             : window_layout_file(std::getenv("XDG_CONFIG_HOME"), std::getenv("HOME"));
+  {
+    std::string warning;
+    if (const auto layout = read_window_layout(layout_file, warning))
+      restore_window_layout(state, *layout);
+    if (!warning.empty()) {
+      std::fprintf(stderr, "periskin: %s\n", warning.c_str());
+      state.message(warning, 0.0, 10.0);
+    }
+  }
   if (run.projector) state.ui.projector = true;
   if (!frames && !state.lesson_progress)
     if (const auto f = LessonProgress::default_file(std::getenv("XDG_DATA_HOME"),
@@ -315,6 +328,10 @@ int run_window(AppState& state, const WindowRun& run) {
     frames_drawn = loop.frames_drawn();
   }
   if (report) write_report(*report, state, frames_drawn, key_presses);
+  if (!layout_file.empty())
+    if (const std::string e = save_window_layout(layout_file, current_window_layout(state));
+        !e.empty())
+      std::fprintf(stderr, "periskin: the window layout was not saved: %s\n", e.c_str());
   if (record_dir) {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() -
                                                       session_start).count();

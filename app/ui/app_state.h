@@ -9,6 +9,7 @@
 #include <string>
 #include <string_view>
 
+#include "app/ui/panel_layout.h"
 #include "app/ui/render_quality.h"
 #include "pps/params.h"
 #include "render/camera.h"
@@ -128,6 +129,11 @@ struct UiState {
   // The open panels (bit i = PanelId i) at the last layout: when the set changes, the
   // panels go back to their places.
   unsigned open_panels_mask = ~0u;
+  // Where each open panel was drawn last frame (what window-layout.txt keeps), and the
+  // rectangles a restored layout gives the panels once, on a display of `restore_display`.
+  PanelRects drawn_rects;
+  PanelRects restore_rects;
+  ImVec2 restore_display{0, 0};
   ObjectControls objects;
   ParameterControls parameters;
   PlotControls plots;

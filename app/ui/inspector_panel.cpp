@@ -184,12 +184,7 @@ void objects_table(const World& world, const std::vector<World::TaxelView>& view
 
 // ---- [SECTION] Panel ---------------------------------------------------------------------------
 void draw_inspector_panel(AppState& state, double now) {
-  place(PanelId::Inspector);
-  if (!ImGui::Begin("Taxel inspector", &state.ui.inspector_panel,
-                    ImGuiWindowFlags_NoSavedSettings)) {
-    ImGui::End();
-    return;
-  }
+  if (!begin_panel(PanelId::Inspector, "Taxel inspector", &state.ui.inspector_panel)) return;
   const World& world = *state.world;
   const auto ref = state.inspected();
   const auto part = ref ? world.part_index(ref->part) : std::nullopt;

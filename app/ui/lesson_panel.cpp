@@ -39,11 +39,7 @@ void check_box(bool on) {
 }  // namespace
 
 void draw_lesson_panel(AppState& state, double now) {
-  place(PanelId::Lesson);
-  if (!ImGui::Begin("Lesson", &state.ui.lesson_panel, ImGuiWindowFlags_NoSavedSettings)) {
-    ImGui::End();
-    return;
-  }
+  if (!begin_panel(PanelId::Lesson, "Lesson", &state.ui.lesson_panel)) return;
   if (!state.lesson) {
     ImGui::TextWrapped("No lesson is open. Choose one in the Lessons menu, or start one with "
                        "periskin lesson NAME.");

@@ -70,9 +70,26 @@ void place(PanelId id) {
   place_panel(g_rects, id, g_relayout);
 }
 
+namespace {
+UiState* g_ui = nullptr;  // the UI draw_panels draws, for begin_panel
+}  // namespace
+
 bool begin_panel(PanelId id, const char* title, bool* open) {
   place(id);
-  if (ImGui::Begin(title, open, ImGuiWindowFlags_NoSavedSettings)) return true;
+  const auto i = static_cast<std::size_t>(id);
+  if (g_ui) {
+    // A restored layout's rectangle, once, on the display it was saved on.
+    auto& restored = g_ui->restore_rects[i];
+    const ImVec2 d = ImGui::GetIO().DisplaySize;
+    if (restored && d.x == g_ui->restore_display.x && d.y == g_ui->restore_display.y) {
+      ImGui::SetNextWindowPos(restored->pos, ImGuiCond_Always);
+      ImGui::SetNextWindowSize(restored->size, ImGuiCond_Always);
+    }
+    restored.reset();
+  }
+  const bool shown = ImGui::Begin(title, open, ImGuiWindowFlags_NoSavedSettings);
+  if (g_ui) g_ui->drawn_rects[i] = PanelRect{ImGui::GetWindowPos(), ImGui::GetWindowSize()};
+  if (shown) return true;
   ImGui::End();
   return false;
 }
@@ -89,6 +106,8 @@ void draw_panels(AppState& state, double now) {
   state.ui.open_panels_mask = mask;
   g_rects = layout_panels(d, status_bar_height(), open, menu_bar_height(),
                           state.ui.projector ? kProjectorScale : 1.0f);
+  g_ui = &state.ui;
+  state.ui.drawn_rects = {};
   draw_menu_bar(state, now);
   update_lesson(state);
   if (state.ui.panels_visible) {
@@ -107,6 +126,7 @@ void draw_panels(AppState& state, double now) {
   draw_status_bar(state, now);
   if (state.ui.help) draw_help(state);
   draw_parameter_modals(state, now);
+  g_ui = nullptr;
 }
 
 // ---- [SECTION] Robot panel ---------------------------------------------------------------------

@@ -70,11 +70,7 @@ Trace trace(const std::deque<ProbeSample>& samples, double t0, double t1, double
 }  // namespace
 
 void draw_plots_panel(AppState& state, double now) {
-  place(PanelId::Plots);
-  if (!ImGui::Begin("Live plots", &state.ui.plots_panel, ImGuiWindowFlags_NoSavedSettings)) {
-    ImGui::End();
-    return;
-  }
+  if (!begin_panel(PanelId::Plots, "Live plots", &state.ui.plots_panel)) return;
   World& world = *state.world;
   PlotControls& pc = state.ui.plots;
   const TaxelProbes& probes = world.probes();

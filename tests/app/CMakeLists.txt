@@ -81,6 +81,7 @@ periskin_add_test(app_gui_test
           panels_test.cpp representation_files_test.cpp autosave_test.cpp
           render_quality_test.cpp input_queue_test.cpp redraw_policy_test.cpp
           scene_cameras_test.cpp app_state_test.cpp open_file_test.cpp connect_panel_test.cpp
+          window_layout_test.cpp
   LIBS periskin_app periskin_trace_replay)
 
 # ---- GUI: the window command's autosave flags (no display needed)
