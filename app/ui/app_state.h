@@ -65,6 +65,10 @@ struct PlotControls {
   bool frozen = false;
   double frozen_at = 0;  // simulated time at the right edge while frozen
   float window = 10.0f;  // s shown
+  // Where the Plots panel's and the inspector's Export buttons were drawn last frame
+  // (screen px, min and max corners), so that a test clicks them as a user would.
+  ImVec4 plots_export_button{0, 0, 0, 0}, inspector_export_button{0, 0, 0, 0};
+  bool inspector_export_pressed = false;  // the inspector exports its plots next frame
 };
 
 // The Controller panel's own state: which approach outcomes its counters start from

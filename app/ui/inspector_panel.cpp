@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "app/ui/panels.h"
+#include "app/ui/plot_export.h"
 #include "app/ui/plot_widget.h"
 #include "app/ui/user_actions.h"
 
@@ -76,7 +77,7 @@ plot::Panel d_axis(const Representation& r) {
 
 std::string activation_plot_1d(const World& world, const Representation& r,
                         const std::vector<World::TaxelView>& views, const DBins& bins,
-                        float height) {
+                        float height, PanelExport& exports) {
   std::vector<double> xs, ys;
   constexpr int kPoints = 161;
   for (int i = 0; i < kPoints; ++i) {
@@ -98,10 +99,12 @@ std::string activation_plot_1d(const World& world, const Representation& r,
     if (d < d_range_cm(r).min || d > d_range_cm(r).max) continue;
     p.add(plot::XMarker{d, object_colour(world, v.object), "#" + std::to_string(v.object)});
   }
+  exports.add("activation", p);
   return draw_plot("##activation", ImVec2(-1, height), p, {1, 2}).exported;
 }
 
-std::string counts_plot(const Representation& r, const DBins& bins, float height) {
+std::string counts_plot(const Representation& r, const DBins& bins, float height,
+                        PanelExport& exports) {
   const double top = std::max({1.0, *std::max_element(bins.positive.begin(), bins.positive.end()),
                                *std::max_element(bins.negative.begin(), bins.negative.end())});
   plot::Panel p = d_axis(r);
@@ -113,11 +116,13 @@ std::string counts_plot(const Representation& r, const DBins& bins, float height
                            plot_colour(kPositive), "positive", -bins.width_cm / 4));
   p.add(plot::centred_bars(bins.centres_cm, bins.negative, bins.width_cm / 2,
                            plot_colour(kNegative), "negative", bins.width_cm / 4));
+  exports.add("counts", p);
   return draw_plot("##counts", ImVec2(-1, height), p, {1, 0}).exported;
 }
 
 std::string heatmap_plot_2d(const World& world, const Representation& r,
-                     const std::vector<World::TaxelView>& views, float height) {
+                     const std::vector<World::TaxelView>& views, float height,
+                     PanelExport& exports) {
   constexpr int kCols = 60, kRows = 24;
   const BinAxis& d = r.d_axis();
   const BinAxis& t = r.ttc_axis();
@@ -142,6 +147,7 @@ std::string heatmap_plot_2d(const World& world, const Representation& r,
     p.add(plot::PointMarker{dd * kCm, tt, object_colour(world, v.object),
                             "#" + std::to_string(v.object)});
   }
+  exports.add("activation", p);
   return draw_plot("##heatmap", ImVec2(-1, height), p, {1, 2}).exported;
 }
 
@@ -221,6 +227,12 @@ void draw_inspector_panel(AppState& state, double now) {
   ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(kPositive), "%.0f positive", pos);
   ImGui::SameLine();
   ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(kNegative), "%.0f negative", neg);
+  // The Export button sits at the end of the last row (drawn below), but must be known
+  // before the plots are built: it acts on the frame after the click, as ImGui buttons do.
+  std::string taxel_name = to_string(*ref);  // l_forearm:207 -> l_forearm-207 in file names
+  std::replace(taxel_name.begin(), taxel_name.end(), ':', '-');
+  PanelExport exports(state.ui.plots.inspector_export_pressed, "inspector-" + taxel_name);
+  state.ui.plots.inspector_export_pressed = false;
 
   const std::vector<World::TaxelView> views = world.observe_taxel(*ref);
   const float avail = ImGui::GetContentRegionAvail().y;
@@ -231,16 +243,23 @@ void draw_inspector_panel(AppState& state, double now) {
   const float plots_h = std::max(200.0f, avail - table_h - 8);
   std::string exported;  // a plot's right-click export, this frame
   if (r.modality() == Modality::D2) {
-    exported = heatmap_plot_2d(world, r, views, plots_h * 0.60f);
+    exported = heatmap_plot_2d(world, r, views, plots_h * 0.60f, exports);
   } else {
-    exported = activation_plot_1d(world, r, views, bins, plots_h * 0.60f);
+    exported = activation_plot_1d(world, r, views, bins, plots_h * 0.60f, exports);
   }
-  if (std::string e = counts_plot(r, bins, plots_h * 0.40f - ImGui::GetStyle().ItemSpacing.y);
+  if (std::string e =
+          counts_plot(r, bins, plots_h * 0.40f - ImGui::GetStyle().ItemSpacing.y, exports);
       !e.empty())
     exported = e;
+  if (!exports.message().empty()) exported = exports.message();
   if (!exported.empty()) state.message(exported, now, 6.0);
   objects_table(world, views);
   ImGui::Checkbox("its receptive field in 3D (F)", &state.view.show_receptive_fields);
+  ImGui::SameLine(ImGui::GetWindowContentRegionMax().x - ImGui::CalcTextSize("Export").x -
+                  2 * ImGui::GetStyle().FramePadding.x);
+  state.ui.plots.inspector_export_pressed = ImGui::SmallButton("Export");
+  state.ui.plots.inspector_export_button = item_rect();
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("both plots as PNG and CSV (or right-click one)");
   ImGui::End();
 }
 

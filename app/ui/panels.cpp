@@ -94,6 +94,11 @@ bool begin_panel(PanelId id, const char* title, bool* open) {
   return false;
 }
 
+ImVec4 item_rect() {
+  const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+  return ImVec4(a.x, a.y, b.x, b.y);
+}
+
 void draw_panels(AppState& state, double now) {
   const ImVec2 d = ImGui::GetIO().DisplaySize;
   const OpenPanels open = open_panels(state.ui);

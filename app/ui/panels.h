@@ -42,6 +42,8 @@ void place(PanelId id);
 // place(id), then ImGui::Begin. False when the panel is collapsed: nothing to draw, and
 // ImGui::End was called; true: draw the panel, then call ImGui::End.
 bool begin_panel(PanelId id, const char* title, bool* open);
+// The last item's rectangle (min x, min y, max x, max y; screen px).
+ImVec4 item_rect();
 
 // Height of the status bar in pixels (the 3D view is not covered by it).
 float status_bar_height();

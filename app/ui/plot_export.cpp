@@ -4,6 +4,7 @@
 #include <ctime>
 #include <sstream>
 
+#include "core/error.h"
 #include "core/file_io.h"
 #include "plot/figure.h"
 
@@ -90,6 +91,20 @@ std::filesystem::path export_stem(const std::string& name) {
   char buf[48];
   std::strftime(buf, sizeof buf, "%Y%m%d-%H%M%S", &tm);
   return "periskin-" + name + "-" + buf;
+}
+
+void PanelExport::add(const std::string& plot, const plot::Panel& p) {
+  if (!pressed_) return;
+  const std::filesystem::path stem = export_stem(panel_ + "-" + plot);
+  try {
+    export_panel(p, stem);
+    ++written_;
+    message_ = "exported " + std::to_string(written_) + " plot" + (written_ == 1 ? "" : "s") +
+               " as PNG and CSV (the last " + stem.string() + ")";
+  } catch (const Error& e) {
+    message_ = e.what();
+    pressed_ = false;  // one error is enough
+  }
 }
 
 }  // namespace periskin::app

@@ -22,4 +22,21 @@ void export_panel(const plot::Panel& panel, const std::filesystem::path& stem, i
 // periskin-NAME-YYYYmmdd-HHMMSS in the current directory, as screenshots are.
 std::filesystem::path export_stem(const std::string& name);
 
+// A panel's Export button: when it was pressed this frame, every plot the panel then
+// draws goes to periskin-PANEL-PLOT-YYYYmmdd-HHMMSS.png and .csv; message() is what the
+// status bar says ("" when it was not pressed).
+class PanelExport {
+ public:
+  PanelExport(bool pressed, std::string panel) : pressed_(pressed), panel_(std::move(panel)) {}
+  void add(const std::string& plot, const plot::Panel& p);
+  bool pressed() const { return pressed_; }
+  const std::string& message() const { return message_; }
+
+ private:
+  bool pressed_;
+  std::string panel_;
+  std::string message_;
+  int written_ = 0;
+};
+
 }  // namespace periskin::app

@@ -10,6 +10,7 @@
 
 #include "app/ui/imgui_setup.h"
 #include "app/ui/panels.h"
+#include "app/ui/plot_export.h"
 #include "app/ui/plot_widget.h"
 #include "app/ui/user_actions.h"
 
@@ -87,14 +88,26 @@ void draw_plots_panel(AppState& state, double now) {
                    ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("the time shown: drag to change");
   ImGui::SameLine();
+  PanelExport exports(ImGui::SmallButton("Export"), "plots");
+  pc.plots_export_button = item_rect();
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("both plots as PNG and CSV (or right-click one)");
+  ImGui::SameLine();
+  // What follows on this row goes to the next one when it would not fit (projector mode).
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const auto fit = [&](float width) {
+    if (ImGui::GetContentRegionAvail().x < width) ImGui::NewLine();
+  };
   if (const auto t = state.inspected(); t && !is_pinned(state, *t)) {
-    if (ImGui::SmallButton("Pin the inspected taxel (P)")) toggle_pin(state, *t, now);
+    const char* pin = "Pin the inspected taxel (P)";
+    fit(ImGui::CalcTextSize(pin).x + 2 * style.FramePadding.x);
+    if (ImGui::SmallButton(pin)) toggle_pin(state, *t, now);
     ImGui::SameLine();
   }
   // The pinned taxels, in their plot colours; a click on [x] unpins.
   std::optional<TaxelRef> unpin;
   for (std::size_t i = 0; i < probes.size(); ++i) {
     const TaxelRef& ref = probes.taxels()[i];
+    fit(ImGui::CalcTextSize((to_string(ref) + "x").c_str()).x + 2 * style.FramePadding.x + 2);
     ImGui::PushID(static_cast<int>(i));
     ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(probe_colour(i)), "%s",
                        to_string(ref).c_str());
@@ -108,6 +121,7 @@ void draw_plots_panel(AppState& state, double now) {
   if (unpin) toggle_pin(state, *unpin, now);
 
   if (probes.size() == 0) {
+    if (exports.pressed()) state.message("no plot to export: pin a taxel first (P)", now, 6.0);
     ImGui::TextDisabled("No pinned taxel: select one and press P (or the inspector's Pin button).");
     ImGui::End();
     return;
@@ -133,6 +147,7 @@ void draw_plots_panel(AppState& state, double now) {
     for (std::size_t i = 0; i < traces.size(); ++i)
       p.add(plot::Line{traces[i].time, traces[i].distance_cm, plot_colour(probe_colour(i)),
                        kLineWidth, false, names[i]});
+    exports.add("distance", p);
     const PlotResult r = draw_plot("##distance", ImVec2(-1, h), p, {2, 1});
     if (!r.exported.empty()) state.message(r.exported, now, 6.0);
   }
@@ -151,9 +166,11 @@ void draw_plots_panel(AppState& state, double now) {
     for (std::size_t i = 0; i < traces.size(); ++i)
       p.add(plot::Line{traces[i].time, traces[i].activation, plot_colour(probe_colour(i)),
                        kLineWidth, false, names[i]});
+    exports.add("activation", p);
     const PlotResult r = draw_plot("##activation", ImVec2(-1, h), p, {2, 2});
     if (!r.exported.empty()) state.message(r.exported, now, 6.0);
   }
+  if (!exports.message().empty()) state.message(exports.message(), now, 6.0);
   ImGui::End();
 }
 

@@ -6,12 +6,15 @@
 #include <gtest/gtest.h>
 #include <imgui_internal.h>  // FindWindowByName: which windows a frame drew
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 
 #include "app/ui/autosave.h"
 #include "app/ui/user_actions.h"
 #include "app_test_support.h"
+#include "core/file_io.h"
+#include "core/resources.h"
 #include "support/test_support.h"
 
 namespace periskin::app {
@@ -148,6 +151,79 @@ TEST(PanelsTest, TheParametersPanelOffersTheAutosaveHistory) {
   ASSERT_EQ(s.autosave->history().size(), 1u);
   EXPECT_NO_FATAL_FAILURE(draw_some_frames(s, frames));
   EXPECT_NE(ImGui::FindWindowByName("Parameters"), nullptr);
+}
+
+}  // namespace
+}  // namespace periskin::app
+
+namespace periskin::app {
+namespace {
+
+// A click on a button drawn at `r` (min x, min y, max x, max y), as the mouse does it:
+// pressed over it in one frame, released in the next.
+void click(testing::ImGuiFrames& f, AppState& s, ImVec4 r) {
+  ImGuiIO& io = ImGui::GetIO();
+  io.MousePos = ImVec2((r.x + r.z) / 2, (r.y + r.w) / 2);
+  f.frame([&] { draw_panels(s, 0.0); });
+  io.MouseDown[0] = true;
+  f.frame([&] { draw_panels(s, 0.0); });
+  io.MouseDown[0] = false;
+  f.frame([&] { draw_panels(s, 0.0); });
+  io.MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
+  f.frame([&] { draw_panels(s, 0.0); });  // what a click asks for may happen a frame later
+}
+
+std::vector<std::string> files_in(const std::filesystem::path& dir) {
+  std::vector<std::string> out;
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    out.push_back(e.path().filename().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::size_t count_like(const std::vector<std::string>& files, const std::string& prefix,
+                       const std::string& ext) {
+  return static_cast<std::size_t>(std::count_if(files.begin(), files.end(), [&](const auto& f) {
+    return f.rfind(prefix, 0) == 0 && f.size() > ext.size() &&
+           f.compare(f.size() - ext.size(), ext.size(), ext) == 0;
+  }));
+}
+
+// The Plots panel's and the inspector's Export buttons write a PNG and a CSV of each of
+// their plots into the current directory, and say so in the status bar.
+TEST(PanelsTest, ExportButtonsWritePngAndCsvOfEveryPlot) {
+  testing::TempDir dir;
+  const auto cwd = std::filesystem::current_path();
+  std::filesystem::current_path(dir.path());
+  testing::ImGuiFrames frames;
+  AppState s = AppState::load(resource_file("scenes", "gui-learning.toml"));
+  s.world->step_for(3.0);
+  draw_some_frames(s, frames);
+  ASSERT_GT(s.ui.plots.plots_export_button.z, s.ui.plots.plots_export_button.x);
+  ASSERT_TRUE(files_in(dir.path()).empty());
+
+  click(frames, s, s.ui.plots.plots_export_button);
+  std::vector<std::string> files = files_in(dir.path());
+  EXPECT_EQ(count_like(files, "periskin-plots-distance-", ".png"), 1u);
+  EXPECT_EQ(count_like(files, "periskin-plots-distance-", ".csv"), 1u);
+  EXPECT_EQ(count_like(files, "periskin-plots-activation-", ".png"), 1u);
+  EXPECT_EQ(count_like(files, "periskin-plots-activation-", ".csv"), 1u);
+  EXPECT_EQ(files.size(), 4u) << "one click, one export";
+  EXPECT_NE(s.ui.status.find("exported 2 plots"), std::string::npos) << s.ui.status;
+
+  click(frames, s, s.ui.plots.inspector_export_button);
+  files = files_in(dir.path());
+  const std::string inspector = "periskin-inspector-l_forearm-291-";
+  EXPECT_EQ(count_like(files, inspector + "activation-", ".png"), 1u);
+  EXPECT_EQ(count_like(files, inspector + "activation-", ".csv"), 1u);
+  EXPECT_EQ(count_like(files, inspector + "counts-", ".png"), 1u);
+  EXPECT_EQ(count_like(files, inspector + "counts-", ".csv"), 1u);
+  for (const auto& f : files) {
+    if (f.size() > 4 && f.compare(f.size() - 4, 4, ".csv") == 0) {
+      EXPECT_EQ(read_text_file(dir / f).rfind("series,kind,x,y,y2\n", 0), 0u) << f;
+    }
+  }
+  std::filesystem::current_path(cwd);
 }
 
 }  // namespace
