@@ -24,6 +24,17 @@ function(periskin_add_test name)
   endif()
 endfunction()
 
+# Tests that need a real window run under `xvfb-run -a`, which takes the first free display from 99
+# up. Two build trees testing at once (two checkouts on one machine) could both find the same display
+# free and one fails to start its server; each build tree starts its search at its own number.
+find_program(XVFB_RUN xvfb-run)
+if(XVFB_RUN)
+  string(MD5 build_dir_hash "${CMAKE_BINARY_DIR}")
+  string(SUBSTRING "${build_dir_hash}" 0 3 build_dir_hash)
+  math(EXPR PERISKIN_XVFB_SERVER_NUM "100 + 0x${build_dir_hash} % 800")
+  set(PERISKIN_XVFB_RUN "${XVFB_RUN} -n ${PERISKIN_XVFB_SERVER_NUM}")
+endif()
+
 add_subdirectory(support)
 
 foreach(layer core plot robot skin pps physics perception control net sim render app layering fuzz)

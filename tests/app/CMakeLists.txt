@@ -17,13 +17,12 @@ periskin_add_test(app_screenshot_test
   LIBS periskin_app periskin_screenshot_check
   LABELS "gl;screenshot")
 
-find_program(XVFB_RUN xvfb-run)
 if(XVFB_RUN)
   add_executable(app_window_test window_test.cpp)
   target_link_libraries(app_window_test PRIVATE periskin_app periskin_screenshot_check periskin_test_support
                                                 GTest::gtest_main periskin_warnings)
   target_compile_definitions(app_window_test PRIVATE PERISKIN_BIN="$<TARGET_FILE:periskin>"
-                                                     XVFB_RUN="${XVFB_RUN}")
+                                                     XVFB_RUN="${PERISKIN_XVFB_RUN}")
   add_dependencies(app_window_test periskin)
   find_program(XDOTOOL xdotool)
   if(XDOTOOL)
@@ -37,7 +36,7 @@ if(XVFB_RUN)
   # The window loop in a real window: keys through GLFW's callbacks, rest while idle.
   add_executable(app_window_loop_test window_loop_test.cpp)
   target_link_libraries(app_window_loop_test PRIVATE periskin_app GTest::gtest_main periskin_warnings)
-  add_test(NAME WindowLoopGLTest COMMAND ${XVFB_RUN} -a $<TARGET_FILE:app_window_loop_test>)
+  add_test(NAME WindowLoopGLTest COMMAND ${XVFB_RUN} -n ${PERISKIN_XVFB_SERVER_NUM} -a $<TARGET_FILE:app_window_loop_test>)
   set_tests_properties(WindowLoopGLTest PROPERTIES LABELS "gl;window" TIMEOUT 120
                        RESOURCE_LOCK xvfb)
 endif()
