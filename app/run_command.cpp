@@ -300,7 +300,8 @@ int run_main(const std::vector<std::string>& argv) {
     const StereoCounters& k = stereo->pipeline().counters();
     md << "\n## Perception: the robot's eyes\n\n"
        << "- eye pairs: " << eyes->pairs() << " rendered, " << stereo->missed_pairs()
-       << " missed; measurements: " << k.measurements << "; tracks: " << k.tracks_started
+       << " missed; measurements: " << k.measurements << " (" << k.partial_measurements
+       << " of a partly hidden object's outline); tracks: " << k.tracks_started
        << " started, " << k.tracks_lost << " lost\n"
        << "- rejected: " << k.rejected() << " (not finite " << k.rejected_non_finite
        << ", out of view " << k.rejected_out_of_view << ", behind " << k.rejected_behind

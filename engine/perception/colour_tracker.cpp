@@ -242,6 +242,7 @@ std::optional<ColourMeasurement> ColourTracker::segment(const cv::Mat& bins,
       m.circle_centre = Vec2(centre.x + x0, centre.y + y0);
       m.circle_radius = double(radius) + 0.5;
       m.partial = (m.circle_centre - m.centre).norm() > params_.partial_shift * m.circle_radius;
+      m.fill = area / (kPi * m.circle_radius * m.circle_radius);
     }
     return m;
   }

@@ -43,6 +43,7 @@ struct ColourMeasurement {
   Vec2 circle_centre = Vec2::Zero();
   double circle_radius = 0;
   bool partial = false;
+  double fill = 1;  // the blob's area over its enclosing circle's: near 1 when whole
 };
 
 // A coloured region of an image: where a moving blob's colour is.

@@ -57,9 +57,18 @@ struct StereoCheckParams {
   double min_depth = 0.03;        // m in front of each camera
   double max_range = 3.0;         // m from the root
   double pixel_noise = 0.5;       // px, sigma of a blob centroid (the filter's measurement noise)
+  // px, sigma of the centre of a partly hidden blob's enclosing circle (the outline is
+  // pixel-jagged, and its cut edge may reach the circle)
+  double partial_pixel_noise = 1.5;
   // The object's size from the two eyes may differ by this share, and may shrink by it from
   // its average, before the blob counts as partly hidden.
   double size_tolerance = 0.1;
+  // The same for a partly hidden blob, whose size is its enclosing circle's (the cut edge's
+  // anti-aliased pixels widen it a little): more than half of it must show in both eyes.
+  double partial_size_tolerance = 0.2;
+  // A partly hidden blob must fill this share of its enclosing circle (a half disc fills
+  // 0.5, a whole one about 0.8 as its shaded rim is lost: below, about half of it is hidden).
+  double min_partial_fill = 0.5;
 
   void validate() const;
 };
@@ -73,7 +82,13 @@ struct FilterParams {
   double process_noise = 0.05;
   double gate = 16.27;    // squared Mahalanobis distance (chi-square, 3 dof, 99.9%)
   int max_outliers = 3;   // gated measurements in a row, then the filter restarts on the next
-  double max_coast = 0.25;  // s without a measurement during which the prediction is reported
+  // s without a measurement during which the prediction is reported, while the colour
+  // trackers still follow the object. An object about to touch the arm is often hidden
+  // by it in its last centimetres (it comes from the side the eyes do not see): at 5 to
+  // 15 cm/s, half a second of constant-velocity prediction carries the track to the
+  // contact (process_noise alone grows its sigma to about 1 cm by then), so the touch
+  // finds the object it learns from.
+  double max_coast = 0.5;
   double radius_smoothing = 0.2;  // weight of a new radius measurement (exponential average)
 
   void validate() const;

@@ -160,9 +160,18 @@ void StereoPipeline::process(double time, const EyeFrame& left, const EyeFrame& 
   // ---- 3. stereo and 4. filter -------------------------------------------------------------
   if (!lost && !both_seen) ++counters_.unseen;
   if (!lost && both_seen) {
+    // A blob cut by something in front (the arm it is about to touch) has its area
+    // centroid pulled toward the visible part; while more than half of it shows, the
+    // smallest circle around it is still the object's outline, and its centre is used.
+    // Whether that is so, the checks below tell (how much of its circle the blob fills,
+    // the circle's size in both eyes and against the object's).
+    const bool partial = im.eyes[0].seen->partial || im.eyes[1].seen->partial;
+    auto centre_of = [](const ColourMeasurement& m) {
+      return m.partial ? m.circle_centre : m.centre;
+    };
     StereoView views[2];
     for (int i = 0; i < 2; ++i) {
-      views[i].pixel = im.eyes[std::size_t(i)].seen->centre;
+      views[i].pixel = centre_of(*im.eyes[std::size_t(i)].seen);
       views[i].touches_border = im.eyes[std::size_t(i)].seen->touches_border;
       views[i].pose = frames[i]->pose;
       views[i].intrinsics = frames[i]->intrinsics;
@@ -201,16 +210,23 @@ void StereoPipeline::process(double time, const EyeFrame& left, const EyeFrame& 
         const CameraIntrinsics& k = frames[i]->intrinsics;
         const double f = 0.5 * (k.fx + k.fy);
         const double distance = (p.position - frames[i]->pose.translation()).norm();
-        size[i] = distance * std::sin(std::atan(im.eyes[std::size_t(i)].seen->radius / f));
+        const ColourMeasurement& m = *im.eyes[std::size_t(i)].seen;
+        size[i] = distance * std::sin(std::atan((partial ? m.circle_radius : m.radius) / f));
       }
       const double small = std::min(size[0], size[1]), large = std::max(size[0], size[1]);
-      const double tolerance = params_.stereo.size_tolerance;
+      const double tolerance =
+          partial ? params_.stereo.partial_size_tolerance : params_.stereo.size_tolerance;
       const bool disagree = small < (1 - tolerance) * large;
       const bool shrank = im.radius > 0 && 0.5 * (small + large) < (1 - tolerance) * im.radius;
-      const bool partial = im.eyes[0].seen->partial || im.eyes[1].seen->partial;
-      if (disagree || shrank || partial) {
+      // Less than half of it showing, the circle is no longer the object's outline.
+      const bool too_little = partial && std::min(im.eyes[0].seen->fill, im.eyes[1].seen->fill) <
+                                             params_.stereo.min_partial_fill;
+      if (disagree || shrank || too_little) {
         ++counters_.rejected_occluded;
         p.reject = StereoReject::Occluded;
+      } else if (partial) {
+        const double scale = params_.stereo.partial_pixel_noise / params_.stereo.pixel_noise;
+        p.covariance *= scale * scale;
       }
     }
     if (p.reject == StereoReject::None) {
@@ -224,9 +240,14 @@ void StereoPipeline::process(double time, const EyeFrame& left, const EyeFrame& 
         ++counters_.measurements;
         last_measurement_ = p.position;
         last_measurement_time_ = time;
-        const double r = 0.5 * (size[0] + size[1]);
-        const double a = params_.filter.radius_smoothing;
-        im.radius = im.radius < 0 ? r : (1 - a) * im.radius + a * r;
+        if (partial) {
+          // Its enclosing circle is not the object's size: the radius is kept.
+          ++counters_.partial_measurements;
+        } else {
+          const double r = 0.5 * (size[0] + size[1]);
+          const double a = params_.filter.radius_smoothing;
+          im.radius = im.radius < 0 ? r : (1 - a) * im.radius + a * r;
+        }
       }
     }
   }

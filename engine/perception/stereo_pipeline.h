@@ -44,6 +44,7 @@ struct EyeFrame {
 struct StereoCounters {
   std::uint64_t pairs = 0;         // stereo pairs processed
   std::uint64_t measurements = 0;  // triangulated points the filter accepted
+  std::uint64_t partial_measurements = 0;  // ... of them, of a partly hidden blob's outline
   std::uint64_t unseen = 0;        // pairs during a track where an eye did not see the object
   // Rejected measurements, by reason (never passed to the filter):
   std::uint64_t rejected_non_finite = 0;

@@ -18,7 +18,10 @@ void StereoCheckParams::validate() const {
   check.in_range("min_depth", min_depth, Interval::closed(0.001, 1), "m");
   check.in_range("max_range", max_range, Interval::closed(0.1, 100), "m");
   check.in_range("pixel_noise", pixel_noise, Interval::closed(0.01, 20), "px");
+  check.in_range("partial_pixel_noise", partial_pixel_noise, Interval::closed(0.01, 20), "px");
   check.in_range("size_tolerance", size_tolerance, Interval::closed(0.01, 1));
+  check.in_range("partial_size_tolerance", partial_size_tolerance, Interval::closed(0.01, 1));
+  check.in_range("min_partial_fill", min_partial_fill, Interval::closed(0, 1));
 }
 
 const char* to_string(StereoReject r) {

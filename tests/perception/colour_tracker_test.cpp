@@ -138,6 +138,38 @@ TEST_F(Tracker, TouchingTheImageEdgeIsFlagged) {
   }
 }
 
+// An arm in front of the disc's right part: the area centroid moves left, toward what
+// shows; the enclosing circle of the outline stays the disc's while more than half of it
+// shows, and the blob fills less of that circle the more is hidden.
+TEST_F(Tracker, APartlyHiddenDiscKeepsItsOutlineCentre) {
+  const cv::Point2d at(150, 120);
+  const double radius = 14;
+  double last_fill = 2;
+  for (double hidden : {0.2, 0.35, 0.45}) {  // share of the diameter behind the bar
+    ColourTracker t(params, 3);
+    start(t, at, radius);
+    const int edge = int(std::lround(at.x + radius - 2 * radius * hidden));
+    t.bin_image(picture(at, radius, cv::Rect(edge, 60, 30, 120)), bins);
+    const auto m = t.update(bins);
+    ASSERT_TRUE(m) << hidden;
+    EXPECT_TRUE(m->partial) << hidden;
+    EXPECT_LT(m->centre.x(), at.x - 1.5) << "the centroid moves toward the visible part";
+    EXPECT_NEAR(m->circle_centre.x(), at.x, 0.7) << hidden;
+    EXPECT_NEAR(m->circle_centre.y(), at.y, 0.7) << hidden;
+    EXPECT_NEAR(m->circle_radius, radius, 1.0) << hidden;
+    EXPECT_LT(m->fill, last_fill) << hidden;
+    last_fill = m->fill;
+  }
+  // The whole disc fills nearly all of its circle and is not partial.
+  ColourTracker t(params, 3);
+  start(t, at, radius);
+  t.bin_image(picture(at, radius), bins);
+  const auto whole = t.update(bins);
+  ASSERT_TRUE(whole);
+  EXPECT_FALSE(whole->partial);
+  EXPECT_GT(whole->fill, 0.85);
+}
+
 TEST(ColourTrackerParams, ValidateNamesTheField) {
   ColourTrackerParams p;
   p.particles = 1;

@@ -127,15 +127,17 @@ TEST(StereoGLTest, TrackRegainedWithinHalfASecondBehindTheOtherArm) {
                               eyes_pipeline.last_measurement() &&
                               (*eyes_pipeline.last_measurement() - c).norm() < 0.02;
     if (reappeared >= 0 && regained < 0 && measured_now) regained = t;
-    // Half hidden, the blob's centroid is off (a pixel of disparity is 1.7 cm of depth at
-    // half a metre): such measurements must be kept out. The first and last few percent of
-    // an occlusion are not told from a whole blob: they cost about a centimetre.
+    // Partly hidden, the blob's area centroid is off (a pixel of disparity is 1.7 cm of
+    // depth at half a metre): while more than half of the ball shows, the centre of its
+    // outline is measured instead; when less shows, nothing is. Either way no measurement
+    // is off by more than 2 cm.
     if (eyes_pipeline.last_measurement_time() == t && eyes_pipeline.last_measurement())
       worst = std::max(worst, (*eyes_pipeline.last_measurement() - c).norm());
   }
-  std::printf("occlusion: reappeared at %.3f s, regained at %.3f s; %llu partly hidden, worst "
-              "accepted error %.1f mm\n",
+  std::printf("occlusion: reappeared at %.3f s, regained at %.3f s; partly hidden: %llu measured "
+              "by the outline, %llu rejected; worst accepted error %.1f mm\n",
               reappeared, regained,
+              static_cast<unsigned long long>(eyes_pipeline.counters().partial_measurements),
               static_cast<unsigned long long>(eyes_pipeline.counters().rejected_occluded),
               1000 * worst);
   ASSERT_TRUE(tracked_before) << "no track before the ball went behind the arm";
@@ -144,7 +146,7 @@ TEST(StereoGLTest, TrackRegainedWithinHalfASecondBehindTheOtherArm) {
   ASSERT_GE(regained, 0) << "the track was never regained";
   EXPECT_LE(regained - reappeared, 0.5);
   EXPECT_GT(eyes_pipeline.counters().unseen, 0u);  // the trackers searched while it was hidden
-  EXPECT_GT(eyes_pipeline.counters().rejected_occluded, 0u);
+  EXPECT_GT(eyes_pipeline.counters().partial_measurements, 0u);
   EXPECT_LT(worst, 0.02) << "a measurement of the half-hidden ball got through";
 }
 

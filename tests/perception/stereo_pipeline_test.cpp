@@ -68,6 +68,15 @@ TEST(StereoParams, ValidateReachesEveryStage) {
   s.stereo.max_range = -1;
   EXPECT_EQ(field_of(s), "perception.stereo.stereo.max_range");
   s = {};
+  s.stereo.min_partial_fill = 1.5;
+  EXPECT_EQ(field_of(s), "perception.stereo.stereo.min_partial_fill");
+  s = {};
+  s.stereo.partial_pixel_noise = 0;
+  EXPECT_EQ(field_of(s), "perception.stereo.stereo.partial_pixel_noise");
+  s = {};
+  s.stereo.partial_size_tolerance = -0.1;
+  EXPECT_EQ(field_of(s), "perception.stereo.stereo.partial_size_tolerance");
+  s = {};
   s.filter.max_coast = std::nan("");
   EXPECT_EQ(field_of(s), "perception.stereo.filter.max_coast");
   s = {};
