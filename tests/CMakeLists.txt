@@ -33,6 +33,9 @@ if(XVFB_RUN)
   string(SUBSTRING "${build_dir_hash}" 0 3 build_dir_hash)
   math(EXPR PERISKIN_XVFB_SERVER_NUM "100 + 0x${build_dir_hash} % 800")
   set(PERISKIN_XVFB_RUN "${XVFB_RUN} -n ${PERISKIN_XVFB_SERVER_NUM}")
+  # Xvfb resets when its last client leaves; a test that closes a window and opens the next one can
+  # reach the server while it resets ("Failed to open display"). -noreset keeps it up.
+  set(PERISKIN_XVFB_SERVER_ARGS "-screen 0 1280x1024x24 -noreset")
 endif()
 
 add_subdirectory(support)

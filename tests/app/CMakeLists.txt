@@ -36,7 +36,7 @@ if(XVFB_RUN)
   # The window loop in a real window: keys through GLFW's callbacks, rest while idle.
   add_executable(app_window_loop_test window_loop_test.cpp)
   target_link_libraries(app_window_loop_test PRIVATE periskin_app GTest::gtest_main periskin_warnings)
-  add_test(NAME WindowLoopGLTest COMMAND ${XVFB_RUN} -n ${PERISKIN_XVFB_SERVER_NUM} -a $<TARGET_FILE:app_window_loop_test>)
+  add_test(NAME WindowLoopGLTest COMMAND ${XVFB_RUN} -n ${PERISKIN_XVFB_SERVER_NUM} -a -s "${PERISKIN_XVFB_SERVER_ARGS}" $<TARGET_FILE:app_window_loop_test>)
   set_tests_properties(WindowLoopGLTest PROPERTIES LABELS "gl;window" TIMEOUT 120
                        RESOURCE_LOCK xvfb)
 endif()

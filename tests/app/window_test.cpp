@@ -33,7 +33,7 @@ TEST(WindowGLTest, WindowMatchesHeadlessRender) {
   testing::TempDir dir;
   const auto shot = dir / "window.png";
   const std::string scene = resource_file("scenes", "default.toml").string();
-  const std::string cmd = std::string(XVFB_RUN) + " -a -s '-screen 0 1600x900x24' " + PERISKIN_BIN +
+  const std::string cmd = std::string(XVFB_RUN) + " -a -s '-screen 0 1600x900x24 -noreset' " + PERISKIN_BIN +
                           " " + scene + " --size 1024x640 --quality high --frames 4 --screenshot " +
                           shot.string() + " >/dev/null 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
@@ -97,7 +97,7 @@ TEST(WindowGLTest, QuickTapsTakeEffectOnce) {
       " key ctrl+q\n"
       "wait $app\n";
   write_file_atomic(dir / "taps.sh", script);
-  const std::string cmd = std::string(XVFB_RUN) + " -a -s '-screen 0 1024x768x24' sh " +
+  const std::string cmd = std::string(XVFB_RUN) + " -a -s '-screen 0 1024x768x24 -noreset' sh " +
                           (dir / "taps.sh").string() + " >" + (dir / "log.txt").string() + " 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd << "\n" << read_text_file(dir / "log.txt");
   auto r = read_report(report);

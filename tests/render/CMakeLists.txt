@@ -28,7 +28,7 @@ add_executable(render_window_test window_test.cpp)
 target_link_libraries(render_window_test PRIVATE periskin_render periskin_test_support GTest::gtest_main
                                                  periskin_warnings)
 if(XVFB_RUN)
-  add_test(NAME WindowGLTest COMMAND ${XVFB_RUN} -n ${PERISKIN_XVFB_SERVER_NUM} -a $<TARGET_FILE:render_window_test>)
+  add_test(NAME WindowGLTest COMMAND ${XVFB_RUN} -n ${PERISKIN_XVFB_SERVER_NUM} -a -s "${PERISKIN_XVFB_SERVER_ARGS}" $<TARGET_FILE:render_window_test>)
   # One Xvfb at a time: two `xvfb-run -a` starting together may pick the same display.
   set_tests_properties(WindowGLTest PROPERTIES LABELS "gl;window" TIMEOUT 120 RESOURCE_LOCK xvfb)
 endif()
