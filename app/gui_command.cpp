@@ -279,6 +279,7 @@ int run_window(AppState& state, const WindowRun& run) {
                           " frames)",
                       now, 6.0);
         std::printf("%s\n", video->file().c_str());
+        std::fflush(stdout);  // the video's path as it closes, for whoever reads the output
         video.reset();
       } else {
         int fb_w = 0, fb_h = 0;

@@ -4,6 +4,8 @@
 #                        the UI, against goldens in screenshots/ (scripts/refresh-goldens rewrites them)
 #   WindowMatchesHeadless labels "gl;window": the real GLFW window under Xvfb shows what
 #                        `periskin render --ui` shows; quick key taps (xdotool) take effect once
+#   WindowRecordingXdotool labels "gl;window": F12 video, --record then --replay, the layout on
+#                        close, typed by xdotool in the real window under Xvfb
 #   WindowLoopGLTest     labels "gl;window": the window loop in a real window under Xvfb (keys
 #                        through GLFW's callbacks, rest while nothing changes)
 periskin_add_test(app_test
@@ -32,6 +34,21 @@ if(XVFB_RUN)
   # One Xvfb at a time: two `xvfb-run -a` starting together may pick the same display.
   set_tests_properties(WindowMatchesHeadless PROPERTIES LABELS "gl;window" TIMEOUT 180
                        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} RESOURCE_LOCK xvfb)
+
+  # Recording in the real window, typed by xdotool: F12 video, --record then run --replay,
+  # the window layout written on close.
+  if(XDOTOOL)
+    add_executable(app_window_record_test window_record_test.cpp)
+    target_link_libraries(app_window_record_test PRIVATE periskin_app periskin_test_support
+                          GTest::gtest_main periskin_warnings opencv_videoio opencv_core)
+    target_include_directories(app_window_record_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+    target_compile_definitions(app_window_record_test PRIVATE PERISKIN_BIN="$<TARGET_FILE:periskin>"
+                               XVFB_RUN="${PERISKIN_XVFB_RUN}" XDOTOOL="${XDOTOOL}")
+    add_dependencies(app_window_record_test periskin)
+    add_test(NAME WindowRecordingXdotool COMMAND app_window_record_test)
+    set_tests_properties(WindowRecordingXdotool PROPERTIES LABELS "gl;window" TIMEOUT 300
+                         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} RESOURCE_LOCK xvfb)
+  endif()
 
   # The window loop in a real window: keys through GLFW's callbacks, rest while idle.
   add_executable(app_window_loop_test window_loop_test.cpp)

@@ -8,6 +8,7 @@
 #include <imgui.h>
 
 #include <cstdlib>
+#include <string>
 
 #include "app/ui/app_state.h"
 #include "app/ui/imgui_setup.h"
@@ -104,6 +105,31 @@ TEST_F(WindowLoopGLTest, PausedItDrawsOnlyOnInput) {
   tap(GLFW_KEY_F1);
   EXPECT_TRUE(loop_->iterate());
   EXPECT_TRUE(state_->ui.help);
+}
+
+// Drag and drop: xdotool cannot drop a file (XDND needs a drag source), so the test
+// calls the drop callback the loop installed, as GLFW does when files are dropped on the
+// window: a scene opens between two frames, anything else is refused with a message.
+TEST_F(WindowLoopGLTest, FilesDroppedOnTheWindowOpen) {
+  start(true);
+  draw_frames(2);
+  GLFWwindow* w = window_->handle();
+  const GLFWdropfun installed = glfwSetDropCallback(w, nullptr);
+  glfwSetDropCallback(w, installed);
+  ASSERT_NE(installed, nullptr);
+  const std::string scene = resource_file("scenes", "gui-learning.toml").string();
+  const char* paths[] = {scene.c_str()};
+  installed(w, 1, paths);
+  EXPECT_NE(state_->scene.file, scene) << "opened between frames, not in the callback";
+  draw_frames(1);
+  EXPECT_EQ(state_->scene.file, scene);
+  EXPECT_EQ(state_->scene.name, "Learning on the left forearm");
+  const std::string other = resource_file("scenes", "lessons").string();  // a directory
+  const char* refused[] = {other.c_str()};
+  installed(w, 1, refused);
+  draw_frames(1);
+  EXPECT_EQ(state_->scene.file, scene) << state_->ui.status;
+  EXPECT_FALSE(state_->ui.status.empty());
 }
 
 }  // namespace
