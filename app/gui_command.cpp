@@ -159,9 +159,13 @@ int gui_main(const std::vector<std::string>& argv) {
 int lesson_main(const std::vector<std::string>& argv) {
   std::vector<Args::Spec> flags = window_flags();
   flags.push_back({"list", false, "list the lessons of the path (with your progress) and quit"});
+  flags.push_back({"check", true,
+                   "load a lesson file headless (its scene, steps, checks and actions), say what "
+                   "it holds and quit: exit 2 with file:line:col when it is malformed",
+                   "FILE"});
   Args args(argv, flags, /*allow_positional=*/true);
   if (args.help()) {
-    std::printf("usage: periskin lesson NAME [--projector] [--size WxH] | --list\n\n"
+    std::printf("usage: periskin lesson NAME [--projector] [--size WxH] | --list | --check FILE\n\n"
                 "NAME: a lesson's number (3), name (learning-from-contact) or file.\n\n%s",
                 args.usage().c_str());
     return kExitOk;
@@ -170,6 +174,13 @@ int lesson_main(const std::vector<std::string>& argv) {
   LessonProgress progress(
       LessonProgress::default_file(std::getenv("XDG_DATA_HOME"), std::getenv("HOME")));
   progress.load();
+  if (const auto file = args.value("check")) {
+    AppState state = AppState::from_scene(SceneDescription{});
+    open_lesson(state, *file, 0.0);
+    std::printf("%s: lesson \"%s\", %zu steps\n", file->c_str(),
+                state.lesson->lesson().title.c_str(), state.lesson->steps());
+    return kExitOk;
+  }
   if (args.flag("list")) {
     int i = 0;
     for (const LessonEntry& e : lesson_catalog(dir)) {

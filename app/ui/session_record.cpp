@@ -170,6 +170,13 @@ Session parse_session(std::string_view text, const std::string& file) {
     } else if (key == "end") {
       if (w.size() != 2) throw Error("expected end TICK", at(1, "end"));
       s.end_tick = whole_number(w[1], at(1, "end"));
+      // A replay runs to the end: at most as long as any periskin run.
+      const auto max_ticks = static_cast<std::uint64_t>(limits::kMaxRunDuration / World::kTimeStep);
+      if (s.end_tick > max_ticks)
+        throw Error("the end is past " + std::to_string(max_ticks) + " ticks (" +
+                        std::to_string(static_cast<long long>(limits::kMaxRunDuration)) +
+                        " s, the longest run)",
+                    at(1, "end"));
       if (s.end_tick < last_tick)
         throw Error("the end is before the last event", at(1, "end"));
       end = true;

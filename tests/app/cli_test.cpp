@@ -55,6 +55,23 @@ TEST(Cli, MalformedSceneGivesFileLineColumnAndExitCode2) {
       << preset.output;
 }
 
+// A teacher writing a lesson checks it without opening a window.
+TEST(Cli, LessonCheckLoadsALessonHeadless) {
+  const auto lesson = resource_file("scenes", "lessons") / "05-model-errors.toml";
+  const RunResult ok = run("lesson --check " + lesson.string());
+  EXPECT_EQ(ok.exit_code, 0) << ok.output;
+  EXPECT_NE(ok.output.find("lesson \"Model errors\", 4 steps"), std::string::npos) << ok.output;
+  testing::TempDir dir;
+  std::string text = read_text_file(lesson);
+  text.replace(text.find("learned >= 8"), 12, "learnt >= 8");
+  write_file_atomic(dir / "05-broken.toml", text);
+  const RunResult bad = run("lesson --check " + (dir / "05-broken.toml").string());
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_NE(bad.output.find((dir / "05-broken.toml").string() + ":"), std::string::npos)
+      << bad.output;
+  EXPECT_NE(bad.output.find("learnt"), std::string::npos) << bad.output;
+}
+
 TEST(Cli, BadArgumentsExitWith2) {
   EXPECT_EQ(run("render --out").exit_code, 2);
   EXPECT_EQ(run("render --out x.png --size 12by7").exit_code, 2);

@@ -157,6 +157,11 @@ TEST(SessionFormat, BadFilesAreRefusedAtTheirLineAndColumn) {
   EXPECT_NE(error_of("").find("s.txt:1:1"), std::string::npos);
   EXPECT_NE(error_of("periskin_session 2\n").find("not a Periskin session"), std::string::npos);
   EXPECT_NE(error_of(head).find("truncated"), std::string::npos);
+  // The end drives how long a replay runs: at most the longest periskin run (1e6 s).
+  EXPECT_EQ(error_of(head + "end 1000000000\n"), "");
+  EXPECT_NE(error_of(head + "end 1000000001\n").find("s.txt:4:5: end: the end is past"),
+            std::string::npos)
+      << error_of(head + "end 1000000001\n");
   EXPECT_NE(error_of(head + "at 5 approach\nat 4 approach\nend 9\n").find("s.txt:5:4"),
             std::string::npos);
   EXPECT_NE(error_of(head + "at x approach\nend 9\n").find("s.txt:4:4: at.tick"),

@@ -8,10 +8,13 @@ Families of mutations (all seeded, so a run can be repeated exactly):
               replaced by another of the file; a line deleted, doubled or swapped
   handcrafted the cases found by hand (a deleted taxel line, zero-width bins, a slot
               without a taxel, a directory as the scene, 4,096 bins...)
-over four formats: scenes (.toml), Periskin representations (.pps), the original
-representations (.ini) and skinGui position files (.txt). Every case is run through
-`periskin run --duration 0`, which loads a scene and everything it names exactly as every
-command does (representations and position files through a scene that names them).
+over six formats: scenes (.toml), Periskin representations (.pps), the original
+representations (.ini), skinGui position files (.txt), recorded sessions (periskin --record)
+and lessons (scenes/lessons/*.toml). Every case is run through `periskin run --duration 0`,
+which loads a scene and everything it names exactly as every command does (representations
+and position files through a scene that names them); a session through `periskin run
+--replay` (its seed runs 0.4 s), a lesson through `periskin lesson --check` (its scene, steps,
+checks and actions, headless).
 
 It asserts, for every case:
   - the exit code is 0 (valid) or 2 (a clean error), never a signal or another code;
@@ -44,9 +47,9 @@ CASE_TIMEOUT = 20.0            # s: beyond this a case is a hang
 MEMORY_LIMIT = 4 << 30         # bytes of address space per case
 LOCATION = re.compile(r"[^\s:]+:\d+(?::\d+)?: ")
 # What is wrong with a whole file (a directory given as a file) has the file as its location.
-FILE_LOCATION = re.compile(r"^periskin run: \S+: (is a directory|is not a regular file|no such file)")
+FILE_LOCATION = re.compile(r"^periskin \w+: \S+: (is a directory|is not a regular file|no such file)")
 
-FORMATS = ("scene", "pps", "ini", "position")
+FORMATS = ("scene", "pps", "ini", "position", "session", "lesson")
 FAMILIES = ("truncation", "flips", "tokens", "handcrafted")
 
 # ---- the corpus ----------------------------------------------------------------------------------
@@ -82,6 +85,12 @@ def corpus(source, shared):
             seeds[kind].append((name, read(os.path.join(fixtures, "pps", name))))
     for name in sorted(os.listdir(os.path.join(fixtures, "skin"))):
         seeds["position"].append((name, read(os.path.join(fixtures, "skin", name))))
+    for name in sorted(os.listdir(os.path.join(fixtures, "sessions"))):
+        seeds["session"].append((name, read(os.path.join(fixtures, "sessions", name))))
+    lessons = os.path.join(scenes, "lessons")
+    for name in sorted(os.listdir(lessons)):
+        if name.endswith(".toml"):
+            seeds["lesson"].append((name, read(os.path.join(lessons, name))))
     if shared:
         learned = os.path.join(shared, "data", "pps-learned")
         if os.path.isdir(learned):
@@ -222,6 +231,28 @@ def handcrafted(source, shared):
             cases.append(("scene", "[pps] %s = %s" % (key.decode(), value.decode()),
                           scene + b"[pps]\n" + key + b" = " + value + b"\n"))
     cases.append(("scene-dir", "a directory as the scene", b""))
+    session = read(os.path.join(source, "tests", "fixtures", "sessions", "short.txt"))
+    for desc, body in [
+        ("an end 10^11 ticks away", re.sub(rb"end \d+", b"end 99999999999", session)),
+        ("a tick past 2^64", session.replace(b"at 40 ", b"at 99999999999999999999999 ")),
+        ("a shower of 2^31 approaches", session.replace(b"count 3", b"count 2147483648")),
+        ("an approach of NaN speed", session.replace(b"speed_max 0.15", b"speed_max nan", 1)),
+        ("an unknown action", session.replace(b"clear_objects", b"explode")),
+        ("a missing scene", session.replace(b"src-scenes/default.toml", b"nowhere.toml")),
+    ]:
+        cases.append(("session", desc, body))
+    lesson = read(os.path.join(source, "scenes", "lessons", "01-skin.toml"))
+    step = b'[[steps]]\ntitle = "s"\ntext = "t"\ntask = "k"\ncheck = "selected >= 1"\n'
+    for desc, body in [
+        ("201 steps", lesson + step * 201),
+        ("a check on an unknown quantity", lesson.replace(b"panel(skin) == 1", b"warp(skin) == 1")),
+        ("a check with 10,000 clauses", lesson.replace(b"check = \"panel(skin) == 1\"",
+                                                       b"check = \"" + b" and ".join(
+                                                           [b"panel(skin) == 1"] * 10000) + b"\"")),
+        ("an unknown panel in a step", lesson.replace(b'camera = "left_arm"', b'panels = ["dock"]')),
+        ("no steps", lesson[:lesson.index(b"\n[[steps]]")]),
+    ]:
+        cases.append(("lesson", desc, body))
     hand = read(os.path.join(source, "tests", "fixtures", "skin", "quirky_l_hand.txt"))
     rows = hand.split(b"[calibration]")
     if len(rows) == 2:
@@ -254,6 +285,12 @@ class Runner:
         assets = os.path.join(root, "assets")
         if not os.path.exists(assets):
             os.symlink(os.path.join(self.source, "assets"), assets)
+        # The session seeds name their scene as src-scenes/..., from the workspace.
+        src_scenes = os.path.join(root, "src-scenes")
+        if not os.path.exists(src_scenes):
+            os.symlink(os.path.join(self.source, "scenes"), src_scenes)
+        # Lessons stand in scenes/lessons/ and name files from there (../../assets).
+        os.makedirs(os.path.join(scenes, "lessons"), exist_ok=True)
         return root, scenes
 
     def run(self, slot, fmt, text, part):
@@ -276,12 +313,24 @@ class Runner:
         elif fmt == "ini":
             write(os.path.join(scenes, "case.ini"), text)
             data = b"[pps]\nload = \"case.ini\"\n"
+        elif fmt in ("session", "lesson"):
+            data = None  # written below, where their command reads them
         else:  # position file, read in place of the part its seed is for
             write(os.path.join(scenes, "case.txt"), text)
             data = b"[skin.calibration]\n" + part.encode() + b" = \"case.txt\"\n"
-        if data is not None:
+        if data is not None and fmt not in ("session", "lesson"):
             write(scene, data)
         cmd = [self.periskin, "run", "--scene", scene, "--duration", "0", "--out", out]
+        prefix = "periskin run: "
+        if fmt == "session":
+            session = os.path.join(scenes, "case-session.txt")
+            write(session, text)
+            cmd = [self.periskin, "run", "--replay", session, "--out", out]
+        elif fmt == "lesson":
+            lesson = os.path.join(scenes, "lessons", "case.toml")
+            write(lesson, text)
+            cmd = [self.periskin, "lesson", "--check", lesson]
+            prefix = "periskin lesson: "
 
         def limits():
             resource.setrlimit(resource.RLIMIT_AS, (MEMORY_LIMIT, MEMORY_LIMIT))
@@ -291,11 +340,11 @@ class Runner:
         env.pop("WAYLAND_DISPLAY", None)
         try:
             p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env,
-                               timeout=CASE_TIMEOUT, preexec_fn=limits)
+                               timeout=CASE_TIMEOUT, preexec_fn=limits, cwd=root)
         except subprocess.TimeoutExpired:
             return "hang", "no exit within %.0f s" % CASE_TIMEOUT, None
         err = p.stderr.decode("utf-8", "replace")
-        last = [l for l in err.splitlines() if l.startswith("periskin run: ")]
+        last = [l for l in err.splitlines() if l.startswith(prefix)]
         message = last[-1] if last else err.strip()[-300:]
         if p.returncode == 0:
             counts = None
