@@ -333,9 +333,19 @@ std::vector<LessonEntry> lesson_catalog(const std::filesystem::path& directory) 
 void open_lesson(AppState& state, const std::filesystem::path& file, double now) {
   static const RobotModel robot = RobotModel::icub_v2();
   Lesson lesson = load_lesson(file, robot);
-  for (const LessonStep& s : lesson.steps)
+  // What the engine leaves to the app: camera presets and panel names.
+  for (const LessonStep& s : lesson.steps) {
     if (s.camera && !camera_preset(*s.camera))
       throw Error("unknown camera preset '" + *s.camera + "'", s.camera_location);
+    for (const std::string& p : s.panels)
+      if (!panel_switch(p))
+        throw Error("unknown panel '" + p + "' (known: " + panel_names() + ")", s.panels_location);
+    for (const CheckClause& c : s.check.clauses())
+      if (c.quantity == "panel" && !panel_switch(c.argument))
+        throw Error("check '" + c.text + "': unknown panel '" + c.argument + "' (known: " +
+                        panel_names() + ")",
+                    s.check_location);
+  }
   auto runner = std::make_shared<LessonRunner>(std::move(lesson));
   const auto catalog = lesson_files(file.parent_path());
   runner->path_count = std::max<std::size_t>(1, catalog.size());

@@ -119,16 +119,14 @@ LessonStep read_step(TomlTable& t, const RobotModel& robot) {
       std::vector<std::string>{});
   if (clauses.empty()) throw t.error("", "a step needs a check (what decides it is done)");
   s.check = LessonCheck::parse(clauses, t.location("check"));
+  s.check_location = t.location("check");
   if (auto v = t.get_string("camera")) {
     s.camera = *v;
     s.camera_location = t.location("camera");
   }
   if (auto v = t.get_strings("panels")) {
-    const auto& names = lesson_panel_names();
-    for (const auto& p : *v)
-      if (std::find(names.begin(), names.end(), p) == names.end())
-        throw t.error("panels", "unknown panel '" + p + "'");
     s.panels = *v;
+    s.panels_location = t.location("panels");
   }
   if (auto v = t.get_strings("actions")) {
     if (v->size() > Lesson::kMaxActions)

@@ -62,9 +62,11 @@ struct LessonStep {
   std::string text;  // two to six sentences
   std::string task;  // what the student does
   LessonCheck check;
+  SourceLocation check_location;
   std::optional<std::string> camera;  // preset name (the app checks it exists)
   SourceLocation camera_location;
-  std::vector<std::string> panels;
+  std::vector<std::string> panels;  // the app's panel names (the app checks them)
+  SourceLocation panels_location;
   std::vector<LessonAction> actions;
 };
 

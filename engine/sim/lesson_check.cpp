@@ -53,13 +53,6 @@ const std::vector<LessonQuantity>& lesson_quantities() {
   return list;
 }
 
-const std::vector<std::string>& lesson_panel_names() {
-  static const std::vector<std::string> names = {
-      "simulation", "objects", "inspector", "plots", "parameters", "robot",
-      "skin",       "view",    "controller", "lesson", "help"};
-  return names;
-}
-
 namespace {
 
 const LessonQuantity* find_quantity(const std::string& name) {
@@ -235,13 +228,9 @@ CheckClause parse_clause(const std::string& raw, const SourceLocation& where) {
       if (!c.argument.empty() && !skin_part_from_name(c.argument))
         throw fail("unknown skin part '" + c.argument + "'");
       break;
-    case QuantityArgument::Panel: {
-      const auto& names = lesson_panel_names();
-      if (std::find(names.begin(), names.end(), c.argument) == names.end())
-        throw fail("panel(NAME) needs a panel: simulation, objects, inspector, plots, "
-                   "parameters, robot, skin, view, controller, lesson or help");
+    case QuantityArgument::Panel:
+      if (c.argument.empty()) throw fail("panel(NAME) needs a panel's name");
       break;
-    }
   }
   if (const auto words = word_values(c.quantity)) {
     if (c.op != CheckOp::Eq && c.op != CheckOp::Ne)

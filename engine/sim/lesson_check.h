@@ -91,8 +91,8 @@ struct LessonQuantity {
   const char* meaning;     // for the README and the Lesson panel
 };
 const std::vector<LessonQuantity>& lesson_quantities();
-// The panel names panel(NAME) accepts.
-const std::vector<std::string>& lesson_panel_names();
+// panel(NAME) takes the app's panel names; the app checks them when it opens a lesson
+// (the engine knows no panels).
 
 // ---- [SECTION] LessonCheck ---------------------------------------------------------------------
 enum class CheckOp { Eq, Ne, Ge, Le, Gt, Lt };

@@ -307,6 +307,36 @@ TEST(LessonRunnerTest, BackRestartAndSkip) {
   EXPECT_FALSE(s.ui.skin_panel);  // the lesson's scene afresh
 }
 
+// The engine reads a lesson's panel names as words; the app, which has the panels, refuses
+// an unknown one where it is written, in a step's panels or in a check's panel(NAME).
+TEST(LessonRunnerTest, UnknownPanelsAreRefusedWhereTheyAreWritten) {
+  const std::string lesson = read_text_file(resource_file("scenes", "lessons") / "01-skin.toml");
+  const auto dir = std::filesystem::temp_directory_path() / "periskin-lesson-panels-test";
+  std::filesystem::create_directories(dir);
+  const auto error_of = [&](const std::string& from, const std::string& to) {
+    std::string text = lesson;
+    text.replace(text.find(from), from.size(), to);
+    write_file_atomic(dir / "01-skin.toml", text);
+    AppState s = AppState::from_scene(SceneDescription{});
+    try {
+      open_lesson(s, dir / "01-skin.toml", 0);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::string step = error_of("camera = \"left_arm\"", "panels = [\"dock\"]");
+  EXPECT_NE(step.find("01-skin.toml:36:10: steps[0].panels: unknown panel 'dock' (known: robot"),
+            std::string::npos)
+      << step;
+  const std::string check = error_of("panel(skin) == 1", "panel(dock) == 1");
+  EXPECT_NE(check.find("01-skin.toml:35:9: steps[0].check: check 'panel(dock) == 1': unknown "
+                       "panel 'dock'"),
+            std::string::npos)
+      << check;
+  std::filesystem::remove_all(dir);
+}
+
 TEST(LessonProgressTest, KeptPerUserAndDamagedFilesStartAfresh) {
   const auto dir = std::filesystem::temp_directory_path() / "periskin-lesson-progress-test";
   std::filesystem::remove_all(dir);
