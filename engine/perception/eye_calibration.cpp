@@ -96,7 +96,11 @@ class EyeCalibrationParser {
 
   CameraIntrinsics finish(const CameraGroup& g, std::string_view name) const {
     const std::string group(name);
-    if (!g.header) throw Error("no [" + group + "] group in the file", {sc_.file_name(), 0, 0, group});
+    if (!g.header) {
+      // Where it was looked for to the end: the file's last line.
+      const int last = sc_.lines().empty() ? 1 : sc_.lines().back().number;
+      throw Error("no [" + group + "] group in the file", {sc_.file_name(), last, 0, group});
+    }
     auto location = [&](const std::string& key) {
       auto it = g.numbers.find(key);
       return it != g.numbers.end() ? sc_.location(*it->second.second, group + "." + key)

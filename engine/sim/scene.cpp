@@ -308,6 +308,7 @@ void read_perception(TomlTable& root, SceneDescription& d) {
   }
   if (auto v = t->get_bool("radius_known")) p.radius_known = *v;
   if (auto v = t->get_bool("shape_known")) p.shape_known = *v;
+  if (auto v = t->get_string("calibration")) d.camera_calibration = *v;
   t->finish();
 }
 

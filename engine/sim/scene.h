@@ -109,6 +109,9 @@ struct SceneDescription {
   bool learning = true;                         // [pps] learning = true
   OracleParams perception;                      // [perception]
   PerceptionMode perception_mode = PerceptionMode::Oracle;  // [perception] mode
+  // [perception] calibration = "icubEyes.ini": the eye cameras' intrinsics (the
+  // [CAMERA_CALIBRATION_LEFT/RIGHT] groups); none: the iCub's typical 320 x 240 ones.
+  std::filesystem::path camera_calibration;
   PhysicsParams physics;                        // [physics]
   BodyErrors belief;                            // [belief] (believed_body.h)
   ControlMode control_mode = ControlMode::Off;  // [control] mode = "off" | "avoid" | "reach"

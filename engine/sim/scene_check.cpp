@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <set>
+#include <sstream>
 
 #include "core/file_io.h"
 #include "core/validation.h"
 #include "pps/ini_format.h"
+#include "perception/eye_calibration.h"
 #include "pps/pps_file.h"
 #include "skin/position_file.h"
 #include "skin/procedural_skin.h"
@@ -192,6 +194,14 @@ BodyRepresentation fit_to_skin(const BodyRepresentation& body, const SkinModel& 
   return out;
 }
 
+StereoIntrinsics scene_cameras(const SceneDescription& scene) {
+  if (scene.camera_calibration.empty()) return {};
+  const StereoIntrinsics defaults;
+  return read_eye_calibration(
+      named_file(scene, scene.camera_calibration, "perception.calibration"), defaults.left.width,
+      defaults.left.height);
+}
+
 // ---- [SECTION] Scene ---------------------------------------------------------------------------
 namespace {
 
@@ -213,6 +223,16 @@ void check_scene(SceneDescription& scene, const RobotModel& robot) {
     scene.notes.push_back(
         {std::to_string(part->taxels.size()) + " taxels read from " + scene.resolve(file).string(),
          scene.location_of("skin.calibration." + std::string(skin_part_name(id)))});
+  }
+
+  if (!scene.camera_calibration.empty()) {
+    const StereoIntrinsics k = scene_cameras(scene);
+    std::ostringstream text;
+    text << "eye cameras from " << scene.resolve(scene.camera_calibration).string() << ": left fx "
+         << k.left.fx << " fy " << k.left.fy << " cx " << k.left.cx << " cy " << k.left.cy
+         << ", right fx " << k.right.fx << " fy " << k.right.fy << " cx " << k.right.cx << " cy "
+         << k.right.cy;
+    scene.notes.push_back({text.str(), scene.location_of("perception.calibration")});
   }
 
   // The representation the run starts from; its virtual taxels are what showers aim at.

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "core/camera_intrinsics.h"
 #include "core/error.h"
 #include "pps/part_representation.h"
 #include "robot/robot_model.h"
@@ -55,6 +56,11 @@ LoadedRepresentation read_representation_for(const std::filesystem::path& path,
 
 // The scene's [pps] load for `skin`; a missing file is an Error at the scene's line.
 LoadedRepresentation scene_representation(const SceneDescription& scene, const SkinModel& skin);
+
+// The eye cameras' intrinsics: the scene's [perception] calibration (an icubEyes.ini-style
+// file, perception/eye_calibration.h) or the defaults. A missing file is an Error at the
+// scene's line; a malformed one names its own line and key.
+StereoIntrinsics scene_cameras(const SceneDescription& scene);
 
 // ---- [SECTION] Representation ------------------------------------------------------------------
 // Fits a representation read from a file to `skin`. Errors name the part's line in the

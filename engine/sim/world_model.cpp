@@ -30,6 +30,7 @@ std::optional<std::size_t> WorldModel::part_index(SkinPartId id) const {
 WorldModel model_from_scene(const RobotModel& robot, const SceneDescription& scene) {
   WorldModel model(robot, scene_skin(robot, scene));
   model.errors = scene.belief;
+  model.cameras = scene_cameras(scene);
   model.learning = scene.learning;
   return model;
 }

@@ -8,8 +8,9 @@ Families of mutations (all seeded, so a run can be repeated exactly):
               replaced by another of the file; a line deleted, doubled or swapped
   handcrafted the cases found by hand (a deleted taxel line, zero-width bins, a slot
               without a taxel, a directory as the scene, 4,096 bins...)
-over four formats: scenes (.toml), Periskin representations (.pps), the original
-representations (.ini) and skinGui position files (.txt). Every case is run through
+over five formats: scenes (.toml), Periskin representations (.pps), the original
+representations (.ini), skinGui position files (.txt) and the eye cameras' icubEyes.ini
+calibrations (read through a scene's [perception] calibration). Every case is run through
 `periskin run --duration 0`, which loads a scene and everything it names exactly as every
 command does (representations and position files through a scene that names them).
 
@@ -46,7 +47,7 @@ LOCATION = re.compile(r"[^\s:]+:\d+(?::\d+)?: ")
 # What is wrong with a whole file (a directory given as a file) has the file as its location.
 FILE_LOCATION = re.compile(r"^periskin run: \S+: (is a directory|is not a regular file|no such file)")
 
-FORMATS = ("scene", "pps", "ini", "position")
+FORMATS = ("scene", "pps", "ini", "position", "eyes")
 FAMILIES = ("truncation", "flips", "tokens", "handcrafted")
 
 # ---- the corpus ----------------------------------------------------------------------------------
@@ -82,6 +83,8 @@ def corpus(source, shared):
             seeds[kind].append((name, read(os.path.join(fixtures, "pps", name))))
     for name in sorted(os.listdir(os.path.join(fixtures, "skin"))):
         seeds["position"].append((name, read(os.path.join(fixtures, "skin", name))))
+    for name in sorted(os.listdir(os.path.join(fixtures, "eyes"))):
+        seeds["eyes"].append((name, read(os.path.join(fixtures, "eyes", name))))
     if shared:
         learned = os.path.join(shared, "data", "pps-learned")
         if os.path.isdir(learned):
@@ -231,6 +234,13 @@ def handcrafted(source, shared):
         cases.append(("position", "a coordinate of 1e308", rows[0] + b"[calibration]" +
                       re.sub(rb"-?\d+\.\d+", b"1e308", rows[1], count=1)))
         cases.append(("position", "no [calibration]", rows[0]))
+    eyes = read(os.path.join(source, "tests", "fixtures", "eyes", "icub_eyes_640.ini"))
+    cases.append(("eyes", "w of 1e308", re.sub(rb"\bw\s+640", b"w 1e308", eyes, count=1)))
+    cases.append(("eyes", "a zero focal length", re.sub(rb"fx\s+[\d.]+", b"fx 0", eyes, count=1)))
+    cases.append(("eyes", "a NaN distortion", re.sub(rb"k1\s+\S+", b"k1 nan", eyes, count=1)))
+    cases.append(("eyes", "the left group twice", eyes + b"\n[CAMERA_CALIBRATION_LEFT]\nfx 1\n"))
+    cases.append(("eyes", "no right group", eyes.replace(b"CAMERA_CALIBRATION_RIGHT", b"OTHER")))
+    cases.append(("eyes", "an unterminated group header", eyes.replace(b"[general]", b"[general")))
     return cases
 
 
@@ -276,6 +286,9 @@ class Runner:
         elif fmt == "ini":
             write(os.path.join(scenes, "case.ini"), text)
             data = b"[pps]\nload = \"case.ini\"\n"
+        elif fmt == "eyes":
+            write(os.path.join(scenes, "case_eyes.ini"), text)
+            data = b"[perception]\ncalibration = \"case_eyes.ini\"\n"
         else:  # position file, read in place of the part its seed is for
             write(os.path.join(scenes, "case.txt"), text)
             data = b"[skin.calibration]\n" + part.encode() + b" = \"case.txt\"\n"

@@ -90,7 +90,7 @@ TEST(EyeCalibration, ErrorsNameLineColumnAndField) {
   const std::string head = "[CAMERA_CALIBRATION_LEFT]\nfx 220\nfy 220\ncx 160\ncy 120\n";
   const std::string right = "[CAMERA_CALIBRATION_RIGHT]\nfx 220\nfy 220\ncx 160\ncy 120\n";
   EXPECT_EQ(where(head + right), "no error");
-  EXPECT_EQ(where(head), "0:0 CAMERA_CALIBRATION_RIGHT");  // the group is missing
+  EXPECT_EQ(where(head), "6:0 CAMERA_CALIBRATION_RIGHT");  // missing: at the end of the file
   EXPECT_EQ(where("[CAMERA_CALIBRATION_LEFT]\nfx 220\nfy 220\ncx 160\n" + right),
             "1:1 CAMERA_CALIBRATION_LEFT.cy");  // missing key: at the group's header
   EXPECT_EQ(where(head + right + "[CAMERA_CALIBRATION_LEFT]\n"), "11:1 CAMERA_CALIBRATION_LEFT");

@@ -117,6 +117,82 @@ TEST(SceneCheck, WhatTheFilesBroughtIsReported) {
       << d.warnings[0].text();
 }
 
+// icubEyes.ini's camera groups, as the stereoCalib module writes them (640 x 480 here).
+const char* const kEyesIni = R"([CAMERA_CALIBRATION_LEFT]
+projection pinhole
+drawCenterCross 0
+w 640
+h 480
+fx 438.8
+fy 438.0
+cx 348.6
+cy 205.0
+k1 -0.37
+k2 0.17
+p1 0.001
+p2 -0.002
+
+[CAMERA_CALIBRATION_RIGHT]
+projection pinhole
+drawCenterCross 0
+w 640
+h 480
+fx 441.2
+fy 440.6
+cx 322.1
+cy 231.9
+k1 -0.36
+k2 0.15
+p1 0.0
+p2 0.0
+
+[STEREO_DISPARITY]
+HN (0.99 0.01 0.0 0.0 -0.01 0.99 0.0 0.068 0.0 0.0 1.0 0.0 0.0 0.0 0.0 1.0)
+)";
+
+TEST(SceneCheck, TheEyeCamerasComeFromAnIcubEyesFile) {
+  testing::TempDir dir;
+  write_file_atomic(dir / "icubEyes.ini", kEyesIni);
+  const std::string scene = "[perception]\nmode = \"stereo\"\ncalibration = \"icubEyes.ini\"\n";
+  const SceneDescription d = load(dir, scene);
+  ASSERT_EQ(d.notes.size(), 1u);
+  EXPECT_NE(d.notes[0].text().find("scene.toml:3:15: perception.calibration: eye cameras from"),
+            std::string::npos)
+      << d.notes[0].text();
+  // The World's eyes render and triangulate through them, scaled to 320 x 240.
+  const World w(d);
+  const StereoIntrinsics& k = w.model().cameras;
+  EXPECT_EQ(k.left.width, 320);
+  EXPECT_EQ(k.left.height, 240);
+  EXPECT_NEAR(k.left.fx, 219.4, 1e-9);
+  EXPECT_NEAR(k.left.cx, (348.6 + 0.5) / 2 - 0.5, 1e-9);
+  EXPECT_NEAR(k.left.k1, -0.37, 1e-12);
+  EXPECT_NEAR(k.left.p2, -0.002, 1e-12);
+  EXPECT_NEAR(k.right.fy, 220.3, 1e-9);
+  EXPECT_NEAR(k.right.cy, (231.9 + 0.5) / 2 - 0.5, 1e-9);
+  // Without the key: the iCub's typical intrinsics.
+  EXPECT_EQ(World(load(dir, "[perception]\nmode = \"stereo\"\n")).model().cameras.left.fx,
+            StereoIntrinsics().left.fx);
+
+  // A missing file is the scene's mistake, a malformed one the file's, at its line and key.
+  Error e = load_error(dir, "[perception]\ncalibration = \"nowhere.ini\"\n");
+  EXPECT_EQ(e.where().file, (dir / "scene.toml").string());
+  EXPECT_EQ(e.where().line, 2);
+  EXPECT_EQ(e.where().field, "perception.calibration");
+  std::string bad = kEyesIni;
+  bad.replace(bad.find("fy 440.6"), 8, "fy -440");
+  write_file_atomic(dir / "icubEyes.ini", bad);
+  e = load_error(dir, scene);
+  EXPECT_EQ(e.where().file, (dir / "icubEyes.ini").string());
+  EXPECT_EQ(e.where().line, 21);
+  EXPECT_EQ(e.where().field, "CAMERA_CALIBRATION_RIGHT.fy");
+  bad = kEyesIni;
+  bad.replace(bad.find("[CAMERA_CALIBRATION_RIGHT]"), 26, "[SOMETHING_ELSE]");
+  write_file_atomic(dir / "icubEyes.ini", bad);
+  e = load_error(dir, scene);
+  EXPECT_NE(e.message().find("no [CAMERA_CALIBRATION_RIGHT] group"), std::string::npos) << e.what();
+}
+
 TEST(SceneCheck, APartShorterThanThePortLoadsWithAWarning) {
   // The original's blank template says size 191 for the hand's 192 slots.
   testing::TempDir dir;
