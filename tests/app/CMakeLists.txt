@@ -97,8 +97,10 @@ periskin_add_test(app_gui_controller_test
   LIBS periskin_app)
 
 # ---- The robot's eyes in a World: the tick renders them through the app's RenderedEyes
-# (headless EGL), the stereo perception tracks a simulated ball
+# (headless EGL), the stereo perception tracks a simulated ball; learning through the eyes
+# against the oracle on the same approaches, and with a camera error (StereoScenarioGLTest:
+# about a minute each)
 periskin_add_test(app_eyes_test
-  SOURCES eyes_test.cpp
+  SOURCES eyes_test.cpp stereo_scenario_test.cpp
   LIBS periskin_app
   LABELS gl)

@@ -42,3 +42,7 @@ periskin_add_bench(net_bench LIBS periskin_net)
 # the rendering of an eye pair, and a fixed OpenCV reference to quote them against
 periskin_add_bench(perception_bench LIBS periskin_eye_rig opencv_core opencv_imgproc)
 target_include_directories(perception_bench SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+
+# eyes: the real-time factor of stereo-learn-left-forearm (eye pairs rendered headless, the
+# pipeline on them) against the same scene with the oracle
+periskin_add_bench(eyes_bench LIBS periskin_app)
