@@ -73,6 +73,7 @@ InteractionResult draw_frame(AppState& state, Renderer& renderer, const FrameSet
   const bool fast = options.quality == RenderQuality::Fast;
   std::vector<PixelRect> covered;
   if (settings.ui) {
+    apply_ui_mode(state.ui.projector);  // first: it resets the style when the mode changes
     set_opaque_panels(fast);
     ImGui_ImplOpenGL3_NewFrame();
     if (settings.ignore_mouse) {
@@ -85,12 +86,18 @@ InteractionResult draw_frame(AppState& state, Renderer& renderer, const FrameSet
     if (settings.interactive)
       result = handle_interaction(state, settings.width, settings.height, settings.now);
     draw_panels(state, settings.now);
+    if (state.quit_request) result.quit = true;
     ImGui::Render();
     if (fast) covered = opaque_panel_rects();
   }
   options.covered = covered;
   sync_receptive_field(state);
-  SceneView view = build_scene_view(*state.world, state.view);
+  ViewOptions view_options = state.view;
+  if (state.ui.projector) {  // larger taxels and the colour-blind safe palette
+    view_options.taxel_radius *= kProjectorTaxelScale;
+    view_options.high_contrast = true;
+  }
+  SceneView view = build_scene_view(*state.world, view_options);
   highlight_inspected_cone(state, view);
   state.keep_camera_clear(view, double(settings.width) / std::max(settings.height, 1));
   if (settings.profile) {
@@ -98,6 +105,7 @@ InteractionResult draw_frame(AppState& state, Renderer& renderer, const FrameSet
     options.profile = &settings.profile->scene;
   }
   renderer.render(view, state.camera, settings.width, settings.height, options);
+  if (settings.after_scene) settings.after_scene();
   if (settings.ui) {
     const double draw_start = settings.profile ? settings.profile->scene.clock_now() : 0.0;
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "app/ui/app_state.h"
+#include "app/ui/session_record.h"
 
 namespace periskin::app {
 
@@ -48,6 +49,40 @@ void set_threshold(AppState& state, double threshold, double now);
 // Invalid values are reported in the status bar; the World keeps its parameters.
 void apply_control_params(AppState& state, const AvoidReachParams& params, double now);
 void apply_gaze_params(AppState& state, const GazeParams& params, double now);
+
+// Ctrl+left drag: the object follows `target`; released, it keeps its speed.
+void drag_object(AppState& state, int object, const Vec3& target);
+void release_drag(AppState& state);
+
+// A click on a taxel: selects and inspects it (`add`: Ctrl+click keeps the selection).
+void select_taxel(AppState& state, const TaxelRef& taxel, bool add, double now);
+
+// Projector mode on or off (F11, View > Projector mode).
+void toggle_projector(AppState& state, double now);
+
+// The Robot panel's joint sliders: the body moves there (World::set_joints, Move).
+void set_joints(AppState& state, const JointVector& q);
+// A change of the World that a session record cannot repeat (a file loaded...).
+void note_unrecorded(AppState& state, const std::string& what);
+// Makes the World request a recorded action made (session_record.h), at `where` in the
+// session file for errors. Every action above that changes the World records one.
+void replay_action(AppState& state, const SessionEvent& event, const SourceLocation& where);
+
+// A posture preset (a teleport), the robot's model errors, forgetting what was learned.
+void set_posture(AppState& state, const std::string& name, double now);
+void set_belief(AppState& state, const BodyErrors& belief, double now);
+void reset_counts(AppState& state, double now);
+// The Skin panel's model error: the robot believes the skin of the inspected taxel's part
+// `offset` m out along that taxel's normal (negative: into the body), as a miscalibration
+// would (paper Figs. 7 and 9). False when no taxel is inspected.
+bool set_skin_offset(AppState& state, double offset, double now);
+// The offset along the inspected taxel's normal that the belief holds now (m).
+double skin_offset(const AppState& state);
+// The World afresh from `scene` (a lesson's restart, a dropped scene file); the UI's
+// own choices (projector mode, the lesson) stay.
+void reload_scene(AppState& state, const SceneDescription& scene, double now);
+// Opens a panel by its name in [view] panels ("inspector", "lesson"...); false when unknown.
+bool open_panel(UiState& ui, const std::string& name);
 
 // The robot (Connect panel, periskin connect / replay). The name server is the panel's
 // HOST:PORT, else YARP's search (yarp.conf); a bad field or no name server is reported and

@@ -502,10 +502,8 @@ void read_run(TomlTable& root, SceneDescription& d) {
 
 }  // namespace
 
-SceneDescription parse_scene(std::string_view text, const std::string& file_name,
-                             const RobotModel& robot) {
-  TomlDocument doc(text, file_name);
-  TomlTable root = doc.root();
+SceneDescription read_scene(TomlTable& root, const std::string& file_name,
+                            const RobotModel& robot) {
   SceneDescription d;
   d.file = file_name;
   d.skin.visible.assign(std::begin(kAllSkinParts), std::end(kAllSkinParts));
@@ -523,6 +521,14 @@ SceneDescription parse_scene(std::string_view text, const std::string& file_name
   read_showers(root, d);
   read_control(root, d);
   read_run(root, d);
+  return d;
+}
+
+SceneDescription parse_scene(std::string_view text, const std::string& file_name,
+                             const RobotModel& robot) {
+  TomlDocument doc(text, file_name);
+  TomlTable root = doc.root();
+  SceneDescription d = read_scene(root, file_name, robot);
   root.finish();
   d.locations = doc.locations();
   return d;

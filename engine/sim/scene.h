@@ -138,6 +138,7 @@ struct SceneDescription {
 };
 
 // ---- [SECTION] Loading -------------------------------------------------------------------------
+class TomlTable;
 
 // Parses and validates a scene against the robot model (posture and joint names,
 // joint limits, skin part names). Throws Error (file:line:col: field: what).
@@ -147,5 +148,10 @@ SceneDescription parse_scene(std::string_view text, const std::string& file_name
 // taxels it names are checked against the skin it makes, so every command finds a
 // mistake when the scene loads. `path` must be a file (a directory is an Error).
 SceneDescription load_scene(const std::filesystem::path& path, const RobotModel& robot);
+// The scene's tables of a document that holds more (a lesson file is a scene plus
+// [lesson] and [[steps]]): reads and checks them and leaves the other keys of `root`
+// to the caller, who calls root.finish().
+SceneDescription read_scene(TomlTable& root, const std::string& file_name,
+                            const RobotModel& robot);
 
 }  // namespace periskin
