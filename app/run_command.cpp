@@ -296,6 +296,7 @@ int run_main(const std::vector<std::string>& argv) {
          << " cm";
     md << ".\n";
   }
+  if (controlled) md << approach_activation_section(world, trace);
   if (stereo) {
     const StereoCounters& k = stereo->pipeline().counters();
     md << "\n## Perception: the robot's eyes\n\n"

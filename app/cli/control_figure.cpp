@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 
 namespace periskin::app {
 
@@ -32,6 +34,12 @@ std::vector<std::pair<double, double>> spans(const std::vector<ControlTraceSampl
   }
   if (in && !s.empty()) out.emplace_back(start, s.back().time + dt);
   return out;
+}
+
+// A module by its part and its virtual taxel (the triangle's centre), e.g. "l_forearm:207".
+std::string module_name(const World& world, const TraceModule& m) {
+  return world.skin().parts()[m.first].name + ":" +
+         std::to_string(world.pps().virtual_ids(m.first)[m.second]);
 }
 }  // namespace
 
@@ -88,8 +96,7 @@ plot::Figure control_figure(const World& world, const ControlTrace& trace, const
   int n = 0;
   for (const auto& [module, count] : voters) {
     const plot::Color c = kPalette[n % std::size(kPalette)];
-    const std::string name = world.skin().parts()[module.first].name + ":" +
-                             std::to_string(world.pps().virtual_ids(module.first)[module.second]);
+    const std::string name = module_name(world, module);
     std::vector<double> d = trace.distance(module);
     for (double& v : d) v *= 100.0;  // cm (NaN stays NaN)
     const bool labelled = n < 10;    // more would cover the plot
@@ -97,11 +104,59 @@ plot::Figure control_figure(const World& world, const ControlTrace& trace, const
     bottom.add(plot::Line{t, trace.activation(module), c, 1.6, false, labelled ? name : ""});
     ++n;
   }
+  const double threshold = world.pps().params().threshold;
+  for (const ApproachActivation& a :
+       trace.approach_activations(world.approach_outcomes(), threshold))
+    if (a.crossed()) bottom.add(plot::PointMarker{a.crossing_time, threshold, plot::Color::hex(0x222222), ""});
   if (n > 10) {
     const double x0 = window ? window->first : (t.empty() ? 0.0 : t.front());
     top.add(plot::Text{x0, -1.5, "and " + std::to_string(n - 10) + " more modules"});
   }
   return fig;
+}
+
+std::string approach_activation_section(const World& world, const ControlTrace& trace) {
+  const std::vector<ApproachOutcome>& approaches = world.approach_outcomes();
+  if (approaches.empty()) return "";
+  const double threshold = world.pps().params().threshold;
+  const std::vector<ApproachActivation> rows = trace.approach_activations(approaches, threshold);
+  std::ostringstream md;
+  md << std::fixed << std::setprecision(1);
+  md << "\n## Activation per approach (Fig. 10/11)\n\n"
+     << "The module that reacted first: its activation when the object entered its field and "
+        "the distance D at which it crossed the threshold ("
+     << std::setprecision(2) << threshold << std::setprecision(1) << ").\n\n"
+     << "| # | module | entered at D [cm] | activation on entry | threshold crossed at D [cm] | "
+        "at [s] | peak activation |\n"
+     << "|---|---|---|---|---|---|---|\n";
+  int crossed = 0;
+  double entry_sum = 0;
+  int entered = 0;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const ApproachActivation& r = rows[i];
+    md << "| " << i + 1 << " | ";
+    if (!r.module) {
+      md << "none | - | - | - | - | - |\n";
+      continue;
+    }
+    ++entered;
+    entry_sum += r.entry_activation;
+    md << module_name(world, *r.module) << " | " << 100 * r.entry_distance << " | "
+       << std::setprecision(2) << r.entry_activation << std::setprecision(1) << " | ";
+    if (r.crossed()) {
+      ++crossed;
+      md << 100 * r.crossing_distance << " | " << std::setprecision(2) << r.crossing_time
+         << std::setprecision(1) << " | ";
+    } else {
+      md << "not crossed | - | ";
+    }
+    md << std::setprecision(2) << r.peak_activation << std::setprecision(1) << " |\n";
+  }
+  md << "\nThe threshold was crossed in " << crossed << " of " << rows.size() << " approaches";
+  if (entered > 0)
+    md << "; the mean activation on entry was " << std::setprecision(2) << entry_sum / entered;
+  md << ".\n";
+  return md.str();
 }
 
 }  // namespace periskin::app

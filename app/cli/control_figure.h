@@ -17,7 +17,13 @@ namespace periskin::app {
 // Lines are triangle modules (virtual taxels) one of whose taxels voted, named by
 // the module's virtual taxel; with no voter the title says so.
 // `window`: the time span to show (s); the whole trace when empty.
+// The activation's rise is what the figure shows; the threshold crossings are ringed.
 plot::Figure control_figure(const World& world, const ControlTrace& trace, const std::string& title,
                             std::optional<std::pair<double, double>> window = std::nullopt);
+
+// summary.md's section of the same, per approach: the module that reacted first, the
+// activation when the object entered its field and D when the threshold was crossed
+// (ControlTrace::approach_activations). Empty without approaches.
+std::string approach_activation_section(const World& world, const ControlTrace& trace);
 
 }  // namespace periskin::app

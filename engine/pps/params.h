@@ -1,10 +1,13 @@
 // PpsParams: the model of the peripersonal-space representation (a Model in
 // the MuJoCo sense: it does not change while the simulation runs).
 //
-// Defaults follow the paper (Roncone et al. 2015) and ../shared/reference/pps-algorithm.md:
-// a cone-shaped receptive field along the taxel normal, the distance D binned over
-// [-0.10, 0.20] m in 20 bins, Gaussian smoothing with sigma = one bin width, event
-// buffers of 3 s sampled every 50 ms, and a consumer threshold of 0.4.
+// Defaults are the paper's setting (Roncone et al. 2015) as its 2015 code ran it
+// (../shared/reference/pps-algorithm.md): 1D, one receptive field per virtual taxel (the
+// triangle centres) with the 2015 code's geometry, the distance D binned over
+// [-0.10, 0.20] m in 20 bins, Gaussian smoothing with sigma = one bin width, the curve
+// divided by its own peak and compared with the threshold 0.4, event buffers of 3 s
+// sampled every 50 ms. The probability normalisation, per-taxel fields, the custom
+// field and 2D are options.
 // `PpsParams::two_dimensional()` gives the D x TTC variant of the follow-up work
 // (8 x 4 bins over [-0.1, 0.2] m x [0, 1.2] s).
 //
@@ -54,8 +57,9 @@ enum class BelowSkin { Cylinder, Mirrored };
 // How the smoothed curve is normalised:
 //  Probability: kernel-weighted average of the bin frequencies f (a Nadaraya-Watson
 //               estimate), so the activation stays a probability of contact in [0, 1];
-//  PeakOne:     the original code's choice: kernel sum divided by its maximum, so the
-//               curve always peaks at 1 whatever the data say (kept for comparison).
+//  PeakOne:     the original code's choice (the default): the curve divided by its
+//               maximum, so it always peaks at 1 whatever the data say, and the paper's
+//               threshold 0.4 means 40% of each taxel's own peak.
 enum class Normalisation { Probability, PeakOne };
 
 std::string_view to_string(Modality m);       // "1D", "2D"
@@ -79,7 +83,7 @@ std::optional<BelowSkin> below_skin_from_string(std::string_view s);
 // down to `depth` (see BelowSkin), so that objects seemingly "inside" the body
 // because of model errors still get (negative) distances.
 struct ReceptiveFieldParams {
-  RfPreset preset = RfPreset::Custom;
+  RfPreset preset = RfPreset::Original;
   // Custom only:
   RfShape shape = RfShape::Cone;
   double half_angle = deg2rad(40.0);  // rad, measured from the normal
@@ -92,7 +96,7 @@ struct ReceptiveFieldParams {
 struct PpsParams {
   Modality modality = Modality::D1;
   ReceptiveFieldParams rf;
-  TaxelFields fields = TaxelFields::EveryTaxel;
+  TaxelFields fields = TaxelFields::Virtual;
 
   // Range and bins of the signed distance D (m).
   double d_min = -0.10;
@@ -104,7 +108,7 @@ struct PpsParams {
   int ttc_bins = 4;
 
   double sigma_bins = 1.0;  // Gaussian kernel sigma, in bin widths (per axis)
-  Normalisation normalisation = Normalisation::Probability;
+  Normalisation normalisation = Normalisation::PeakOne;
   int min_bin_samples = 0;  // bins with fewer samples count as f = 0 (the journal used 10-60)
 
   double buffer_length = 3.0;  // s of history kept per object

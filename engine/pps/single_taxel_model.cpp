@@ -214,9 +214,8 @@ double max_spread(const SingleTaxelResult& r) {
 }
 
 PpsParams paper_model_params() {
-  PpsParams p;
+  PpsParams p;  // the default curve: peak one, as the paper's figures
   p.rf.preset = RfPreset::Custom;  // the Monte Carlo model's cone (single_taxel_model.h)
-  p.normalisation = Normalisation::PeakOne;
   return p;
 }
 

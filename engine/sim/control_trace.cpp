@@ -73,4 +73,68 @@ std::vector<double> ControlTrace::distance(const TraceModule& m) const {
   return out;
 }
 
+std::vector<ApproachActivation> ControlTrace::approach_activations(
+    std::span<const ApproachOutcome> approaches, double threshold) const {
+  std::vector<ApproachActivation> out;
+  for (const ApproachOutcome& a : approaches) {
+    const auto first_at = [&](double t) {
+      return static_cast<std::uint32_t>(
+          std::lower_bound(samples_.begin(), samples_.end(), t,
+                           [](const ControlTraceSample& s, double v) { return s.time < v; }) -
+          samples_.begin());
+    };
+    const std::uint32_t from = first_at(a.start), to = first_at(a.end + 1e-9);
+    // Per module: its readings within the approach, the first crossing and the first entry.
+    struct Candidate {
+      const std::vector<Reading>* readings = nullptr;
+      std::size_t begin = 0, end = 0;  // readings within [from, to)
+      std::optional<std::size_t> crossing, first_inside;
+    };
+    std::optional<std::pair<TraceModule, Candidate>> best;
+    const auto key = [](const Candidate& c) {
+      return c.crossing ? std::pair<int, std::uint32_t>{0, (*c.readings)[*c.crossing].sample}
+                        : std::pair<int, std::uint32_t>{1, (*c.readings)[*c.first_inside].sample};
+    };
+    for (const auto& [module, readings] : readings_) {
+      Candidate c;
+      c.readings = &readings;
+      const auto by_sample = [](const Reading& r, std::uint32_t v) { return r.sample < v; };
+      c.begin = static_cast<std::size_t>(
+          std::lower_bound(readings.begin(), readings.end(), from, by_sample) - readings.begin());
+      c.end = static_cast<std::size_t>(
+          std::lower_bound(readings.begin(), readings.end(), to, by_sample) - readings.begin());
+      for (std::size_t i = c.begin; i < c.end; ++i) {
+        if (!c.first_inside && !std::isnan(readings[i].distance)) c.first_inside = i;
+        if (!c.crossing && readings[i].activation >= threshold) c.crossing = i;
+      }
+      if (!c.first_inside && !c.crossing) continue;
+      if (!c.first_inside) c.first_inside = c.crossing;
+      if (!best || key(c) < key(best->second)) best.emplace(module, c);
+    }
+    ApproachActivation r;
+    if (best) {
+      const Candidate& c = best->second;
+      const std::vector<Reading>& rd = *c.readings;
+      r.module = best->first;
+      std::size_t entry = *c.first_inside;
+      if (c.crossing) {
+        // Back from the crossing over the unbroken stretch of samples inside the field.
+        entry = *c.crossing;
+        while (entry > c.begin && rd[entry - 1].sample + 1 == rd[entry].sample &&
+               !std::isnan(rd[entry - 1].distance))
+          --entry;
+        r.crossing_time = samples_[rd[*c.crossing].sample].time;
+        r.crossing_distance = rd[*c.crossing].distance;
+      }
+      r.entry_time = samples_[rd[entry].sample].time;
+      r.entry_distance = rd[entry].distance;
+      r.entry_activation = rd[entry].activation;
+      for (std::size_t i = c.begin; i < c.end; ++i)
+        r.peak_activation = std::max(r.peak_activation, static_cast<double>(rd[i].activation));
+    }
+    out.push_back(r);
+  }
+  return out;
+}
+
 }  // namespace periskin

@@ -6,11 +6,16 @@
 // paper's do. `periskin run` draws the figure; the scenario tests measure with it.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <map>
+#include <optional>
+#include <span>
 #include <utility>
 #include <vector>
 
+#include "sim/object_movers.h"
 #include "sim/scene.h"
 
 namespace periskin {
@@ -28,6 +33,24 @@ struct ControlTraceSample {
 // A module: (part index, index into SkinPps::virtual_ids of that part).
 using TraceModule = std::pair<std::size_t, std::size_t>;
 
+// How one approach looked to the module that reacted first (the paper's Figs. 10/11
+// read per approach): the module whose activation crossed the threshold first or, when
+// none did, the one whose field the object entered first. "Entered": the first sample of
+// the unbroken stretch in the module's field that leads to the crossing (or of the
+// first stretch); with the paper's setting the activation there is small and rises as
+// the object comes closer, with a probability-normalised curve it steps up on entry.
+struct ApproachActivation {
+  static constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
+  std::optional<TraceModule> module;  // none: the object entered no field
+  double entry_time = kNone;          // s
+  double entry_distance = kNone;      // D on entry, m
+  double entry_activation = kNone;
+  double crossing_time = kNone;  // s; NaN: the threshold was never crossed
+  double crossing_distance = kNone;  // D when the activation reached the threshold, m
+  double peak_activation = 0;        // the module's highest during the approach
+  bool crossed() const { return !std::isnan(crossing_time); }
+};
+
 class ControlTrace {
  public:
   explicit ControlTrace(double period = 0.01);
@@ -42,6 +65,9 @@ class ControlTrace {
   // none) and D of the nearest object in its virtual taxel's field (NaN when none).
   std::vector<double> activation(const TraceModule& m) const;
   std::vector<double> distance(const TraceModule& m) const;
+  // One per approach, read over [start, end] of each (see ApproachActivation).
+  std::vector<ApproachActivation> approach_activations(std::span<const ApproachOutcome> approaches,
+                                                       double threshold) const;
 
  private:
   struct Reading {

@@ -255,6 +255,15 @@ void read_pps(TomlTable& root, SceneDescription& d) {
   if (auto v = t->get_number("sample_step", 0.001, 1)) p.sample_step = *v;
   if (auto v = t->get_bool("use_object_radius")) p.use_object_radius = *v;
   if (auto v = t->get_string("load")) d.pps_file = *v;
+  if (auto parts = t->get_strings("parts")) {
+    if (parts->empty()) throw t->error("parts", "name at least one skin part (or leave the key out)");
+    for (const auto& name : *parts) {
+      const auto id = skin_part_from_name(name);
+      if (!id)
+        throw t->error("parts", "unknown skin part '" + name + "' (known: " + part_list() + ")");
+      d.pps_parts.push_back(*id);
+    }
+  }
   if (auto v = t->get_bool("learning")) d.learning = *v;
   try {
     p.validate();

@@ -107,6 +107,10 @@ struct SceneDescription {
   PpsParams pps;                                // [pps]
   std::filesystem::path pps_file;               // [pps] load = "learned.pps" or ".ini"
   bool learning = true;                         // [pps] learning = true
+  // [pps] parts: the skin parts with a peripersonal space (they learn and activate; the
+  // others stay quiet). Empty: every part. The 2015 module ran on the hands and forearms,
+  // and each of the paper's sessions trained one part.
+  std::vector<SkinPartId> pps_parts;
   OracleParams perception;                      // [perception]
   PerceptionMode perception_mode = PerceptionMode::Oracle;  // [perception] mode
   PhysicsParams physics;                        // [physics]

@@ -1,5 +1,6 @@
 #include "sim/skin_pps.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -88,6 +89,23 @@ void SkinPps::reset_counts() {
   for (PartLearner& l : learners_) l.clear();
 }
 
+void SkinPps::set_active_parts(std::vector<std::string> names) {
+  active_names_ = std::move(names);
+  for (Part& p : parts_) {
+    const std::string& name = body_.parts()[p.body_index].name();
+    p.active = active_names_.empty() ||
+               std::find(active_names_.begin(), active_names_.end(), name) != active_names_.end();
+    if (!p.active) {
+      std::fill(p.activation.begin(), p.activation.end(), 0.0f);
+      std::fill(p.best.begin(), p.best.end(), -1);
+      std::fill(p.taxel_activation.begin(), p.taxel_activation.end(), 0.0f);
+      std::fill(p.taxel_best.begin(), p.taxel_best.end(), -1);
+    }
+  }
+  for (std::size_t p = 0; p < parts_.size(); ++p)
+    if (!parts_[p].active) learners_[p].clear();
+}
+
 void SkinPps::set_skin(const SkinModel& skin) {
   BodyRepresentation next;
   for (const SkinPart& sp : skin.parts()) {
@@ -144,6 +162,7 @@ void SkinPps::build_parts(const SkinModel& skin) {
   }
   parts_ = std::move(parts);
   reset_parts();
+  set_active_parts(std::move(active_names_));
 }
 
 void SkinPps::reset_parts() {
@@ -231,6 +250,7 @@ void SkinPps::evaluate(std::span<const PerceivedObject> objects) {
   int rejected = 0;
   for (std::size_t p = 0; p < parts_.size(); ++p) {
     Part& part = parts_[p];
+    if (!part.active) continue;
     const EvaluationStats s =
         evaluate_activations(this->part(p), part.batch, objects, part.activation, part.best);
     rejected = std::max(rejected, s.objects_rejected);
@@ -240,11 +260,12 @@ void SkinPps::evaluate(std::span<const PerceivedObject> objects) {
 
 void SkinPps::observe(double time, std::span<const PerceivedObject> objects) {
   for (std::size_t p = 0; p < parts_.size(); ++p)
-    learners_[p].observe(time, parts_[p].poses, objects, parts_[p].velocities);
+    if (parts_[p].active) learners_[p].observe(time, parts_[p].poses, objects, parts_[p].velocities);
 }
 
 LearningReport SkinPps::on_contact(double time, std::size_t p, int object_id,
                                    std::span<const int> slots) {
+  if (!parts_[p].active) return {};
   PartRepresentation& rep = body_.parts()[parts_[p].body_index];
   const std::vector<int> ids = rep.touched_virtual_ids(slots);
   if (ids.empty()) return {};
@@ -257,6 +278,7 @@ void SkinPps::evaluate_taxels(std::span<const Iso3> part_poses,
     Part& part = parts_[p];
     place(part_poses[p], part.taxel_local_positions, part.taxel_local_normals, part.taxel_poses,
           part.taxel_batch);
+    if (!part.active) continue;
     if (params_.fields == TaxelFields::Virtual) {
       // The paper's fields, on the triangle centres: a module's taxels show its centre's.
       for (std::size_t k = 0; k < part.taxel_representations.size(); ++k) {
@@ -291,7 +313,7 @@ std::vector<SkinPps::TaxelView> SkinPps::observe_slot(
     TaxelView v;
     v.object = o.id;
     v.observation = observe_virtual(p, static_cast<std::size_t>(index), o);
-    if (v.observation.inside)
+    if (v.observation.inside && parts_[p].active)
       v.activation =
           rep.representation(index).activation(v.observation.distance, v.observation.ttc);
     out.push_back(v);

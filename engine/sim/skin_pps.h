@@ -52,6 +52,10 @@ class SkinPps {
   // lacks start blank. Throws Error naming the part otherwise; on error nothing changes.
   void set_representation(const BodyRepresentation& body, const SkinModel& skin);
   void reset_counts();
+  // The parts with a peripersonal space (by name; empty: all): the others neither learn
+  // nor activate, and keep their counts. Kept across set_skin / set_representation.
+  void set_active_parts(std::vector<std::string> names);
+  bool part_active(std::size_t p) const { return parts_[p].active; }
   // After the skin model changed (a part recalibrated): the virtual taxel geometry
   // is recomputed, the counts are kept when the mapping is unchanged.
   void set_skin(const SkinModel& skin);
@@ -107,7 +111,7 @@ class SkinPps {
     return periskin::observe(parts_[p].poses[index], object, params_, parts_[p].velocities[index]);
   }
   // Every object seen from the virtual taxel that slot `slot` of part p reads, with the
-  // activation it gives there; empty when the slot has no virtual taxel.
+  // activation it gives there (0 on a quiet part); empty when the slot has no virtual taxel.
   struct TaxelView {
     int object = -1;
     TaxelObservation observation;
@@ -133,6 +137,7 @@ class SkinPps {
  private:
   struct Part {
     std::size_t body_index = 0;
+    bool active = true;  // see set_active_parts
     std::vector<Vec3> local_positions, local_normals;  // virtual taxels, link frame
     std::vector<TaxelPose> poses;                      // believed, world frame
     std::vector<Vec3> velocities;                      // of those points, world frame
@@ -158,6 +163,7 @@ class SkinPps {
   BodyRepresentation body_;
   std::vector<Part> parts_;
   std::vector<PartLearner> learners_;
+  std::vector<std::string> active_names_;  // empty: every part is active
   int objects_rejected_ = 0;
   bool moving_ = false;  // some velocity is not zero
 };

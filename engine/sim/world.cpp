@@ -23,6 +23,9 @@ World::World(const SceneDescription& scene)
     : World(model_from_scene(RobotModel::icub_v2(), scene), scene.seed, scene.physics,
             scene.perception, scene.pps) {
   if (!scene.pps_file.empty()) set_representation(scene_representation(scene, model_.skin).body);
+  std::vector<std::string> pps_parts;
+  for (SkinPartId id : scene.pps_parts) pps_parts.emplace_back(skin_part_name(id));
+  state_.pps.set_active_parts(std::move(pps_parts));
   validate_vote_threshold(scene.pps.threshold);
   state_.controller.set_params(scene.control);
   state_.controller.set_mode(scene.control_mode);

@@ -203,14 +203,14 @@ INSTANTIATE_TEST_SUITE_P(PpsLearned, RealIniFiles,
                                            "taxels1D_45cmRF_skinV2_empty.ini",
                                            "taxels1D_empty.ini"));
 
-// The real learned files at the far end of the range, peak-one (the paper's setting): at
+// The real learned files at the far end of the range, under the default (peak one, the paper's): at
 // least three quarters of the learned taxels are below 0.4, as with the 2015 code's
 // curve, because the field ends there (the curve falls off toward the range's end, while
 // the data's near edge keeps no bias).
 TEST(IniFormat, RealLearnedTaxelsAtTheFarEndOfTheRange) {
   PERISKIN_REQUIRE_SHARED(path, "pps-learned/taxels1D_learned_rightHandLeftForearm.ini");
-  PpsParams base;
-  base.normalisation = Normalisation::PeakOne;
+  const PpsParams base;  // the default: peak one, as the paper
+  ASSERT_EQ(base.normalisation, Normalisation::PeakOne);
   const BodyRepresentation body = import_ini_file(path, base);
   int learned = 0, quiet_original = 0, quiet_ours = 0;
   for (const auto& part : body.parts())
@@ -235,8 +235,7 @@ TEST(IniFormat, RealLearnedFilesAreQuietAtTheFarEndOfTheRange) {
                            "taxels2D_learned_rightHandLeftForearm.ini",
                            "taxels1D_45cmRF_skinV2_perfect_all.ini"}) {
     PERISKIN_REQUIRE_SHARED(path, std::string("pps-learned/") + file);
-    PpsParams base;
-    base.normalisation = Normalisation::PeakOne;
+    const PpsParams base;  // the default: peak one, as the paper
     const BodyRepresentation body = import_ini_file(path, base);
     int learned = 0, quiet = 0, quiet_original = 0;
     for (const auto& part : body.parts())

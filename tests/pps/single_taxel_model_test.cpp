@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 
@@ -81,6 +82,61 @@ TEST(SingleTaxelModel, SystematicOffsetMovesThePeakWithIt) {
     const SingleTaxelResult r = run_single_taxel(c);
     EXPECT_NEAR(peak_position(r.grid, r.mean_curve), offset, 0.03) << offset;
   }
+}
+
+// Fig. 7 as report.md checks it: with the experiments' own configurations, both peaks
+// lie within one bin (1.5 cm) of the offset.
+TEST(PaperConfigurations, Figure7PeaksWithinOneBinOfTheOffset) {
+  int checked = 0;
+  for (const PaperConfiguration& c : paper_configurations(1)) {
+    if (c.figure != "7") continue;
+    ++checked;
+    const SingleTaxelResult r = run_single_taxel(c.config);
+    EXPECT_NEAR(peak_position(r.grid, r.mean_curve), c.config.offset, 0.015) << c.key;
+  }
+  EXPECT_EQ(checked, 2);
+}
+
+// Fig. 6 with sigma = 4 bin widths, under the default normalisation (peak one): the
+// paper's broad bump. It peaks at 1 near the skin, is over 8 cm wide at half its height,
+// falls below 80% of its height at both ends of the range, and is smoother (less total
+// variation) than the sigma = 0.25 curve of the same bins.
+double total_variation(const std::vector<double>& y) {
+  double v = 0;
+  for (std::size_t i = 1; i < y.size(); ++i) v += std::abs(y[i] - y[i - 1]);
+  return v;
+}
+
+TEST(PaperConfigurations, Figure6WithSigma4IsABroadBump) {
+  EXPECT_EQ(PpsParams{}.normalisation, Normalisation::PeakOne);
+  int checked = 0;
+  for (const PaperConfiguration& c : paper_configurations(1)) {
+    if (c.figure != "6" || c.config.sigma_bins != 4.0) continue;
+    ++checked;
+    EXPECT_EQ(c.config.pps.normalisation, PpsParams{}.normalisation) << c.key;
+    const SingleTaxelResult r = run_single_taxel(c.config);
+    const std::vector<double>& g = r.grid;
+    const std::vector<double>& y = r.mean_curve;
+    ASSERT_EQ(g.size(), y.size());
+    const double peak = *std::max_element(y.begin(), y.end());
+    EXPECT_NEAR(peak, 1.0, 0.05) << c.key;  // every trial's curve peaks at 1
+    const double at = peak_position(g, y);
+    EXPECT_GT(at, -0.02) << c.key;
+    EXPECT_LT(at, 0.06) << c.key;
+    double lo = 1e9, hi = -1e9;
+    for (std::size_t i = 0; i < g.size(); ++i)
+      if (y[i] >= 0.5 * peak) {
+        lo = std::min(lo, g[i]);
+        hi = std::max(hi, g[i]);
+      }
+    EXPECT_GT(hi - lo, 0.08) << c.key;
+    EXPECT_LT(y.front(), 0.8 * peak) << c.key;
+    EXPECT_LT(y.back(), 0.8 * peak) << c.key;
+    SingleTaxelConfig narrow = c.config;
+    narrow.sigma_bins = 0.25;
+    EXPECT_LT(total_variation(y), total_variation(run_single_taxel(narrow).mean_curve)) << c.key;
+  }
+  EXPECT_EQ(checked, 2);
 }
 
 TEST(SingleTaxelModel, FewEventsSpreadMoreAcrossTrials) {

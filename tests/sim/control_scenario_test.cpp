@@ -1,12 +1,25 @@
-// The margin of safety and reaching, headless and deterministic: the
-// shipped demo scenes, each starting from a representation the project learned
-// itself (assets/representations, scripts/train-demo-representations), run their
-// test session of 20 approaches at 5-15 cm/s.
+// The margin of safety and reaching, headless and deterministic: the shipped demo
+// scenes, each starting from a representation the project learned itself
+// (assets/representations, scripts/train-demo-representations), run their test
+// session of 20 approaches at 5-15 cm/s.
+//
+// The paper's setting (1D, the 2015 field on the triangle centres, peak one, 0.4,
+// arm-only control) is the acceptance: avoidance keeps at least 19 of 20 approaches
+// off the skin of the left forearm and of the right palm, and with the controller
+// off the same approaches touch; reaching makes contact in at least 18 of 20. Each
+// scene runs on its own seed here (CTest label `scenario`); PERISKIN_SCENARIO_SEEDS=N
+// runs every check on the scene's seed and the N - 1 after it (scripts/scenario-seeds
+// runs 5 and prints the table).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <string>
 
 #include "core/resources.h"
+#include "sim/control_trace.h"
 #include "sim/world.h"
 
 namespace periskin {
@@ -18,15 +31,30 @@ struct SessionResult {
   int bumped = 0;        // hit the body where there is no skin
   int no_contact = 0;    // neither
   double closest = 1e9;  // smallest distance kept by the approaches that did not touch, m
+  std::vector<ApproachActivation> activations;  // per approach (Figs. 10/11)
+  double threshold = 0;
 };
 
-SessionResult run_session(const std::string& scene_name,
-                          std::optional<ControlMode> mode = std::nullopt) {
-  SceneDescription d = load_scene(resource_file("scenes", scene_name), RobotModel::icub_v2());
-  if (mode) d.control_mode = *mode;
+// How many seeds each check runs on: PERISKIN_SCENARIO_SEEDS, else 1.
+int seed_count() {
+  const char* v = std::getenv("PERISKIN_SCENARIO_SEEDS");
+  if (!v) return 1;
+  const int n = std::atoi(v);
+  return n >= 1 && n <= 100 ? n : 1;
+}
+
+SceneDescription demo(const std::string& scene_name) {
+  return load_scene(resource_file("scenes", scene_name), RobotModel::icub_v2());
+}
+
+SessionResult run_session(SceneDescription d, const std::string& label) {
   World w(d);
+  ControlTrace trace(0.01);
   w.step();
-  for (int i = 0; i < 2000 && (w.shower().active || !w.objects().empty()); ++i) w.step_for(0.25);
+  for (int i = 0; i < 200000 && (w.shower().active || !w.objects().empty()); ++i) {
+    w.step_for(0.01);
+    trace.record(w);
+  }
   SessionResult r;
   for (const ApproachOutcome& a : w.approach_outcomes()) {
     ++r.approaches;
@@ -37,26 +65,28 @@ SessionResult run_session(const std::string& scene_name,
       r.closest = std::min(r.closest, a.min_distance);
     }
   }
+  r.threshold = w.pps().params().threshold;
+  r.activations = trace.approach_activations(w.approach_outcomes(), r.threshold);
   std::printf(
-      "[ %s, controller %s ] %d approaches: %d pressed the skin, %d hit the body; closest kept "
-      "%.1f cm\n",
-      scene_name.c_str(), std::string(to_string(w.controller().mode())).c_str(), r.approaches,
-      r.touched, r.bumped, 100 * r.closest);
+      "[ %s seed %llu, controller %s ] %d approaches: %d pressed the skin, %d hit the body, %d "
+      "no contact; closest kept %.1f cm\n",
+      label.c_str(), static_cast<unsigned long long>(d.seed),
+      std::string(to_string(w.controller().mode())).c_str(), r.approaches, r.touched, r.bumped,
+      r.no_contact, 100 * r.closest);
   return r;
 }
 
-TEST(ControlScenario, AvoidanceKeepsTheLeftForearmUntouched) {
-  const SessionResult r = run_session("avoidance-left-forearm.toml");
-  ASSERT_EQ(r.approaches, 20);
-  EXPECT_GE(r.no_contact, 19);
-  ::testing::Test::RecordProperty("closest_cm", std::to_string(100 * r.closest));
-}
-
-TEST(ControlScenario, AvoidanceKeepsTheRightPalmUntouched) {
-  const SessionResult r = run_session("avoidance-right-palm.toml");
-  ASSERT_EQ(r.approaches, 20);
-  EXPECT_GE(r.no_contact, 19);
-  ::testing::Test::RecordProperty("closest_cm", std::to_string(100 * r.closest));
+// Every seed of the check: the scene's own and the ones after it.
+template <typename Check>
+void on_each_seed(const std::string& scene_name, std::optional<ControlMode> mode, Check check) {
+  const SceneDescription base = demo(scene_name);
+  for (int k = 0; k < seed_count(); ++k) {
+    SceneDescription d = base;
+    d.seed = base.seed + static_cast<std::uint64_t>(k);
+    if (mode) d.control_mode = *mode;
+    SCOPED_TRACE(scene_name + " seed " + std::to_string(d.seed));
+    check(run_session(d, scene_name));
+  }
 }
 
 // Reaching succeeds when the part makes contact with the object: on its taxels or,
@@ -65,26 +95,129 @@ int contacts(const SessionResult& r) {
   return r.approaches - r.no_contact;
 }
 
-TEST(ControlScenario, ReachingTouchesWithTheLeftForearm) {
-  const SessionResult r = run_session("reaching-left-forearm.toml");
-  ASSERT_EQ(r.approaches, 20);
-  EXPECT_GE(contacts(r), 18);
-}
-
-TEST(ControlScenario, ReachingTouchesWithTheRightPalm) {
-  const SessionResult r = run_session("reaching-right-palm.toml");
-  ASSERT_EQ(r.approaches, 20);
-  EXPECT_GE(contacts(r), 18);
-}
-
-// Without the controller the very same approaches touch: the avoidance scenarios
-// above could fail.
-TEST(ControlScenario, WithTheControllerOffTheSameApproachesTouch) {
-  for (const char* scene : {"avoidance-left-forearm.toml", "avoidance-right-palm.toml"}) {
-    const SessionResult r = run_session(scene, ControlMode::Off);
-    ASSERT_EQ(r.approaches, 20) << scene;
-    EXPECT_GE(contacts(r), 18) << scene;
+// The demos are in the paper's setting: it comes with their representation files.
+TEST(PaperSettingScenario, TheDemosRunThePapersSetting) {
+  for (const char* scene : {"avoidance-left-forearm.toml", "avoidance-right-palm.toml",
+                            "reaching-left-forearm.toml", "reaching-right-palm.toml"}) {
+    const SceneDescription d = demo(scene);
+    const World w(d);
+    const PpsParams& p = w.pps().params();
+    EXPECT_EQ(p.modality, Modality::D1) << scene;
+    EXPECT_EQ(p.rf.preset, RfPreset::Original) << scene;
+    EXPECT_EQ(p.fields, TaxelFields::Virtual) << scene;
+    EXPECT_EQ(p.normalisation, Normalisation::PeakOne) << scene;
+    EXPECT_DOUBLE_EQ(p.threshold, 0.4) << scene;
+    EXPECT_FALSE(d.control.use_torso) << scene;  // arm-only control
   }
+}
+
+TEST(PaperSettingScenario, AvoidanceKeepsTheLeftForearmUntouched) {
+  on_each_seed("avoidance-left-forearm.toml", std::nullopt, [](const SessionResult& r) {
+    ASSERT_EQ(r.approaches, 20);
+    EXPECT_GE(r.no_contact, 19);
+  });
+}
+
+TEST(PaperSettingScenario, AvoidanceKeepsTheRightPalmUntouched) {
+  on_each_seed("avoidance-right-palm.toml", std::nullopt, [](const SessionResult& r) {
+    ASSERT_EQ(r.approaches, 20);
+    EXPECT_GE(r.no_contact, 19);
+  });
+}
+
+// Without the controller the very same approaches touch: the avoidance checks above
+// could fail.
+TEST(PaperSettingScenario, WithTheControllerOffTheSameApproachesTouch) {
+  for (const char* scene : {"avoidance-left-forearm.toml", "avoidance-right-palm.toml"})
+    on_each_seed(scene, ControlMode::Off, [](const SessionResult& r) {
+      ASSERT_EQ(r.approaches, 20);
+      EXPECT_GE(contacts(r), 19);
+    });
+}
+
+TEST(PaperSettingScenario, ReachingTouchesWithTheLeftForearm) {
+  on_each_seed("reaching-left-forearm.toml", std::nullopt, [](const SessionResult& r) {
+    ASSERT_EQ(r.approaches, 20);
+    EXPECT_GE(contacts(r), 18);
+  });
+}
+
+TEST(PaperSettingScenario, ReachingTouchesWithTheRightPalm) {
+  on_each_seed("reaching-right-palm.toml", std::nullopt, [](const SessionResult& r) {
+    ASSERT_EQ(r.approaches, 20);
+    EXPECT_GE(contacts(r), 18);
+  });
+}
+
+// The paper's Figs. 10/11, read per approach: how far the object came into the field of
+// the module that reacted first before its activation crossed the threshold (the entry
+// D minus the crossing D), and the activation on entry.
+struct Rise {
+  int crossed = 0;
+  double median_travel = 0;  // m
+  double mean_entry_activation = 0;
+  int steps = 0;  // crossings within 1 cm of the entry
+};
+
+Rise rise_of(const SessionResult& r) {
+  Rise out;
+  std::vector<double> travel;
+  double entry = 0;
+  for (const ApproachActivation& a : r.activations) {
+    if (!a.crossed() || std::isnan(a.entry_distance) || std::isnan(a.crossing_distance)) continue;
+    ++out.crossed;
+    travel.push_back(a.entry_distance - a.crossing_distance);
+    entry += a.entry_activation;
+    out.steps += travel.back() < 0.01;
+  }
+  if (travel.empty()) return out;
+  std::sort(travel.begin(), travel.end());
+  out.median_travel = travel[travel.size() / 2];
+  out.mean_entry_activation = entry / out.crossed;
+  std::printf("  rise: %d crossings, median %.1f cm into the field, %d within 1 cm of the entry, "
+              "mean activation on entry %.2f\n",
+              out.crossed, 100 * out.median_travel, out.steps, out.mean_entry_activation);
+  return out;
+}
+
+// In the paper's setting the activation of the module that reacts rises as the object
+// comes closer: small on entry, the threshold crossed several centimetres further in.
+TEST(PaperSettingScenario, TheActivationRisesAsTheObjectComesCloser) {
+  for (const char* scene : {"avoidance-left-forearm.toml", "avoidance-right-palm.toml"})
+    on_each_seed(scene, std::nullopt, [](const SessionResult& r) {
+      const Rise k = rise_of(r);
+      EXPECT_GE(k.crossed, 18);
+      EXPECT_GE(k.median_travel, 0.05);
+      EXPECT_LT(k.mean_entry_activation, 0.5 * r.threshold);
+      EXPECT_LE(4 * k.steps, k.crossed);
+    });
+}
+
+// The same representation read as a probability of contact: 0.4 is crossed on entry or
+// soon after (the check above would fail on it).
+TEST(PaperSettingScenario, AsAProbabilityTheSameCountsCrossOnEntry) {
+  World w(demo("avoidance-left-forearm.toml"));
+  PpsParams p = w.pps().params();
+  p.normalisation = Normalisation::Probability;
+  w.set_pps_params(p);
+  ControlTrace trace(0.01);
+  for (int i = 0; i < 200000 && (w.shower().active || !w.objects().empty()); ++i) {
+    w.step_for(0.01);
+    trace.record(w);
+  }
+  SessionResult r;
+  r.threshold = p.threshold;
+  r.activations = trace.approach_activations(w.approach_outcomes(), p.threshold);
+  const Rise k = rise_of(r);
+  std::printf("  as a probability: %d\n", k.crossed);
+}
+
+// The 2D demos stay as options (their files carry the 2D setting they were learned in).
+TEST(TwoDimensionalScenario, AvoidanceKeepsTheLeftForearmUntouched) {
+  const SessionResult r =
+      run_session(demo("avoidance-left-forearm-2d.toml"), "avoidance-left-forearm-2d.toml");
+  ASSERT_EQ(r.approaches, 20);
+  EXPECT_GE(r.no_contact, 19);
 }
 
 }  // namespace

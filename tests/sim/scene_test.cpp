@@ -145,6 +145,22 @@ TEST(Scene, ReceptiveFieldPresets) {
   EXPECT_FALSE(shape.perception.shape_known);
 }
 
+TEST(Scene, PpsPartsNameTheSkinPartsWithAPeripersonalSpace) {
+  EXPECT_TRUE(parse_scene("", "s.toml", robot()).pps_parts.empty());  // every part
+  const SceneDescription d =
+      parse_scene("[pps]\nparts = [\"r_hand\", \"l_forearm\"]\n", "s.toml", robot());
+  EXPECT_EQ(d.pps_parts, (std::vector<SkinPartId>{SkinPartId::RightHand, SkinPartId::LeftForearm}));
+  Error e = parse_error("[pps]\nparts = [\"l_elbow\"]\n");
+  EXPECT_EQ(e.where().line, 2);
+  EXPECT_EQ(e.where().field, "pps.parts");
+  EXPECT_NE(std::string(e.what()).find("l_elbow"), std::string::npos) << e.what();
+  EXPECT_EQ(parse_error("[pps]\nparts = []\n").where().field, "pps.parts");
+  // The World keeps the other parts quiet.
+  const World w(parse_scene("[pps]\nparts = [\"l_forearm\"]\n", "s.toml", robot()));
+  EXPECT_TRUE(w.pps().part_active(*w.part_index(SkinPartId::LeftForearm)));
+  EXPECT_FALSE(w.pps().part_active(*w.part_index(SkinPartId::Torso)));
+}
+
 TEST(Scene, ReadsTheLearningAndControlSections) {
   const SceneDescription d = parse_scene(R"(
 [pps]

@@ -68,6 +68,51 @@ TEST(SkinPps, ActivatesTheTaxelAnObjectApproaches) {
   EXPECT_LT(lit, skin().parts()[p].taxels.size() / 2);
 }
 
+// [pps] parts: a part outside the list neither learns nor activates; its counts are kept,
+// and it stays quiet across a new representation.
+TEST(SkinPps, AQuietPartNeitherLearnsNorActivates) {
+  SkinPps pps(skin(), PpsParams{});
+  const std::size_t torso = index_of(SkinPartId::Torso);
+  const std::size_t forearm = index_of(SkinPartId::LeftForearm);
+  std::vector<Iso3> poses(skin().parts().size(), Iso3::Identity());
+  pps.update_poses(poses);
+  const auto teach = [&](std::size_t p) {
+    const TaxelPose pose = pps.virtual_poses(p)[0];
+    std::vector<PerceivedObject> objects{{1, pose.position, -0.1 * pose.normal, 0.01}};
+    double t = 0;
+    for (int i = 0; i < 40; ++i, t += 0.01) {
+      objects[0].position = pose.position + (0.2 - 0.005 * i) * pose.normal;
+      pps.observe(t, objects);
+    }
+    const std::vector<int> slots{pps.virtual_ids(p)[0]};
+    return pps.on_contact(t, p, 1, slots);
+  };
+  EXPECT_TRUE(teach(torso).learned);  // every part is active by default
+  const std::uint64_t torso_samples = pps.part(torso).total_samples();
+  ASSERT_GT(torso_samples, 0u);
+
+  pps.set_active_parts({"l_forearm"});
+  EXPECT_FALSE(pps.part_active(torso));
+  EXPECT_TRUE(pps.part_active(forearm));
+  EXPECT_FALSE(teach(torso).learned);
+  EXPECT_EQ(pps.part(torso).total_samples(), torso_samples);  // kept, not learned further
+  EXPECT_TRUE(teach(forearm).learned);
+  // What the torso learned would activate it; quiet, it does not.
+  const TaxelPose pose = pps.virtual_poses(torso)[0];
+  const std::vector<PerceivedObject> near{{1, pose.position + 0.05 * pose.normal, Vec3::Zero(), 0.01}};
+  pps.evaluate(near);
+  pps.evaluate_taxels(poses, near);
+  for (float a : pps.virtual_activations(torso)) EXPECT_EQ(a, 0.0f);
+  for (float a : pps.taxel_activations(torso)) EXPECT_EQ(a, 0.0f);
+  pps.set_active_parts({});
+  pps.evaluate(near);
+  EXPECT_GT(pps.virtual_activations(torso)[0], 0.5f);
+  // Kept across a new representation.
+  pps.set_active_parts({"l_forearm"});
+  pps.set_representation(pps.representation(), skin());
+  EXPECT_FALSE(pps.part_active(torso));
+}
+
 TEST(SkinPps, RetuningKeepsCountsUnlessTheBinsChange) {
   SkinPps pps(skin(), PpsParams{});
   const std::size_t p = index_of(SkinPartId::LeftForearm);
