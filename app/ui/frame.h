@@ -2,6 +2,8 @@
 // UI logic, then the 3D scene, then the ImGui draw data on top.
 #pragma once
 
+#include <functional>
+
 #include "app/ui/app_state.h"
 #include "app/ui/interaction.h"
 #include "render/renderer.h"
@@ -21,6 +23,8 @@ struct FrameSettings {
   bool ui = true;             // draw the ImGui panels
   bool interactive = true;    // handle mouse and keyboard
   bool ignore_mouse = false;  // scripted runs: the pointer is nowhere (no hover effects)
+  // Called after the 3D view is drawn and before the panels (a recording of the view alone).
+  std::function<void()> after_scene;
   // Benchmarks: the time of each pass of the 3D scene and of the panels (glFinish after
   // each, so it is what the pass costs; render_options.h: PassTimes).
   FrameTimes* profile = nullptr;

@@ -10,8 +10,11 @@
 #include <cmath>
 #include <cstdio>
 
+#include "app/ui/imgui_setup.h"
 #include "app/ui/interaction.h"
+#include "app/ui/lesson_runner.h"
 #include "app/ui/panel_layout.h"
+#include "app/ui/user_actions.h"
 #include "core/error.h"
 #include "perception/stereo_perception.h"
 #include "sim/scene_check.h"
@@ -46,6 +49,7 @@ OpenPanels open_panels(const UiState& ui) {
   set(PanelId::View, ui.view_panel);
   set(PanelId::Plots, ui.plots_panel);
   set(PanelId::Controller, ui.controller_panel);
+  set(PanelId::Lesson, ui.lesson_panel);
   set(PanelId::Connect, ui.connect_panel);
   return o;
 }
@@ -76,14 +80,19 @@ bool begin_panel(PanelId id, const char* title, bool* open) {
 void draw_panels(AppState& state, double now) {
   const ImVec2 d = ImGui::GetIO().DisplaySize;
   const OpenPanels open = open_panels(state.ui);
-  const unsigned mask = mask_of(open);
+  // Projector mode lays the panels out again too (wider columns).
+  const unsigned mask = mask_of(open) | (state.ui.projector ? 1u << 31 : 0u);
   g_relayout = d.x != state.ui.layout_width || d.y != state.ui.layout_height ||
                mask != state.ui.open_panels_mask;
   state.ui.layout_width = d.x;
   state.ui.layout_height = d.y;
   state.ui.open_panels_mask = mask;
-  g_rects = layout_panels(d, status_bar_height(), open);
+  g_rects = layout_panels(d, status_bar_height(), open, menu_bar_height(),
+                          state.ui.projector ? kProjectorScale : 1.0f);
+  draw_menu_bar(state, now);
+  update_lesson(state);
   if (state.ui.panels_visible) {
+    if (state.ui.lesson_panel) draw_lesson_panel(state, now);
     if (state.ui.connect_panel) draw_connect_panel(state, now);
     if (state.ui.simulation_panel) draw_simulation_panel(state, now);
     if (state.ui.objects_panel) draw_objects_panel(state, now);
@@ -124,8 +133,7 @@ void draw_robot_panel(AppState& state, double now) {
   for (const auto& [name, q] : robot.postures()) {
     if (n++ % 3 != 0) ImGui::SameLine();
     if (ImGui::Button(name.c_str(), ImVec2((kLeftWidth - 40) / 3, 0))) {
-      world.set_posture(name);
-      state.message("posture " + name, now);
+      set_posture(state, name, now);
     }
   }
   ImGui::Separator();
@@ -147,7 +155,7 @@ void draw_robot_panel(AppState& state, double now) {
     }
     ImGui::PopID();
   }
-  if (changed) world.set_joints(q);
+  if (changed) set_joints(state, q);
   ImGui::End();
 }
 
@@ -229,6 +237,22 @@ void draw_skin_panel(AppState& state, double now) {
   }
 
   ImGui::Separator();
+  if (ImGui::CollapsingHeader("Model error (what the robot believes)",
+                              state.lesson ? ImGuiTreeNodeFlags_DefaultOpen : 0)) {
+    if (view.selected.empty()) {
+      ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+      ImGui::TextWrapped("Select a taxel: its part's skin moves along its normal.");
+      ImGui::PopStyleColor();
+    } else {
+      float cm = static_cast<float>(skin_offset(state) * 100.0);
+      ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.55f);
+      if (ImGui::SliderFloat("believed offset", &cm, -8.0f, 8.0f, "%+.1f cm"))
+        set_skin_offset(state, cm / 100.0, now);
+      ImGui::SameLine();
+      if (ImGui::SmallButton("true")) set_belief(state, BodyErrors{}, now);
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("the true calibration: no model error");
+    }
+  }
   if (ImGui::CollapsingHeader("Calibration (skinGui position files)")) {
     const auto& ids = kAllSkinParts;
     ImGui::SetNextItemWidth(120);
@@ -245,6 +269,7 @@ void draw_skin_panel(AppState& state, double now) {
     const SkinPartId id = ids[static_cast<std::size_t>(state.ui.position_file_part)];
     if (ImGui::Button("Import")) {
       try {
+        note_unrecorded(state, "a skin position file");
         SkinPart part = read_skin_position_file(state.ui.position_file, id);
         std::vector<Warning> warnings;
         drop_unplaceable_representatives(part, {}, &warnings);
@@ -299,10 +324,15 @@ void draw_view_panel(AppState& state, double now) {
   if (ImGui::SliderFloat("taxel size", &r_mm, 1.0f, 5.0f, "%.1f mm"))
     state.view.taxel_radius = r_mm / 1000.0f;
   if (ImGui::Button("Screenshot (Ctrl+P)")) state.screenshot_request = "periskin-screenshot.png";
+  ImGui::SameLine();
+  if (ImGui::Button(state.ui.recording ? "Stop the video (F12)" : "Record a video (F12)"))
+    state.ui.record_request = true;
+  ImGui::BeginDisabled(state.ui.recording);
+  ImGui::Checkbox("video of the 3D view alone", &state.ui.record_view_only);
+  ImGui::EndDisabled();
   // The quality level: high (the screenshots'), fast (software GL), auto (the window's
   // default: fast on llvmpipe, stepping down while frames take over 33 ms).
-  ImGui::SameLine();
-  ImGui::SetNextItemWidth(62);
+  ImGui::SetNextItemWidth(62 * ImGui::GetFontSize() / kUiFontSize);
   UiState& ui = state.ui;
   if (ImGui::BeginCombo("quality", to_string(ui.quality.choice()))) {
     for (QualityChoice c : {QualityChoice::High, QualityChoice::Fast, QualityChoice::Auto})
@@ -352,6 +382,18 @@ void draw_status_bar(AppState& state, double now) {
     ImGui::SameLine();
     ImGui::TextDisabled("|");
     ImGui::SameLine();
+    if (state.ui.recording) {  // the recording indicator: a red dot and the time
+      const float r = ImGui::GetTextLineHeight() * 0.35f;
+      const ImVec2 p = ImGui::GetCursorScreenPos();
+      ImGui::GetWindowDrawList()->AddCircleFilled(
+          ImVec2(p.x + r, p.y + ImGui::GetTextLineHeight() * 0.5f), r, IM_COL32(235, 40, 40, 255));
+      ImGui::Dummy(ImVec2(2 * r, ImGui::GetTextLineHeight()));
+      ImGui::SameLine();
+      ImGui::TextColored(ImVec4(1.0f, 0.35f, 0.35f, 1), "REC %.1f s", state.ui.recording_seconds);
+      ImGui::SameLine();
+      ImGui::TextDisabled("|");
+      ImGui::SameLine();
+    }
     if (state.ui.headless)
       ImGui::TextUnformatted("headless");
     else

@@ -14,6 +14,7 @@
 #include "app/ui/autosave.h"
 #include "app/ui/eye_cameras.h"
 #include "app/ui/frame.h"
+#include "app/ui/open_file.h"
 #include "render/framebuffer.h"
 #include "render/renderer.h"
 
@@ -54,6 +55,7 @@ using Clock = std::chrono::steady_clock;
 struct CallbackTarget {
   InputQueue queue;
   bool input = false;  // anything arrived since the last frame
+  std::vector<std::string> dropped;  // files dropped on the window since the last frame
 };
 
 CallbackTarget* target_of(GLFWwindow* w) {
@@ -102,6 +104,11 @@ void note_enter(GLFWwindow* w, int) {
   note_input(w);
 }
 void note_size(GLFWwindow* w, int, int) {
+  note_input(w);
+}
+void note_drop(GLFWwindow* w, int count, const char** paths) {
+  if (CallbackTarget* t = target_of(w))
+    for (int i = 0; i < count; ++i) t->dropped.emplace_back(paths[i]);
   note_input(w);
 }
 
@@ -154,6 +161,7 @@ WindowLoop::WindowLoop(AppState& state, Window& window, const WindowLoopOptions&
   glfwSetCursorPosCallback(w, note_cursor);
   glfwSetFramebufferSizeCallback(w, note_size);
   glfwSetWindowRefreshCallback(w, note_input);
+  glfwSetDropCallback(w, note_drop);
 
   window.make_current();
   impl_->renderer = std::make_unique<Renderer>();
@@ -179,6 +187,7 @@ WindowLoop::~WindowLoop() {
   glfwSetCursorPosCallback(w, nullptr);
   glfwSetFramebufferSizeCallback(w, nullptr);
   glfwSetWindowRefreshCallback(w, nullptr);
+  glfwSetDropCallback(w, nullptr);
   glfwSetWindowUserPointer(w, nullptr);
 }
 
@@ -201,13 +210,21 @@ bool WindowLoop::iterate() {
   if (m.options.scripted) {
     glfwPollEvents();
   } else {
-    const double wait = m.policy.wait_seconds(inputs());
+    const double wait = state.ui.recording ? 0.0 : m.policy.wait_seconds(inputs());
     if (wait > 0) {
       glfwWaitEventsTimeout(wait);
       m.fps_continuous = false;
     } else {
       glfwPollEvents();
     }
+  }
+  // Files dropped on the window and File > Recent open between frames (open_file.h).
+  for (const std::string& f : m.callbacks.dropped) open_file(state, f, now());
+  m.callbacks.dropped.clear();
+  if (state.open_request) {
+    const std::string f = *state.open_request;
+    state.open_request.reset();
+    open_file(state, f, now());
   }
   const auto frame_start = Clock::now();
   // The World runs between frames at the stepper's speed, whatever the frame rate: it
@@ -235,7 +252,8 @@ bool WindowLoop::iterate() {
     m.fps_continuous = false;
     return false;
   }
-  if (!m.options.scripted && !m.policy.should_draw(in)) {
+  // A video under way needs every frame (the recorder keeps its own clock).
+  if (!m.options.scripted && !state.ui.recording && !m.policy.should_draw(in)) {
     m.fps_continuous = false;
     return false;
   }
@@ -269,6 +287,13 @@ bool WindowLoop::iterate() {
   fs.height = height;
   fs.now = t;
   fs.ignore_mouse = m.options.scripted;  // no hover from a stray pointer
+  if (after_scene)
+    fs.after_scene = [&] {
+      if (samples > 0) m.multisampled->resolve_into(0);
+      glBindFramebuffer(GL_FRAMEBUFFER, 0);
+      after_scene();
+      if (samples > 0) m.multisampled->bind();
+    };
   result_ = draw_frame(state, *m.renderer, fs);
   if (samples > 0) m.multisampled->resolve_into(0);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);

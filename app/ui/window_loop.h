@@ -85,6 +85,9 @@ class WindowLoop {
   Image read_pixels() const;
   // Called before swapping when set (the command saves screenshots there).
   std::function<void()> before_swap;
+  // Called when set after the 3D view is drawn and before the panels, with the view in
+  // the window's back buffer (read_pixels gives the view alone: a video of the view).
+  std::function<void()> after_scene;
 
  private:
   struct Impl;

@@ -17,13 +17,12 @@ periskin_add_test(app_screenshot_test
   LIBS periskin_app periskin_screenshot_check
   LABELS "gl;screenshot")
 
-find_program(XVFB_RUN xvfb-run)
 if(XVFB_RUN)
   add_executable(app_window_test window_test.cpp)
   target_link_libraries(app_window_test PRIVATE periskin_app periskin_screenshot_check periskin_test_support
                                                 GTest::gtest_main periskin_warnings)
   target_compile_definitions(app_window_test PRIVATE PERISKIN_BIN="$<TARGET_FILE:periskin>"
-                                                     XVFB_RUN="${XVFB_RUN}")
+                                                     XVFB_RUN="${PERISKIN_XVFB_RUN}")
   add_dependencies(app_window_test periskin)
   find_program(XDOTOOL xdotool)
   if(XDOTOOL)
@@ -37,14 +36,14 @@ if(XVFB_RUN)
   # The window loop in a real window: keys through GLFW's callbacks, rest while idle.
   add_executable(app_window_loop_test window_loop_test.cpp)
   target_link_libraries(app_window_loop_test PRIVATE periskin_app GTest::gtest_main periskin_warnings)
-  add_test(NAME WindowLoopGLTest COMMAND ${XVFB_RUN} -a $<TARGET_FILE:app_window_loop_test>)
+  add_test(NAME WindowLoopGLTest COMMAND ${XVFB_RUN} -n ${PERISKIN_XVFB_SERVER_NUM} -a $<TARGET_FILE:app_window_loop_test>)
   set_tests_properties(WindowLoopGLTest PROPERTIES LABELS "gl;window" TIMEOUT 120
                        RESOURCE_LOCK xvfb)
 endif()
 
 # ---- GUI: the plot widget (no GL: ImGui's core alone)
 periskin_add_test(app_plot_widget_test
-  SOURCES plot_widget_test.cpp
+  SOURCES plot_widget_test.cpp plot_export_test.cpp
   LIBS periskin_app)
 
 # ---- GUI: panels after scripted runs against goldens screenshots/gui_*.png
@@ -55,7 +54,7 @@ periskin_add_test(app_gui_screenshot_test
 
 # periskin run: outputs, determinism, bad input (runs the real binary; screenshots need EGL).
 periskin_add_test(app_run_test
-  SOURCES run_command_test.cpp
+  SOURCES run_command_test.cpp session_replay_test.cpp
   LIBS periskin_app
   LABELS gl)
 target_compile_definitions(app_run_test PRIVATE PERISKIN_BIN="$<TARGET_FILE:periskin>")
@@ -80,7 +79,7 @@ periskin_add_test(app_gui_test
   SOURCES panel_layout_test.cpp object_gestures_test.cpp user_actions_test.cpp interaction_test.cpp
           panels_test.cpp representation_files_test.cpp autosave_test.cpp
           render_quality_test.cpp input_queue_test.cpp redraw_policy_test.cpp
-          scene_cameras_test.cpp app_state_test.cpp connect_panel_test.cpp
+          scene_cameras_test.cpp app_state_test.cpp open_file_test.cpp connect_panel_test.cpp
   LIBS periskin_app periskin_trace_replay)
 
 # ---- GUI: the window command's autosave flags (no display needed)
@@ -95,6 +94,23 @@ add_dependencies(app_gui_command_test periskin)
 periskin_add_test(app_gui_controller_test
   SOURCES gui_controller_test.cpp
   LIBS periskin_app)
+
+# The lessons of the path played by a scripted student (no GL), progress files.
+periskin_add_test(app_lesson_test
+  SOURCES lesson_scripts_test.cpp
+  LIBS periskin_app)
+
+# Video of the window: OpenCV reads back what the recorder wrote.
+periskin_add_test(app_video_test
+  SOURCES video_recorder_test.cpp
+  LIBS periskin_app opencv_videoio opencv_core)
+target_include_directories(app_video_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+
+# The first step of every lesson and projector mode (1920x1080) against goldens.
+periskin_add_test(app_lesson_screenshot_test
+  SOURCES lesson_screenshot_test.cpp
+  LIBS periskin_app periskin_screenshot_check
+  LABELS "gl;screenshot")
 
 # ---- The robot's eyes in a World: the tick renders them through the app's RenderedEyes
 # (headless EGL), the stereo perception tracks a simulated ball

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/file_io.h"
+#include "core/resources.h"
 #include "core/image.h"
 #include "pps/ini_format.h"
 #include "pps/pps_file.h"
@@ -92,6 +93,45 @@ TEST(RunCommand, WritesRepresentationLogsScreenshotsAndSummary) {
   EXPECT_EQ(shot.width, 320);
   EXPECT_EQ(shot.height, 200);
   EXPECT_NE(read_text_file(dir / "a/summary.md").find("| r_hand |"), std::string::npos);
+}
+
+// The paper's Figs. 10/11 of a controlled run: control.png, and summary.md's row per
+// approach with the activation on entry into the field of the module that reacted first
+// and D where it crossed the threshold; on the left forearm in the paper's setting the
+// threshold is crossed well inside the field, at a small activation on entry.
+TEST(RunCommand, AControlledRunStatesPerApproachHowTheActivationRose) {
+  testing::TempDir dir;
+  std::string out;
+  ASSERT_EQ(run("--scene " + resource_file("scenes", "avoidance-left-forearm.toml").string() +
+                    " --duration 20 --out " + (dir / "c").string(),
+                &out),
+            0)
+      << out;
+  const Image fig = read_png(dir / "c/control.png");
+  EXPECT_GT(fig.width, 1000);
+  const std::string md = read_text_file(dir / "c/summary.md");
+  const std::size_t section = md.find("## Activation per approach");
+  ASSERT_NE(section, std::string::npos) << md;
+  std::istringstream lines(md.substr(section));
+  std::string line;
+  int rows = 0, rose = 0;
+  while (std::getline(lines, line)) {
+    if (line.rfind("| ", 0) != 0 || line.find("l_forearm:") == std::string::npos) continue;
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string x; std::getline(ss, x, '|');) f.push_back(x);
+    ASSERT_GE(f.size(), 8u) << line;  // "", #, module, entry D, entry a, crossing D, at, peak
+    ++rows;
+    const double entry_d = std::stod(f[3]), entry_a = std::stod(f[4]);
+    EXPECT_GE(entry_a, 0.0) << line;
+    EXPECT_LE(entry_a, 1.0) << line;
+    if (f[5].find("not crossed") == std::string::npos && entry_d - std::stod(f[5]) > 5 &&
+        entry_a < 0.2)
+      ++rose;
+  }
+  EXPECT_GE(rows, 3);
+  EXPECT_GE(rose, 2) << md;
+  EXPECT_NE(md.find("The threshold was crossed in"), std::string::npos);
 }
 
 TEST(RunCommand, SameSeedSameResultOtherSeedOtherResult) {

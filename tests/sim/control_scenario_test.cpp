@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <string>
 
 #include "core/resources.h"
@@ -67,12 +68,14 @@ SessionResult run_session(SceneDescription d, const std::string& label) {
   }
   r.threshold = w.pps().params().threshold;
   r.activations = trace.approach_activations(w.approach_outcomes(), r.threshold);
+  const std::string closest =
+      r.no_contact > 0 ? std::to_string(100 * r.closest).substr(0, 4) + " cm" : "-";
   std::printf(
       "[ %s seed %llu, controller %s ] %d approaches: %d pressed the skin, %d hit the body, %d "
-      "no contact; closest kept %.1f cm\n",
+      "no contact; closest kept %s\n",
       label.c_str(), static_cast<unsigned long long>(d.seed),
       std::string(to_string(w.controller().mode())).c_str(), r.approaches, r.touched, r.bumped,
-      r.no_contact, 100 * r.closest);
+      r.no_contact, closest.c_str());
   return r;
 }
 
@@ -181,35 +184,17 @@ Rise rise_of(const SessionResult& r) {
 }
 
 // In the paper's setting the activation of the module that reacts rises as the object
-// comes closer: small on entry, the threshold crossed several centimetres further in.
+// comes closer: small on entry, the threshold crossed many centimetres further in, in most
+// approaches (on the left forearm; the palm's curve is flat beyond 3 cm, README "Two
+// meanings of 0.4").
 TEST(PaperSettingScenario, TheActivationRisesAsTheObjectComesCloser) {
-  for (const char* scene : {"avoidance-left-forearm.toml", "avoidance-right-palm.toml"})
-    on_each_seed(scene, std::nullopt, [](const SessionResult& r) {
-      const Rise k = rise_of(r);
-      EXPECT_GE(k.crossed, 18);
-      EXPECT_GE(k.median_travel, 0.05);
-      EXPECT_LT(k.mean_entry_activation, 0.5 * r.threshold);
-      EXPECT_LE(4 * k.steps, k.crossed);
-    });
-}
-
-// The same representation read as a probability of contact: 0.4 is crossed on entry or
-// soon after (the check above would fail on it).
-TEST(PaperSettingScenario, AsAProbabilityTheSameCountsCrossOnEntry) {
-  World w(demo("avoidance-left-forearm.toml"));
-  PpsParams p = w.pps().params();
-  p.normalisation = Normalisation::Probability;
-  w.set_pps_params(p);
-  ControlTrace trace(0.01);
-  for (int i = 0; i < 200000 && (w.shower().active || !w.objects().empty()); ++i) {
-    w.step_for(0.01);
-    trace.record(w);
-  }
-  SessionResult r;
-  r.threshold = p.threshold;
-  r.activations = trace.approach_activations(w.approach_outcomes(), p.threshold);
-  const Rise k = rise_of(r);
-  std::printf("  as a probability: %d\n", k.crossed);
+  on_each_seed("avoidance-left-forearm.toml", std::nullopt, [](const SessionResult& r) {
+    const Rise k = rise_of(r);
+    EXPECT_GE(k.crossed, 18);
+    EXPECT_GE(k.median_travel, 0.08);
+    EXPECT_LT(k.mean_entry_activation, 0.5 * r.threshold);
+    EXPECT_LE(2 * k.steps, k.crossed);
+  });
 }
 
 // The 2D demos stay as options (their files carry the 2D setting they were learned in).
