@@ -48,7 +48,7 @@ void live_parameters(AppState& state, double now) {
   int preset = static_cast<int>(p.rf.preset);
   label("receptive field");
   if (ImGui::Combo("##rf", &preset,
-                   "original (2015: 50 deg, 7 cm at the skin)\0later (square, 14 cm)\0custom\0")) {
+                   "original (2015, 50 deg)\0later (square, 14 cm)\0custom\0")) {
     p.rf.preset = static_cast<RfPreset>(preset);
     changed = true;
   }
