@@ -334,8 +334,10 @@ int run_main(const std::vector<std::string>& argv) {
       }
     }
   }
+  // After the approaches: how the controller's modules reacted per approach, then the eyes.
+  const std::string control_md = controlled ? approach_activation_section(world, trace) : "";
   const RunDescription description{scene.name, scene_file, scene.seed,
-                                   wall,       controlled, eyes_md.str()};
+                                   wall,       controlled, control_md + eyes_md.str()};
   write_file_atomic(out / "summary.md", run_summary(world, description));
   std::fprintf(stderr,
                "periskin run: %.1f s simulated in %.1f s (%.1fx real time), %llu learned events\n",

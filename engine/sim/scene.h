@@ -107,8 +107,15 @@ struct SceneDescription {
   PpsParams pps;                                // [pps]
   std::filesystem::path pps_file;               // [pps] load = "learned.pps" or ".ini"
   bool learning = true;                         // [pps] learning = true
+  // [pps] parts: the skin parts with a peripersonal space (they learn and activate; the
+  // others stay quiet). Empty: every part. The 2015 module ran on the hands and forearms,
+  // and each of the paper's sessions trained one part.
+  std::vector<SkinPartId> pps_parts;
   OracleParams perception;                      // [perception]
   PerceptionMode perception_mode = PerceptionMode::Oracle;  // [perception] mode
+  // [perception] calibration = "icubEyes.ini": the eye cameras' intrinsics (the
+  // [CAMERA_CALIBRATION_LEFT/RIGHT] groups); none: the iCub's typical 320 x 240 ones.
+  std::filesystem::path camera_calibration;
   PhysicsParams physics;                        // [physics]
   BodyErrors belief;                            // [belief] (believed_body.h)
   ControlMode control_mode = ControlMode::Off;  // [control] mode = "off" | "avoid" | "reach"

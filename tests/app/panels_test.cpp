@@ -11,6 +11,7 @@
 #include <filesystem>
 
 #include "app/ui/autosave.h"
+#include "app/ui/representation_files.h"
 #include "app/ui/user_actions.h"
 #include "app_test_support.h"
 #include "core/file_io.h"
@@ -57,6 +58,50 @@ TEST(PanelsTest, EveryPanelDrawsDuringAShowerIn1DAnd2D) {
   s.ui.parameters.edited = s.world->pps().params();
   s.world->step_for(1.0);
   EXPECT_NO_FATAL_FAILURE(draw_some_frames(s, frames));
+}
+
+// Vertices of this colour drawn by the inspector (its window and its plots' child windows).
+int inspector_vertices(ImU32 colour) {
+  int n = 0;
+  for (ImGuiWindow* w : ImGui::GetCurrentContext()->Windows) {
+    if (!w->WasActive || std::string(w->Name).rfind("Taxel inspector", 0) != 0) continue;
+    for (const ImDrawVert& v : w->DrawList->VtxBuffer) n += v.col == colour;
+  }
+  return n;
+}
+
+// The real robot's learned 1D files (../shared/data/pps-learned) in the inspector: every
+// learned taxel, selected, draws its smoothed curve (the inspector's green).
+TEST(PanelsTest, TheRealLearnedFilesRenderInTheInspector) {
+  for (const char* name : {"pps-learned/taxels1D_learned_rightHandLeftForearm.ini",
+                           "pps-learned/taxels1D_45cmRF_skinV2_perfect_all.ini"}) {
+    PERISKIN_REQUIRE_SHARED(file, name);
+    testing::ImGuiFrames frames;
+    AppState s = testing::app_state("[scene]\nname = \"real\"\n[view]\npanels = [\"inspector\"]\n");
+    try {
+      import_ini_representation(*s.world, file);
+    } catch (const Error& e) {
+      ADD_FAILURE() << name << ": " << e.what();
+      continue;
+    }
+    int learned = 0;
+    const SkinPps& pps = s.world->pps();
+    for (std::size_t p = 0; p < pps.part_count(); ++p)
+      for (int k = 0; k < pps.part(p).size(); ++k) {
+        if (pps.part(p).representation(k).total_samples() == 0) continue;
+        // A taxel of the skin that reads this representation.
+        std::optional<int> slot;
+        for (int sl : pps.taxel_slots(p))
+          if (pps.part(p).representation_of_slot(sl) == k) slot = sl;
+        if (!slot) continue;
+        ++learned;
+        select_taxel(s, {s.world->skin().parts()[p].id, *slot}, false, 0.0);
+        draw_some_frames(s, frames, 2);
+        EXPECT_GT(inspector_vertices(IM_COL32(70, 225, 100, 255)), 20)
+            << name << " " << pps.part(p).name() << ":" << pps.part(p).ids()[static_cast<std::size_t>(k)];
+      }
+    EXPECT_GT(learned, 0) << name;
+  }
 }
 
 TEST(PanelsTest, NoSelectionNoPinsAndAFrozenPlotStillDraw) {

@@ -8,13 +8,14 @@ Families of mutations (all seeded, so a run can be repeated exactly):
               replaced by another of the file; a line deleted, doubled or swapped
   handcrafted the cases found by hand (a deleted taxel line, zero-width bins, a slot
               without a taxel, a directory as the scene, 4,096 bins...)
-over six formats: scenes (.toml), Periskin representations (.pps), the original
-representations (.ini), skinGui position files (.txt), recorded sessions (periskin --record)
-and lessons (scenes/lessons/*.toml). Every case is run through `periskin run --duration 0`,
-which loads a scene and everything it names exactly as every command does (representations
-and position files through a scene that names them); a session through `periskin run
---replay` (its seed runs 0.4 s), a lesson through `periskin lesson --check` (its scene, steps,
-checks and actions, headless).
+over seven formats: scenes (.toml), Periskin representations (.pps), the original
+representations (.ini), skinGui position files (.txt), the eye cameras' icubEyes.ini
+calibrations (read through a scene's [perception] calibration), recorded sessions
+(periskin --record) and lessons (scenes/lessons/*.toml). Every case is run through
+`periskin run --duration 0`, which loads a scene and everything it names exactly as every
+command does (representations, position files and calibrations through a scene that names
+them); a session through `periskin run --replay` (its seed runs 0.4 s), a lesson through
+`periskin lesson --check` (its scene, steps, checks and actions, headless).
 
 It asserts, for every case:
   - the exit code is 0 (valid) or 2 (a clean error), never a signal or another code;
@@ -49,7 +50,7 @@ LOCATION = re.compile(r"[^\s:]+:\d+(?::\d+)?: ")
 # What is wrong with a whole file (a directory given as a file) has the file as its location.
 FILE_LOCATION = re.compile(r"^periskin \w+: \S+: (is a directory|is not a regular file|no such file)")
 
-FORMATS = ("scene", "pps", "ini", "position", "session", "lesson")
+FORMATS = ("scene", "pps", "ini", "position", "eyes", "session", "lesson")
 FAMILIES = ("truncation", "flips", "tokens", "handcrafted")
 
 # ---- the corpus ----------------------------------------------------------------------------------
@@ -91,6 +92,8 @@ def corpus(source, shared):
     for name in sorted(os.listdir(lessons)):
         if name.endswith(".toml"):
             seeds["lesson"].append((name, read(os.path.join(lessons, name))))
+    for name in sorted(os.listdir(os.path.join(fixtures, "eyes"))):
+        seeds["eyes"].append((name, read(os.path.join(fixtures, "eyes", name))))
     if shared:
         learned = os.path.join(shared, "data", "pps-learned")
         if os.path.isdir(learned):
@@ -262,6 +265,13 @@ def handcrafted(source, shared):
         cases.append(("position", "a coordinate of 1e308", rows[0] + b"[calibration]" +
                       re.sub(rb"-?\d+\.\d+", b"1e308", rows[1], count=1)))
         cases.append(("position", "no [calibration]", rows[0]))
+    eyes = read(os.path.join(source, "tests", "fixtures", "eyes", "icub_eyes_640.ini"))
+    cases.append(("eyes", "w of 1e308", re.sub(rb"\bw\s+640", b"w 1e308", eyes, count=1)))
+    cases.append(("eyes", "a zero focal length", re.sub(rb"fx\s+[\d.]+", b"fx 0", eyes, count=1)))
+    cases.append(("eyes", "a NaN distortion", re.sub(rb"k1\s+\S+", b"k1 nan", eyes, count=1)))
+    cases.append(("eyes", "the left group twice", eyes + b"\n[CAMERA_CALIBRATION_LEFT]\nfx 1\n"))
+    cases.append(("eyes", "no right group", eyes.replace(b"CAMERA_CALIBRATION_RIGHT", b"OTHER")))
+    cases.append(("eyes", "an unterminated group header", eyes.replace(b"[general]", b"[general")))
     return cases
 
 
@@ -315,6 +325,9 @@ class Runner:
             data = b"[pps]\nload = \"case.ini\"\n"
         elif fmt in ("session", "lesson"):
             data = None  # written below, where their command reads them
+        elif fmt == "eyes":
+            write(os.path.join(scenes, "case_eyes.ini"), text)
+            data = b"[perception]\ncalibration = \"case_eyes.ini\"\n"
         else:  # position file, read in place of the part its seed is for
             write(os.path.join(scenes, "case.txt"), text)
             data = b"[skin.calibration]\n" + part.encode() + b" = \"case.txt\"\n"

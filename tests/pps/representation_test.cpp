@@ -158,8 +158,9 @@ TEST(Representation, NoEdgeBiasThePeakStaysInTheFirstSampledBin) {
 
 TEST(Representation, TheCurveFallsOffTowardTheEndOfTheRange) {
   // Uniform data over the whole range: flat inside, half way down at both ends (the
-  // field ends there: nothing is recorded beyond).
+  // field ends there: nothing is recorded beyond). As a probability, to read f itself.
   PpsParams p;
+  p.normalisation = Normalisation::Probability;
   Representation1D r(p);
   r.set_counts(std::vector<std::uint32_t>(20, 30), std::vector<std::uint32_t>(20, 70));
   EXPECT_NEAR(r.smoothed(0.05), 0.3, 1e-3);

@@ -29,9 +29,12 @@ TEST(ViewBuilder, DrawsEveryShapeAndTheVisibleTaxels) {
   EXPECT_TRUE(build_scene_view(w, o).shapes.empty());
 }
 
+// The custom cone on every taxel (the default field is the 2015 code's on the triangle
+// centres: its drawing is checked below).
 TEST(ViewBuilder, SelectedTaxelIsHighlightedWithItsReceptiveField) {
-  World w = make_world();
-  ViewOptions o = ViewOptions::from_scene(parse_scene("", "v.toml", robot()));
+  const std::string custom = "[pps]\nrf = \"custom\"\nfields = \"every_taxel\"\n";
+  World w = make_world(custom);
+  ViewOptions o = ViewOptions::from_scene(parse_scene(custom, "v.toml", robot()));
   const SkinPart& part = *w.skin().find(SkinPartId::LeftForearm);
   const Taxel& t = part.taxels[5];
   o.selected = {TaxelRef{part.id, t.slot}};
