@@ -1,5 +1,6 @@
 #include "perception/stereo_perception.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/error.h"
@@ -23,6 +24,10 @@ StereoPerception::StereoPerception(const StereoPerceptionParams& params, std::ui
     : params_(validated(params)), pipeline_(params.pipeline, seed) {}
 
 void StereoPerception::update(double time, std::span<const TrueObject> /*truth*/, Rng& /*rng*/) {
+  // The eyes open at their first tick: plugged in mid-run (a live switch from the
+  // oracle), the pairs before it were never due.
+  if (!started_) next_due_ = std::max(next_due_, time);
+  started_ = true;
   // A pair more than one period overdue is not coming: count it, keep the clock.
   while (time > next_due_ + period() + 1e-9) {
     ++missed_;

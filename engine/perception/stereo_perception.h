@@ -51,6 +51,7 @@ class StereoPerception final : public Perception {
   StereoPipeline pipeline_;
   double next_due_ = 0;
   std::uint64_t missed_ = 0, pairs_ = 0;
+  bool started_ = false;  // the camera clock runs from the first update
 };
 
 }  // namespace periskin

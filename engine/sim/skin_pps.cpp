@@ -88,6 +88,10 @@ void SkinPps::reset_counts() {
   for (PartLearner& l : learners_) l.clear();
 }
 
+void SkinPps::forget_trajectories() {
+  for (PartLearner& l : learners_) l.clear();
+}
+
 void SkinPps::set_skin(const SkinModel& skin) {
   BodyRepresentation next;
   for (const SkinPart& sp : skin.parts()) {

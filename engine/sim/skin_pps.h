@@ -52,6 +52,9 @@ class SkinPps {
   // lacks start blank. Throws Error naming the part otherwise; on error nothing changes.
   void set_representation(const BodyRepresentation& body, const SkinModel& skin);
   void reset_counts();
+  // Drops the trajectories buffered for the next contact, keeping every count (the
+  // objects they followed are no longer perceived as they were: another perception).
+  void forget_trajectories();
   // After the skin model changed (a part recalibrated): the virtual taxel geometry
   // is recomputed, the counts are kept when the mapping is unchanged.
   void set_skin(const SkinModel& skin);

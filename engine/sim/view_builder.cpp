@@ -182,6 +182,11 @@ SceneView build_scene_view(const World& world, const ViewOptions& options) {
     }
   }
   add_control_arrow(world, options, view);
+  GhostView ghosts;
+  ghosts.body = options.show_body;
+  ghosts.taxel_parts = options.show_taxels ? &options.visible_parts : nullptr;
+  ghosts.taxel_radius = options.taxel_radius;
+  add_ghosts(world, options.ghosts, ghosts, view);
   return view;
 }
 

@@ -12,6 +12,7 @@
 #include "sim/scene.h"
 #include "sim/scene_shapes.h"
 #include "sim/scene_view.h"
+#include "sim/view_ghosts.h"
 #include "sim/world.h"
 
 namespace periskin {
@@ -48,6 +49,9 @@ struct ViewOptions {
   bool show_control = true;
   // m: the arrow has a fixed, readable length; |N| depends on the weighting, not on a speed.
   float control_arrow_length = 0.08f;
+  // What the robot believes beside the truth (view_ghosts.h): the perceived objects and
+  // the believed body; auto shows them whenever they differ from the true ones.
+  GhostMode ghosts = GhostMode::Auto;
 
   // All parts visible, everything else from the scene.
   static ViewOptions from_scene(const SceneDescription& scene);

@@ -27,11 +27,9 @@ World::World(const SceneDescription& scene)
   state_.controller.set_params(scene.control);
   state_.controller.set_mode(scene.control_mode);
   state_.gaze.set_params(scene.gaze);
-  if (scene.perception_mode == PerceptionMode::Stereo) {
-    StereoPerceptionParams eyes;
-    eyes.rate = scene.perception.rate;
-    set_perception(std::make_unique<StereoPerception>(eyes, scene.seed));
-  }
+  seed_ = scene.seed;
+  stereo_params_.rate = scene.perception.rate;
+  if (scene.perception_mode == PerceptionMode::Stereo) set_perception_mode(PerceptionMode::Stereo);
 
   JointVector q = model_.robot.posture(scene.robot.posture);
   for (const auto& [joint, value] : scene.robot.joints) q[joint] = value;
@@ -50,7 +48,7 @@ World::World(RobotModel robot, SkinModel skin, std::uint64_t seed)
 
 World::World(WorldModel model, std::uint64_t seed, const PhysicsParams& physics,
              const OracleParams& perception, const PpsParams& pps)
-    : model_(std::move(model)), state_(model_, pps, seed) {
+    : model_(std::move(model)), state_(model_, pps, seed), oracle_params_(perception), seed_(seed) {
   body_ = std::make_unique<BulletBody>(model_.robot, model_.skin, physics, state_.link_poses);
   perception_ = std::make_unique<OraclePerception>(perception);
   update_peripersonal_space(model_, state_);
@@ -221,6 +219,25 @@ void World::set_perception(std::unique_ptr<Perception> perception) {
 
 void World::set_perception_params(const OracleParams& p) {
   set_perception(std::make_unique<OraclePerception>(p));
+  oracle_params_ = p;
+}
+
+void World::set_perception_mode(PerceptionMode mode) {
+  const auto now = perception_mode();
+  if (!now)
+    throw Error("the perception is the " + perception_->name() + "'s: it has no mode to switch");
+  if (*now == mode) return;
+  if (mode == PerceptionMode::Stereo)
+    set_perception(std::make_unique<StereoPerception>(stereo_params_, seed_));
+  else
+    set_perception(std::make_unique<OraclePerception>(oracle_params_));
+  state_.pps.forget_trajectories();
+}
+
+std::optional<PerceptionMode> World::perception_mode() const {
+  if (dynamic_cast<const OraclePerception*>(perception_.get())) return PerceptionMode::Oracle;
+  if (dynamic_cast<const StereoPerception*>(perception_.get())) return PerceptionMode::Stereo;
+  return std::nullopt;
 }
 
 void World::take_eye_images(double stamp, const Image& left, const Image& right) {

@@ -31,6 +31,7 @@
 #include "core/rng.h"
 #include "perception/oracle_perception.h"
 #include "perception/perception.h"
+#include "perception/stereo_perception.h"
 #include "physics/physics_params.h"
 #include "pps/params.h"
 #include "robot/robot_model.h"
@@ -134,6 +135,16 @@ class World {
   // pipeline...); it starts with no objects.
   void set_perception(std::unique_ptr<Perception> perception);
   void set_perception_params(const OracleParams& p);  // a new oracle
+  // The oracle or the eyes, switched live between ticks: a new perception of that mode
+  // with the parameters the World keeps for it (the scene's; the oracle's last
+  // set_perception_params) and the scene's seed, so the same switch at the same tick
+  // gives the same run. It starts with no objects (the eyes with no track); the learned
+  // counts stay, the trajectories buffered for the next contact are dropped (the old
+  // perception saw them). The same mode again changes nothing. Throws Error when the
+  // perception is neither (a robot's own visual events).
+  void set_perception_mode(PerceptionMode mode);
+  // Oracle or stereo; none for another perception (a robot's).
+  std::optional<PerceptionMode> perception_mode() const;
   const std::vector<TrackedObject>& perceived_objects() const { return perception_->objects(); }
   // Eye images: when the perception needs the next pair (simulated time; none for the
   // oracle), and the pair rendered at `stamp` from the true eye poses (true_eye_poses),
@@ -202,6 +213,10 @@ class World {
   WorldState state_;
   std::unique_ptr<BodySource> body_;
   std::unique_ptr<Perception> perception_;
+  // What set_perception_mode builds each mode from.
+  OracleParams oracle_params_;
+  StereoPerceptionParams stereo_params_;
+  std::uint64_t seed_ = 1;
   EyeImageSource* eyes_ = nullptr;  // the host's
 };
 

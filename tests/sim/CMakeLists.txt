@@ -3,5 +3,5 @@ periskin_add_test(sim_test
           tick_test.cpp object_movers_test.cpp probes_test.cpp control_trace_test.cpp
           believed_body_test.cpp world_model_test.cpp
           robot_ports_test.cpp robot_link_test.cpp log_replay_test.cpp robot_outputs_test.cpp robot_source_test.cpp
-          surface_distance_test.cpp
+          surface_distance_test.cpp perception_mode_test.cpp view_ghosts_test.cpp
   LIBS periskin_sim periskin_trace_replay)
