@@ -30,6 +30,7 @@ constexpr PanelName kPanelNames[] = {
     {"parameters", &UiState::parameters_panel},
     {"controller", &UiState::controller_panel},
     {"connect", &UiState::connect_panel},
+    {"eyes", &UiState::eyes_panel},
 };
 }  // namespace
 

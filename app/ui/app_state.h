@@ -89,6 +89,7 @@ struct UiState {
   bool parameters_panel = false;
   bool controller_panel = false;
   bool connect_panel = false;  // opened by periskin connect / replay
+  bool eyes_panel = false;     // Ctrl+E
   bool help = false;        // F1
   std::string status;       // last message for the status bar
   double status_until = 0;  // wall time (s) until which the status message shows

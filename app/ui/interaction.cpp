@@ -32,6 +32,8 @@ const std::vector<Shortcut>& shortcuts() {
       {"F2 ... F10",
        "Simulation, Objects, Inspector, Plots, Parameters, Robot, Skin, View, Controller panel"},
       {"Ctrl+K", "Connect panel (the robot or the log the World runs on)"},
+      {"Ctrl+E", "Eyes panel (both eye images with what the stereo pipeline sees)"},
+      {"V", "perception: the oracle or the robot's own eyes (the learned counts stay)"},
       {"Tab", "show or hide the panels"},
       {"Ctrl+P", "save a screenshot (PNG in the current directory)"},
       {"Ctrl+A", "reset the camera to the scene's view"},
@@ -98,6 +100,10 @@ void handle_keys(AppState& s, int width, int height, double now, InteractionResu
     s.ui.connect_panel = !s.ui.connect_panel;
     if (s.ui.connect_panel) s.ui.panels_visible = true;
   }
+  if (io.KeyCtrl && pressed(GLFW_KEY_E)) {
+    s.ui.eyes_panel = !s.ui.eyes_panel;
+    if (s.ui.eyes_panel) s.ui.panels_visible = true;
+  }
   if (io.WantTextInput) return;  // typing in a field: plain keys belong to it
   if (pressed(GLFW_KEY_TAB)) s.ui.panels_visible = !s.ui.panels_visible;
   if (io.KeyCtrl && pressed(GLFW_KEY_A)) {
@@ -121,6 +127,7 @@ void handle_keys(AppState& s, int width, int height, double now, InteractionResu
   if (pressed(GLFW_KEY_DELETE) || pressed(GLFW_KEY_BACKSPACE)) clear_objects(s, now);
   if (!io.KeyCtrl && pressed(GLFW_KEY_L)) toggle_learning(s, now);
   if (!io.KeyCtrl && pressed(GLFW_KEY_M)) cycle_control_mode(s, now);
+  if (!io.KeyCtrl && pressed(GLFW_KEY_V)) toggle_perception_mode(s, now);
   if (!io.KeyCtrl && pressed(GLFW_KEY_A)) approach(s, now);
   if (!io.KeyCtrl && pressed(GLFW_KEY_S)) toggle_shower(s, now);
   if (!io.KeyCtrl && pressed(GLFW_KEY_P)) {

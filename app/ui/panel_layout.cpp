@@ -20,14 +20,14 @@ constexpr ColumnEntry kRight[] = {{PanelId::Skin, 0.70f},
                                   {PanelId::Parameters, 0.72f},
                                   {PanelId::View, 0.30f}};
 constexpr float kPlotsShare = 0.44f;
+constexpr float kEyesShare = 0.52f;
 
 bool is_open(const OpenPanels& open, PanelId id) {
   return open[static_cast<std::size_t>(id)];
 }
 
 // Stacks the open panels of a column from the top; returns true when any is open.
-template <std::size_t N>
-bool stack(const ColumnEntry (&column)[N], const OpenPanels& open, float x, float width,
+bool stack(const std::vector<ColumnEntry>& column, const OpenPanels& open, float x, float width,
            float avail, PanelRects& out) {
   std::vector<ColumnEntry> shown;
   float total = 0;
@@ -59,20 +59,31 @@ PanelRects layout_panels(ImVec2 display, float status_bar, const OpenPanels& ope
   for (const ColumnEntry& e : kRight) right_open |= is_open(open, e.id);
   const float x0 = left_open ? 2 * kPanelMargin + kLeftColumnWidth : kPanelMargin;
   const float x1 = right_open ? right_x - kPanelMargin : display.x - kPanelMargin;
-  // The plots want room between the columns; on a narrow display they join the right column.
-  const bool plots_between = is_open(open, PanelId::Plots) && x1 - x0 >= 320.0f;
-  stack(kLeft, open, kPanelMargin, kLeftColumnWidth, avail, out);
-  if (is_open(open, PanelId::Plots) && !plots_between) {
-    const ColumnEntry with_plots[] = {
-        kRight[0], kRight[1], kRight[2], kRight[3], {PanelId::Plots, kPlotsShare}};
-    stack(with_plots, open, right_x, kRightColumnWidth, avail, out);
-  } else {
-    stack(kRight, open, right_x, kRightColumnWidth, avail, out);
+  // The plots and the eyes want room between the columns; on a narrow display they join
+  // the right column.
+  const bool between = x1 - x0 >= 320.0f;
+  const bool plots_between = is_open(open, PanelId::Plots) && between;
+  const bool eyes_between = is_open(open, PanelId::Eyes) && between;
+  stack({std::begin(kLeft), std::end(kLeft)}, open, kPanelMargin, kLeftColumnWidth, avail, out);
+  std::vector<ColumnEntry> right(std::begin(kRight), std::end(kRight));
+  if (!between) {
+    right.push_back({PanelId::Eyes, kEyesShare});
+    right.push_back({PanelId::Plots, kPlotsShare});
   }
-  if (plots_between) {
-    const float h = kPlotsShare * avail;
-    out[static_cast<std::size_t>(PanelId::Plots)] =
-        PanelRect{ImVec2(x0, display.y - status_bar - kPanelMargin - h), ImVec2(x1 - x0, h)};
+  stack(right, open, right_x, kRightColumnWidth, avail, out);
+  const float plots_h = kPlotsShare * avail;
+  if (plots_between)
+    out[static_cast<std::size_t>(PanelId::Plots)] = PanelRect{
+        ImVec2(x0, display.y - status_bar - kPanelMargin - plots_h), ImVec2(x1 - x0, plots_h)};
+  if (eyes_between) {
+    // As wide as the images at their own size need, centred; as tall as that width
+    // needs, leaving the plots their place.
+    const float w = std::min(x1 - x0, 2 * kEyesImageWidth + kEyesChromeWidth);
+    const float scale = std::min(1.0f, (w - kEyesChromeWidth) / (2 * kEyesImageWidth));
+    float h = std::min(kEyesChromeHeight + kEyesImageHeight * scale, kEyesShare * avail);
+    if (plots_between) h = std::min(h, avail - plots_h - kPanelMargin);
+    out[static_cast<std::size_t>(PanelId::Eyes)] =
+        PanelRect{ImVec2(x0 + 0.5f * (x1 - x0 - w), kPanelMargin), ImVec2(w, std::max(h, 40.0f))};
   }
   return out;
 }

@@ -5,6 +5,7 @@
 //   left column (340 px)   Connect, Simulation, Objects, Controller, Robot
 //   right column (330 px)  Skin, Inspector, Parameters, View
 //   bottom, between them   Live plots
+//   top, between them      Eyes (both eye images side by side, up to their own size)
 //
 // Each panel has a share of its column's height; when the open panels of a
 // column ask for more than the column, their shares are scaled down (they scroll).
@@ -30,9 +31,10 @@ enum class PanelId {
   View,
   Plots,
   Controller,
-  Connect
+  Connect,
+  Eyes
 };
-inline constexpr std::size_t kPanelCount = 10;
+inline constexpr std::size_t kPanelCount = 11;
 
 struct PanelRect {
   ImVec2 pos, size;
@@ -43,6 +45,10 @@ using OpenPanels = std::array<bool, kPanelCount>;
 inline constexpr float kPanelMargin = 10.0f;
 inline constexpr float kLeftColumnWidth = 340.0f;
 inline constexpr float kRightColumnWidth = 330.0f;
+// The Eyes panel: two 320 x 240 eye images side by side at most at their own size, and
+// the height of what it shows besides them (mode, labels, legend, the track).
+inline constexpr float kEyesImageWidth = 320.0f, kEyesImageHeight = 240.0f;
+inline constexpr float kEyesChromeWidth = 28.0f, kEyesChromeHeight = 140.0f;
 
 // The rectangles of the open panels on a display of `display` pixels whose bottom
 // `status_bar` pixels are the status bar.

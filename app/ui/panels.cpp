@@ -47,6 +47,7 @@ OpenPanels open_panels(const UiState& ui) {
   set(PanelId::Plots, ui.plots_panel);
   set(PanelId::Controller, ui.controller_panel);
   set(PanelId::Connect, ui.connect_panel);
+  set(PanelId::Eyes, ui.eyes_panel);
   return o;
 }
 
@@ -94,6 +95,7 @@ void draw_panels(AppState& state, double now) {
     if (state.ui.parameters_panel) draw_parameters_panel(state, now);
     if (state.ui.view_panel) draw_view_panel(state, now);
     if (state.ui.plots_panel) draw_plots_panel(state, now);
+    if (state.ui.eyes_panel) draw_eyes_panel(state, now);
   }
   draw_status_bar(state, now);
   if (state.ui.help) draw_help(state);
@@ -271,6 +273,33 @@ void draw_skin_panel(AppState& state, double now) {
 }
 
 // ---- [SECTION] View panel ----------------------------------------------------------------------
+namespace {
+// What the robot believes beside the truth (sim/view_ghosts.h): auto shows it only where
+// they differ, so an exact oracle's view stays as it is.
+void ghosts_combo(AppState& state) {
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(62);
+  GhostMode& mode = state.view.ghosts;
+  if (ImGui::BeginCombo("ghosts", to_string(mode))) {
+    for (GhostMode m : {GhostMode::Auto, GhostMode::On, GhostMode::Off})
+      if (ImGui::Selectable(to_string(m), m == mode)) mode = m;
+    ImGui::EndCombo();
+  }
+  if (ImGui::IsItemHovered()) {
+    const GhostsShown shown = ghosts_shown(*state.world, mode);
+    ImGui::SetTooltip(
+        "what the robot believes, beside the truth:\n"
+        "magenta: each object where it is perceived (the Eyes panel's estimate)\n"
+        "blue: the arm, taxels and cameras where the robot believes them\n"
+        "auto: only where belief and truth differ (now: %s)",
+        shown.objects && shown.body ? "objects and body"
+        : shown.objects             ? "objects"
+        : shown.body                ? "body"
+                                    : "none");
+  }
+}
+}  // namespace
+
 void draw_view_panel(AppState& state, double now) {
   if (!begin_panel(PanelId::View, "View", &state.ui.view_panel)) return;
   ImGui::SetNextItemWidth(150);
@@ -294,6 +323,7 @@ void draw_view_panel(AppState& state, double now) {
   ImGui::Checkbox("taxels", &state.view.show_taxels);
   ImGui::SameLine();
   ImGui::Checkbox("floor", &state.view.show_floor);
+  ghosts_combo(state);
   float r_mm = state.view.taxel_radius * 1000.0f;
   ImGui::SetNextItemWidth(150);
   if (ImGui::SliderFloat("taxel size", &r_mm, 1.0f, 5.0f, "%.1f mm"))
@@ -318,7 +348,7 @@ void draw_view_panel(AppState& state, double now) {
         "software GL (llvmpipe)\nauto: fast there, high elsewhere; steps down "
         "while frames take over 33 ms",
         ui.quality.describe().c_str());
-  if (ImGui::CollapsingHeader("Panels (F2 ... F10)")) {
+  if (ImGui::CollapsingHeader("Panels (F2 ... F10, Ctrl+E)")) {
     ImGui::Checkbox("Simulation", &ui.simulation_panel);
     ImGui::SameLine(110);
     ImGui::Checkbox("Objects", &ui.objects_panel);
@@ -332,11 +362,47 @@ void draw_view_panel(AppState& state, double now) {
     ImGui::Checkbox("Skin", &ui.skin_panel);
     ImGui::SameLine(110);
     ImGui::Checkbox("Controller", &ui.controller_panel);
+    ImGui::SameLine(210);
+    ImGui::Checkbox("Eyes", &ui.eyes_panel);
   }
   ImGui::End();
 }
 
 // ---- [SECTION] Status bar and help -------------------------------------------------------------
+namespace {
+// The robot's eyes: their rate, what they measured and refused (the share of the
+// measurements), pairs that never came, whether they track; the refusals by reason
+// on hover.
+void eyes_status(const StereoPerception& eyes) {
+  const StereoCounters& k = eyes.pipeline().counters();
+  const auto n = [](std::uint64_t v) { return static_cast<unsigned long long>(v); };
+  ImGui::SameLine();
+  ImGui::TextDisabled("|");
+  ImGui::SameLine();
+  const std::uint64_t tried = k.measurements + k.rejected();
+  ImGui::Text("eyes %.0f Hz: %llu pairs, %llu measured, %llu rejected (%.0f%%), %s",
+              eyes.params().rate, n(k.pairs), n(k.measurements), n(k.rejected()),
+              tried ? 100.0 * static_cast<double>(k.rejected()) / static_cast<double>(tried) : 0.0,
+              eyes.objects().empty() ? "no track" : "tracking");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "rejected, by reason:\n  %llu not finite\n  %llu out of view\n  %llu behind the "
+        "camera\n  %llu disparity too small\n  %llu reprojection error\n  %llu out of "
+        "range\n  %llu occluded\n  %llu outside the filter's gate\n%llu pairs without the "
+        "object in an eye, %llu tracks started, %llu lost",
+        n(k.rejected_non_finite), n(k.rejected_out_of_view), n(k.rejected_behind),
+        n(k.rejected_small_disparity), n(k.rejected_reprojection), n(k.rejected_out_of_range),
+        n(k.rejected_occluded), n(k.rejected_gate), n(k.unseen), n(k.tracks_started),
+        n(k.tracks_lost));
+  if (eyes.missed_pairs() > 0) {
+    ImGui::SameLine();
+    ImGui::TextColored(ImVec4(0.98f, 0.70f, 0.30f, 1), "%llu pairs missed", n(eyes.missed_pairs()));
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("pairs that were due and never came (nothing rendered them)");
+  }
+}
+}  // namespace
+
 void draw_status_bar(AppState& state, double now) {
   const ImVec2 d = ImGui::GetIO().DisplaySize;
   const float h = status_bar_height();
@@ -388,18 +454,8 @@ void draw_status_bar(AppState& state, double now) {
       ImGui::SameLine();
       ImGui::Text("%zu object%s", n, n == 1 ? "" : "s");
     }
-    if (const auto* eyes = dynamic_cast<const StereoPerception*>(&state.world->perception())) {
-      // The robot's eyes: their rate, what they measured and refused, whether they track.
-      const StereoCounters& k = eyes->pipeline().counters();
-      ImGui::SameLine();
-      ImGui::TextDisabled("|");
-      ImGui::SameLine();
-      ImGui::Text("eyes %.0f Hz: %llu pairs, %llu measured, %llu rejected, %s", eyes->params().rate,
-                  static_cast<unsigned long long>(k.pairs),
-                  static_cast<unsigned long long>(k.measurements),
-                  static_cast<unsigned long long>(k.rejected()),
-                  eyes->objects().empty() ? "no track" : "tracking");
-    }
+    if (const auto* eyes = dynamic_cast<const StereoPerception*>(&state.world->perception()))
+      eyes_status(*eyes);
     if (const auto learned = state.world->counters().learned_events; learned > 0) {
       ImGui::SameLine();
       ImGui::TextDisabled("|");

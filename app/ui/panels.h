@@ -1,5 +1,5 @@
 // The GUI's panels: Connect, Simulation, Objects, Controller, Robot, Skin, Taxel inspector,
-// Parameters, View, Live plots, the status bar and the F1 help. Where they go is
+// Parameters, View, Live plots, Eyes, the status bar and the F1 help. Where they go is
 // app/ui/panel_layout.h; each panel lives in its own file (panels.cpp holds
 // Robot, Skin, View, the status bar and the help).
 #pragma once
@@ -23,6 +23,7 @@ void draw_parameters_panel(AppState& state, double now);  // parameters_panel.cp
 void draw_view_panel(AppState& state, double now);
 void draw_plots_panel(AppState& state, double now);  // plots_panel.cpp
 void draw_connect_panel(AppState& state, double now);  // connect_panel.cpp
+void draw_eyes_panel(AppState& state, double now);     // eyes_panel.cpp
 void draw_status_bar(AppState& state, double now);
 // The confirmations the Parameters panel asks for (new bins, reset of the counts). They
 // are begun last, at the top level: ImGui 1.86 asserts when a window first appears

@@ -164,6 +164,26 @@ void cancel_bins(AppState& state) {
   state.ui.parameters.ask_layout = false;
 }
 
+void set_perception_mode(AppState& state, PerceptionMode mode, double now) {
+  World& world = *state.world;
+  if (world.perception_mode() == mode) return;
+  try {
+    world.set_perception_mode(mode);
+    state.message(mode == PerceptionMode::Stereo
+                      ? "perception: stereo, the robot's own eyes (the learned counts stay)"
+                      : "perception: the oracle (the learned counts stay)",
+                  now);
+  } catch (const Error& e) {
+    state.message(e.what(), now, 8.0);
+  }
+}
+
+void toggle_perception_mode(AppState& state, double now) {
+  const auto mode = state.world->perception_mode();
+  set_perception_mode(
+      state, mode == PerceptionMode::Stereo ? PerceptionMode::Oracle : PerceptionMode::Stereo, now);
+}
+
 void set_control_mode(AppState& state, ControlMode mode, double now) {
   state.world->set_control_mode(mode);
   state.message("controller " + std::string(to_string(mode)), now);

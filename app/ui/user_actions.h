@@ -49,6 +49,12 @@ void set_threshold(AppState& state, double threshold, double now);
 void apply_control_params(AppState& state, const AvoidReachParams& params, double now);
 void apply_gaze_params(AppState& state, const GazeParams& params, double now);
 
+// The perception (Eyes panel, V): the oracle or the robot's own eyes, switched live
+// (World::set_perception_mode: the learned counts stay). On a robot, whose perception is
+// its own, it is refused in the status bar.
+void set_perception_mode(AppState& state, PerceptionMode mode, double now);
+void toggle_perception_mode(AppState& state, double now);  // oracle <-> stereo
+
 // The robot (Connect panel, periskin connect / replay). The name server is the panel's
 // HOST:PORT, else YARP's search (yarp.conf); a bad field or no name server is reported and
 // changes nothing. Connecting never waits for the robot: its ports connect on their own.

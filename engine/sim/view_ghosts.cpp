@@ -33,8 +33,10 @@ bool poses_differ(const Iso3& a, const Iso3& b) {
   return std::abs(turn.angle()) > kGhostAngle;
 }
 
-std::optional<ObjectState> true_object_of(const World& world, const std::vector<ObjectState>& truth,
-                                          const TrackedObject& seen) {
+}  // namespace
+
+std::optional<ObjectState> true_object_for(const World& world, std::span<const ObjectState> truth,
+                                           const TrackedObject& seen) {
   if (world.perception().knows_object_ids()) {
     for (const ObjectState& o : truth)
       if (o.id == seen.id) return o;
@@ -52,10 +54,12 @@ std::optional<ObjectState> true_object_of(const World& world, const std::vector<
   return best;
 }
 
+namespace {
+
 bool objects_differ(const World& world) {
   const std::vector<ObjectState> truth = world.objects();
   for (const TrackedObject& seen : world.perceived_objects()) {
-    const auto o = true_object_of(world, truth, seen);
+    const auto o = true_object_for(world, truth, seen);
     if (!o || (o->pose.translation() - seen.position).norm() > kGhostDistance) return true;
   }
   return false;
@@ -190,7 +194,7 @@ void add_object_ghosts(const World& world, SceneView& view) {
     if (!seen.position.allFinite()) continue;
     const double r = add_object_ghost(seen, view);
     add_rings(view, seen.position, r, Mat3::Identity(), ring);
-    if (const auto o = true_object_of(world, truth, seen);
+    if (const auto o = true_object_for(world, truth, seen);
         o && (o->pose.translation() - seen.position).norm() > kGhostDistance)
       add_line(view, o->pose.translation(), seen.position, ring);
   }

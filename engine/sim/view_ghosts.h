@@ -13,7 +13,9 @@
 // [SECTION] Drawing        into a SceneView (view_builder.cpp calls it)
 #pragma once
 
+#include <optional>
 #include <set>
+#include <span>
 
 #include "sim/scene_view.h"
 #include "sim/world.h"
@@ -38,6 +40,12 @@ struct GhostsShown {
 };
 // What `mode` shows on `world` now.
 GhostsShown ghosts_shown(const World& world, GhostMode mode);
+
+// The true object a perceived one stands for: the one with its id when the perception
+// knows the simulation's ids (the oracle), else the nearest within 0.3 m (the eyes
+// number their own tracks); none when there is none.
+std::optional<ObjectState> true_object_for(const World& world, std::span<const ObjectState> truth,
+                                           const TrackedObject& seen);
 
 // ---- [SECTION] Drawing -------------------------------------------------------------------------
 // The perceived objects' colour (the Eyes panel draws the estimate in it too) and the

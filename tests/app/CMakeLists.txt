@@ -80,7 +80,7 @@ periskin_add_test(app_gui_test
   SOURCES panel_layout_test.cpp object_gestures_test.cpp user_actions_test.cpp interaction_test.cpp
           panels_test.cpp representation_files_test.cpp autosave_test.cpp
           render_quality_test.cpp input_queue_test.cpp redraw_policy_test.cpp
-          scene_cameras_test.cpp app_state_test.cpp connect_panel_test.cpp
+          scene_cameras_test.cpp app_state_test.cpp connect_panel_test.cpp eye_textures_test.cpp
   LIBS periskin_app periskin_trace_replay)
 
 # ---- GUI: the window command's autosave flags (no display needed)
@@ -102,3 +102,11 @@ periskin_add_test(app_eyes_test
   SOURCES eyes_test.cpp
   LIBS periskin_app
   LABELS gl)
+
+# ---- The Eyes panel (textures uploaded only for new pairs, on-demand pairs while the oracle
+# perceives), the live perception switch with real eye images, and the goldens of the panel
+# and of the ghosts in the 3D view (headless EGL)
+periskin_add_test(app_eyes_gui_test
+  SOURCES eyes_gui_test.cpp
+  LIBS periskin_app periskin_screenshot_check
+  LABELS "gl;screenshot")

@@ -104,5 +104,42 @@ TEST(PanelLayoutTest, ASmallDisplayStaysTidy) {
   expect_tidy(layout_panels(d, kStatus, all), d);
 }
 
+// The Eyes panel between the columns at the top: both images at their own size when the
+// room allows it (centred), the plots below it, nothing covered.
+TEST(PanelLayoutTest, TheEyesGoBetweenTheColumnsAtTheTop) {
+  const ImVec2 d(1920, 1080);
+  const PanelRects r = layout_panels(
+      d, kStatus, only({PanelId::Simulation, PanelId::Skin, PanelId::Plots, PanelId::Eyes}));
+  const auto& eyes = *r[static_cast<std::size_t>(PanelId::Eyes)];
+  const auto& plots = *r[static_cast<std::size_t>(PanelId::Plots)];
+  EXPECT_FLOAT_EQ(eyes.pos.y, kPanelMargin);
+  EXPECT_FLOAT_EQ(eyes.size.x, 2 * kEyesImageWidth + kEyesChromeWidth);
+  EXPECT_FLOAT_EQ(eyes.size.y, kEyesChromeHeight + kEyesImageHeight);
+  const float mid =
+      0.5f * (2 * kPanelMargin + kLeftColumnWidth + d.x - kRightColumnWidth - 2 * kPanelMargin);
+  EXPECT_FLOAT_EQ(eyes.pos.x + 0.5f * eyes.size.x, mid);
+  EXPECT_LE(eyes.pos.y + eyes.size.y + kPanelMargin, plots.pos.y + 0.01f);
+  expect_tidy(r, d);
+  // At 1280 x 720 the images are reduced to the room between the columns.
+  const ImVec2 small(1280, 720);
+  const PanelRects s = layout_panels(
+      small, kStatus, only({PanelId::Simulation, PanelId::Skin, PanelId::Plots, PanelId::Eyes}));
+  const auto& e = *s[static_cast<std::size_t>(PanelId::Eyes)];
+  EXPECT_FLOAT_EQ(e.size.x, small.x - kLeftColumnWidth - kRightColumnWidth - 4 * kPanelMargin);
+  EXPECT_GT(e.size.y, kEyesChromeHeight + 0.5f * kEyesImageHeight);
+  expect_tidy(s, small);
+}
+
+// With no room between the columns, the eyes join the right column.
+TEST(PanelLayoutTest, OnANarrowDisplayTheEyesJoinTheRightColumn) {
+  const ImVec2 d(900, 600);
+  const PanelRects r =
+      layout_panels(d, kStatus, only({PanelId::Simulation, PanelId::Skin, PanelId::Eyes}));
+  const auto& eyes = *r[static_cast<std::size_t>(PanelId::Eyes)];
+  EXPECT_FLOAT_EQ(eyes.pos.x, d.x - kRightColumnWidth - kPanelMargin);
+  EXPECT_FLOAT_EQ(eyes.size.x, kRightColumnWidth);
+  expect_tidy(r, d);
+}
+
 }  // namespace
 }  // namespace periskin::app
