@@ -1,4 +1,10 @@
 // periskin run --scene FILE [--duration S] [--out DIR] [--seed N] [--log PART:SLOT]...
+// periskin run --replay SESSION [--out DIR] [--log PART:SLOT]...
+//
+// A replay runs the session's scene with its seed to the tick the recording ended,
+// making the World requests the user's actions made at their ticks (session_record.h):
+// the same representation.pps and summary.md (but its wall-clock figures) as the
+// recording; it takes no screenshots and does not stop early.
 //
 // Runs a scene headless as fast as the machine allows (deterministic for the
 // scene and seed) and writes, in DIR:
@@ -18,6 +24,7 @@
 // Every output is written to a temporary file with a unique name and renamed into place
 // when complete: two runs into the same directory never collide, and a killed run
 // leaves the earlier files whole (but no summary.md: the set is not complete).
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -30,16 +37,18 @@
 #include "app/cli/control_figure.h"
 #include "app/cli/eye_figure.h"
 #include "app/cli/progress.h"
+#include "app/cli/run_summary.h"
 #include "app/cli/scene_messages.h"
 #include "app/command.h"
 #include "app/ui/app_state.h"
 #include "app/ui/eye_cameras.h"
 #include "app/ui/headless.h"
+#include "app/ui/session_record.h"
 #include "core/file_io.h"
 #include "core/limits.h"
 #include "core/resources.h"
-#include "pps/ini_format.h"
 #include "perception/stereo_perception.h"
+#include "pps/ini_format.h"
 #include "pps/pps_file.h"
 
 namespace periskin::app {
@@ -77,12 +86,14 @@ int run_main(const std::vector<std::string>& argv) {
        {"out", true, "output directory (default: out/<scene name>)", "DIR"},
        {"seed", true, "random seed (default: the scene's)", "N"},
        {"log", true, "also log this taxel, e.g. l_forearm:3 (comma-separated list)", "PART:SLOT"},
-       {"size", true, "screenshot size (default: the scene's [view] size)", "WxH"}},
+       {"size", true, "screenshot size (default: the scene's [view] size)", "WxH"},
+       {"replay", true, "replay a recorded session (periskin --record DIR: DIR/session.txt)",
+        "SESSION"}},
       /*allow_positional=*/true);
   if (args.help()) {
     std::printf(
         "usage: periskin run --scene FILE [--duration S] [--out DIR] [--seed N] [--log "
-        "PART:SLOT]\n\n%s",
+        "PART:SLOT]\n       periskin run --replay SESSION [--out DIR] [--log PART:SLOT]\n\n%s",
         args.usage().c_str());
     return kExitOk;
   }
@@ -92,12 +103,31 @@ int run_main(const std::vector<std::string>& argv) {
       throw UsageError("unexpected argument '" + args.positional().back() + "'");
     scene_file = args.positional().front();
   }
+  std::optional<Session> session;
+  if (const auto replay = args.value("replay")) {
+    if (!scene_file.empty()) throw UsageError("--replay takes its scene from the session");
+    if (args.value("duration") || args.value("seed"))
+      throw UsageError("--replay takes its duration and seed from the session");
+    session = load_session(*replay);
+    for (const auto& [tick, what] : session->unrecorded)
+      std::fprintf(stderr,
+                   "periskin run: warning: the session changed %s at %.3f s, which it could not "
+                   "record: the replay differs from there on\n",
+                   what.c_str(), static_cast<double>(tick) * World::kTimeStep);
+    scene_file = session->scene_file;
+  }
   if (scene_file.empty()) throw UsageError("--scene FILE is required");
 
-  SceneDescription scene = load_scene(scene_file, RobotModel::icub_v2());
+  SceneDescription scene =
+      session ? session_scene(*session) : load_scene(scene_file, RobotModel::icub_v2());
   print_scene_messages("run", scene);
   if (auto d = args.number("duration", 0, limits::kMaxRunDuration)) scene.run.duration = *d;
   if (auto s = args.integer("seed", 0, (1LL << 62))) scene.seed = static_cast<std::uint64_t>(*s);
+  if (session) {
+    scene.run.duration = static_cast<double>(session->end_tick) * World::kTimeStep;
+    scene.run.screenshots.clear();
+    scene.run.stop_after_showers = false;
+  }
   if (auto list = args.value("log")) {
     std::stringstream ss(*list);
     std::string item;
@@ -129,13 +159,22 @@ int run_main(const std::vector<std::string>& argv) {
 
   std::vector<double> shots = scene.run.screenshots;
   std::sort(shots.begin(), shots.end());
-  // The robot's eyes look through this run's GL context.
-  const auto* stereo = dynamic_cast<const StereoPerception*>(&world.perception());
+  // The robot's eyes look through this run's GL context: for a stereo scene, a session
+  // that switched to the eyes, and the screenshots of an open Eyes panel. The perception
+  // is looked up when needed: a replayed session may switch it.
+  const auto stereo_now = [&] {
+    return dynamic_cast<const StereoPerception*>(&world.perception());
+  };
+  const bool stereo = stereo_now() != nullptr;
+  const bool switches =
+      session && std::any_of(session->events.begin(), session->events.end(),
+                             [](const SessionEvent& e) { return e.verb == "perception"; });
+  const bool eyes_shown = !shots.empty() && scene.run.screenshot_ui && state.ui.eyes_panel;
   std::unique_ptr<HeadlessRenderer> renderer;
-  if (!shots.empty() || stereo)
+  if (!shots.empty() || stereo || switches)
     renderer = std::make_unique<HeadlessRenderer>(scene.run.screenshot_ui);
   std::unique_ptr<RenderedEyes> eyes;
-  if (stereo) {
+  if (stereo || switches || eyes_shown) {
     eyes = std::make_unique<RenderedEyes>(renderer->renderer());
     world.set_eye_image_source(eyes.get());
   }
@@ -167,7 +206,10 @@ int run_main(const std::vector<std::string>& argv) {
   Progress progress("periskin run", scene.run.duration, "s simulated");
   const auto wall0 = std::chrono::steady_clock::now();
   const auto total_ticks =
-      static_cast<long long>(std::llround(scene.run.duration / World::kTimeStep));
+      session ? static_cast<long long>(session->end_tick)
+              : static_cast<long long>(std::llround(scene.run.duration / World::kTimeStep));
+  std::optional<SessionPlayer> player;
+  if (session) player.emplace(*session);
   double written_until = -1;  // time of the last CSV row
   std::uint64_t events_done = 0;
   std::size_t next_shot = 0;
@@ -202,10 +244,11 @@ int run_main(const std::vector<std::string>& argv) {
       std::ostringstream name;
       name << "shot-" << std::fixed << std::setprecision(1) << shots[next_shot] << ".png";
       write_png(out / name.str(), renderer->render(state, width, height));
-      if (eyes && eyes->pairs() > 0)
-        write_eye_figure(out, shots[next_shot], *eyes, stereo->pipeline(), scene.name);
+      if (const auto* looking = stereo_now(); eyes && looking && eyes->pairs() > 0)
+        write_eye_figure(out, shots[next_shot], *eyes, looking->pipeline(), scene.name);
       ++next_shot;
     }
+    if (player) player->apply_due(state);
     world.step();
     if (controlled) trace.record(world);
     if (eyes && eyes->pairs() != pairs_seen) {
@@ -233,10 +276,11 @@ int run_main(const std::vector<std::string>& argv) {
     std::ostringstream name;
     name << "shot-" << std::fixed << std::setprecision(1) << shots[next_shot] << ".png";
     write_png(out / name.str(), renderer->render(state, width, height));
-    if (eyes && eyes->pairs() > 0)
-      write_eye_figure(out, shots[next_shot], *eyes, stereo->pipeline(), scene.name);
+    if (const auto* looking = stereo_now(); eyes && looking && eyes->pairs() > 0)
+      write_eye_figure(out, shots[next_shot], *eyes, looking->pipeline(), scene.name);
     ++next_shot;
   }
+  if (player) player->apply_due(state);  // what the user did after the last tick
   flush_logs();
   progress.update(scene.run.duration);  // 100% also when the run ended early
   const double wall =
@@ -252,76 +296,34 @@ int run_main(const std::vector<std::string>& argv) {
   }
   export_ini_file(out / "representation.ini", world.pps().representation());
 
-  const World::Counters& c = world.counters();
-  std::ostringstream md;
-  md << "# periskin run: " << scene.name << "\n\n"
-     << "- scene: `" << scene_file << "`, seed " << scene.seed << "\n"
-     << "- simulated: " << world.time() << " s (" << world.ticks() << " ticks of 1 ms) in "
-     << std::setprecision(3) << wall << " s wall: " << std::setprecision(3)
-     << (wall > 0 ? world.time() / wall : 0) << "x real time\n"
-     << "- approaches: " << c.approaches << " (" << c.approach_touches << " pressed the skin, "
-     << c.approach_misses << " did not); throws: " << c.throws << "; refusals: " << c.refusals
-     << "\n"
-     << "- contact onsets: " << c.contacts << "; learned events: " << c.learned_events << "\n\n"
-     << "| part | virtual taxels | samples learned | contacts |\n|---|---|---|---|\n";
-  for (std::size_t p = 0; p < world.skin().parts().size(); ++p) {
-    const SkinPart& part = world.skin().parts()[p];
-    const auto it = c.part_contacts.find(part.id);
-    md << "| " << part.name << " | " << world.pps().part(p).size() << " | "
-       << world.pps().part(p).total_samples() << " | "
-       << (it == c.part_contacts.end() ? 0 : it->second) << " |\n";
-  }
-  if (!world.approach_outcomes().empty()) {
-    int touched = 0, bumped = 0;
-    double closest = std::numeric_limits<double>::infinity();
-    md << "\n## Approaches\n\n| # | target | start [s] | end [s] | pressed the skin | hit the body "
-          "| closest [cm] |\n"
-       << "|---|---|---|---|---|---|---|\n";
-    int i = 0;
-    for (const ApproachOutcome& a : world.approach_outcomes()) {
-      touched += a.touched;
-      bumped += a.bumped;
-      if (!a.touched && !a.bumped) closest = std::min(closest, a.min_distance);
-      md << "| " << ++i << " | " << skin_part_name(a.part) << ":" << a.slot << " | "
-         << std::setprecision(4) << a.start << " | " << a.end << " | "
-         << (a.touched ? std::string(skin_part_name(*a.touched_part)) : std::string("no")) << " | "
-         << (a.bumped ? a.bumped_link : std::string("no")) << " | " << std::setprecision(3)
-         << 100 * a.min_distance << " |\n";
-    }
-    md << "\n"
-       << touched << " of " << i << " approaches pressed the skin, " << bumped
-       << " hit the body elsewhere";
-    if (std::isfinite(closest))
-      md << "; the smallest distance kept by the others: " << std::setprecision(3) << 100 * closest
-         << " cm";
-    md << ".\n";
-  }
-  if (stereo) {
-    const StereoCounters& k = stereo->pipeline().counters();
-    md << "\n## Perception: the robot's eyes\n\n"
-       << "- eye pairs: " << eyes->pairs() << " rendered, " << stereo->missed_pairs()
-       << " missed; measurements: " << k.measurements << "; tracks: " << k.tracks_started
-       << " started, " << k.tracks_lost << " lost\n"
-       << "- rejected: " << k.rejected() << " (not finite " << k.rejected_non_finite
-       << ", out of view " << k.rejected_out_of_view << ", behind " << k.rejected_behind
-       << ", disparity too small " << k.rejected_small_disparity << ", reprojection "
-       << k.rejected_reprojection << ", out of range " << k.rejected_out_of_range
-       << ", partly hidden " << k.rejected_occluded << ", gate " << k.rejected_gate << ")\n";
+  // The eyes' section of summary.md: what the stereo perception saw and how far it was off.
+  std::ostringstream eyes_md;
+  if (const auto* looking = stereo_now()) {
+    const StereoCounters& k = looking->pipeline().counters();
+    eyes_md << "\n## Perception: the robot's eyes\n\n"
+            << "- eye pairs: " << eyes->pairs() << " rendered, " << looking->missed_pairs()
+            << " missed; measurements: " << k.measurements << "; tracks: " << k.tracks_started
+            << " started, " << k.tracks_lost << " lost\n"
+            << "- rejected: " << k.rejected() << " (not finite " << k.rejected_non_finite
+            << ", out of view " << k.rejected_out_of_view << ", behind " << k.rejected_behind
+            << ", disparity too small " << k.rejected_small_disparity << ", reprojection "
+            << k.rejected_reprojection << ", out of range " << k.rejected_out_of_range
+            << ", partly hidden " << k.rejected_occluded << ", gate " << k.rejected_gate << ")\n";
     double sum = 0, worst = 0;
     for (const PerceptionError& e : errors) {
       sum += e.error;
       worst = std::max(worst, e.error);
     }
-    md << "- perception error (each object to the nearest perceived one, every pair): ";
+    eyes_md << "- perception error (each object to the nearest perceived one, every pair): ";
     if (errors.empty())
-      md << "nothing perceived";
+      eyes_md << "nothing perceived";
     else
-      md << "mean " << std::setprecision(3) << 100 * sum / static_cast<double>(errors.size())
-         << " cm, max " << 100 * worst << " cm over " << errors.size() << " samples";
-    md << "; " << untracked << " samples without a perceived object\n";
+      eyes_md << "mean " << std::setprecision(3) << 100 * sum / static_cast<double>(errors.size())
+              << " cm, max " << 100 * worst << " cm over " << errors.size() << " samples";
+    eyes_md << "; " << untracked << " samples without a perceived object\n";
     if (!world.approach_outcomes().empty()) {
-      md << "\n| # | target | perception error, mean [cm] | max [cm] | samples |\n"
-         << "|---|---|---|---|---|\n";
+      eyes_md << "\n| # | target | perception error, mean [cm] | max [cm] | samples |\n"
+              << "|---|---|---|---|---|\n";
       int i = 0;
       for (const ApproachOutcome& a : world.approach_outcomes()) {
         double s = 0, m = 0;
@@ -332,21 +334,22 @@ int run_main(const std::vector<std::string>& argv) {
             m = std::max(m, e.error);
             ++n;
           }
-        md << "| " << ++i << " | " << skin_part_name(a.part) << ":" << a.slot << " | ";
+        eyes_md << "| " << ++i << " | " << skin_part_name(a.part) << ":" << a.slot << " | ";
         if (n > 0)
-          md << std::setprecision(3) << 100 * s / n << " | " << 100 * m << " | " << n << " |\n";
+          eyes_md << std::setprecision(3) << 100 * s / n << " | " << 100 * m << " | " << n
+                  << " |\n";
         else
-          md << "- | - | 0 |\n";
+          eyes_md << "- | - | 0 |\n";
       }
     }
   }
-  if (controlled) md << "\n![control](control.png)\n";
-  md << "\nRun completed: every output this run writes is in place.\n";
-  write_file_atomic(out / "summary.md", md.str());
+  const RunDescription description{scene.name, scene_file, scene.seed,
+                                   wall,       controlled, eyes_md.str()};
+  write_file_atomic(out / "summary.md", run_summary(world, description));
   std::fprintf(stderr,
                "periskin run: %.1f s simulated in %.1f s (%.1fx real time), %llu learned events\n",
                world.time(), wall, wall > 0 ? world.time() / wall : 0.0,
-               static_cast<unsigned long long>(c.learned_events));
+               static_cast<unsigned long long>(world.counters().learned_events));
   std::printf("%s\n", out.c_str());
   return kExitOk;
 }

@@ -29,25 +29,33 @@ constexpr PanelName kPanelNames[] = {
     {"plots", &UiState::plots_panel},
     {"parameters", &UiState::parameters_panel},
     {"controller", &UiState::controller_panel},
+    {"lesson", &UiState::lesson_panel},
     {"connect", &UiState::connect_panel},
     {"eyes", &UiState::eyes_panel},
 };
 }  // namespace
 
+bool UiState::*panel_switch(std::string_view name) {
+  for (const PanelName& p : kPanelNames)
+    if (name == p.name) return p.open;
+  return nullptr;
+}
+
+std::string panel_names() {
+  std::string known;
+  for (const PanelName& p : kPanelNames) known += (known.empty() ? "" : ", ") + std::string(p.name);
+  return known;
+}
+
 void open_scene_panels(const SceneDescription& scene, UiState& ui) {
   for (const PanelName& p : kPanelNames) ui.*p.open = false;
   for (std::size_t i = 0; i < scene.view.panels.size(); ++i) {
     const std::string& name = scene.view.panels[i];
-    const auto it = std::find_if(std::begin(kPanelNames), std::end(kPanelNames),
-                                 [&](const PanelName& p) { return name == p.name; });
-    if (it == std::end(kPanelNames)) {
-      std::string known;
-      for (const PanelName& p : kPanelNames)
-        known += (known.empty() ? "" : ", ") + std::string(p.name);
-      throw Error("unknown panel '" + name + "' (known: " + known + ")",
+    const auto open = panel_switch(name);
+    if (!open)
+      throw Error("unknown panel '" + name + "' (known: " + panel_names() + ")",
                   scene.location_of("view.panels[" + std::to_string(i) + "]"));
-    }
-    ui.*it->open = true;
+    ui.*open = true;
   }
 }
 

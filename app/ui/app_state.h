@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "app/ui/render_quality.h"
 #include "pps/params.h"
@@ -21,6 +22,9 @@
 namespace periskin::app {
 
 class Autosave;
+class LessonRunner;
+class LessonProgress;
+struct LessonEntry;
 
 // An object held by the mouse (Ctrl+left drag): it follows the point where the
 // pointer's ray meets the plane through the object facing the camera.
@@ -88,9 +92,19 @@ struct UiState {
   bool plots_panel = false;
   bool parameters_panel = false;
   bool controller_panel = false;
+  bool lesson_panel = false;
   bool connect_panel = false;  // opened by periskin connect / replay
   bool eyes_panel = false;     // Ctrl+E
   bool help = false;        // F1
+  // Projector mode (F11, --projector): a larger UI, thicker lines, larger taxels and a
+  // palette readable by red-green colour-blind students.
+  bool projector = false;
+  // Video recording (F12, View panel): the window loop owns the recorder and reports here.
+  bool record_request = false;    // start or stop at the next frame
+  bool record_view_only = false;  // the 3D view without the panels
+  bool recording = false;
+  double recording_seconds = 0;
+  std::string recording_file;
   std::string status;       // last message for the status bar
   double status_until = 0;  // wall time (s) until which the status message shows
   std::string renderer;     // GL context description, for the status bar
@@ -123,9 +137,16 @@ struct UiState {
   std::optional<ObjectDrag> drag;
 };
 
+// The switch of the panel called `name` in a scene's [view] panels, a lesson step's panels
+// and a check's panel(NAME); null when there is none. panel_names(): "robot, skin, ...".
+bool UiState::*panel_switch(std::string_view name);
+std::string panel_names();
 // Opens the panels a scene's [view] panels names (and closes the others). An unknown
 // name is an Error at its place in the scene file.
 void open_scene_panels(const SceneDescription& scene, UiState& ui);
+
+class SessionRecorder;
+class RecentFiles;
 
 struct AppState {
   SceneDescription scene;
@@ -139,6 +160,22 @@ struct AppState {
   // Periodic saves of the learned representation (window runs only: headless runs and
   // tests leave it empty and never read or write autosaves).
   std::shared_ptr<Autosave> autosave;
+  // The lesson under way (periskin lesson NAME, the Lessons menu); null outside lessons.
+  std::shared_ptr<LessonRunner> lesson;
+  // Where lesson progress is kept (window runs only; headless runs and tests keep none).
+  std::shared_ptr<LessonProgress> lesson_progress;
+  // Set while a session is recorded (--record): the actions of user_actions.h note
+  // what they ask of the World (session_record.h).
+  std::shared_ptr<SessionRecorder> recorder;
+  // The user's recent files (open_file.h); null in scripted and headless runs.
+  std::shared_ptr<RecentFiles> recent;
+  // The lessons for the menu, read when it first opens.
+  std::shared_ptr<std::vector<LessonEntry>> lesson_catalog;
+  // Recent files (scenes, lessons, representations), newest first, for File > Recent.
+  std::vector<std::string> recent_files;
+  // A file to open (File > Recent, a file dropped on the window), taken by the frame loop.
+  std::optional<std::string> open_request;
+  bool quit_request = false;  // File > Quit
   // The robot or log the World runs on (periskin connect / replay, the Connect panel); none:
   // the simulation. The frame loop publishes Periskin's outputs through it after stepping.
   std::unique_ptr<RobotSession> robot;

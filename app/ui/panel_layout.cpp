@@ -10,11 +10,9 @@ struct ColumnEntry {
   PanelId id;
   float share;  // of the column's height
 };
-constexpr ColumnEntry kLeft[] = {{PanelId::Connect, 0.9f},
-                                 {PanelId::Simulation, 0.48f},
-                                 {PanelId::Objects, 0.52f},
-                                 {PanelId::Controller, 1.3f},
-                                 {PanelId::Robot, 1.0f}};
+constexpr ColumnEntry kLeft[] = {{PanelId::Lesson, 0.62f},     {PanelId::Connect, 0.9f},
+                                 {PanelId::Simulation, 0.48f}, {PanelId::Objects, 0.52f},
+                                 {PanelId::Controller, 1.3f},  {PanelId::Robot, 1.0f}};
 constexpr ColumnEntry kRight[] = {{PanelId::Skin, 0.70f},
                                   {PanelId::Inspector, 0.64f},
                                   {PanelId::Parameters, 0.72f},
@@ -28,7 +26,7 @@ bool is_open(const OpenPanels& open, PanelId id) {
 
 // Stacks the open panels of a column from the top; returns true when any is open.
 bool stack(const std::vector<ColumnEntry>& column, const OpenPanels& open, float x, float width,
-           float avail, PanelRects& out) {
+           float top, float avail, PanelRects& out) {
   std::vector<ColumnEntry> shown;
   float total = 0;
   for (const ColumnEntry& e : column)
@@ -37,7 +35,7 @@ bool stack(const std::vector<ColumnEntry>& column, const OpenPanels& open, float
       total += e.share;
     }
   const float scale = total > 1.0f ? 1.0f / total : 1.0f;
-  float y = kPanelMargin;
+  float y = top + kPanelMargin;
   for (std::size_t i = 0; i < shown.size(); ++i) {
     // The first panel of a column takes its share; the next ones give a margin of
     // theirs to the gap above them.
@@ -50,40 +48,42 @@ bool stack(const std::vector<ColumnEntry>& column, const OpenPanels& open, float
 }
 }  // namespace
 
-PanelRects layout_panels(ImVec2 display, float status_bar, const OpenPanels& open) {
+PanelRects layout_panels(ImVec2 display, float status_bar, const OpenPanels& open, float menu_bar,
+                         float scale) {
   PanelRects out;
-  const float avail = std::max(display.y - status_bar - 2 * kPanelMargin, 100.0f);
-  const float right_x = display.x - kRightColumnWidth - kPanelMargin;
+  const float avail = std::max(display.y - status_bar - menu_bar - 2 * kPanelMargin, 100.0f);
+  const float left_width = kLeftColumnWidth * scale, right_width = kRightColumnWidth * scale;
+  const float right_x = display.x - right_width - kPanelMargin;
   bool left_open = false, right_open = false;
   for (const ColumnEntry& e : kLeft) left_open |= is_open(open, e.id);
   for (const ColumnEntry& e : kRight) right_open |= is_open(open, e.id);
-  const float x0 = left_open ? 2 * kPanelMargin + kLeftColumnWidth : kPanelMargin;
+  const float x0 = left_open ? 2 * kPanelMargin + left_width : kPanelMargin;
   const float x1 = right_open ? right_x - kPanelMargin : display.x - kPanelMargin;
   // The plots and the eyes want room between the columns; on a narrow display they join
   // the right column.
   const bool between = x1 - x0 >= 320.0f;
   const bool plots_between = is_open(open, PanelId::Plots) && between;
   const bool eyes_between = is_open(open, PanelId::Eyes) && between;
-  stack({std::begin(kLeft), std::end(kLeft)}, open, kPanelMargin, kLeftColumnWidth, avail, out);
+  stack({std::begin(kLeft), std::end(kLeft)}, open, kPanelMargin, left_width, menu_bar, avail, out);
   std::vector<ColumnEntry> right(std::begin(kRight), std::end(kRight));
   if (!between) {
     right.push_back({PanelId::Eyes, kEyesShare});
     right.push_back({PanelId::Plots, kPlotsShare});
   }
-  stack(right, open, right_x, kRightColumnWidth, avail, out);
+  stack(right, open, right_x, right_width, menu_bar, avail, out);
   const float plots_h = kPlotsShare * avail;
   if (plots_between)
     out[static_cast<std::size_t>(PanelId::Plots)] = PanelRect{
         ImVec2(x0, display.y - status_bar - kPanelMargin - plots_h), ImVec2(x1 - x0, plots_h)};
   if (eyes_between) {
-    // As wide as the images at their own size need, centred; as tall as that width
-    // needs, leaving the plots their place.
-    const float w = std::min(x1 - x0, 2 * kEyesImageWidth + kEyesChromeWidth);
-    const float scale = std::min(1.0f, (w - kEyesChromeWidth) / (2 * kEyesImageWidth));
-    float h = std::min(kEyesChromeHeight + kEyesImageHeight * scale, kEyesShare * avail);
+    // As wide as the images at their own size (times the projector's scale) need, centred;
+    // as tall as that width needs, leaving the plots their place.
+    const float w = std::min(x1 - x0, (2 * kEyesImageWidth + kEyesChromeWidth) * scale);
+    const float images = std::min(scale, (w - kEyesChromeWidth * scale) / (2 * kEyesImageWidth));
+    float h = std::min(kEyesChromeHeight * scale + kEyesImageHeight * images, kEyesShare * avail);
     if (plots_between) h = std::min(h, avail - plots_h - kPanelMargin);
-    out[static_cast<std::size_t>(PanelId::Eyes)] =
-        PanelRect{ImVec2(x0 + 0.5f * (x1 - x0 - w), kPanelMargin), ImVec2(w, std::max(h, 40.0f))};
+    out[static_cast<std::size_t>(PanelId::Eyes)] = PanelRect{
+        ImVec2(x0 + 0.5f * (x1 - x0 - w), menu_bar + kPanelMargin), ImVec2(w, std::max(h, 40.0f))};
   }
   return out;
 }

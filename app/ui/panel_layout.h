@@ -2,7 +2,7 @@
 // window and headless renders of one size show the same thing, and the robot in
 // the middle of the view stays visible.
 //
-//   left column (340 px)   Connect, Simulation, Objects, Controller, Robot
+//   left column (340 px)   Lesson, Connect, Simulation, Objects, Controller, Robot
 //   right column (330 px)  Skin, Inspector, Parameters, View
 //   bottom, between them   Live plots
 //   top, between them      Eyes (both eye images side by side, up to their own size)
@@ -32,9 +32,10 @@ enum class PanelId {
   Plots,
   Controller,
   Connect,
+  Lesson,
   Eyes
 };
-inline constexpr std::size_t kPanelCount = 11;
+inline constexpr std::size_t kPanelCount = 12;
 
 struct PanelRect {
   ImVec2 pos, size;
@@ -51,8 +52,10 @@ inline constexpr float kEyesImageWidth = 320.0f, kEyesImageHeight = 240.0f;
 inline constexpr float kEyesChromeWidth = 28.0f, kEyesChromeHeight = 140.0f;
 
 // The rectangles of the open panels on a display of `display` pixels whose bottom
-// `status_bar` pixels are the status bar.
-PanelRects layout_panels(ImVec2 display, float status_bar, const OpenPanels& open);
+// `status_bar` pixels are the status bar and whose top `menu_bar` pixels the menu.
+// `scale` (projector mode) widens the columns.
+PanelRects layout_panels(ImVec2 display, float status_bar, const OpenPanels& open,
+                         float menu_bar = 0.0f, float scale = 1.0f);
 
 // Before ImGui::Begin of a panel: its place from the layout of this frame, forced
 // when `relayout` (see above), only the first time otherwise.

@@ -290,12 +290,9 @@ void read_perception(TomlTable& root, SceneDescription& d) {
   if (!t) return;
   OracleParams& p = d.perception;
   if (auto v = t->get_string("mode")) {
-    if (*v == "oracle")
-      d.perception_mode = PerceptionMode::Oracle;
-    else if (*v == "stereo")
-      d.perception_mode = PerceptionMode::Stereo;
-    else
-      throw t->error("mode", "expected \"oracle\" or \"stereo\", got \"" + *v + "\"");
+    const auto mode = perception_mode_from(*v);
+    if (!mode) throw t->error("mode", "expected \"oracle\" or \"stereo\", got \"" + *v + "\"");
+    d.perception_mode = *mode;
   }
   // The eyes' cameras stream at most 120 Hz (StereoPerceptionParams).
   const double max_rate = d.perception_mode == PerceptionMode::Stereo ? 120 : 1000;
@@ -501,10 +498,8 @@ void read_run(TomlTable& root, SceneDescription& d) {
 
 }  // namespace
 
-SceneDescription parse_scene(std::string_view text, const std::string& file_name,
-                             const RobotModel& robot) {
-  TomlDocument doc(text, file_name);
-  TomlTable root = doc.root();
+SceneDescription read_scene(TomlTable& root, const std::string& file_name,
+                            const RobotModel& robot) {
   SceneDescription d;
   d.file = file_name;
   d.skin.visible.assign(std::begin(kAllSkinParts), std::end(kAllSkinParts));
@@ -522,6 +517,14 @@ SceneDescription parse_scene(std::string_view text, const std::string& file_name
   read_showers(root, d);
   read_control(root, d);
   read_run(root, d);
+  return d;
+}
+
+SceneDescription parse_scene(std::string_view text, const std::string& file_name,
+                             const RobotModel& robot) {
+  TomlDocument doc(text, file_name);
+  TomlTable root = doc.root();
+  SceneDescription d = read_scene(root, file_name, robot);
   root.finish();
   d.locations = doc.locations();
   return d;
@@ -531,6 +534,12 @@ SceneDescription load_scene(const std::filesystem::path& path, const RobotModel&
   SceneDescription d = parse_scene(read_text_file(path), path.string(), robot);
   check_scene(d, robot);
   return d;
+}
+
+std::optional<PerceptionMode> perception_mode_from(std::string_view name) {
+  if (name == "oracle") return PerceptionMode::Oracle;
+  if (name == "stereo") return PerceptionMode::Stereo;
+  return std::nullopt;
 }
 
 const char* to_string(PerceptionMode mode) {

@@ -5,6 +5,7 @@
 #include <optional>
 #include <vector>
 
+#include "perception/oracle_perception.h"
 #include "sim/scene_shapes.h"
 
 namespace periskin {
@@ -56,13 +57,11 @@ std::optional<ObjectState> true_object_for(const World& world, std::span<const O
 
 namespace {
 
-bool objects_differ(const World& world) {
-  const std::vector<ObjectState> truth = world.objects();
-  for (const TrackedObject& seen : world.perceived_objects()) {
-    const auto o = true_object_for(world, truth, seen);
-    if (!o || (o->pose.translation() - seen.position).norm() > kGhostDistance) return true;
-  }
-  return false;
+// The oracle's estimates differ from the truth by its error model; between two camera
+// times they also lag a moving object, which is no error of belief worth a ghost.
+bool oracle_is_exact(const OraclePerception& oracle) {
+  const OracleParams& p = oracle.params();
+  return p.offset.isZero() && p.position_noise == 0;
 }
 
 // The believed camera frames (the robot's believed eye links times its camera errors).
@@ -99,9 +98,9 @@ bool body_differs(const World& world) {
 GhostsShown ghosts_shown(const World& world, GhostMode mode) {
   GhostsShown g;
   if (mode == GhostMode::Off) return g;
-  const bool oracle = world.perception_mode() == PerceptionMode::Oracle;
+  const auto* oracle = dynamic_cast<const OraclePerception*>(&world.perception());
   g.objects = !world.perceived_objects().empty() &&
-              (mode == GhostMode::On || !oracle || objects_differ(world));
+              (mode == GhostMode::On || !oracle || !oracle_is_exact(*oracle));
   g.body = body_differs(world);
   return g;
 }

@@ -24,8 +24,9 @@ namespace periskin {
 
 // ---- [SECTION] Which ghosts --------------------------------------------------------------------
 // Auto: the perceived objects whenever the perception is not the oracle (the eyes never
-// see the truth) or they differ from the true ones, the body where it differs. On: the
-// perceived objects always, the body where it differs. Off: none.
+// see the truth) or the oracle's error model moves them (an offset, noise; not the lag
+// between its camera times), the body where it differs. On: the perceived objects always,
+// the body where it differs. Off: none.
 enum class GhostMode { Auto, On, Off };
 const char* to_string(GhostMode mode);
 
