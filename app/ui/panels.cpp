@@ -410,17 +410,18 @@ void eyes_status(const StereoPerception& eyes) {
   ImGui::TextDisabled("|");
   ImGui::SameLine();
   const std::uint64_t tried = k.measurements + k.rejected();
-  ImGui::Text("eyes %.0f Hz: %llu pairs, %llu measured, %llu rejected (%.0f%%), %s",
-              eyes.params().rate, n(k.pairs), n(k.measurements), n(k.rejected()),
+  ImGui::Text("eyes %.0f Hz: %llu measured, %llu rejected (%.0f%%), %s", eyes.params().rate,
+              n(k.measurements), n(k.rejected()),
               tried ? 100.0 * static_cast<double>(k.rejected()) / static_cast<double>(tried) : 0.0,
               eyes.objects().empty() ? "no track" : "tracking");
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip(
-        "rejected, by reason:\n  %llu not finite\n  %llu out of view\n  %llu behind the "
+        "%llu pairs seen\nrejected, by reason:\n  %llu not finite\n  %llu out of view\n  %llu "
+        "behind the "
         "camera\n  %llu disparity too small\n  %llu reprojection error\n  %llu out of "
         "range\n  %llu occluded\n  %llu outside the filter's gate\n%llu pairs without the "
         "object in an eye, %llu tracks started, %llu lost",
-        n(k.rejected_non_finite), n(k.rejected_out_of_view), n(k.rejected_behind),
+        n(k.pairs), n(k.rejected_non_finite), n(k.rejected_out_of_view), n(k.rejected_behind),
         n(k.rejected_small_disparity), n(k.rejected_reprojection), n(k.rejected_out_of_range),
         n(k.rejected_occluded), n(k.rejected_gate), n(k.unseen), n(k.tracks_started),
         n(k.tracks_lost));
