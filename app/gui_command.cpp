@@ -33,6 +33,7 @@
 #include "app/ui/imgui_setup.h"
 #include "app/ui/lesson_runner.h"
 #include "app/ui/open_file.h"
+#include "app/ui/window_layout.h"
 #include "app/ui/session_record.h"
 #include "app/ui/video_recorder.h"
 #include "app/ui/window_loop.h"
@@ -158,9 +159,13 @@ int gui_main(const std::vector<std::string>& argv) {
 int lesson_main(const std::vector<std::string>& argv) {
   std::vector<Args::Spec> flags = window_flags();
   flags.push_back({"list", false, "list the lessons of the path (with your progress) and quit"});
+  flags.push_back({"check", true,
+                   "load a lesson file headless (its scene, steps, checks and actions), say what "
+                   "it holds and quit: exit 2 with file:line:col when it is malformed",
+                   "FILE"});
   Args args(argv, flags, /*allow_positional=*/true);
   if (args.help()) {
-    std::printf("usage: periskin lesson NAME [--projector] [--size WxH] | --list\n\n"
+    std::printf("usage: periskin lesson NAME [--projector] [--size WxH] | --list | --check FILE\n\n"
                 "NAME: a lesson's number (3), name (learning-from-contact) or file.\n\n%s",
                 args.usage().c_str());
     return kExitOk;
@@ -169,6 +174,13 @@ int lesson_main(const std::vector<std::string>& argv) {
   LessonProgress progress(
       LessonProgress::default_file(std::getenv("XDG_DATA_HOME"), std::getenv("HOME")));
   progress.load();
+  if (const auto file = args.value("check")) {
+    AppState state = AppState::from_scene(SceneDescription{});
+    open_lesson(state, *file, 0.0);
+    std::printf("%s: lesson \"%s\", %zu steps\n", file->c_str(),
+                state.lesson->lesson().title.c_str(), state.lesson->steps());
+    return kExitOk;
+  }
   if (args.flag("list")) {
     int i = 0;
     for (const LessonEntry& e : lesson_catalog(dir)) {
@@ -215,6 +227,18 @@ int run_window(AppState& state, const WindowRun& run) {
   const auto& report = run.report;
   const auto& record_dir = run.record;
   const QualityChoice quality = run.quality;
+  const std::filesystem::path layout_file =
+      frames ? std::filesystem::path()
+             : window_layout_file(std::getenv("XDG_CONFIG_HOME"), std::getenv("HOME"));
+  {
+    std::string warning;
+    if (const auto layout = read_window_layout(layout_file, warning))
+      restore_window_layout(state, *layout);
+    if (!warning.empty()) {
+      std::fprintf(stderr, "periskin: %s\n", warning.c_str());
+      state.message(warning, 0.0, 10.0);
+    }
+  }
   if (run.projector) state.ui.projector = true;
   if (!frames && !state.lesson_progress)
     if (const auto f = LessonProgress::default_file(std::getenv("XDG_DATA_HOME"),
@@ -266,6 +290,7 @@ int run_window(AppState& state, const WindowRun& run) {
                           " frames)",
                       now, 6.0);
         std::printf("%s\n", video->file().c_str());
+        std::fflush(stdout);  // the video's path as it closes, for whoever reads the output
         video.reset();
       } else {
         int fb_w = 0, fb_h = 0;
@@ -315,6 +340,10 @@ int run_window(AppState& state, const WindowRun& run) {
     frames_drawn = loop.frames_drawn();
   }
   if (report) write_report(*report, state, frames_drawn, key_presses);
+  if (!layout_file.empty())
+    if (const std::string e = save_window_layout(layout_file, current_window_layout(state));
+        !e.empty())
+      std::fprintf(stderr, "periskin: the window layout was not saved: %s\n", e.c_str());
   if (record_dir) {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() -
                                                       session_start).count();

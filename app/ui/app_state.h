@@ -9,6 +9,7 @@
 #include <string>
 #include <string_view>
 
+#include "app/ui/panel_layout.h"
 #include "app/ui/render_quality.h"
 #include "pps/params.h"
 #include "render/camera.h"
@@ -64,6 +65,10 @@ struct PlotControls {
   bool frozen = false;
   double frozen_at = 0;  // simulated time at the right edge while frozen
   float window = 10.0f;  // s shown
+  // Where the Plots panel's and the inspector's Export buttons were drawn last frame
+  // (screen px, min and max corners), so that a test clicks them as a user would.
+  ImVec4 plots_export_button{0, 0, 0, 0}, inspector_export_button{0, 0, 0, 0};
+  bool inspector_export_pressed = false;  // the inspector exports its plots next frame
 };
 
 // The Controller panel's own state: which approach outcomes its counters start from
@@ -129,6 +134,11 @@ struct UiState {
   // The open panels (bit i = PanelId i) at the last layout: when the set changes, the
   // panels go back to their places.
   unsigned open_panels_mask = ~0u;
+  // Where each open panel was drawn last frame (what window-layout.txt keeps), and the
+  // rectangles a restored layout gives the panels once, on a display of `restore_display`.
+  PanelRects drawn_rects;
+  PanelRects restore_rects;
+  ImVec2 restore_display{0, 0};
   ObjectControls objects;
   ParameterControls parameters;
   PlotControls plots;
