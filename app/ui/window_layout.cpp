@@ -25,7 +25,7 @@ constexpr PanelEntry kPanels[] = {
     {PanelId::Inspector, "inspector"},   {PanelId::Parameters, "parameters"},
     {PanelId::View, "view"},             {PanelId::Plots, "plots"},
     {PanelId::Controller, "controller"}, {PanelId::Connect, "connect"},
-    {PanelId::Lesson, "lesson"},
+    {PanelId::Lesson, "lesson"},         {PanelId::Eyes, "eyes"},
 };
 static_assert(std::size(kPanels) == kPanelCount);
 
