@@ -195,13 +195,13 @@ struct EyesShot {
   ~EyesShot() { state.world->set_eye_image_source(nullptr); }
 };
 
-// The Eyes panel 1.5 s into the stereo shower: the first ball tracked in both eyes, with
+// The Eyes panel 2.5 s into the stereo shower: the first ball tracked in both eyes, with
 // the flow, the particles, the blob and the estimate reprojected; the scene's panels
 // (skin, inspector, live plots) beside it; the status bar's eye rate and counts.
 TEST(EyesScreenshotGLTest, TheEyesPanelWhileTheEyesTrackTheBall) {
   EyesShot shot("stereo-learn-left-forearm.toml");
   shot.state.ui.eyes_panel = true;  // Ctrl+E
-  shot.state.world->step_for(1.5);
+  shot.state.world->step_for(2.5);
   ASSERT_EQ(shot.state.world->perceived_objects().size(), 1u);
   const auto& eyes = dynamic_cast<const StereoPerception&>(shot.state.world->perception());
   ASSERT_TRUE(eyes.pipeline().overlay(Eye::Left).seen);
@@ -217,7 +217,7 @@ TEST(EyesScreenshotGLTest, TheEyesPanelWhileTheOraclePerceives) {
   EyesShot shot("stereo-learn-left-forearm.toml");
   shot.state.ui.eyes_panel = true;
   set_perception_mode(shot.state, PerceptionMode::Oracle, 0.0);
-  shot.state.world->step_for(1.5);
+  shot.state.world->step_for(2.5);
   ASSERT_EQ(shot.state.world->perceived_objects().size(), 1u);
   const Image image = gl().render(shot.state, 1280, 720);
   EXPECT_TRUE(shot.eyes.on_demand());
@@ -225,12 +225,12 @@ TEST(EyesScreenshotGLTest, TheEyesPanelWhileTheOraclePerceives) {
   EXPECT_TRUE(testing::matches_golden(image, "gui_eyes_oracle.png", {64, 0.005, 8}));
 }
 
-// The ghosts with the 3 cm camera error, 1.5 s in: the ball where the eyes believe it (3 cm
+// The ghosts with the 3 cm camera error, 2.5 s in: the ball where the eyes believe it (3 cm
 // off, ringed, a line from the true ball), both cameras' frusta true and believed. Ghosts are
 // on by default here: belief and truth differ.
 TEST(EyesScreenshotGLTest, TheGhostsOfACameraError) {
   EyesShot shot("stereo-camera-error.toml");
-  shot.state.world->step_for(1.5);
+  shot.state.world->step_for(2.5);
   ASSERT_EQ(shot.state.view.ghosts, GhostMode::Auto);
   const GhostsShown shown = ghosts_shown(*shot.state.world, shot.state.view.ghosts);
   ASSERT_TRUE(shown.objects);
