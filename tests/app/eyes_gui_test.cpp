@@ -15,6 +15,7 @@
 #include "app/ui/app_state.h"
 #include "app/ui/eye_cameras.h"
 #include "app/ui/headless.h"
+#include "ball_in_sight.h"
 #include "app/ui/user_actions.h"
 #include "core/resources.h"
 #include "perception/stereo_perception.h"
@@ -45,18 +46,7 @@ struct BallApp {
         eyes(gl().renderer()) {
     state.world->set_eye_image_source(&eyes);
     state.ui.quality.reset(QualityChoice::Fast, true);
-    const EyePoses e = state.world->true_eye_poses();
-    const Vec3 centre = 0.5 * (e.left.translation() + e.right.translation());
-    const Mat3& axes = e.left.linear();  // x right, y down, z ahead
-    const double tilt = deg2rad(12);
-    ObjectSpec ball;
-    ball.gravity = false;
-    ball.size = 0.03;
-    ball.pose = Iso3(Eigen::Translation3d(
-        centre + 0.5 * (std::cos(tilt) * axes.col(2) + std::sin(tilt) * axes.col(1)) -
-        0.06 * axes.col(0)));
-    ball.linear_velocity = 0.05 * axes.col(0);
-    EXPECT_TRUE(state.world->add_object(ball).added());
+    EXPECT_TRUE(state.world->add_object(testing::ball_in_sight(*state.world)).added());
   }
   ~BallApp() { state.world->set_eye_image_source(nullptr); }
   Vec3 ball() const { return state.world->objects().at(0).pose.translation(); }

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "app/ui/headless.h"
+#include "ball_in_sight.h"
 #include "perception/stereo_perception.h"
 #include "sim/scene.h"
 #include "sim/world.h"
@@ -30,18 +31,7 @@ struct BallRun {
                           "eyes.toml", RobotModel::icub_v2())),
         eyes(gl().renderer()) {
     world.set_eye_image_source(&eyes);
-    const EyePoses e = world.true_eye_poses();
-    const Vec3 centre = 0.5 * (e.left.translation() + e.right.translation());
-    const Mat3& axes = e.left.linear();  // x right, y down, z ahead
-    const double tilt = deg2rad(12);
-    ObjectSpec ball;
-    ball.gravity = false;
-    ball.size = 0.03;
-    ball.pose = Iso3(Eigen::Translation3d(
-        centre + 0.5 * (std::cos(tilt) * axes.col(2) + std::sin(tilt) * axes.col(1)) -
-        0.06 * axes.col(0)));
-    ball.linear_velocity = 0.05 * axes.col(0);
-    EXPECT_TRUE(world.add_object(ball).added());
+    EXPECT_TRUE(world.add_object(testing::ball_in_sight(world)).added());
   }
   Vec3 ball() const { return world.objects().at(0).pose.translation(); }
 
