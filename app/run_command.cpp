@@ -24,6 +24,7 @@
 // Every output is written to a temporary file with a unique name and renamed into place
 // when complete: two runs into the same directory never collide, and a killed run
 // leaves the earlier files whole (but no summary.md: the set is not complete).
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -46,8 +47,8 @@
 #include "core/file_io.h"
 #include "core/limits.h"
 #include "core/resources.h"
-#include "pps/ini_format.h"
 #include "perception/stereo_perception.h"
+#include "pps/ini_format.h"
 #include "pps/pps_file.h"
 
 namespace periskin::app {
@@ -158,13 +159,22 @@ int run_main(const std::vector<std::string>& argv) {
 
   std::vector<double> shots = scene.run.screenshots;
   std::sort(shots.begin(), shots.end());
-  // The robot's eyes look through this run's GL context.
-  const auto* stereo = dynamic_cast<const StereoPerception*>(&world.perception());
+  // The robot's eyes look through this run's GL context: for a stereo scene, a session
+  // that switched to the eyes, and the screenshots of an open Eyes panel. The perception
+  // is looked up when needed: a replayed session may switch it.
+  const auto stereo_now = [&] {
+    return dynamic_cast<const StereoPerception*>(&world.perception());
+  };
+  const bool stereo = stereo_now() != nullptr;
+  const bool switches =
+      session && std::any_of(session->events.begin(), session->events.end(),
+                             [](const SessionEvent& e) { return e.verb == "perception"; });
+  const bool eyes_shown = !shots.empty() && scene.run.screenshot_ui && state.ui.eyes_panel;
   std::unique_ptr<HeadlessRenderer> renderer;
-  if (!shots.empty() || stereo)
+  if (!shots.empty() || stereo || switches)
     renderer = std::make_unique<HeadlessRenderer>(scene.run.screenshot_ui);
   std::unique_ptr<RenderedEyes> eyes;
-  if (stereo) {
+  if (stereo || switches || eyes_shown) {
     eyes = std::make_unique<RenderedEyes>(renderer->renderer());
     world.set_eye_image_source(eyes.get());
   }
@@ -234,8 +244,8 @@ int run_main(const std::vector<std::string>& argv) {
       std::ostringstream name;
       name << "shot-" << std::fixed << std::setprecision(1) << shots[next_shot] << ".png";
       write_png(out / name.str(), renderer->render(state, width, height));
-      if (eyes && eyes->pairs() > 0)
-        write_eye_figure(out, shots[next_shot], *eyes, stereo->pipeline(), scene.name);
+      if (const auto* looking = stereo_now(); eyes && looking && eyes->pairs() > 0)
+        write_eye_figure(out, shots[next_shot], *eyes, looking->pipeline(), scene.name);
       ++next_shot;
     }
     if (player) player->apply_due(state);
@@ -266,8 +276,8 @@ int run_main(const std::vector<std::string>& argv) {
     std::ostringstream name;
     name << "shot-" << std::fixed << std::setprecision(1) << shots[next_shot] << ".png";
     write_png(out / name.str(), renderer->render(state, width, height));
-    if (eyes && eyes->pairs() > 0)
-      write_eye_figure(out, shots[next_shot], *eyes, stereo->pipeline(), scene.name);
+    if (const auto* looking = stereo_now(); eyes && looking && eyes->pairs() > 0)
+      write_eye_figure(out, shots[next_shot], *eyes, looking->pipeline(), scene.name);
     ++next_shot;
   }
   if (player) player->apply_due(state);  // what the user did after the last tick
@@ -288,10 +298,10 @@ int run_main(const std::vector<std::string>& argv) {
 
   // The eyes' section of summary.md: what the stereo perception saw and how far it was off.
   std::ostringstream eyes_md;
-  if (stereo) {
-    const StereoCounters& k = stereo->pipeline().counters();
+  if (const auto* looking = stereo_now()) {
+    const StereoCounters& k = looking->pipeline().counters();
     eyes_md << "\n## Perception: the robot's eyes\n\n"
-            << "- eye pairs: " << eyes->pairs() << " rendered, " << stereo->missed_pairs()
+            << "- eye pairs: " << eyes->pairs() << " rendered, " << looking->missed_pairs()
             << " missed; measurements: " << k.measurements << " (" << k.partial_measurements
             << " of a partly hidden object's outline); tracks: " << k.tracks_started
             << " started, " << k.tracks_lost << " lost\n"

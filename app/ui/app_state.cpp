@@ -31,6 +31,7 @@ constexpr PanelName kPanelNames[] = {
     {"controller", &UiState::controller_panel},
     {"lesson", &UiState::lesson_panel},
     {"connect", &UiState::connect_panel},
+    {"eyes", &UiState::eyes_panel},
 };
 }  // namespace
 

@@ -99,6 +99,7 @@ struct UiState {
   bool controller_panel = false;
   bool lesson_panel = false;
   bool connect_panel = false;  // opened by periskin connect / replay
+  bool eyes_panel = false;     // Ctrl+E
   bool help = false;        // F1
   // Projector mode (F11, --projector): a larger UI, thicker lines, larger taxels and a
   // palette readable by red-green colour-blind students.

@@ -181,6 +181,14 @@ void draw_menu_bar(AppState& state, double now) {
       state.ui.connect_panel = !state.ui.connect_panel;
       if (state.ui.connect_panel) state.ui.panels_visible = true;
     }
+    if (ImGui::MenuItem("Eyes panel", "Ctrl+E", state.ui.eyes_panel)) {
+      state.ui.eyes_panel = !state.ui.eyes_panel;
+      if (state.ui.eyes_panel) state.ui.panels_visible = true;
+    }
+    const auto mode = state.world->perception_mode();
+    if (ImGui::MenuItem("Perceive through the eyes", "V", mode == PerceptionMode::Stereo,
+                        mode.has_value()))
+      toggle_perception_mode(state, now);
     if (ImGui::MenuItem("Help", "F1", state.ui.help)) state.ui.help = !state.ui.help;
     ImGui::EndMenu();
   }

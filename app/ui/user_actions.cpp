@@ -31,7 +31,9 @@ void record(AppState& state, std::string verb, Fields fields = {}) {
   if (state.recorder) state.recorder->note(*state.world, std::move(verb), std::move(fields));
 }
 
-std::string num(double v) { return session_number(v); }
+std::string num(double v) {
+  return session_number(v);
+}
 std::string list(std::initializer_list<double> values) {
   std::string out;
   for (double v : values) out += (out.empty() ? "" : ",") + num(v);
@@ -400,6 +402,27 @@ void cancel_bins(AppState& state) {
   state.ui.parameters.ask_layout = false;
 }
 
+void set_perception_mode(AppState& state, PerceptionMode mode, double now) {
+  World& world = *state.world;
+  if (world.perception_mode() == mode) return;
+  try {
+    world.set_perception_mode(mode);
+    record(state, "perception", {{"mode", std::string(to_string(mode))}});
+    state.message(mode == PerceptionMode::Stereo
+                      ? "perception: stereo, the robot's own eyes (the learned counts stay)"
+                      : "perception: the oracle (the learned counts stay)",
+                  now);
+  } catch (const Error& e) {
+    state.message(e.what(), now, 8.0);
+  }
+}
+
+void toggle_perception_mode(AppState& state, double now) {
+  const auto mode = state.world->perception_mode();
+  set_perception_mode(
+      state, mode == PerceptionMode::Stereo ? PerceptionMode::Oracle : PerceptionMode::Stereo, now);
+}
+
 void set_control_mode(AppState& state, ControlMode mode, double now) {
   record(state, "mode", {{"mode", std::string(to_string(mode))}});
   state.world->set_control_mode(mode);
@@ -448,8 +471,9 @@ void apply_gaze_params(AppState& state, const GazeParams& params, double now) {
 }
 
 void drag_object(AppState& state, int object, const Vec3& target) {
-  record(state, "drag", {{"object", std::to_string(object)},
-                         {"target", list({target.x(), target.y(), target.z()})}});
+  record(
+      state, "drag",
+      {{"object", std::to_string(object)}, {"target", list({target.x(), target.y(), target.z()})}});
   state.world->drag_object(object, target);
 }
 
@@ -569,6 +593,8 @@ void replay_action(AppState& state, const SessionEvent& e, const SourceLocation&
     world.set_learning(r.integer("on") != 0);
   } else if (v == "mode") {
     world.set_control_mode(named<ControlMode>(r, "mode", control_mode_from));
+  } else if (v == "perception") {
+    world.set_perception_mode(named<PerceptionMode>(r, "mode", perception_mode_from));
   } else if (v == "pps") {
     const PpsParams p = read_pps(r, world.pps().params());
     as_the_ui_does([&] { world.set_pps_params(p); });

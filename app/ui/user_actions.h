@@ -84,6 +84,12 @@ void reload_scene(AppState& state, const SceneDescription& scene, double now);
 // Opens a panel by its name in [view] panels ("inspector", "lesson"...); false when unknown.
 bool open_panel(UiState& ui, const std::string& name);
 
+// The perception (Eyes panel, V): the oracle or the robot's own eyes, switched live
+// (World::set_perception_mode: the learned counts stay). On a robot, whose perception is
+// its own, it is refused in the status bar.
+void set_perception_mode(AppState& state, PerceptionMode mode, double now);
+void toggle_perception_mode(AppState& state, double now);  // oracle <-> stereo
+
 // The robot (Connect panel, periskin connect / replay). The name server is the panel's
 // HOST:PORT, else YARP's search (yarp.conf); a bad field or no name server is reported and
 // changes nothing. Connecting never waits for the robot: its ports connect on their own.

@@ -94,6 +94,7 @@ struct RunSpec {                    // [run] (periskin run)
 // error model, or its own eyes (the stereo pipeline on the rendered eye images).
 enum class PerceptionMode { Oracle, Stereo };
 const char* to_string(PerceptionMode mode);
+std::optional<PerceptionMode> perception_mode_from(std::string_view name);  // "oracle", "stereo"
 
 struct SceneDescription {
   std::filesystem::path file;     // where it was read from ("" when from text)

@@ -106,6 +106,10 @@ void SkinPps::set_active_parts(std::vector<std::string> names) {
     if (!parts_[p].active) learners_[p].clear();
 }
 
+void SkinPps::forget_trajectories() {
+  for (PartLearner& l : learners_) l.clear();
+}
+
 void SkinPps::set_skin(const SkinModel& skin) {
   BodyRepresentation next;
   for (const SkinPart& sp : skin.parts()) {

@@ -56,6 +56,9 @@ class SkinPps {
   // nor activate, and keep their counts. Kept across set_skin / set_representation.
   void set_active_parts(std::vector<std::string> names);
   bool part_active(std::size_t p) const { return parts_[p].active; }
+  // Drops the trajectories buffered for the next contact, keeping every count (the
+  // objects they followed are no longer perceived as they were: another perception).
+  void forget_trajectories();
   // After the skin model changed (a part recalibrated): the virtual taxel geometry
   // is recomputed, the counts are kept when the mapping is unchanged.
   void set_skin(const SkinModel& skin);
