@@ -13,32 +13,50 @@ AppState AppState::load(const std::filesystem::path& scene_file) {
 }
 
 namespace {
-// The names a scene's [view] panels may use, and the switch each opens.
+// The names a scene's [view] panels may use, the switch each opens and the placed panel it is
+// (the help has no place of its own). The one table of panel names: the window layout file and
+// the placement read it too.
 struct PanelName {
   const char* name;
   bool UiState::*open;
+  std::optional<PanelId> id;
 };
 constexpr PanelName kPanelNames[] = {
-    {"robot", &UiState::robot_panel},
-    {"skin", &UiState::skin_panel},
-    {"view", &UiState::view_panel},
-    {"help", &UiState::help},
-    {"simulation", &UiState::simulation_panel},
-    {"objects", &UiState::objects_panel},
-    {"inspector", &UiState::inspector_panel},
-    {"plots", &UiState::plots_panel},
-    {"parameters", &UiState::parameters_panel},
-    {"controller", &UiState::controller_panel},
-    {"lesson", &UiState::lesson_panel},
-    {"connect", &UiState::connect_panel},
-    {"eyes", &UiState::eyes_panel},
+    {"robot", &UiState::robot_panel, PanelId::Robot},
+    {"skin", &UiState::skin_panel, PanelId::Skin},
+    {"view", &UiState::view_panel, PanelId::View},
+    {"help", &UiState::help, std::nullopt},
+    {"simulation", &UiState::simulation_panel, PanelId::Simulation},
+    {"objects", &UiState::objects_panel, PanelId::Objects},
+    {"inspector", &UiState::inspector_panel, PanelId::Inspector},
+    {"plots", &UiState::plots_panel, PanelId::Plots},
+    {"parameters", &UiState::parameters_panel, PanelId::Parameters},
+    {"controller", &UiState::controller_panel, PanelId::Controller},
+    {"lesson", &UiState::lesson_panel, PanelId::Lesson},
+    {"connect", &UiState::connect_panel, PanelId::Connect},
+    {"eyes", &UiState::eyes_panel, PanelId::Eyes},
 };
+static_assert(std::size(kPanelNames) == kPanelCount + 1, "every placed panel has a name");
+
+const PanelName& entry_of(PanelId id) {
+  for (const PanelName& p : kPanelNames)
+    if (p.id == id) return p;
+  throw Error("a panel without a name", {});
+}
 }  // namespace
 
 bool UiState::*panel_switch(std::string_view name) {
   for (const PanelName& p : kPanelNames)
     if (name == p.name) return p.open;
   return nullptr;
+}
+
+const char* panel_name(PanelId id) {
+  return entry_of(id).name;
+}
+
+bool UiState::*panel_open_flag(PanelId id) {
+  return entry_of(id).open;
 }
 
 std::string panel_names() {

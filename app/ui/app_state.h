@@ -151,6 +151,10 @@ struct UiState {
 // and a check's panel(NAME); null when there is none. panel_names(): "robot, skin, ...".
 bool UiState::*panel_switch(std::string_view name);
 std::string panel_names();
+// A placed panel's name in scenes, lessons and the window layout file ("inspector"), and the
+// switch that opens it.
+const char* panel_name(PanelId id);
+bool UiState::*panel_open_flag(PanelId id);
 // Opens the panels a scene's [view] panels names (and closes the others). An unknown
 // name is an Error at its place in the scene file.
 void open_scene_panels(const SceneDescription& scene, UiState& ui);

@@ -37,21 +37,8 @@ std::string fmt_vec(const Vec3& v, const char* unit_fmt = "%+.3f") {
 
 OpenPanels open_panels(const UiState& ui) {
   OpenPanels o{};
-  auto set = [&](PanelId id, bool on) {
-    o[static_cast<std::size_t>(id)] = on && ui.panels_visible;
-  };
-  set(PanelId::Simulation, ui.simulation_panel);
-  set(PanelId::Objects, ui.objects_panel);
-  set(PanelId::Robot, ui.robot_panel);
-  set(PanelId::Skin, ui.skin_panel);
-  set(PanelId::Inspector, ui.inspector_panel);
-  set(PanelId::Parameters, ui.parameters_panel);
-  set(PanelId::View, ui.view_panel);
-  set(PanelId::Plots, ui.plots_panel);
-  set(PanelId::Controller, ui.controller_panel);
-  set(PanelId::Lesson, ui.lesson_panel);
-  set(PanelId::Connect, ui.connect_panel);
-  set(PanelId::Eyes, ui.eyes_panel);
+  for (std::size_t i = 0; i < kPanelCount; ++i)
+    o[i] = ui.*panel_open_flag(static_cast<PanelId>(i)) && ui.panels_visible;
   return o;
 }
 

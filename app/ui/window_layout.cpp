@@ -1,6 +1,8 @@
 #include "app/ui/window_layout.h"
 
+#include <array>
 #include <cstdio>
+#include <optional>
 
 #include "app/ui/app_state.h"
 #include "core/error.h"
@@ -15,29 +17,22 @@ namespace {
 constexpr const char* kMagic = "periskin_window_layout";
 constexpr int kVersion = 1;
 
-struct PanelEntry {
-  PanelId id;
-  const char* name;  // as in scenes' [view] panels (panel_switch opens it)
-};
-constexpr PanelEntry kPanels[] = {
-    {PanelId::Simulation, "simulation"}, {PanelId::Objects, "objects"},
-    {PanelId::Robot, "robot"},           {PanelId::Skin, "skin"},
-    {PanelId::Inspector, "inspector"},   {PanelId::Parameters, "parameters"},
-    {PanelId::View, "view"},             {PanelId::Plots, "plots"},
-    {PanelId::Controller, "controller"}, {PanelId::Connect, "connect"},
-    {PanelId::Lesson, "lesson"},         {PanelId::Eyes, "eyes"},
-};
-static_assert(std::size(kPanels) == kPanelCount);
+// Every placed panel, in PanelId order: the file lists them by their names (panel_name).
+constexpr auto kPanels = [] {
+  std::array<PanelId, kPanelCount> ids{};
+  for (std::size_t i = 0; i < kPanelCount; ++i) ids[i] = static_cast<PanelId>(i);
+  return ids;
+}();
 
-const PanelEntry* find_panel(const std::string& name) {
-  for (const PanelEntry& p : kPanels)
-    if (name == p.name) return &p;
-  return nullptr;
+std::optional<PanelId> find_panel(const std::string& name) {
+  for (const PanelId id : kPanels)
+    if (name == panel_name(id)) return id;
+  return std::nullopt;
 }
 
 std::string known_panels() {
   std::string s;
-  for (const PanelEntry& p : kPanels) s += (s.empty() ? "" : ", ") + std::string(p.name);
+  for (const PanelId id : kPanels) s += (s.empty() ? "" : ", ") + std::string(panel_name(id));
   return s;
 }
 
@@ -47,12 +42,6 @@ std::string number(float v) {
   return buf;
 }
 }  // namespace
-
-const char* panel_name(PanelId id) {
-  for (const PanelEntry& p : kPanels)
-    if (p.id == id) return p.name;
-  return "";
-}
 
 std::filesystem::path window_layout_file(const char* xdg_config_home, const char* home) {
   if (xdg_config_home && *xdg_config_home && std::filesystem::path(xdg_config_home).is_absolute())
@@ -69,10 +58,10 @@ std::string format_window_layout(const WindowLayout& l) {
     s += "scene \"" + l.scene + "\"\n";
   s += "display " + number(l.display.x) + " " + number(l.display.y) + "\n";
   s += std::string("projector ") + (l.projector ? "on" : "off") + "\n";
-  for (const PanelEntry& p : kPanels) {
-    const auto i = static_cast<std::size_t>(p.id);
+  for (const PanelId id : kPanels) {
+    const auto i = static_cast<std::size_t>(id);
     if (!l.open[i]) continue;
-    s += std::string("panel ") + p.name;
+    s += std::string("panel ") + panel_name(id);
     if (const auto& r = l.rects[i])
       s += " " + number(r->pos.x) + " " + number(r->pos.y) + " " + number(r->size.x) + " " +
            number(r->size.y);
@@ -102,9 +91,9 @@ WindowLayout parse_window_layout(const std::string& text, const std::string& fil
     if (key == "panel") {
       if (r.size() != 2 && r.size() != 6)
         r.fail("takes a panel name, then x y width height (px) or nothing");
-      const PanelEntry* p = find_panel(r.token(1).text);
-      if (!p) r.fail_at(1, "unknown panel '" + r.token(1).text + "' (known: " + known_panels() + ")");
-      const auto i = static_cast<std::size_t>(p->id);
+      const std::optional<PanelId> id = find_panel(r.token(1).text);
+      if (!id) r.fail_at(1, "unknown panel '" + r.token(1).text + "' (known: " + known_panels() + ")");
+      const auto i = static_cast<std::size_t>(*id);
       if (l.open[i]) r.fail_at(1, "panel '" + r.token(1).text + "' given twice");
       l.open[i] = true;
       if (r.size() == 6) {
@@ -175,9 +164,9 @@ WindowLayout current_window_layout(const AppState& state) {
   l.scene = scene_key(state);
   l.display = ImVec2(state.ui.layout_width, state.ui.layout_height);
   l.projector = state.ui.projector;
-  for (const PanelEntry& p : kPanels) {
-    const auto i = static_cast<std::size_t>(p.id);
-    l.open[i] = state.ui.*panel_switch(p.name);
+  for (const PanelId id : kPanels) {
+    const auto i = static_cast<std::size_t>(id);
+    l.open[i] = state.ui.*panel_open_flag(id);
     if (l.open[i]) l.rects[i] = state.ui.drawn_rects[i];
   }
   return l;
@@ -186,9 +175,9 @@ WindowLayout current_window_layout(const AppState& state) {
 void restore_window_layout(AppState& state, const WindowLayout& layout) {
   state.ui.projector = layout.projector;
   if (layout.scene != scene_key(state)) return;
-  for (const PanelEntry& p : kPanels) {
-    const auto i = static_cast<std::size_t>(p.id);
-    state.ui.*panel_switch(p.name) = layout.open[i];
+  for (const PanelId id : kPanels) {
+    const auto i = static_cast<std::size_t>(id);
+    state.ui.*panel_open_flag(id) = layout.open[i];
     state.ui.restore_rects[i] = layout.open[i] ? layout.rects[i] : std::nullopt;
   }
   state.ui.restore_display = layout.display;

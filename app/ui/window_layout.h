@@ -62,7 +62,4 @@ WindowLayout current_window_layout(const AppState& state);
 // Restores `layout` on a UI just opened on `state.scene` (see above for what comes back).
 void restore_window_layout(AppState& state, const WindowLayout& layout);
 
-// The panel's name in scenes, lessons and this file ("inspector").
-const char* panel_name(PanelId id);
-
 }  // namespace periskin::app
