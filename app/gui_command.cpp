@@ -18,7 +18,6 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
-#include <ctime>
 #include <map>
 #include <sstream>
 #include <tuple>
@@ -31,6 +30,7 @@
 #include "app/ui/autosave.h"
 #include "app/ui/frame.h"
 #include "app/ui/imgui_setup.h"
+#include "app/ui/interaction.h"
 #include "app/ui/lesson_runner.h"
 #include "app/ui/open_file.h"
 #include "app/ui/window_layout.h"
@@ -85,15 +85,6 @@ void write_report(const std::filesystem::path& file, const AppState& state, int 
   write_file_atomic(file, out.str());
 }
 
-// periskin-YYYYmmdd-HHMMSS.avi in the current directory, as screenshots are.
-std::string video_name() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  localtime_r(&t, &tm);
-  char buf[64];
-  std::strftime(buf, sizeof buf, "periskin-%Y%m%d-%H%M%S.avi", &tm);
-  return buf;
-}
 
 // The window's flags, shared by "periskin [SCENE]" and "periskin lesson NAME".
 std::vector<Args::Spec> window_flags() {
@@ -296,7 +287,7 @@ int run_window(AppState& state, const WindowRun& run) {
         int fb_w = 0, fb_h = 0;
         window.framebuffer_size(fb_w, fb_h);
         try {
-          video = std::make_unique<VideoRecorder>(video_name(), fb_w, fb_h);
+          video = std::make_unique<VideoRecorder>(timestamped_name("avi"), fb_w, fb_h);
           video_start = now;
           state.ui.recording_file = video->file().string();
           state.message("recording " + state.ui.recording_file, now);

@@ -66,14 +66,6 @@ void cycle_preset(AppState& s, int step) {
   s.set_camera_preset(names[static_cast<std::size_t>(i)]);
 }
 
-std::string screenshot_name() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  localtime_r(&t, &tm);
-  char buf[64];
-  std::strftime(buf, sizeof buf, "periskin-%Y%m%d-%H%M%S.png", &tm);
-  return buf;
-}
 
 void toggle_panels(AppState& s) {
   struct Key {
@@ -99,7 +91,7 @@ void handle_keys(AppState& s, int width, int height, double now, InteractionResu
   const ImGuiIO& io = ImGui::GetIO();
   if (pressed(GLFW_KEY_F1)) s.ui.help = !s.ui.help;
   toggle_panels(s);
-  if (io.KeyCtrl && pressed(GLFW_KEY_P)) s.screenshot_request = screenshot_name();
+  if (io.KeyCtrl && pressed(GLFW_KEY_P)) s.screenshot_request = timestamped_name("png");
   if (io.KeyCtrl && pressed(GLFW_KEY_Q)) r.quit = true;
   if (pressed(GLFW_KEY_F11)) toggle_projector(s, now);
   if (pressed(GLFW_KEY_F12)) s.ui.record_request = true;
@@ -215,6 +207,15 @@ InteractionResult handle_interaction(AppState& state, int width, int height, dou
   handle_keys(state, width, height, now, r);
   handle_mouse(state, width, height, now);
   return r;
+}
+
+std::string timestamped_name(std::string_view extension) {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  localtime_r(&t, &tm);
+  char buf[64];
+  std::strftime(buf, sizeof buf, "periskin-%Y%m%d-%H%M%S", &tm);
+  return std::string(buf) + "." + std::string(extension);
 }
 
 }  // namespace periskin::app

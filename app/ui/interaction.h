@@ -3,6 +3,8 @@
 // lists exactly what is handled.
 #pragma once
 
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "app/ui/app_state.h"
@@ -24,5 +26,9 @@ struct InteractionResult {
 // camera and taxel picking in a viewport of width x height pixels. `now` is
 // wall time in seconds (for status messages).
 InteractionResult handle_interaction(AppState& state, int width, int height, double now);
+
+// "periskin-YYYYmmdd-HHMMSS.<extension>" at the local time now: the name a screenshot (Ctrl+P)
+// or a video (F12) gets in the current directory.
+std::string timestamped_name(std::string_view extension);
 
 }  // namespace periskin::app
