@@ -37,14 +37,33 @@ void IndependentMotion::reset() {
   blobs_.clear();
 }
 
-void IndependentMotion::process(const cv::Mat& gray, const CameraIntrinsics& k,
-                                const Mat3& eye_rotation) {
+void IndependentMotion::remember(const cv::Mat& gray, const Mat3& eye_rotation) {
   flow_.clear();
   blobs_.clear();
-  history_.push_back({gray.clone(), eye_rotation});
-  if (static_cast<int>(history_.size()) > params_.lag + 1) history_.pop_front();
+  // The oldest image's buffer is reused: a copy into it allocates nothing.
+  Frame frame;
+  if (static_cast<int>(history_.size()) == params_.lag + 1) {
+    frame = std::move(history_.front());
+    history_.pop_front();
+  }
+  gray.copyTo(frame.gray);
+  frame.rotation = eye_rotation;
+  history_.push_back(std::move(frame));
+}
+
+void IndependentMotion::process(const cv::Mat& gray, const CameraIntrinsics& k,
+                                const Mat3& eye_rotation) {
+  remember(gray, eye_rotation);
+  follow(k);
+}
+
+void IndependentMotion::follow(const CameraIntrinsics& k) {
+  flow_.clear();
+  blobs_.clear();
   if (static_cast<int>(history_.size()) < params_.lag + 1) return;
   const Frame& old = history_.front();
+  const cv::Mat& gray = history_.back().gray;
+  const Mat3& eye_rotation = history_.back().rotation;
   if (old.gray.size() != gray.size()) {  // the intrinsics changed size: start over
     history_.erase(history_.begin(), history_.end() - 1);
     return;

@@ -46,7 +46,15 @@ class IndependentMotion {
 
   // One image: 8-bit grey, `intrinsics`' size; `eye_rotation`: the believed orientation of
   // the camera frame in the root frame. Compares with the image `lag` calls earlier.
+  // The same as remember() then follow().
   void process(const cv::Mat& gray, const CameraIntrinsics& intrinsics, const Mat3& eye_rotation);
+  // One image kept for later comparisons, without following anything (flow and blobs
+  // cleared): while a track is up nothing needs seeding, and the flow is most of the
+  // pipeline's cost.
+  void remember(const cv::Mat& gray, const Mat3& eye_rotation);
+  // The flow and blobs of the last image remembered against the one `lag` images before
+  // it (none until there is one): the same whenever it is called, until the next image.
+  void follow(const CameraIntrinsics& intrinsics);
   void reset();
 
   const std::vector<FlowVector>& flow() const { return flow_; }

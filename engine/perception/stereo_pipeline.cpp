@@ -71,6 +71,27 @@ void StereoPipeline::reset() {
   impl_->radius = -1;
   objects_.clear();
   last_measurement_.reset();
+  flow_pending_[0] = flow_pending_[1] = false;
+}
+
+namespace {
+void copy_motion(const IndependentMotion& motion, EyeOverlay& o) {
+  o.flow.clear();
+  for (const FlowVector& f : motion.flow()) o.flow.push_back({f.from, f.to, f.independent});
+  o.motion_blobs.clear();
+  for (const MotionBlob& b : motion.blobs()) o.motion_blobs.push_back(b.centre);
+}
+}  // namespace
+
+const EyeOverlay& StereoPipeline::overlay(Eye eye) const {
+  const int i = static_cast<int>(eye);
+  if (flow_pending_[i]) {
+    IndependentMotion& motion = impl_->eyes[std::size_t(i)].motion;
+    motion.follow(last_intrinsics_[i]);
+    copy_motion(motion, overlays_[i]);
+    flow_pending_[i] = false;
+  }
+  return overlays_[i];
 }
 
 void StereoPipeline::process(double time, const EyeFrame& left, const EyeFrame& right) {
@@ -96,16 +117,22 @@ void StereoPipeline::process(double time, const EyeFrame& left, const EyeFrame& 
   }
 
   // ---- 1. motion and colour bins, per eye --------------------------------------------------
+  // Motion only seeds a track (the paper's pipeline too): while both colour trackers follow
+  // one, the image is kept for later comparisons and no flow is computed (the flow is most
+  // of the pipeline's cost; the Eyes panel shows none meanwhile).
+  const bool tracking = im.eyes[0].tracker.tracking() && im.eyes[1].tracker.tracking();
   for (int i = 0; i < 2; ++i) {
     Impl::EyeStages& e = im.eyes[std::size_t(i)];
     const cv::Mat rgba = rgba_header(*frames[i]->image);
     cv::cvtColor(rgba, e.gray, cv::COLOR_RGBA2GRAY);
-    e.motion.process(e.gray, frames[i]->intrinsics, frames[i]->pose.linear());
+    if (tracking)
+      e.motion.remember(e.gray, frames[i]->pose.linear());
+    else
+      e.motion.process(e.gray, frames[i]->intrinsics, frames[i]->pose.linear());
     e.tracker.bin_image(rgba, e.bins);
   }
 
   // ---- seeding: a coloured moving blob in both eyes that look alike ------------------------
-  const bool tracking = im.eyes[0].tracker.tracking() && im.eyes[1].tracker.tracking();
   if (!tracking) {
     for (auto& e : im.eyes) e.tracker.stop();
     const auto& bl = im.eyes[0].motion.blobs();
@@ -268,10 +295,9 @@ void StereoPipeline::process(double time, const EyeFrame& left, const EyeFrame& 
   for (int i = 0; i < 2; ++i) {
     const Impl::EyeStages& e = im.eyes[std::size_t(i)];
     EyeOverlay& o = overlays_[i];
-    o.flow.clear();
-    for (const FlowVector& f : e.motion.flow()) o.flow.push_back({f.from, f.to, f.independent});
-    o.motion_blobs.clear();
-    for (const MotionBlob& b : e.motion.blobs()) o.motion_blobs.push_back(b.centre);
+    flow_pending_[i] = tracking;
+    last_intrinsics_[i] = frames[i]->intrinsics;
+    copy_motion(e.motion, o);
     o.particles.clear();
     for (const Particle& p : e.tracker.particles())
       o.particles.emplace_back(double(p.x), double(p.y), double(p.weight));

@@ -103,7 +103,9 @@ class StereoPipeline {
   std::optional<Vec3> last_measurement() const { return last_measurement_; }
   double last_measurement_time() const { return last_measurement_time_; }
   const StereoCounters& counters() const { return counters_; }
-  const EyeOverlay& overlay(Eye eye) const { return overlays_[static_cast<int>(eye)]; }
+  // While a track is up the flow is not needed and not computed; the overlay computes the
+  // last pair's on the first call (the same flow, from the images the motion stage keeps).
+  const EyeOverlay& overlay(Eye eye) const;
   const StereoParams& params() const { return params_; }
 
  private:
@@ -114,7 +116,9 @@ class StereoPipeline {
   std::optional<Vec3> last_measurement_;
   double last_measurement_time_ = 0;
   StereoCounters counters_;
-  EyeOverlay overlays_[2];
+  mutable EyeOverlay overlays_[2];
+  mutable bool flow_pending_[2] = {false, false};
+  CameraIntrinsics last_intrinsics_[2];
 };
 
 }  // namespace periskin
