@@ -11,15 +11,14 @@ namespace periskin::app {
 RenderedEyes::RenderedEyes(Renderer& renderer) : eyes_(renderer) {}
 RenderedEyes::~RenderedEyes() = default;
 
-void RenderedEyes::render_eyes(const EyeView& view, Image& left, Image& right) {
-  left = eyes_.render(view.scene, view.eyes.left, view.cameras.left);
-  right = eyes_.render(view.scene, view.eyes.right, view.cameras.right);
-  left_ = left;
-  right_ = right;
+EyeImagePair RenderedEyes::render_eyes(const EyeView& view) {
+  eyes_.render_into(view.scene, view.eyes.left, view.cameras.left, left_);
+  eyes_.render_into(view.scene, view.eyes.right, view.cameras.right, right_);
   stamp_ = view.stamp;
   ++pairs_;
   ++serial_;
   on_demand_ = false;
+  return {left_, right_};
 }
 
 namespace {
@@ -47,8 +46,8 @@ bool RenderedEyes::render_now(const World& world, double rate) {
     const auto camera_time = [&](double s) { return std::floor(s * rate + 1e-6); };
     if (paused ? key == shown_ : camera_time(t) <= camera_time(stamp_)) return false;
   }
-  left_ = eyes_.render(view.scene, view.eyes.left, view.cameras.left);
-  right_ = eyes_.render(view.scene, view.eyes.right, view.cameras.right);
+  eyes_.render_into(view.scene, view.eyes.left, view.cameras.left, left_);
+  eyes_.render_into(view.scene, view.eyes.right, view.cameras.right, right_);
   stamp_ = t;
   ++serial_;
   on_demand_ = true;

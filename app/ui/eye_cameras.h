@@ -30,7 +30,7 @@ class RenderedEyes final : public EyeImageSource {
   explicit RenderedEyes(Renderer& renderer);
   ~RenderedEyes() override;
 
-  void render_eyes(const EyeView& view, Image& left, Image& right) override;
+  EyeImagePair render_eyes(const EyeView& view) override;
 
   // The last pair rendered, and when (simulated time; negative before the first).
   const Image& left() const { return left_; }

@@ -114,6 +114,7 @@ struct EyeRenderer::Target {
   Target(int w, int h) : framebuffer(w, h, 0) {}
   Framebuffer framebuffer;
   std::unique_ptr<DistortionMap> distortion;  // for the last distorted intrinsics of this size
+  Image pinhole_image;                         // read back before the distortion's resampling
 };
 
 EyeRenderer::EyeRenderer(Renderer& renderer) : renderer_(renderer) {
@@ -132,15 +133,22 @@ EyeRenderer::Target& EyeRenderer::target_for(int width, int height) {
 
 Image EyeRenderer::render(const SceneView& scene, const Iso3& pose,
                           const CameraIntrinsics& intrinsics) {
+  Image out;
+  render_into(scene, pose, intrinsics, out);
+  return out;
+}
+
+void EyeRenderer::render_into(const SceneView& scene, const Iso3& pose,
+                              const CameraIntrinsics& intrinsics, Image& out) {
   intrinsics.validate("eye");
   if (!pose.matrix().allFinite()) throw Error("eye pose is not finite", {"", 0, 0, "eye.pose"});
   const CameraIntrinsics* pinhole = &intrinsics;
   DistortionMap* map = nullptr;
   if (intrinsics.has_distortion()) {
-    Target& out = target_for(intrinsics.width, intrinsics.height);
-    if (!out.distortion || !(out.distortion->distorted == intrinsics))
-      out.distortion = std::make_unique<DistortionMap>(make_distortion_map(intrinsics));
-    map = out.distortion.get();
+    Target& distorted = target_for(intrinsics.width, intrinsics.height);
+    if (!distorted.distortion || !(distorted.distortion->distorted == intrinsics))
+      distorted.distortion = std::make_unique<DistortionMap>(make_distortion_map(intrinsics));
+    map = distorted.distortion.get();
     pinhole = &map->pinhole;
   }
   Target& t = target_for(pinhole->width, pinhole->height);
@@ -151,10 +159,14 @@ Image EyeRenderer::render(const SceneView& scene, const Iso3& pose,
   t.framebuffer.bind();
   renderer_.render(scene, pinhole_camera_frame(pose, *pinhole), pinhole->width, pinhole->height,
                    options_);
-  Image image = t.framebuffer.read();
+  if (map) {
+    t.framebuffer.read_into(t.pinhole_image);
+    out = resample(t.pinhole_image, *map);
+  } else {
+    t.framebuffer.read_into(out);
+  }
   glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previous_fbo));
   glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
-  return map ? resample(image, *map) : image;
 }
 
 }  // namespace periskin

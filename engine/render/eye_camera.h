@@ -38,6 +38,9 @@ class EyeRenderer {
   // The scene seen from `pose` through `intrinsics` (validated: throws Error naming
   // the field), intrinsics.width x intrinsics.height.
   Image render(const SceneView& scene, const Iso3& pose, const CameraIntrinsics& intrinsics);
+  // The same into `out`, its buffer reused when it has the size already.
+  void render_into(const SceneView& scene, const Iso3& pose, const CameraIntrinsics& intrinsics,
+                   Image& out);
 
   RenderOptions& options() { return options_; }
 

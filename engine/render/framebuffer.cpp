@@ -113,6 +113,12 @@ void Framebuffer::resolve_into(unsigned draw_framebuffer) const {
 }
 
 Image Framebuffer::read() const {
+  Image image;
+  read_into(image);
+  return image;
+}
+
+void Framebuffer::read_into(Image& image) const {
   FramebufferBindingGuard keep;
   glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
@@ -122,18 +128,19 @@ Image Framebuffer::read() const {
   GLint pack_alignment = 4;
   glGetIntegerv(GL_PACK_ALIGNMENT, &pack_alignment);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  Image image(width_, height_);
-  std::vector<std::uint8_t> bottom_up(image.rgba.size());
-  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, bottom_up.data());
+  image.width = width_;
+  image.height = height_;
+  image.rgba.resize(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) * 4);
+  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
   glPixelStorei(GL_PACK_ALIGNMENT, pack_alignment);
   gl::check_errors("Framebuffer::read");
 
-  // GL's rows start at the bottom; Image's at the top.
+  // GL's rows start at the bottom; Image's at the top: swapped in place.
   const std::size_t row = static_cast<std::size_t>(width_) * 4;
-  for (int y = 0; y < height_; ++y)
-    std::memcpy(&image.rgba[static_cast<std::size_t>(y) * row],
-                &bottom_up[static_cast<std::size_t>(height_ - 1 - y) * row], row);
-  return image;
+  for (int y = 0, z = height_ - 1; y < z; ++y, --z) {
+    std::uint8_t* a = &image.rgba[static_cast<std::size_t>(y) * row];
+    std::swap_ranges(a, a + row, &image.rgba[static_cast<std::size_t>(z) * row]);
+  }
 }
 
 }  // namespace periskin

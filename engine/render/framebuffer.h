@@ -18,6 +18,10 @@ class Framebuffer {
   int height() const { return height_; }
   // Resolves the samples and reads the pixels back (top row first).
   Image read() const;
+  // The same into `out`, whose buffer is reused when it has the size already (the eyes
+  // read a pair 30 times a simulated second: a fresh 300 KB image each time was a share
+  // of their cost in allocation and page faults).
+  void read_into(Image& out) const;
   // Resolves the colour into `draw_framebuffer` (0: a window's), which must be
   // single-sampled and at least this size; the bindings found on entry stay.
   void resolve_into(unsigned draw_framebuffer) const;

@@ -44,11 +44,18 @@ struct EyeView {
 SceneView eye_scene(const RobotModel& robot, std::span<const Iso3> link_poses,
                     std::span<const ObjectState> objects);
 
+// Two eye images the source holds (valid and unchanged until its next render_eyes).
+struct EyeImagePair {
+  const Image& left;
+  const Image& right;
+};
+
 class EyeImageSource {
  public:
   virtual ~EyeImageSource() = default;
-  // Renders both eyes of `view` into `left` and `right` (resized to the intrinsics).
-  virtual void render_eyes(const EyeView& view, Image& left, Image& right) = 0;
+  // Renders both eyes of `view` (each its intrinsics' size) into images it keeps: the pair
+  // is rendered 30 times a simulated second, and buffers reused cost no allocation.
+  virtual EyeImagePair render_eyes(const EyeView& view) = 0;
 };
 
 }  // namespace periskin

@@ -64,9 +64,8 @@ void perceive(const WorldModel& model, WorldState& state, Perception& perception
   perception.update(state.time, truth, state.rng);
   if (const auto due_at = perception.images_due(); eyes && due_at && due(state.time, *due_at)) {
     // Rendered now, at the first tick at or after the due time: the images show this tick.
-    Image left, right;
-    eyes->render_eyes(true_eye_view(model, state, body, state.time), left, right);
-    perception.take_images(eye_images(model, state, state.time, left, right));
+    const EyeImagePair pair = eyes->render_eyes(true_eye_view(model, state, body, state.time));
+    perception.take_images(eye_images(model, state, state.time, pair.left, pair.right));
     ++state.counters.eye_pairs;
   }
   state.perceived.clear();

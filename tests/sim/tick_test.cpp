@@ -241,13 +241,15 @@ class LookingPerception final : public Perception {
 
 class PaintingEyes final : public EyeImageSource {
  public:
-  void render_eyes(const EyeView& view, Image& left, Image& right) override {
+  EyeImagePair render_eyes(const EyeView& view) override {
     views.push_back(view);
     left = Image(view.cameras.left.width, view.cameras.left.height);
     right = Image(view.cameras.right.width, view.cameras.right.height);
     left.pixel(0, 0)[0] = 77;
+    return {left, right};
   }
   std::vector<EyeView> views;
+  Image left, right;
 };
 
 TEST(Tick, PerceiveRendersTheTrueEyeViewAndHandsOverTheBelievedEyePoses) {
