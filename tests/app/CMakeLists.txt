@@ -131,13 +131,20 @@ periskin_add_test(app_lesson_screenshot_test
   LABELS "gl;screenshot")
 
 # ---- The robot's eyes in a World: the tick renders them through the app's RenderedEyes
-# (headless EGL), the stereo perception tracks a simulated ball; learning through the eyes
-# against the oracle on the same approaches, and with a camera error (StereoScenarioGLTest:
-# about a minute each)
+# (headless EGL), the stereo perception tracks a simulated ball
 periskin_add_test(app_eyes_test
-  SOURCES eyes_test.cpp stereo_scenario_test.cpp
+  SOURCES eyes_test.cpp
   LIBS periskin_app
   LABELS gl)
+
+# ---- Scenarios through the eyes (headless EGL): learning through them against the oracle on
+# the same approaches, and with a camera error (StereoScenarioGLTest, 15-30 s each); the
+# margin of safety through eyes with a camera error, from the representation they learned
+# (StereoAvoidanceGLTest, about 30 s a session; scripts/eyes-scenario-seeds runs more seeds)
+periskin_add_test(app_eyes_scenario_test
+  SOURCES stereo_scenario_test.cpp
+  LIBS periskin_app
+  LABELS "gl;scenario")
 
 # ---- The Eyes panel (textures uploaded only for new pairs, on-demand pairs while the oracle
 # perceives), the live perception switch with real eye images, and the goldens of the panel
