@@ -681,11 +681,12 @@ const char* kJournalHelp =
     "usage: periskin experiment journal --data FILE [--out DIR]\n"
     "\n"
     "The journal follow-up's real-robot learning (PLoS ONE 2016; the data in\n"
-    "../shared/data/margin-of-safety/learning_process.json): every stored event of the four\n"
-    "inner-forearm taxels goes through Periskin's learner in the journal's setting (2D, 8 x 4\n"
-    "bins over [-0.1, 0.2] m x [0, 1.2] s, the 2015 receptive field, every recorded sample,\n"
-    "3 s buffers), session by session (E1: its first event, E4: its first four, E53: all\n"
-    "53), and the counts are compared with the journal's posH and negH taxel by taxel.\n"
+    "../shared/data/margin-of-safety/learning_process.json): the stored events of the four\n"
+    "inner-forearm taxels go through Periskin's learner in the journal's convention (2D, 8 x 4\n"
+    "bins over [-0.1, 0.2] m x [0, 1.2] s; D and TTC from the object's position at contact;\n"
+    "the 2015 field with the file's angle; every recorded sample), session by session (E53:\n"
+    "all 53 events; E4 and E1: the runs of stored events whose outcomes give their posEv and\n"
+    "negEv), and the counts are compared with the journal's posH and negH taxel by taxel.\n"
     "\n"
     "  --data FILE  the JSON file (required)\n"
     "  --out DIR    output directory (default experiment-journal)\n"
@@ -696,9 +697,10 @@ const char* kJournalHelp =
 
 struct JournalComparison {
   std::string session;
-  int events_fed = 0;
+  JournalSelection selection;
   std::vector<JournalTaxel> stored;
-  std::vector<JournalReplayTaxel> replayed;
+  std::vector<JournalReplayTaxel> replayed;        // the journal's convention
+  std::vector<JournalReplayTaxel> replayed_taxel;  // D and TTC from the taxel (Periskin's)
   PpsParams params;
 };
 
@@ -708,18 +710,46 @@ std::uint64_t sum_counts(const std::vector<std::uint32_t>& v) {
   return s;
 }
 
-std::uint64_t abs_difference(const std::vector<std::uint32_t>& a,
-                             const std::vector<std::uint32_t>& b) {
-  std::uint64_t s = 0;
-  for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i)
-    s += a[i] > b[i] ? a[i] - b[i] : b[i] - a[i];
-  return s;
+// Bin by bin: the sum of |a - b|, and how many bins hold more in a than b and fewer.
+struct CountDifference {
+  std::uint64_t sum = 0;
+  int more = 0, fewer = 0;       // bins where the stored counts exceed the replay's, and not
+  std::uint64_t missing = 0;     // samples the replay lacks (sum over the "more" bins)
+  void add(const std::vector<std::uint32_t>& stored, const std::vector<std::uint32_t>& replayed) {
+    for (std::size_t i = 0; i < std::min(stored.size(), replayed.size()); ++i) {
+      if (stored[i] > replayed[i]) {
+        sum += stored[i] - replayed[i];
+        missing += stored[i] - replayed[i];
+        ++more;
+      } else if (stored[i] < replayed[i]) {
+        sum += replayed[i] - stored[i];
+        ++fewer;
+      }
+    }
+  }
+};
+
+CountDifference difference(const JournalTaxel& st, const JournalReplayTaxel& rp) {
+  CountDifference d;
+  d.add(st.positive, rp.positive);
+  d.add(st.negative, rp.negative);
+  return d;
 }
 
 // A D x TTC panel of the smoothed, peak-one curve of these counts (the journal's view).
+// The journal's plots left out bins with fewer than 10-60 samples; with that much data
+// (10 per bin on average) the panel leaves out bins under 10, so that a bin of one or two
+// samples does not decide the peak-one map; sparser sessions keep every bin.
+constexpr int kJournalPlotMinBinSamples = 10;
+
 void journal_panel(plot::Panel& p, const PpsParams& params, const std::vector<std::uint32_t>& pos,
                    const std::vector<std::uint32_t>& neg, const std::string& title) {
-  Representation r(params);
+  const std::uint64_t n = sum_counts(pos) + sum_counts(neg);
+  PpsParams shown = params;
+  const bool cut = n >= static_cast<std::uint64_t>(kJournalPlotMinBinSamples) *
+                            static_cast<std::uint64_t>(params.bin_count());
+  shown.min_bin_samples = cut ? kJournalPlotMinBinSamples : 0;
+  Representation r(shown);
   r.set_counts(pos, neg);
   p.title = title;
   p.x_label = "D [m]";
@@ -740,38 +770,56 @@ void journal_panel(plot::Panel& p, const PpsParams& params, const std::vector<st
       map.values.push_back(static_cast<float>(r.activation(d, t)));
     }
   p.add(map);
-  const std::uint64_t n = sum_counts(pos) + sum_counts(neg);
   p.add(plot::Text{params.d_min + 0.01, params.ttc_max - 0.08,
-                   std::to_string(n) + " samples", plot::Color::hex(0xffffff), 13,
-                   plot::HAlign::Left});
+                   std::to_string(n) + " samples" +
+                       (cut ? "; bins < " + std::to_string(kJournalPlotMinBinSamples) + " left out"
+                            : std::string()),
+                   plot::Color::hex(0xffffff), 13, plot::HAlign::Left});
 }
 
-// What report.md says about the differences (also in the README, "The journal's
+// What report.md says about the conventions (also in the README, "The journal's
 // real-robot learning").
 const char* kJournalFindings =
     "## What the journal counted\n\n"
-    "- **The events.** E53's histograms learned from 53 events: the 16 stored with E53 and "
-    "the 37 stored with E1 (the same day's other recording). Their outcomes give exactly the "
-    "journal's positive / negative event counts of E53 on all four taxels (43 / 10, 5 / 48, "
-    "1 / 52, 13 / 40), which the table shows. E1 and E4 are the histograms after the first "
-    "1 and 4 of those events in the journal's own order, which is not the stored one: the "
-    "first stored event touched taxel 4 only, the journal's first touched taxels 1 and 4.\n"
-    "- **One trajectory for the four taxels.** The journal's four histograms of a session are "
-    "nearly the same sample for sample (E1: 12, 12, 12, 11 samples; E53: 632, 627, 627, 619), "
-    "although the stored trajectories place the object 2 to 6 cm apart in the four taxels' "
-    "frames and give them very different numbers of samples in range (the replay's column). "
-    "The journal binned each visual event in frames that were nearly one (four taxels of one "
-    "triangle module, 6.4 mm apart, rather than the stored frames of four modules).\n"
-    "- **Samples at the skin.** The journal's E53 holds, on taxel 1, 157 samples at D in "
-    "[-2.5, 5] cm with TTC < 0.3 s; the stored trajectories, which end at the contact with the "
-    "object's centre 2.5 to 8 cm from the taxel, give 6. The journal's module counted the "
-    "object at the skin (D measured to its surface: the later code's z minus the tracker's "
-    "radius, which the file does not keep) and around the contact, at its own rate (the "
-    "stored rows are the 10 Hz dump).\n\n"
-    "Beyond the skin (D >= 5 cm) the replay's counts follow the journal's within about 20% "
-    "bin by bin on taxel 1, where both see the same trajectories. The counts are not equal; "
-    "the differences above are conventions of the journal's code read from the data, not "
-    "from the code (its learning script is not published).\n";
+    "Found by scoring candidate rules against the stored histograms (the sum of |stored - "
+    "replayed| over every bin of every taxel of the three sessions); the journal's learning "
+    "script is not published, so these are read from the data:\n\n"
+    "1. **D and TTC from the object's position at contact.** A sample's displacement is "
+    "d = p - p_contact in the taxel's frame, p_contact the event's last filtered sample; "
+    "D = sgn(d . z)|d|, TTC = -|d|^2 / (d . v) with the stored velocity. Measured from the "
+    "taxel instead (Periskin's own convention), the differences are the last column's, over "
+    "20 times larger. This is why the four histograms of a session are nearly one: |d| does not "
+    "depend on the taxel's frame. The authors' Monte Carlo file (Fig2.json) agrees: its "
+    "histograms follow the distance to each event's landing point, not to the taxel.\n"
+    "2. **The contact sample is not counted.** There d = 0, so TTC = 0/0, MATLAB's NaN, "
+    "which no bin counts (counting it adds one sample per event at D = 0, TTC = 0).\n"
+    "3. **The 2015 receptive field with the file's angle**, on d: x^2 + y^2 < (z / tan a)^2, "
+    "or |z| <= 2 D bins (7.5 cm) and x^2 + y^2 < (7.5 cm / tan a)^2, with a = `angl` = "
+    "41.41 degrees from the skin plane (cos = 0.75). It removes 16 in-range samples, 15 of "
+    "them ones the journal did not count (the sum of differences falls by 14); the 2015 "
+    "code's 40 degrees removes 11, all of them, and leaves the sum 3 higher.\n"
+    "4. **Every recorded sample of the event**, not the last 3 s (a 3 s buffer leaves the sum "
+    "at 99 instead of 75): the filter's first sample (the object seen from the moment "
+    "tracking starts, up to 25 s before contact) counts when it falls in range. Bins are half-open, [lo, hi); out of range is dropped, not "
+    "clamped to the edge bins.\n"
+    "5. **The sessions are snapshots of one learning.** E53 learned all 53 events (its 16 "
+    "and the 37 stored with E1). E4 learned E1's 15th to 18th events: the only run of 4 "
+    "stored events whose outcomes give its posEv / negEv on every taxel. E1 learned the one "
+    "event of that run that touched taxels 1 and 4, the 18th.\n\n"
+    "## What is left\n\n"
+    "Every remaining difference but one bin per taxel of E53 is a sample the journal counted "
+    "that the stored trajectories do not give: in those bins the stored count exceeds the "
+    "replay's (the \"missing\" column). E1 is a single event, E1's 18th; the journal holds "
+    "two samples more on taxels 1 to 3 (D 5 to 8.75 cm with TTC 0.6 to 0.9 s, D 12.5 to "
+    "16.25 cm with TTC 0.9 to 1.2 s) and one on taxel 4. No stored row of that event "
+    "gives them under any position (Pos, PosClocked, PosRaw), velocity (Vel, differences) "
+    "or contact point tried: the journal's track of that event held samples the stored "
+    "10 Hz dump does not (this event's dump misses 0.31 s of rows before the contact). "
+    "The one bin where Periskin counts more (E53, D 12.5 to 16.25 cm, TTC 0.3 to 0.6 s) is "
+    "the fourth sample of E1's 8th event, whose dump misses 0.3 s of rows in its first "
+    "second: the journal's filtered start of that track differs from the stored one. "
+    "Neither can be reproduced from the stored rows; both are conventions of the journal's "
+    "tracking and dump, not of its learning.\n";
 
 int run_journal(const std::vector<std::string>& argv) {
   const Args args(argv, {{"data", true, ""}, {"out", true, ""}}, /*allow_positional=*/false);
@@ -783,26 +831,21 @@ int run_journal(const std::vector<std::string>& argv) {
   if (!data) throw UsageError("--data FILE is required");
   const fs::path out = args.value("out").value_or("experiment-journal");
   const std::vector<JournalSession> sessions = read_journal_sessions(read_json_file(*data));
+  const std::vector<JournalSelection> selections = select_learned_events(sessions);
 
   std::vector<JournalComparison> runs;
-  for (const JournalSession& s : sessions) {
+  for (std::size_t i = 0; i < sessions.size(); ++i) {
+    const JournalSession& s = sessions[i];
     JournalComparison c;
     c.session = s.name;
+    c.selection = selections[i];
     c.stored = s.taxels;
-    c.params = journal_params(s);
-    std::vector<std::vector<JournalTrajectory>> events = s.events;
-    // A session that learned from more events than it stores (E53: 53 learned, 16 stored)
-    // also learned from the session whose events make up the difference (E1's 37).
-    for (const JournalSession& other : sessions) {
-      if (static_cast<int>(events.size()) >= s.events_learned) break;
-      if (other.name != s.name && !other.events.empty() &&
-          other.events.front().size() == s.taxels.size() &&
-          static_cast<int>(s.events.size() + other.events.size()) == s.events_learned)
-        events.insert(events.begin(), other.events.begin(), other.events.end());
-    }
-    if (static_cast<int>(events.size()) > s.events_learned) events.resize(s.events_learned);
-    c.events_fed = static_cast<int>(events.size());
-    c.replayed = replay_journal(events, c.params);
+    const auto events = learned_events(sessions, c.selection);
+    c.params = journal_params(s, events);
+    c.replayed = replay_journal(events, c.params, journal_convention(s));
+    JournalConvention from_taxel;
+    from_taxel.origin = JournalOrigin::Taxel;
+    c.replayed_taxel = replay_journal(events, c.params, from_taxel);
     runs.push_back(std::move(c));
   }
 
@@ -824,7 +867,7 @@ int run_journal(const std::vector<std::string>& argv) {
   const std::size_t shown_taxels[2] = {1, 3};
   plot::Figure fig(1700, 1250, static_cast<int>(runs.size()), 4);
   fig.title = "Journal Fig. 9: D x TTC after 1, 4 and 53 events, stored counts vs Periskin's "
-              "replay (peak one, sigma 0.75 bin; dark blue 0 to yellow 1)";
+              "replay (peak one, sigma 0.75 bin; dark 0, green, yellow 1)";
   for (std::size_t r = 0; r < runs.size(); ++r)
     for (int c = 0; c < 2; ++c) {
       const std::size_t k = std::min(shown_taxels[c], runs[r].stored.size() - 1);
@@ -840,38 +883,61 @@ int run_journal(const std::vector<std::string>& argv) {
   // report.md
   std::string md = "# The journal's real-robot learning through Periskin's learner\n\n";
   md += "Produced by `periskin experiment journal --data " + *data +
-        "`. Every stored event of the four inner-forearm taxels is fed through `PartLearner` "
-        "in the journal's setting: 2D, 8 x 4 bins over [-0.1, 0.2] m x [0, 1.2] s, the 2015 "
-        "receptive field (`original`), D to the object's centre (the data give no radius), every "
-        "recorded sample (about 10 Hz), 3 s buffers; each taxel on its own, with its own "
-        "trajectory (the data give the object in each taxel's frame); a contact on it makes "
-        "positives, a contact elsewhere negatives. E1 and E4 learn from the first 1 and 4 events "
-        "of their session; E53 from 53: its own 16 and the 37 stored with E1.\n\n";
+        "`. The events each session learned go through `PartLearner` in the journal's "
+        "convention: 2D, 8 x 4 bins over [-0.1, 0.2] m x [0, 1.2] s; each taxel on its own, "
+        "with its own trajectory (the data give the object in each taxel's frame), the taxel "
+        "placed at the object's position at contact so that D and TTC are measured from it; "
+        "the 2015 field with the file's angle; every recorded sample but the contact one; a "
+        "contact on the taxel makes positives, a contact elsewhere negatives.\n\n";
   md += "![Fig. 9](fig9.png)\n\n";
-  md += "| session | events fed | taxel | samples: journal | samples: Periskin | positive / negative "
-        "events: journal | Periskin | sum of abs. bin differences (pos + neg) |\n"
-        "|---|---|---|---|---|---|---|---|\n";
+  md += "| session | events learned (stored #) | taxel | samples: journal | Periskin | equal | "
+        "positive / negative events: journal | Periskin | sum of abs. bin differences | bins "
+        "where the journal has more (samples missing) / fewer | D from the taxel: sum of abs. "
+        "differences |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|\n";
   bool all_equal = true;
+  std::uint64_t total_diff = 0, total_taxel_diff = 0;
   for (const auto& r : runs)
     for (std::size_t k = 0; k < r.stored.size(); ++k) {
       const auto& st = r.stored[k];
       const auto& rp = r.replayed[k];
-      const std::uint64_t diff =
-          abs_difference(st.positive, rp.positive) + abs_difference(st.negative, rp.negative);
-      all_equal &= diff == 0;
-      md += "| " + r.session + " | " + std::to_string(r.events_fed) + " | " +
-            std::to_string(k + 1) + " | " +
+      const CountDifference diff = difference(st, rp);
+      const CountDifference from_taxel = difference(st, r.replayed_taxel[k]);
+      const bool equal = diff.sum == 0 && st.positive_events == rp.positive_events &&
+                         st.negative_events == rp.negative_events;
+      all_equal &= equal;
+      total_diff += diff.sum;
+      total_taxel_diff += from_taxel.sum;
+      md += "| " + r.session + " | " + std::to_string(r.selection.events.size()) + " (" +
+            r.selection.describe() + ") | " + std::to_string(k + 1) + " | " +
             std::to_string(sum_counts(st.positive) + sum_counts(st.negative)) + " | " +
             std::to_string(sum_counts(rp.positive) + sum_counts(rp.negative)) + " | " +
-            std::to_string(st.positive_events) + " / " + std::to_string(st.negative_events) +
-            " | " + std::to_string(rp.positive_events) + " / " +
-            std::to_string(rp.negative_events) + " | " + std::to_string(diff) + " |\n";
+            (equal ? "yes" : "no") + " | " + std::to_string(st.positive_events) + " / " +
+            std::to_string(st.negative_events) + " | " + std::to_string(rp.positive_events) +
+            " / " + std::to_string(rp.negative_events) + " | " + std::to_string(diff.sum) +
+            " | " + std::to_string(diff.more) + " (" + std::to_string(diff.missing) + ") / " +
+            std::to_string(diff.fewer) + " | " + std::to_string(from_taxel.sum) + " |\n";
     }
-  md += "\nCounts equal for every taxel: " + std::string(all_equal ? "yes" : "**no**") + ".\n\n";
+  md += "\nCounts equal for every taxel: " + std::string(all_equal ? "yes" : "**no**") +
+        ". Sum of absolute differences over every bin: " + std::to_string(total_diff) +
+        " in the journal's convention, " + std::to_string(total_taxel_diff) +
+        " with D and TTC from the taxel.\n\n";
+  for (std::size_t i = 0; i < runs.size(); ++i)
+    if (runs[i].selection.candidates != 1)
+      md += "- " + runs[i].session + ": " +
+            (runs[i].selection.candidates == 0
+                 ? std::string("no run of stored events carries its outcome counts; the first "
+                               "ones were taken.")
+                 : std::to_string(runs[i].selection.candidates) +
+                       " runs of stored events carry its outcome counts; the first was taken.") +
+            "\n";
   md += kJournalFindings;
   write_file_atomic(out / "report.md", md);
-  std::printf("wrote %s/{report.md, counts.csv, fig9.png}; counts equal: %s\n",
-              out.string().c_str(), all_equal ? "yes" : "no");
+  std::printf("wrote %s/{report.md, counts.csv, fig9.png}; counts equal: %s; sum of absolute "
+              "differences %llu (%llu with D from the taxel)\n",
+              out.string().c_str(), all_equal ? "yes" : "no",
+              static_cast<unsigned long long>(total_diff),
+              static_cast<unsigned long long>(total_taxel_diff));
   return kExitOk;
 }
 

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <tuple>
 
 #include "core/error.h"
 #include "pps/event_learner.h"
@@ -111,6 +113,14 @@ std::vector<JournalSession> read_journal_sessions(const JsonValue& root) {
     js.layout.d_bins = integer(t0.at("nSamplX"), 1, 1000);
     js.layout.ttc_bins = integer(t0.at("nSamplY"), 1, 1000);
     js.layout.validate(t0.where());
+    // The journal's receptive field angle (from the skin plane); the 2015 code's 40
+    // degrees when the file does not give it.
+    js.field_angle_from_plane = deg2rad(40.0);
+    if (const JsonValue* a = t0.find("angl")) {
+      const double deg = a->as_number();
+      if (!(deg > 0.0 && deg < 90.0)) a->fail("expected an angle in (0, 90) degrees");
+      js.field_angle_from_plane = deg2rad(deg);
+    }
     for (const JsonValue& t : taxels) {
       JournalTaxel jt;
       jt.positive = counts(t.at("posH"), js.layout.d_bins, js.layout.ttc_bins);
@@ -123,6 +133,7 @@ std::vector<JournalSession> read_journal_sessions(const JsonValue& root) {
     const JsonValue& ev = s.at("evnts");
     if (ev.is_object()) {
       js.events = cell_events(ev);
+      js.events_owner = js.name;
       for (const auto& e : js.events)
         if (e.size() != js.taxels.size())
           ev.fail("events of " + std::to_string(e.size()) + " taxels for " +
@@ -143,42 +154,199 @@ std::vector<JournalSession> read_journal_sessions(const JsonValue& root) {
     if (it == sessions.end() || it->events.empty())
       ev.fail("refers to session '" + other + "', which stores no events");
     js.events = it->events;
+    js.events_owner = it->name;
   }
   return sessions;
 }
 
+// ---- [SECTION] Learned events ------------------------------------------------------------------
+std::string JournalSelection::describe() const {
+  std::string out;
+  std::size_t i = 0;
+  while (i < events.size()) {
+    std::size_t j = i;  // the run of consecutive indices of one owner starting at i
+    while (j + 1 < events.size() && events[j + 1].owner == events[i].owner &&
+           events[j + 1].index == events[j].index + 1)
+      ++j;
+    if (!out.empty()) out += ", ";
+    out += events[i].owner + " #" + std::to_string(events[i].index + 1);
+    if (j > i) out += "-" + std::to_string(events[j].index + 1);
+    i = j + 1;
+  }
+  return out.empty() ? "none" : out;
+}
+
+namespace {
+
+// The stored events a session can have learned from, in order.
+std::vector<JournalEventRef> event_pool(const std::vector<JournalSession>& sessions,
+                                        const JournalSession& s) {
+  const auto refs = [](const JournalSession& owner) {
+    std::vector<JournalEventRef> r;
+    for (std::size_t i = 0; i < owner.events.size(); ++i)
+      r.push_back({owner.events_owner, static_cast<int>(i)});
+    return r;
+  };
+  std::vector<JournalEventRef> pool = refs(s);
+  if (static_cast<int>(pool.size()) >= s.events_learned) return pool;
+  // Fewer stored than learned: the one other recording that makes up the difference
+  // (its events first: the order does not change the counts).
+  for (const JournalSession& o : sessions)
+    if (o.events_owner != s.events_owner && o.name == o.events_owner && !o.events.empty() &&
+        o.events.front().size() == s.taxels.size() &&
+        pool.size() + o.events.size() == static_cast<std::size_t>(s.events_learned)) {
+      std::vector<JournalEventRef> both = refs(o);
+      both.insert(both.end(), pool.begin(), pool.end());
+      return both;
+    }
+  return pool;
+}
+
+const JournalTrajectory& trajectory_of(const std::vector<JournalSession>& sessions,
+                                       const JournalEventRef& ref, std::size_t taxel) {
+  for (const JournalSession& s : sessions)
+    if (s.name == ref.owner) return s.events.at(static_cast<std::size_t>(ref.index)).at(taxel);
+  throw Error("no session '" + ref.owner + "' stores events");
+}
+
+// The run pool[start, start + n) carries the session's posEv / negEv on every taxel.
+bool outcomes_match(const std::vector<JournalSession>& sessions, const JournalSession& s,
+                    const std::vector<JournalEventRef>& pool, std::size_t start, std::size_t n) {
+  for (std::size_t k = 0; k < s.taxels.size(); ++k) {
+    int pos = 0, neg = 0;
+    for (std::size_t e = start; e < start + n; ++e)
+      (trajectory_of(sessions, pool[e], k).touched ? pos : neg) += 1;
+    if (pos != s.taxels[k].positive_events || neg != s.taxels[k].negative_events) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::vector<JournalSelection> select_learned_events(const std::vector<JournalSession>& sessions) {
+  std::vector<JournalSelection> out(sessions.size());
+  // Larger snapshots first, so that a smaller one sharing their events lies inside them.
+  std::vector<std::size_t> order(sessions.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return sessions[a].events_learned > sessions[b].events_learned;
+  });
+  // The runs chosen so far: a smaller snapshot of the same stored events lies inside the
+  // run of the nearest larger one.
+  struct Chosen {
+    std::string owner;
+    int learned = 0;
+    std::size_t first = 0, last = 0;  // [first, last) in the pool
+  };
+  std::vector<Chosen> chosen_runs;
+  for (std::size_t i : order) {
+    const JournalSession& s = sessions[i];
+    const std::vector<JournalEventRef> pool = event_pool(sessions, s);
+    const std::size_t n = static_cast<std::size_t>(std::max(0, s.events_learned));
+    JournalSelection& sel = out[i];
+    if (pool.size() <= n) {
+      sel.events = pool;
+      sel.candidates = 1;
+      continue;
+    }
+    std::size_t lo = 0, hi = pool.size();
+    const Chosen* enclosing = nullptr;
+    for (const Chosen& c : chosen_runs)
+      if (c.owner == s.events_owner && c.learned > s.events_learned &&
+          (!enclosing || c.learned < enclosing->learned))
+        enclosing = &c;
+    if (enclosing) std::tie(lo, hi) = std::pair{enclosing->first, enclosing->last};
+    std::size_t chosen = lo;
+    for (std::size_t start = lo; start + n <= hi; ++start)
+      if (outcomes_match(sessions, s, pool, start, n)) {
+        if (sel.candidates == 0) chosen = start;
+        ++sel.candidates;
+      }
+    sel.events.assign(pool.begin() + static_cast<std::ptrdiff_t>(chosen),
+                      pool.begin() + static_cast<std::ptrdiff_t>(chosen + n));
+    chosen_runs.push_back({s.events_owner, s.events_learned, chosen, chosen + n});
+  }
+  return out;
+}
+
+std::vector<std::vector<JournalTrajectory>> learned_events(
+    const std::vector<JournalSession>& sessions, const JournalSelection& selection) {
+  std::vector<std::vector<JournalTrajectory>> events;
+  for (const JournalEventRef& ref : selection.events) {
+    for (const JournalSession& s : sessions)
+      if (s.name == ref.owner) {
+        events.push_back(s.events.at(static_cast<std::size_t>(ref.index)));
+        break;
+      }
+  }
+  return events;
+}
+
 // ---- [SECTION] Replay --------------------------------------------------------------------------
-PpsParams journal_params(const JournalSession& session) {
+JournalConvention journal_convention(const JournalSession& session) {
+  JournalConvention c;
+  c.field_angle_from_plane = session.field_angle_from_plane;
+  return c;
+}
+
+bool inside_journal_field(const Vec3& d, double angle_from_plane, double cylinder_height) {
+  const double r2 = d.x() * d.x() + d.y() * d.y();
+  const double slope = 1.0 / std::tan(angle_from_plane);
+  const double cyl_r = cylinder_height * slope;
+  return r2 < d.z() * d.z() * slope * slope ||
+         (std::abs(d.z()) <= cylinder_height && r2 < cyl_r * cyl_r);
+}
+
+PpsParams journal_params(const JournalSession& session,
+                         const std::vector<std::vector<JournalTrajectory>>& events) {
   PpsParams p = session.layout;
   p.modality = Modality::D2;
   p.rf.preset = RfPreset::Original;
   p.sample_step = 0.01;  // below the data's period: every recorded sample is taken
-  p.buffer_length = 3.0;
+  double longest = 0.0;
+  for (const auto& e : events)
+    for (const JournalTrajectory& t : e)
+      if (t.time.size() >= 2) longest = std::max(longest, t.time.back() - t.time.front());
+  // The journal counted the whole event: the buffer holds it, and the object may stay
+  // out of every field that long (filter start near the skin, then far away).
+  p.buffer_length = std::clamp(longest + 1.0, 3.0, kMaxJournalBuffer);
+  p.idle_clear = p.buffer_length;
   p.sigma_bins = 0.75;  // the journal's plots
   p.use_object_radius = false;  // the data give the object's centre only
   return p;
 }
 
 std::vector<JournalReplayTaxel> replay_journal(
-    const std::vector<std::vector<JournalTrajectory>>& events, const PpsParams& params) {
+    const std::vector<std::vector<JournalTrajectory>>& events, const PpsParams& params,
+    const JournalConvention& convention) {
   const std::size_t taxels = events.empty() ? 0 : events.front().size();
   std::vector<JournalReplayTaxel> out(taxels);
+  const bool from_contact = convention.origin == JournalOrigin::ContactPoint;
+  const double cylinder = 2.0 * params.d_bin_width();  // the 2015 field's 2 bins
   // Each taxel alone (its trajectory is in its own frame), with a second taxel far away
   // that stands for "the rest of the part": touched when this one is not.
   const std::vector<int> mapping{0, 1};
-  const TaxelPose poses[2] = {{Vec3::Zero(), Vec3::UnitZ()}, {Vec3(100, 0, 0), Vec3::UnitZ()}};
   for (std::size_t k = 0; k < taxels; ++k) {
     PartRepresentation part("journal", params, mapping, {0, 1});
     PartLearner learner(part);
-    double clock = 0.0;  // events one after the other on one clock, 10 s apart
+    double clock = 0.0;  // events one after the other on one clock, apart by more than the buffer
     int object = 0;
     for (const auto& event : events) {
       if (event.size() != taxels) throw Error("an event holds another number of taxels");
       const JournalTrajectory& t = event[k];
       ++object;
       learner.clear();
+      // The taxel at the contact point (the journal's origin of D and TTC) or where it is.
+      const Vec3 origin = from_contact && !t.position.empty() ? t.position.back() : Vec3::Zero();
+      const TaxelPose poses[2] = {{origin, Vec3::UnitZ()},
+                                  {origin + Vec3(100, 0, 0), Vec3::UnitZ()}};
       const double start = clock - (t.time.empty() ? 0.0 : t.time.front());
       for (std::size_t i = 0; i < t.position.size(); ++i) {
+        if (from_contact) {
+          const Vec3 d = t.position[i] - origin;
+          if (d.isZero(0.0)) continue;  // the contact sample: TTC 0/0, not counted
+          if (!inside_journal_field(d, convention.field_angle_from_plane, cylinder)) continue;
+        }
         const PerceivedObject o(object, t.position[i], t.velocity[i], -1.0);
         learner.observe(start + t.time[i], poses, std::span(&o, 1));
       }
@@ -186,7 +354,7 @@ std::vector<JournalReplayTaxel> replay_journal(
       const int touched[1] = {t.touched ? 0 : 1};
       learner.learn_contact(contact, object, touched, part);
       (t.touched ? out[k].positive_events : out[k].negative_events) += 1;
-      clock = contact + 10.0;
+      clock = contact + params.buffer_length + params.idle_clear + 10.0;
     }
     out[k].positive = part.representation(0).positive_counts();
     out[k].negative = part.representation(0).negative_counts();

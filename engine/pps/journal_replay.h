@@ -6,14 +6,28 @@
 // event and taxel the object's trajectory in that taxel's frame (Pos, Vel, about 10 Hz,
 // ending at the contact) and whether that taxel was touched (Outcome); per taxel the
 // D x TTC histograms the journal learned (posH, negH, 8 x 4 bins over [-0.1, 0.2] m x
-// [0, 1.2] s). Session E53 learned from 53 events: the 16 stored with it and the 37 of
-// the session stored as E1 (same day; E4 shares E1's events).
+// [0, 1.2] s) and how many events touched it (posEv) or not (negEv).
 //
-// replay_journal() feeds the events, one taxel at a time (each taxel's trajectory is in
-// its own frame), through PartLearner: a contact on that taxel makes its in-field
-// samples positives, a contact elsewhere negatives, exactly as on the simulated skin.
+// What the journal counted (found by comparing the stored histograms with every
+// candidate rule, see the README's "The journal's real-robot learning"):
+//  - D and TTC of a sample are measured from the object's position at the contact (the
+//    event's last filtered sample), not from the taxel: d = p - p_contact in the taxel's
+//    frame, D = sgn(d . z)|d|, TTC = -|d|^2 / (d . v). The contact sample itself has
+//    d = 0, so its TTC is 0/0 (NaN in MATLAB) and it is not counted;
+//  - a sample counts when d is inside the 2015 receptive field with the file's angle
+//    (`angl`, 41.41 degrees from the skin plane) and its cylinder of 2 D bins;
+//  - every recorded sample of the event counts (no 3 s buffer), the filter's first one
+//    included, and out-of-range D or TTC is dropped, bins half-open [lo, hi);
+//  - the sessions are snapshots of one learning: E53 learned all 53 events (the 37
+//    stored with E1 and its own 16), E4 the only run of 4 stored events whose outcomes
+//    give its posEv / negEv (E1's 15th to 18th), E1 the one event of that run with its
+//    outcomes (E1's 18th).
 //
-// [SECTION] Data   [SECTION] Replay
+// replay_journal() feeds each taxel's trajectories through PartLearner with the taxel
+// placed at the contact point, so that Periskin's own D, TTC, field and binning apply;
+// the journal's narrower field and the 0/0 sample are applied as the events are fed.
+//
+// [SECTION] Data   [SECTION] Learned events   [SECTION] Replay
 #pragma once
 
 #include <cstdint>
@@ -42,8 +56,10 @@ struct JournalSession {
   std::string name;                                   // "E1", "E4", "E53"
   int events_learned = 0;  // events its histograms learned from: posEv + negEv (1, 4, 53)
   std::vector<std::vector<JournalTrajectory>> events;  // [event][taxel], as stored
+  std::string events_owner;  // the session that stores these events (E4: "E1")
   std::vector<JournalTaxel> taxels;
   PpsParams layout;  // its bins: 2D, D and TTC ranges and counts
+  double field_angle_from_plane = 0;  // rad, the taxels' `angl`: the journal's receptive field
 };
 
 // Every session of the file (E1, E4, E53, ...). A session whose events are stored with
@@ -54,19 +70,70 @@ inline constexpr int kMaxJournalEvents = 10000;
 inline constexpr int kMaxJournalSamples = 100000;
 std::vector<JournalSession> read_journal_sessions(const JsonValue& root);
 
+// ---- [SECTION] Learned events ------------------------------------------------------------------
+struct JournalEventRef {
+  std::string owner;  // the session that stores it
+  int index = 0;      // 0-based in that session's stored list
+};
+
+// Which stored events a session's histograms learned from.
+struct JournalSelection {
+  std::vector<JournalEventRef> events;
+  // How many runs of stored events carry the session's outcome counts (posEv / negEv on
+  // every taxel) within the allowed range: 1 when the choice is unique, 0 when none does
+  // (then the first events_learned events are taken).
+  int candidates = 0;
+  std::string describe() const;  // "E1 #18", "E1 #15-18", "E1 #1-37, E53 #1-16" (1-based)
+};
+
+// For every session (same order): a session that stores fewer events than it learned
+// also learned those of the one other session that makes up the difference (E53: E1's
+// 37 first, then its own 16); one that stores more learned a run of consecutive stored
+// events whose outcomes give its posEv / negEv on every taxel, and sessions that share
+// their stored events are nested snapshots: the smaller one's run lies inside the
+// larger one's (E1 inside E4). The first candidate run is taken.
+std::vector<JournalSelection> select_learned_events(const std::vector<JournalSession>& sessions);
+
+// The events of `selection`, [event][taxel].
+std::vector<std::vector<JournalTrajectory>> learned_events(
+    const std::vector<JournalSession>& sessions, const JournalSelection& selection);
+
 // ---- [SECTION] Replay --------------------------------------------------------------------------
 struct JournalReplayTaxel {
   std::vector<std::uint32_t> positive, negative;  // Periskin's counts, the journal's layout
   int positive_events = 0, negative_events = 0;   // events fed that touched it, and not
 };
 
-// Feeds `events` (in order) through PartLearner with `params` (its bins should be the
-// session's layout). Trajectories with non-finite samples are skipped sample by sample.
-std::vector<JournalReplayTaxel> replay_journal(
-    const std::vector<std::vector<JournalTrajectory>>& events, const PpsParams& params);
+// Where D and TTC are measured from.
+enum class JournalOrigin {
+  ContactPoint,  // the journal's: the object's position at the contact (its last sample)
+  Taxel,         // Periskin's: the taxel, with Periskin's own receptive field
+};
 
-// The journal's setting for PartLearner: 2D over the session's bins, Periskin's
-// sampling at the data's rate (every recorded sample), the buffer of the paper (3 s).
-PpsParams journal_params(const JournalSession& session);
+struct JournalConvention {
+  JournalOrigin origin = JournalOrigin::ContactPoint;
+  // ContactPoint only: the journal's field, the 2015 test x^2 + y^2 < (z / tan a)^2 or
+  // |z| <= 2 D bins and x^2 + y^2 < (2 D bins / tan a)^2 on d = p - p_contact.
+  double field_angle_from_plane = deg2rad(41.4096);
+};
+
+// The journal's convention with the session's field angle.
+JournalConvention journal_convention(const JournalSession& session);
+
+// The journal's receptive field (above) on the displacement d from the contact point.
+bool inside_journal_field(const Vec3& d, double angle_from_plane, double cylinder_height);
+
+// Feeds `events` (in order) through PartLearner with `params` (its bins should be the
+// session's layout), each taxel on its own (its trajectories are in its own frame).
+std::vector<JournalReplayTaxel> replay_journal(
+    const std::vector<std::vector<JournalTrajectory>>& events, const PpsParams& params,
+    const JournalConvention& convention = {});
+
+// The journal's setting for PartLearner: 2D over the session's bins, the 2015 field,
+// every recorded sample (a step below the data's period), and a buffer and idle time as
+// long as the longest of `events` (at most kMaxJournalBuffer s: older samples drop out).
+inline constexpr double kMaxJournalBuffer = 90.0;
+PpsParams journal_params(const JournalSession& session,
+                         const std::vector<std::vector<JournalTrajectory>>& events);
 
 }  // namespace periskin

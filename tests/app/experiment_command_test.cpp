@@ -97,7 +97,10 @@ TEST(ExperimentCommand, JournalComparesTheCountsAndDrawsFigNine) {
       << out;
   EXPECT_NE(out.find("counts equal: no"), std::string::npos) << out;  // the fixture stores zeros
   const std::string report = read_text_file(dir / "o" / "report.md");
-  EXPECT_NE(report.find("| S | 1 | 1 | 0 | 3 |"), std::string::npos) << report;
+  // Each taxel's event, from its contact point at z = 0.01: D = 0.09 and 0.04 m (the contact
+  // sample itself is not counted), 2 samples against the stored 0.
+  EXPECT_NE(report.find("| S | 1 (S #1) | 1 | 0 | 2 | no |"), std::string::npos) << report;
+  EXPECT_NE(report.find("## What the journal counted"), std::string::npos);
   const std::string csv = read_text_file(dir / "o" / "counts.csv");
   EXPECT_EQ(csv.substr(0, 7), "session");
   EXPECT_GT(read_png(dir / "o" / "fig9.png").width, 1000);
