@@ -931,6 +931,7 @@ int run_journal(const std::vector<std::string>& argv) {
                  : std::to_string(runs[i].selection.candidates) +
                        " runs of stored events carry its outcome counts; the first was taken.") +
             "\n";
+  if (md.back() != '\n' || md[md.size() - 2] != '\n') md += "\n";
   md += kJournalFindings;
   write_file_atomic(out / "report.md", md);
   std::printf("wrote %s/{report.md, counts.csv, fig9.png}; counts equal: %s; sum of absolute "

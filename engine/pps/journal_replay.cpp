@@ -6,6 +6,7 @@
 #include <tuple>
 
 #include "core/error.h"
+#include "core/validation.h"
 #include "pps/event_learner.h"
 #include "pps/part_representation.h"
 
@@ -18,7 +19,7 @@ int integer(const JsonValue& v, int lo, int hi) {
   const double x = v.as_number();
   if (!(x >= lo && x <= hi) || x != std::floor(x))
     v.fail("expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
-           "], got " + std::to_string(x));
+           "], got " + format_number(x));
   return static_cast<int>(x);
 }
 

@@ -8,14 +8,16 @@ Families of mutations (all seeded, so a run can be repeated exactly):
               replaced by another of the file; a line deleted, doubled or swapped
   handcrafted the cases found by hand (a deleted taxel line, zero-width bins, a slot
               without a taxel, a directory as the scene, 4,096 bins...)
-over seven formats: scenes (.toml), Periskin representations (.pps), the original
+over eight formats: scenes (.toml), Periskin representations (.pps), the original
 representations (.ini), skinGui position files (.txt), the eye cameras' icubEyes.ini
 calibrations (read through a scene's [perception] calibration), recorded sessions
-(periskin --record) and lessons (scenes/lessons/*.toml). Every case is run through
+(periskin --record), lessons (scenes/lessons/*.toml) and the journal's real-robot sessions
+(JSON, `periskin experiment journal --data`). Every case is run through
 `periskin run --duration 0`, which loads a scene and everything it names exactly as every
 command does (representations, position files and calibrations through a scene that names
 them); a session through `periskin run --replay` (its seed runs 0.4 s), a lesson through
-`periskin lesson --check` (its scene, steps, checks and actions, headless).
+`periskin lesson --check` (its scene, steps, checks and actions, headless), a journal file
+through `periskin experiment journal` (its replay, report and figure).
 
 It asserts, for every case:
   - the exit code is 0 (valid) or 2 (a clean error), never a signal or another code;
@@ -50,7 +52,7 @@ LOCATION = re.compile(r"[^\s:]+:\d+(?::\d+)?: ")
 # What is wrong with a whole file (a directory given as a file) has the file as its location.
 FILE_LOCATION = re.compile(r"^periskin \w+: \S+: (is a directory|is not a regular file|no such file)")
 
-FORMATS = ("scene", "pps", "ini", "position", "eyes", "session", "lesson")
+FORMATS = ("scene", "pps", "ini", "position", "eyes", "session", "lesson", "journal")
 FAMILIES = ("truncation", "flips", "tokens", "handcrafted")
 
 # ---- the corpus ----------------------------------------------------------------------------------
@@ -94,6 +96,8 @@ def corpus(source, shared):
             seeds["lesson"].append((name, read(os.path.join(lessons, name))))
     for name in sorted(os.listdir(os.path.join(fixtures, "eyes"))):
         seeds["eyes"].append((name, read(os.path.join(fixtures, "eyes", name))))
+    for name in sorted(os.listdir(os.path.join(fixtures, "journal"))):
+        seeds["journal"].append((name, read(os.path.join(fixtures, "journal", name))))
     if shared:
         learned = os.path.join(shared, "data", "pps-learned")
         if os.path.isdir(learned):
@@ -272,6 +276,20 @@ def handcrafted(source, shared):
     cases.append(("eyes", "the left group twice", eyes + b"\n[CAMERA_CALIBRATION_LEFT]\nfx 1\n"))
     cases.append(("eyes", "no right group", eyes.replace(b"CAMERA_CALIBRATION_RIGHT", b"OTHER")))
     cases.append(("eyes", "an unterminated group header", eyes.replace(b"[general]", b"[general")))
+    journal = read(os.path.join(source, "tests", "fixtures", "journal", "two_sessions.json"))
+    for desc, body in [
+        ("10,000 events declared", journal.replace(b'"_cell_dims":[3,2]', b'"_cell_dims":[10000,2]')),
+        ("1,000 D bins", journal.replace(b'"nSamplX":8', b'"nSamplX":1000')),
+        ("a field angle of 0", journal.replace(b'"angl":41.4096', b'"angl":0', 1)),
+        ("a session sharing its own events", journal.replace(b"IDENTICAL_TO_A", b"IDENTICAL_TO_B")),
+        ("10,000 events learned", journal.replace(b'"posEv":2', b'"posEv":9999', 1)),
+        ("an empty trajectory", re.sub(rb'"PosRaw":\[\[.*?\]\],"Outcome":(-?1),"line":(\d+),"PosClocked":\[\[.*?\]\],'
+                                       rb'"Pos":\[\[.*?\]\],"Vel":\[\[.*?\]\]',
+                                       rb'"PosRaw":[],"Outcome":\1,"line":\2,"PosClocked":[],"Pos":[],"Vel":[]',
+                                       journal, count=1)),
+        ("NaN positions", journal.replace(b'"Pos":[[0.0,0,0.25]', b'"Pos":[[null,0,null]', 1)),
+    ]:
+        cases.append(("journal", desc, body))
     return cases
 
 
@@ -323,7 +341,7 @@ class Runner:
         elif fmt == "ini":
             write(os.path.join(scenes, "case.ini"), text)
             data = b"[pps]\nload = \"case.ini\"\n"
-        elif fmt in ("session", "lesson"):
+        elif fmt in ("session", "lesson", "journal"):
             data = None  # written below, where their command reads them
         elif fmt == "eyes":
             write(os.path.join(scenes, "case_eyes.ini"), text)
@@ -331,7 +349,7 @@ class Runner:
         else:  # position file, read in place of the part its seed is for
             write(os.path.join(scenes, "case.txt"), text)
             data = b"[skin.calibration]\n" + part.encode() + b" = \"case.txt\"\n"
-        if data is not None and fmt not in ("session", "lesson"):
+        if data is not None and fmt not in ("session", "lesson", "journal"):
             write(scene, data)
         cmd = [self.periskin, "run", "--scene", scene, "--duration", "0", "--out", out]
         prefix = "periskin run: "
@@ -344,6 +362,11 @@ class Runner:
             write(lesson, text)
             cmd = [self.periskin, "lesson", "--check", lesson]
             prefix = "periskin lesson: "
+        elif fmt == "journal":
+            data_file = os.path.join(scenes, "case-journal.json")
+            write(data_file, text)
+            cmd = [self.periskin, "experiment", "journal", "--data", data_file, "--out", out]
+            prefix = "periskin experiment"
 
         def limits():
             resource.setrlimit(resource.RLIMIT_AS, (MEMORY_LIMIT, MEMORY_LIMIT))
