@@ -6,6 +6,9 @@
 #                        `periskin render --ui` shows; quick key taps (xdotool) take effect once
 #   WindowRecordingXdotool labels "gl;window": F12 video, --record then --replay, the layout on
 #                        close, typed by xdotool in the real window under Xvfb
+#   WindowEyesXdotool    labels "gl;window": the Eyes panel's keys (Ctrl+E, V: oracle and stereo
+#                        live) typed by xdotool in the real window under Xvfb; its screenshots,
+#                        layout on close and recorded session (replayed) say what happened
 #   WindowLoopGLTest     labels "gl;window": the window loop in a real window under Xvfb (keys
 #                        through GLFW's callbacks, rest while nothing changes)
 periskin_add_test(app_test
@@ -47,6 +50,18 @@ if(XVFB_RUN)
     add_dependencies(app_window_record_test periskin)
     add_test(NAME WindowRecordingXdotool COMMAND app_window_record_test)
     set_tests_properties(WindowRecordingXdotool PROPERTIES LABELS "gl;window" TIMEOUT 300
+                         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} RESOURCE_LOCK xvfb)
+
+    # The Eyes panel's keys in the real window, typed by xdotool: Ctrl+E, V (oracle and
+    # stereo live), screenshots read back, the layout on close, the session and its replay.
+    add_executable(app_window_eyes_test window_eyes_test.cpp)
+    target_link_libraries(app_window_eyes_test PRIVATE periskin_app periskin_test_support
+                          GTest::gtest_main periskin_warnings)
+    target_compile_definitions(app_window_eyes_test PRIVATE PERISKIN_BIN="$<TARGET_FILE:periskin>"
+                               XVFB_RUN="${PERISKIN_XVFB_RUN}" XDOTOOL="${XDOTOOL}")
+    add_dependencies(app_window_eyes_test periskin)
+    add_test(NAME WindowEyesXdotool COMMAND app_window_eyes_test)
+    set_tests_properties(WindowEyesXdotool PROPERTIES LABELS "gl;window" TIMEOUT 300
                          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} RESOURCE_LOCK xvfb)
   endif()
 

@@ -3,50 +3,25 @@
 //  - `periskin --record DIR` with keys typed, then `periskin run --replay`: the same
 //    representation bytes and summary.md but for the wall-clock figures;
 //  - closing the window writes the user's window layout.
-// Nothing waits a fixed time: each script polls for the file or the line it needs, with a
-// timeout, and a run that goes wrong ends by itself (timeout) instead of hanging the suite.
+// Nothing waits a fixed time (xvfb_script.h).
 #include <gtest/gtest.h>
 
 #include <opencv2/videoio.hpp>
 
-#include <cstdlib>
 #include <regex>
 #include <string>
 
 #include "core/file_io.h"
 #include "core/resources.h"
 #include "support/test_support.h"
+#include "xvfb_script.h"
 
 namespace periskin {
 namespace {
 
-// Runs `script` (sh) under its own Xvfb in `dir`; its output goes to dir/log.txt.
-int run_under_xvfb(const testing::TempDir& dir, const std::string& script) {
-  write_file_atomic(dir / "script.sh", "set -u\ncd " + dir.path().string() + "\n" + script);
-  const std::string cmd = std::string(XVFB_RUN) + " -a -s '-screen 0 1024x768x24 -noreset' sh " +
-                          (dir / "script.sh").string() + " >" + (dir / "log.txt").string() +
-                          " 2>&1";
-  return std::system(cmd.c_str());
-}
-
-// A shell loop that waits up to `seconds` for `condition` (a shell test), else exits `code`.
-std::string poll(const std::string& condition, int seconds, int code) {
-  return "i=0; until " + condition + "; do i=$((i+1)); [ $i -gt " + std::to_string(seconds * 20) +
-         " ] && exit " + std::to_string(code) + "; sleep 0.05; done\n";
-}
-
-// The app under `timeout`, its user config and data in the test's directory; then its
-// window found and focused by xdotool (search --sync waits for it to map).
-std::string start_app(const testing::TempDir& dir, const std::string& args) {
-  const std::string x = XDOTOOL;
-  return "HOME=" + dir.path().string() + " XDG_CONFIG_HOME=" + (dir / "config").string() +
-         " XDG_DATA_HOME=" + (dir / "data").string() + " timeout 150 " + PERISKIN_BIN + " " +
-         args + " >app.txt 2>&1 &\napp=$!\nid=$(" + x +
-         " search --sync --onlyvisible --name '^Periskin') || exit 3\n" + x +
-         " windowfocus --sync $id || exit 4\n";
-}
-
-std::string key(const std::string& k) { return std::string(XDOTOOL) + " key --delay 0 " + k + "\n"; }
+using xvfb_script::key;
+using xvfb_script::poll;
+using xvfb_script::start_app;
 
 TEST(WindowRecordingTest, F12StartsAndStopsAVideoThatOpenCvReadsBack) {
   testing::TempDir dir;
@@ -55,10 +30,10 @@ TEST(WindowRecordingTest, F12StartsAndStopsAVideoThatOpenCvReadsBack) {
   // path when the video is closed. Ctrl+Q closes the window.
   const std::string script =
       start_app(dir, scene + " --size 800x500") + key("F12") +
-      poll("[ \"$(find . -maxdepth 1 -name 'periskin-*.avi' -size +60k)\" ]", 60, 5) +
-      key("F12") + poll("grep -q '\\.avi$' app.txt", 30, 6) + key("ctrl+q") + "wait $app\n";
-  ASSERT_EQ(run_under_xvfb(dir, script), 0) << read_text_file(dir / "log.txt") << "\n"
-                                            << read_text_file(dir / "app.txt");
+      poll("[ \"$(find . -maxdepth 1 -name 'periskin-*.avi' -size +60k)\" ]", 60, 5) + key("F12") +
+      poll("grep -q '\\.avi$' app.txt", 30, 6) + key("ctrl+q") + "wait $app\n";
+  ASSERT_EQ(xvfb_script::run(dir, script), 0) << read_text_file(dir / "log.txt") << "\n"
+                                              << read_text_file(dir / "app.txt");
   std::smatch m;
   const std::string out = read_text_file(dir / "app.txt");
   ASSERT_TRUE(std::regex_search(out, m, std::regex("(periskin-[0-9-]+\\.avi)"))) << out;
@@ -86,12 +61,11 @@ TEST(WindowRecordingTest, TheLayoutAUserLeavesComesBack) {
   const std::string scene = resource_file("scenes", "learn-left-forearm.toml").string();
   const std::string layout = (dir / "config" / "periskin" / "window-layout.txt").string();
   const std::string script = start_app(dir, scene + " --size 800x500") + key("F11") +
-                             key("ctrl+q") + "wait $app || exit 7\n" +
-                             "grep -q 'projector on' " + layout + " || exit 8\n" +
-                             start_app(dir, scene + " --size 800x500") + key("F11") +
-                             key("ctrl+q") + "wait $app || exit 9\n";
-  ASSERT_EQ(run_under_xvfb(dir, script), 0) << read_text_file(dir / "log.txt") << "\n"
-                                            << read_text_file(dir / "app.txt");
+                             key("ctrl+q") + "wait $app || exit 7\n" + "grep -q 'projector on' " +
+                             layout + " || exit 8\n" + start_app(dir, scene + " --size 800x500") +
+                             key("F11") + key("ctrl+q") + "wait $app || exit 9\n";
+  ASSERT_EQ(xvfb_script::run(dir, script), 0) << read_text_file(dir / "log.txt") << "\n"
+                                              << read_text_file(dir / "app.txt");
   // The second window started in projector mode, so its F11 turned it off.
   EXPECT_NE(read_text_file(layout).find("projector off"), std::string::npos);
 }
@@ -109,8 +83,8 @@ TEST(WindowRecordingTest, RecordedWindowSessionReplaysToTheSameBytes) {
       start_app(dir, "--record rec " + scene + " --size 800x500 --frames 400") + key("a") +
       key("s") + key("l") + key("l") + "wait $app || exit 7\n" + PERISKIN_BIN +
       " run --replay rec/session.txt --out out >replay.txt 2>&1 || exit 8\n";
-  ASSERT_EQ(run_under_xvfb(dir, script), 0) << read_text_file(dir / "log.txt") << "\n"
-                                            << read_text_file(dir / "app.txt");
+  ASSERT_EQ(xvfb_script::run(dir, script), 0) << read_text_file(dir / "log.txt") << "\n"
+                                              << read_text_file(dir / "app.txt");
   const std::string session = read_text_file(dir / "rec" / "session.txt");
   EXPECT_NE(session.find(" approach "), std::string::npos) << session;
   EXPECT_NE(session.find(" shower "), std::string::npos) << session;
