@@ -34,14 +34,35 @@ bool stack(const std::vector<ColumnEntry>& column, const OpenPanels& open, float
       shown.push_back(e);
       total += e.share;
     }
-  const float scale = total > 1.0f ? 1.0f / total : 1.0f;
+  // Each panel's slot: its share of the column (scaled down when the shares ask for more),
+  // of which the next ones give a margin to the gap above them. A panel never gets less
+  // than kMinPanelHeight: the ones that would are held there and the others share the rest.
+  constexpr float kMinPanelHeight = 40.0f;
+  const float column_h = (total > 1.0f ? 1.0f : total) * avail;
+  std::vector<float> slot(shown.size());
+  std::vector<bool> held(shown.size(), false);
+  for (bool changed = true; changed;) {
+    changed = false;
+    float free_h = column_h, free_share = 0;
+    for (std::size_t i = 0; i < shown.size(); ++i)
+      if (held[i])
+        free_h -= slot[i];
+      else
+        free_share += shown[i].share;
+    for (std::size_t i = 0; i < shown.size(); ++i) {
+      if (held[i]) continue;
+      const float gap = i == 0 ? 0.0f : kPanelMargin;
+      slot[i] = free_share > 0 ? shown[i].share / free_share * std::max(free_h, 0.0f) : 0.0f;
+      if (slot[i] - gap < kMinPanelHeight) {
+        slot[i] = kMinPanelHeight + gap;
+        held[i] = changed = true;
+      }
+    }
+  }
   float y = top + kPanelMargin;
   for (std::size_t i = 0; i < shown.size(); ++i) {
-    // The first panel of a column takes its share; the next ones give a margin of
-    // theirs to the gap above them.
-    const float h = shown[i].share * scale * avail - (i == 0 ? 0.0f : kPanelMargin);
-    out[static_cast<std::size_t>(shown[i].id)] =
-        PanelRect{ImVec2(x, y), ImVec2(width, std::max(h, 40.0f))};
+    const float h = slot[i] - (i == 0 ? 0.0f : kPanelMargin);
+    out[static_cast<std::size_t>(shown[i].id)] = PanelRect{ImVec2(x, y), ImVec2(width, h)};
     y += h + kPanelMargin;
   }
   return !shown.empty();
@@ -54,9 +75,19 @@ PanelRects layout_panels(ImVec2 display, float status_bar, const OpenPanels& ope
   const float avail = std::max(display.y - status_bar - menu_bar - 2 * kPanelMargin, 100.0f);
   const float left_width = kLeftColumnWidth * scale, right_width = kRightColumnWidth * scale;
   const float right_x = display.x - right_width - kPanelMargin;
+  // A lesson keeps its text in the left column: the Controller, the tallest panel, then
+  // heads the right one, so that neither has to scroll (lessons 6 and 7 open both).
+  std::vector<ColumnEntry> left(std::begin(kLeft), std::end(kLeft));
+  std::vector<ColumnEntry> right(std::begin(kRight), std::end(kRight));
+  if (is_open(open, PanelId::Lesson)) {
+    const auto controller = std::find_if(
+        left.begin(), left.end(), [](const ColumnEntry& e) { return e.id == PanelId::Controller; });
+    right.insert(right.begin(), *controller);
+    left.erase(controller);
+  }
   bool left_open = false, right_open = false;
-  for (const ColumnEntry& e : kLeft) left_open |= is_open(open, e.id);
-  for (const ColumnEntry& e : kRight) right_open |= is_open(open, e.id);
+  for (const ColumnEntry& e : left) left_open |= is_open(open, e.id);
+  for (const ColumnEntry& e : right) right_open |= is_open(open, e.id);
   const float x0 = left_open ? 2 * kPanelMargin + left_width : kPanelMargin;
   const float x1 = right_open ? right_x - kPanelMargin : display.x - kPanelMargin;
   // The plots and the eyes want room between the columns; on a narrow display they join
@@ -64,8 +95,7 @@ PanelRects layout_panels(ImVec2 display, float status_bar, const OpenPanels& ope
   const bool between = x1 - x0 >= 320.0f;
   const bool plots_between = is_open(open, PanelId::Plots) && between;
   const bool eyes_between = is_open(open, PanelId::Eyes) && between;
-  stack({std::begin(kLeft), std::end(kLeft)}, open, kPanelMargin, left_width, menu_bar, avail, out);
-  std::vector<ColumnEntry> right(std::begin(kRight), std::end(kRight));
+  stack(left, open, kPanelMargin, left_width, menu_bar, avail, out);
   if (!between) {
     right.push_back({PanelId::Eyes, kEyesShare});
     right.push_back({PanelId::Plots, kPlotsShare});

@@ -4,6 +4,7 @@
 //
 //   left column (340 px)   Lesson, Connect, Simulation, Objects, Controller, Robot
 //   right column (330 px)  Skin, Inspector, Parameters, View
+//                          (with the Lesson open, the Controller heads the right column)
 //   bottom, between them   Live plots
 //   top, between them      Eyes (both eye images side by side, up to their own size)
 //

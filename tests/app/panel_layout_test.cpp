@@ -97,6 +97,31 @@ TEST(PanelLayoutTest, TheControllerGoesInTheLeftColumnBelowTheSimulation) {
                   d.y - kStatus - 2 * kPanelMargin);
 }
 
+// A lesson with the Controller (lessons 6 and 7): the lesson's text keeps the left column,
+// the Controller heads the right one, each with the room of a column of its own.
+TEST(PanelLayoutTest, WithALessonTheControllerHeadsTheRightColumn) {
+  const ImVec2 d(1280, 720);
+  const float avail = d.y - kStatus - 2 * kPanelMargin;
+  const PanelRects r = layout_panels(d, kStatus, only({PanelId::Lesson, PanelId::Controller}));
+  const auto& lesson = *r[static_cast<std::size_t>(PanelId::Lesson)];
+  const auto& ctl = *r[static_cast<std::size_t>(PanelId::Controller)];
+  EXPECT_FLOAT_EQ(lesson.pos.x, kPanelMargin);
+  EXPECT_FLOAT_EQ(lesson.size.y, 0.62f * avail);  // its share, not scaled down
+  EXPECT_FLOAT_EQ(ctl.pos.x, d.x - kRightColumnWidth - kPanelMargin);
+  EXPECT_FLOAT_EQ(ctl.pos.y, kPanelMargin);
+  EXPECT_FLOAT_EQ(ctl.size.y, avail);
+  expect_tidy(r, d);
+  // Above the Inspector when both are open; the Simulation keeps the left column.
+  const PanelRects more = layout_panels(
+      d, kStatus,
+      only({PanelId::Lesson, PanelId::Controller, PanelId::Inspector, PanelId::Simulation}));
+  const auto& inspector = *more[static_cast<std::size_t>(PanelId::Inspector)];
+  EXPECT_FLOAT_EQ(more[static_cast<std::size_t>(PanelId::Controller)]->pos.x, ctl.pos.x);
+  EXPECT_LT(more[static_cast<std::size_t>(PanelId::Controller)]->pos.y, inspector.pos.y);
+  EXPECT_FLOAT_EQ(more[static_cast<std::size_t>(PanelId::Simulation)]->pos.x, kPanelMargin);
+  expect_tidy(more, d);
+}
+
 TEST(PanelLayoutTest, ASmallDisplayStaysTidy) {
   OpenPanels all;
   all.fill(true);
