@@ -211,10 +211,22 @@ void draw_inspector_panel(AppState& state, double now) {
   const int virtual_id = rep.ids()[static_cast<std::size_t>(index)];
   ImGui::TextDisabled("virtual %d (%s)", virtual_id,
                       std::string(to_string(rep.modality())).c_str());
+  // The Pin button at the end of this line, with the shorter label where the longer one
+  // would cover the text, on a line of its own where neither fits (long part names, a
+  // narrowed panel, projector mode's larger text).
   const bool pinned = is_pinned(state, *ref);
   const char* pin = pinned ? "Unpin (P)" : "Pin to plots (P)";
-  ImGui::SameLine(ImGui::GetWindowContentRegionMax().x - ImGui::CalcTextSize(pin).x -
-                  2 * ImGui::GetStyle().FramePadding.x);
+  const auto button_w = [](const char* label) {
+    return ImGui::CalcTextSize(label).x + 2 * ImGui::GetStyle().FramePadding.x;
+  };
+  const float right = ImGui::GetWindowContentRegionMax().x;
+  const float room = right - (ImGui::GetItemRectMax().x - ImGui::GetWindowPos().x) -
+                     ImGui::GetStyle().ItemSpacing.x;
+  if (room < button_w(pin) && !pinned) pin = "Pin (P)";
+  if (room >= button_w(pin))
+    ImGui::SameLine(right - button_w(pin));
+  else
+    ImGui::SetCursorPosX(right - button_w(pin));
   if (ImGui::SmallButton(pin)) toggle_pin(state, *ref, now);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("show this taxel in the live plots");
 

@@ -7,10 +7,12 @@
 #include <imgui_internal.h>  // FindWindowByName: which windows a frame drew
 
 #include <algorithm>
+#include <cfloat>
 #include <chrono>
 #include <filesystem>
 
 #include "app/ui/autosave.h"
+#include "app/ui/imgui_setup.h"
 #include "app/ui/representation_files.h"
 #include "app/ui/user_actions.h"
 #include "app_test_support.h"
@@ -98,9 +100,98 @@ TEST(PanelsTest, TheRealLearnedFilesRenderInTheInspector) {
         select_taxel(s, {s.world->skin().parts()[p].id, *slot}, false, 0.0);
         draw_some_frames(s, frames, 2);
         EXPECT_GT(inspector_vertices(IM_COL32(70, 225, 100, 255)), 20)
-            << name << " " << pps.part(p).name() << ":" << pps.part(p).ids()[static_cast<std::size_t>(k)];
+            << name << " " << pps.part(p).name() << ":"
+            << pps.part(p).ids()[static_cast<std::size_t>(k)];
       }
     EXPECT_GT(learned, 0) << name;
+  }
+}
+
+// The inspector's header row, from its window's draw list: the Pin button's frame (the
+// topmost of the button colour) and the disabled text ("virtual 207 (1D)") beside it. No
+// glyph of that text lies under the button, and the button stays inside the panel.
+// `button_top`: the button's top, from the window's (one line lower when it moved below).
+void expect_header_uncovered(const std::string& what, float* button_top = nullptr) {
+  const ImGuiWindow* w = ImGui::FindWindowByName("Taxel inspector");
+  ASSERT_NE(w, nullptr) << what;
+  const ImU32 button = ImGui::GetColorU32(ImGuiCol_Button);
+  const ImU32 disabled = ImGui::GetColorU32(ImGuiCol_TextDisabled);
+  float top = FLT_MAX;
+  for (const ImDrawVert& v : w->DrawList->VtxBuffer)
+    if (v.col == button) top = std::min(top, v.pos.y);
+  ImVec2 lo(FLT_MAX, FLT_MAX), hi(-FLT_MAX, -FLT_MAX);
+  for (const ImDrawVert& v : w->DrawList->VtxBuffer)
+    if (v.col == button && v.pos.y < top + ImGui::GetFrameHeight()) {
+      lo = ImVec2(std::min(lo.x, v.pos.x), std::min(lo.y, v.pos.y));
+      hi = ImVec2(std::max(hi.x, v.pos.x), std::max(hi.y, v.pos.y));
+    }
+  ASSERT_LT(lo.x, hi.x) << what << ": no Pin button";
+  if (button_top) *button_top = lo.y - w->Pos.y;
+  EXPECT_LE(hi.x, w->Pos.x + w->Size.x) << what;
+  int header = 0, covered = 0;
+  for (const ImDrawVert& v : w->DrawList->VtxBuffer)
+    if (v.col == disabled && v.pos.y < hi.y) {
+      ++header;
+      covered += v.pos.x > lo.x - 0.5f * ImGui::GetStyle().ItemSpacing.x && v.pos.x < hi.x &&
+                 v.pos.y > lo.y;
+    }
+  EXPECT_GT(header, 20) << what << ": the header's text was not found";
+  EXPECT_EQ(covered, 0) << what;
+}
+
+// The Pin button beside the inspector's header never covers it: pinned or not, for the
+// shortest and the longest taxel names, at the default size and in projector mode.
+TEST(PanelsTest, TheInspectorsPinButtonNeverCoversItsHeader) {
+  for (const bool projector : {false, true}) {
+    testing::ImGuiFrames frames(projector ? ImVec2(1920, 1080) : ImVec2(1280, 720));
+    AppState s = testing::app_state("[scene]\nname = \"pin\"\n[view]\npanels = [\"inspector\"]\n");
+    s.ui.projector = projector;
+    apply_ui_mode(projector);
+    // The longest name of all: the part with the longest name, its highest slot learned.
+    TaxelRef longest{SkinPartId::LeftForearm, 0};
+    std::size_t longest_chars = 0;
+    for (const SkinPartId part : kAllSkinParts) {
+      const auto index = s.world->part_index(part);
+      if (!index) continue;
+      for (int slot = 0; slot < 2000; ++slot)
+        if (const TaxelRef t{part, slot};
+            s.world->pps().part(*index).representation_of_slot(slot) >= 0 &&
+            to_string(t).size() >= longest_chars) {
+          longest = t;
+          longest_chars = to_string(t).size();
+        }
+    }
+    // Alone, and below the Skin panel (as in lesson 5), shorter, with a scroll bar.
+    for (const bool below_skin : {false, true})
+      for (const TaxelRef& t :
+           {TaxelRef{SkinPartId::LeftForearm, 3}, TaxelRef{SkinPartId::LeftForearm, 207}, longest})
+        for (const bool pinned : {false, true}) {
+          s.ui.skin_panel = below_skin;
+          s.view.selected = {t};
+          s.world->probes().clear();
+          if (pinned) s.world->probes().add(t);
+          draw_some_frames(s, frames);
+          expect_header_uncovered(to_string(t) + (pinned ? " pinned" : "") +
+                                  (below_skin ? " below the Skin panel" : "") +
+                                  (projector ? " in projector mode" : ""));
+        }
+    s.ui.skin_panel = false;
+    // A panel the user narrowed: the button goes below the text, at the right.
+    s.view.selected = {longest};
+    s.world->probes().clear();
+    float beside = 0, below = 0;
+    draw_some_frames(s, frames);
+    expect_header_uncovered(to_string(longest), &beside);
+    frames.frame([&] {
+      ImGui::SetWindowSize("Taxel inspector", ImVec2(projector ? 360.0f : 250.0f, 400.0f));
+      draw_panels(s, 0.0);
+    });
+    draw_some_frames(s, frames);
+    expect_header_uncovered(
+        to_string(longest) + " narrowed" + (projector ? " in projector mode" : ""), &below);
+    EXPECT_GT(below, beside + 0.5f * ImGui::GetTextLineHeight()) << "a line lower";
+    const ImGuiWindow* w = ImGui::FindWindowByName("Taxel inspector");
+    EXPECT_LT(w->Size.x, projector ? 400.0f : 300.0f) << "the panel kept its narrowed width";
   }
 }
 
