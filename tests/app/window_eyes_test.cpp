@@ -177,8 +177,12 @@ TEST(WindowEyesTest, KeysOpenTheEyesPanelAndSwitchThePerceptionLive) {
   std::smatch m;
   ASSERT_TRUE(std::regex_search(eyes_md, m, std::regex("eye pairs: ([0-9]+) rendered")))
       << replayed;
+  // Each stereo stretch opens with a pair and may end between two camera times: up to a
+  // pair or two more than 30 Hz times its length (1.4 to 2.4 seen). The oracle's stretch
+  // (a screenshot between the two V) lasted 0.3 s on a quiet machine, 1.0 to 1.4 s loaded:
+  // 9 pairs or more, which a replay that missed the switches would have rendered.
   const double stereo_s = World::kTimeStep * static_cast<double>(end - (to_stereo - to_oracle));
-  EXPECT_NEAR(std::stod(m[1]), 30 * stereo_s, 2.0)
+  EXPECT_NEAR(std::stod(m[1]), 30 * stereo_s, 3.0)
       << "stereo for " << stereo_s << " s of " << World::kTimeStep * static_cast<double>(end)
       << "\n"
       << session;
