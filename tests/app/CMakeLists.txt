@@ -38,31 +38,29 @@ if(XVFB_RUN)
   set_tests_properties(WindowMatchesHeadless PROPERTIES LABELS "gl;window" TIMEOUT 180
                        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} RESOURCE_LOCK xvfb)
 
-  # Recording in the real window, typed by xdotool: F12 video, --record then run --replay,
-  # the window layout written on close.
-  if(XDOTOOL)
-    add_executable(app_window_record_test window_record_test.cpp)
-    target_link_libraries(app_window_record_test PRIVATE periskin_app periskin_test_support
-                          GTest::gtest_main periskin_warnings opencv_videoio opencv_core)
-    target_include_directories(app_window_record_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
-    target_compile_definitions(app_window_record_test PRIVATE PERISKIN_BIN="$<TARGET_FILE:periskin>"
+  # A test of the real window typed by xdotool (xvfb_script.h): its own executable, one CTest
+  # test, one Xvfb at a time.
+  function(periskin_add_xdotool_test name test_name source)
+    add_executable(${name} ${source})
+    target_link_libraries(${name} PRIVATE periskin_app periskin_test_support GTest::gtest_main
+                          periskin_warnings ${ARGN})
+    target_compile_definitions(${name} PRIVATE PERISKIN_BIN="$<TARGET_FILE:periskin>"
                                XVFB_RUN="${PERISKIN_XVFB_RUN}" XDOTOOL="${XDOTOOL}")
-    add_dependencies(app_window_record_test periskin)
-    add_test(NAME WindowRecordingXdotool COMMAND app_window_record_test)
-    set_tests_properties(WindowRecordingXdotool PROPERTIES LABELS "gl;window" TIMEOUT 300
+    add_dependencies(${name} periskin)
+    add_test(NAME ${test_name} COMMAND ${name})
+    set_tests_properties(${test_name} PROPERTIES LABELS "gl;window" TIMEOUT 300
                          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} RESOURCE_LOCK xvfb)
+  endfunction()
 
-    # The Eyes panel's keys in the real window, typed by xdotool: Ctrl+E, V (oracle and
-    # stereo live), screenshots read back, the layout on close, the session and its replay.
-    add_executable(app_window_eyes_test window_eyes_test.cpp)
-    target_link_libraries(app_window_eyes_test PRIVATE periskin_app periskin_test_support
-                          GTest::gtest_main periskin_warnings)
-    target_compile_definitions(app_window_eyes_test PRIVATE PERISKIN_BIN="$<TARGET_FILE:periskin>"
-                               XVFB_RUN="${PERISKIN_XVFB_RUN}" XDOTOOL="${XDOTOOL}")
-    add_dependencies(app_window_eyes_test periskin)
-    add_test(NAME WindowEyesXdotool COMMAND app_window_eyes_test)
-    set_tests_properties(WindowEyesXdotool PROPERTIES LABELS "gl;window" TIMEOUT 300
-                         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} RESOURCE_LOCK xvfb)
+  if(XDOTOOL)
+    # Recording in the real window: F12 video, --record then run --replay, the window layout
+    # written on close.
+    periskin_add_xdotool_test(app_window_record_test WindowRecordingXdotool window_record_test.cpp
+                              opencv_videoio opencv_core)
+    target_include_directories(app_window_record_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+    # The Eyes panel's keys: Ctrl+E, V (oracle and stereo live), screenshots read back, the
+    # layout on close, the session and its replay.
+    periskin_add_xdotool_test(app_window_eyes_test WindowEyesXdotool window_eyes_test.cpp)
   endif()
 
   # The window loop in a real window: keys through GLFW's callbacks, rest while idle.
