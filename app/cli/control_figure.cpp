@@ -126,23 +126,29 @@ std::string approach_activation_section(const World& world, const ControlTrace& 
      << "The module that reacted first: its activation when the object entered its field and "
         "the distance D at which it crossed the threshold ("
      << std::setprecision(2) << threshold << std::setprecision(1) << ").\n\n"
-     << "| # | module | entered at D [cm] | activation on entry | threshold crossed at D [cm] | "
-        "at [s] | peak activation |\n"
-     << "|---|---|---|---|---|---|---|\n";
-  int crossed = 0;
+     << "| # | module | entered at D [cm] | activation on entry | "
+     << std::setprecision(0) << 100 * ApproachActivation::kRiseDepth << std::setprecision(1)
+     << " cm further in | threshold crossed at D [cm] | at [s] | peak activation | rose |\n"
+     << "|---|---|---|---|---|---|---|---|---|\n";
+  int crossed = 0, rose = 0;
   double entry_sum = 0;
   int entered = 0;
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const ApproachActivation& r = rows[i];
     md << "| " << i + 1 << " | ";
     if (!r.module) {
-      md << "none | - | - | - | - | - |\n";
+      md << "none | - | - | - | - | - | - | - |\n";
       continue;
     }
     ++entered;
     entry_sum += r.entry_activation;
     md << module_name(world, *r.module) << " | " << 100 * r.entry_distance << " | "
-       << std::setprecision(2) << r.entry_activation << std::setprecision(1) << " | ";
+       << std::setprecision(2) << r.entry_activation << " | ";
+    if (std::isnan(r.activation_inside))
+      md << "- | ";
+    else
+      md << r.activation_inside << " | ";
+    md << std::setprecision(1);
     if (r.crossed()) {
       ++crossed;
       md << 100 * r.crossing_distance << " | " << std::setprecision(2) << r.crossing_time
@@ -150,12 +156,18 @@ std::string approach_activation_section(const World& world, const ControlTrace& 
     } else {
       md << "not crossed | - | ";
     }
-    md << std::setprecision(2) << r.peak_activation << std::setprecision(1) << " |\n";
+    const bool r_rose = r.rose(threshold);
+    rose += r_rose;
+    md << std::setprecision(2) << r.peak_activation << std::setprecision(1) << " | "
+       << (r_rose ? "yes" : "no") << " |\n";
   }
   md << "\nThe threshold was crossed in " << crossed << " of " << rows.size() << " approaches";
   if (entered > 0)
     md << "; the mean activation on entry was " << std::setprecision(2) << entry_sum / entered;
-  md << ".\n";
+  md << ".\n\nThe activation rose as the object came closer (below the threshold on entry, "
+        "crossed at least "
+     << std::setprecision(0) << 100 * ApproachActivation::kRiseDepth << " cm further in) in "
+     << rose << " of " << rows.size() << " approaches.\n";
   return md.str();
 }
 

@@ -129,6 +129,13 @@ std::vector<ApproachActivation> ControlTrace::approach_activations(
       r.entry_time = samples_[rd[entry].sample].time;
       r.entry_distance = rd[entry].distance;
       r.entry_activation = rd[entry].activation;
+      for (std::size_t i = entry; i < c.end && !std::isnan(rd[i].distance) &&
+                                  (i == entry || rd[i - 1].sample + 1 == rd[i].sample);
+           ++i)
+        if (rd[i].distance <= r.entry_distance - ApproachActivation::kRiseDepth) {
+          r.activation_inside = rd[i].activation;
+          break;
+        }
       for (std::size_t i = c.begin; i < c.end; ++i)
         r.peak_activation = std::max(r.peak_activation, static_cast<double>(rd[i].activation));
     }

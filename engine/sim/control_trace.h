@@ -48,7 +48,20 @@ struct ApproachActivation {
   double crossing_time = kNone;  // s; NaN: the threshold was never crossed
   double crossing_distance = kNone;  // D when the activation reached the threshold, m
   double peak_activation = 0;        // the module's highest during the approach
+  // Its activation once the object was kRiseDepth inside the entry (NaN when it never got
+  // that far in the unbroken stretch): how much of the way to the threshold the activation
+  // went at once. A curve with a far plateau jumps to the plateau within that depth.
+  double activation_inside = kNone;
   bool crossed() const { return !std::isnan(crossing_time); }
+  // The paper's Figs. 10/11: the activation ROSE as the object came closer when it was
+  // below the threshold on entry and reached it at least kRiseDepth further in. Two
+  // kernel widths (sigma is one 1.5 cm bin): a curve that steps up at the edge of the
+  // field, once smoothed, still crosses within about one kernel width of the entry.
+  static constexpr double kRiseDepth = 0.03;  // m
+  bool rose(double threshold) const {
+    return crossed() && entry_activation < threshold &&
+           entry_distance - crossing_distance >= kRiseDepth;
+  }
 };
 
 class ControlTrace {

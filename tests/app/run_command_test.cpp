@@ -120,18 +120,28 @@ TEST(RunCommand, AControlledRunStatesPerApproachHowTheActivationRose) {
     std::vector<std::string> f;
     std::stringstream ss(line);
     for (std::string x; std::getline(ss, x, '|');) f.push_back(x);
-    ASSERT_GE(f.size(), 8u) << line;  // "", #, module, entry D, entry a, crossing D, at, peak
+    // "", #, module, entry D, entry a, a 3 cm further in, crossing D, at, peak, rose
+    ASSERT_GE(f.size(), 10u) << line;
     ++rows;
     const double entry_d = std::stod(f[3]), entry_a = std::stod(f[4]);
+    if (f[5].find('-') == std::string::npos) {
+      EXPECT_GE(std::stod(f[5]), 0.0) << line;
+      EXPECT_LE(std::stod(f[5]), 1.0) << line;
+    }
+    f.erase(f.begin() + 5);  // the rest as before
     EXPECT_GE(entry_a, 0.0) << line;
     EXPECT_LE(entry_a, 1.0) << line;
-    if (f[5].find("not crossed") == std::string::npos && entry_d - std::stod(f[5]) > 5 &&
-        entry_a < 0.2)
-      ++rose;
+    const bool crossed = f[5].find("not crossed") == std::string::npos;
+    // The "rose" column is the criterion: below the threshold on entry, crossed 3 cm further in.
+    EXPECT_EQ(f[8].find("yes") != std::string::npos,
+              crossed && entry_a < 0.4 && entry_d - std::stod(f[5]) >= 3 - 0.05)
+        << line;
+    if (crossed && entry_d - std::stod(f[5]) > 5 && entry_a < 0.2) ++rose;
   }
   EXPECT_GE(rows, 3);
   EXPECT_GE(rose, 2) << md;
   EXPECT_NE(md.find("The threshold was crossed in"), std::string::npos);
+  EXPECT_NE(md.find("The activation rose as the object came closer"), std::string::npos) << md;
 }
 
 TEST(RunCommand, SameSeedSameResultOtherSeedOtherResult) {

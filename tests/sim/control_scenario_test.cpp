@@ -154,9 +154,11 @@ TEST(PaperSettingScenario, ReachingTouchesWithTheRightPalm) {
 
 // The paper's Figs. 10/11, read per approach: how far the object came into the field of
 // the module that reacted first before its activation crossed the threshold (the entry
-// D minus the crossing D), and the activation on entry.
+// D minus the crossing D), the activation on entry, and whether it rose
+// (ApproachActivation::rose: below the threshold on entry, crossed 3 cm or more further in).
 struct Rise {
   int crossed = 0;
+  int rose = 0;
   double median_travel = 0;  // m
   double mean_entry_activation = 0;
   int steps = 0;  // crossings within 1 cm of the entry
@@ -169,6 +171,7 @@ Rise rise_of(const SessionResult& r) {
   for (const ApproachActivation& a : r.activations) {
     if (!a.crossed() || std::isnan(a.entry_distance) || std::isnan(a.crossing_distance)) continue;
     ++out.crossed;
+    out.rose += a.rose(r.threshold);
     travel.push_back(a.entry_distance - a.crossing_distance);
     entry += a.entry_activation;
     out.steps += travel.back() < 0.01;
@@ -177,23 +180,27 @@ Rise rise_of(const SessionResult& r) {
   std::sort(travel.begin(), travel.end());
   out.median_travel = travel[travel.size() / 2];
   out.mean_entry_activation = entry / out.crossed;
-  std::printf("  rise: %d crossings, median %.1f cm into the field, %d within 1 cm of the entry, "
-              "mean activation on entry %.2f\n",
-              out.crossed, 100 * out.median_travel, out.steps, out.mean_entry_activation);
+  std::printf("  rise: %d crossings, %d rose, median %.1f cm into the field, %d within 1 cm of "
+              "the entry, mean activation on entry %.2f\n",
+              out.crossed, out.rose, 100 * out.median_travel, out.steps,
+              out.mean_entry_activation);
   return out;
 }
 
 // In the paper's setting the activation of the module that reacts rises as the object
-// comes closer: small on entry, the threshold crossed many centimetres further in, in most
-// approaches (on the left forearm; the palm's curve is flat beyond 3 cm, README "Two
-// meanings of 0.4").
+// comes closer on the left forearm: below the threshold on entry and crossed 3 cm or more
+// further in, in at least 12 of 20 approaches on each seed (15, 15, 12, 16 and 16 on the
+// five seeds of scripts/scenario-seeds). The others step up at the edge of the field on
+// the outer patch's modules, whose far field only their own approaches cross; the palm's
+// four modules lie inside one another's fields, so its curve is flat beyond 2 cm and it
+// is not held to this (README "Two meanings of 0.4").
 TEST(PaperSettingScenario, TheActivationRisesAsTheObjectComesCloser) {
   on_each_seed("avoidance-left-forearm.toml", std::nullopt, [](const SessionResult& r) {
     const Rise k = rise_of(r);
     EXPECT_GE(k.crossed, 18);
+    EXPECT_GE(k.rose, 12);
     EXPECT_GE(k.median_travel, 0.08);
     EXPECT_LT(k.mean_entry_activation, 0.5 * r.threshold);
-    EXPECT_LE(2 * k.steps, k.crossed);
   });
 }
 

@@ -58,5 +58,23 @@ TEST(ControlTrace, AModuleReadsTheDistanceOfTheNearestObjectInItsField) {
   EXPECT_NEAR(d[0], 0.04, 1e-4);
 }
 
+// Figs. 10/11's criterion: the activation rose when it was below the threshold on entry and
+// reached it at least 3 cm further in; a crossing at the edge of the field is a step.
+TEST(ControlTrace, AnApproachRoseWhenTheThresholdWasCrossedWellInsideTheField) {
+  ApproachActivation a;
+  a.entry_distance = 0.20;
+  a.entry_activation = 0.05;
+  EXPECT_FALSE(a.rose(0.4));  // never crossed
+  a.crossing_time = 1.0;
+  a.crossing_distance = 0.08;
+  EXPECT_TRUE(a.rose(0.4));
+  a.crossing_distance = 0.20 - 0.029;  // within 3 cm of the entry
+  EXPECT_FALSE(a.rose(0.4));
+  a.crossing_distance = 0.08;
+  a.entry_activation = 0.45;  // already above on entry
+  EXPECT_FALSE(a.rose(0.4));
+  EXPECT_TRUE(a.rose(0.5));
+}
+
 }  // namespace
 }  // namespace periskin
