@@ -11,6 +11,16 @@ namespace {
 constexpr double kTimeEpsilon = 1e-9;  // sample instants computed by repeated addition
 }
 
+std::string_view to_string(ContactRule r) {
+  return r == ContactRule::Represented ? "represented" : "part";
+}
+
+std::optional<ContactRule> contact_rule_from_string(std::string_view s) {
+  if (s == "represented") return ContactRule::Represented;
+  if (s == "part") return ContactRule::AnyOnPart;
+  return std::nullopt;
+}
+
 PartLearner::PartLearner(const PartRepresentation& part)
     : params_(part.params()), taxels_(part.size()) {}
 
@@ -104,7 +114,7 @@ void PartLearner::observe(double time, std::span<const TaxelPose> virtual_taxels
 
 LearningReport PartLearner::learn_contact(double time, int object_id,
                                           std::span<const int> touched_ids,
-                                          PartRepresentation& part) {
+                                          PartRepresentation& part, ContactRule rule) {
   if (part.size() != taxels_)
     throw Error("learner was made for " + std::to_string(taxels_) + " virtual taxels, part " +
                 part.name() + " has " + std::to_string(part.size()));
@@ -120,7 +130,8 @@ LearningReport PartLearner::learn_contact(double time, int object_id,
     touched[k] = 1;
   }
   Buffer* b = find(object_id);
-  if (!b || b->consumed || report.touched == 0) return report;
+  if (!b || b->consumed || (report.touched == 0 && rule == ContactRule::Represented))
+    return report;
   if (std::isfinite(time)) drop_old(*b, time);
   if (b->samples.empty()) return report;
 

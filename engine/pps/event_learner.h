@@ -21,13 +21,27 @@
 
 #include <cstdint>
 #include <deque>
+#include <optional>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "pps/part_representation.h"
 #include "pps/receptive_field.h"
 
 namespace periskin {
+
+// Which contacts of the part teach (paper II-B.1):
+//  Represented: only those that press a taxel with a representation, as the original code
+//               did ("the fingers will not be considered"): with the 2015 template's four
+//               palm modules a touch on a fingertip teaches nothing;
+//  AnyOnPart:   every contact on the part's skin, as the paper words it ("for all the other
+//               taxels on the same body part ... negative examples"): the represented
+//               taxels a contact did not press learn its samples as negatives, so the palm
+//               learns that what lands on the fingers does not land on it.
+enum class ContactRule { Represented, AnyOnPart };
+std::string_view to_string(ContactRule r);  // "represented", "part"
+std::optional<ContactRule> contact_rule_from_string(std::string_view s);
 
 struct LearningReport {
   bool learned = false;         // a buffered event was turned into examples
@@ -55,8 +69,11 @@ class PartLearner {
   // part.ids(), e.g. from part.touched_virtual_ids(contacted slots)). Learns into
   // `part`, which must be the part this learner was made for (same number of
   // representations; throws Error otherwise), refreshing each representation's table once.
+  // With no known id among `touched_ids` (the contact pressed only taxels without a
+  // representation) it learns under ContactRule::AnyOnPart only: negatives for every taxel.
   LearningReport learn_contact(double time, int object_id, std::span<const int> touched_ids,
-                               PartRepresentation& part);
+                               PartRepresentation& part,
+                               ContactRule rule = ContactRule::Represented);
 
   void clear();
 

@@ -265,6 +265,11 @@ void read_pps(TomlTable& root, SceneDescription& d) {
     }
   }
   if (auto v = t->get_bool("learning")) d.learning = *v;
+  if (auto v = t->get_string("contacts")) {
+    const auto r = contact_rule_from_string(*v);
+    if (!r) throw t->error("contacts", "expected \"represented\" or \"part\"");
+    d.pps_contacts = *r;
+  }
   try {
     p.validate();
   } catch (const Error& e) {

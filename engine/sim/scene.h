@@ -20,6 +20,7 @@
 #include "perception/oracle_perception.h"
 #include "physics/physics_object.h"
 #include "physics/physics_params.h"
+#include "pps/event_learner.h"
 #include "pps/params.h"
 #include "robot/robot_model.h"
 #include "sim/believed_body.h"
@@ -112,6 +113,9 @@ struct SceneDescription {
   // others stay quiet). Empty: every part. The 2015 module ran on the hands and forearms,
   // and each of the paper's sessions trained one part.
   std::vector<SkinPartId> pps_parts;
+  // [pps] contacts: which contacts teach ("represented", the original's; "part", the
+  // paper's wording: every contact on the part's skin, pps/event_learner.h).
+  ContactRule pps_contacts = ContactRule::Represented;
   OracleParams perception;                      // [perception]
   PerceptionMode perception_mode = PerceptionMode::Oracle;  // [perception] mode
   // [perception] calibration = "icubEyes.ini": the eye cameras' intrinsics (the

@@ -272,8 +272,8 @@ LearningReport SkinPps::on_contact(double time, std::size_t p, int object_id,
   if (!parts_[p].active) return {};
   PartRepresentation& rep = body_.parts()[parts_[p].body_index];
   const std::vector<int> ids = rep.touched_virtual_ids(slots);
-  if (ids.empty()) return {};
-  return learners_[p].learn_contact(time, object_id, ids, rep);
+  if (ids.empty() && (contact_rule_ == ContactRule::Represented || slots.empty())) return {};
+  return learners_[p].learn_contact(time, object_id, ids, rep, contact_rule_);
 }
 
 void SkinPps::evaluate_taxels(std::span<const Iso3> part_poses,

@@ -56,6 +56,9 @@ class SkinPps {
   // nor activate, and keep their counts. Kept across set_skin / set_representation.
   void set_active_parts(std::vector<std::string> names);
   bool part_active(std::size_t p) const { return parts_[p].active; }
+  // Which contacts teach (pps/event_learner.h); Represented by default, as the original.
+  void set_contact_rule(ContactRule rule) { contact_rule_ = rule; }
+  ContactRule contact_rule() const { return contact_rule_; }
   // Drops the trajectories buffered for the next contact, keeping every count (the
   // objects they followed are no longer perceived as they were: another perception).
   void forget_trajectories();
@@ -163,6 +166,7 @@ class SkinPps {
   // World-frame poses back to the link frame's, activations to 0, learners restarted.
   void reset_parts();
   PpsParams params_;
+  ContactRule contact_rule_ = ContactRule::Represented;
   BodyRepresentation body_;
   std::vector<Part> parts_;
   std::vector<PartLearner> learners_;

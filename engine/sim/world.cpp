@@ -26,6 +26,7 @@ World::World(const SceneDescription& scene)
   std::vector<std::string> pps_parts;
   for (SkinPartId id : scene.pps_parts) pps_parts.emplace_back(skin_part_name(id));
   state_.pps.set_active_parts(std::move(pps_parts));
+  state_.pps.set_contact_rule(scene.pps_contacts);
   validate_vote_threshold(scene.pps.threshold);
   state_.controller.set_params(scene.control);
   state_.controller.set_mode(scene.control_mode);

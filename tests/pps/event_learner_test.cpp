@@ -226,6 +226,29 @@ TEST(PartLearner, UnknownTouchedIdsAreCountedAndMismatchesThrow) {
   EXPECT_THROW(learner.learn_contact(0, 1, mixed, other), Error);
 }
 
+// A contact that pressed only taxels without a representation (a fingertip beside the
+// palm's modules): the original's rule learns nothing; the paper's wording ("the other
+// taxels on the same body part") gives every taxel that saw the object its negatives.
+TEST(PartLearner, AContactOffTheRepresentedTaxelsTeachesNegativesUnderThePartRule) {
+  Scene s;
+  PartLearner learner(s.part);
+  const double contact = run_fall(learner, s, 0.15, 0.1, 0.01);
+  const LearningReport none = learner.learn_contact(contact, 1, {}, s.part);
+  EXPECT_FALSE(none.learned);
+  EXPECT_EQ(s.part.by_id(3).total_samples(), 0u);
+  const LearningReport r =
+      learner.learn_contact(contact, 1, {}, s.part, ContactRule::AnyOnPart);
+  ASSERT_TRUE(r.learned);
+  EXPECT_EQ(r.touched, 0);
+  EXPECT_EQ(r.positive_examples, 0);
+  EXPECT_GT(r.negative_examples, 0);
+  EXPECT_GT(s.part.by_id(3).negative_counts()[static_cast<std::size_t>(BinAxis{-0.1, 0.2, 20}.index_of(0.1))], 0u);
+  EXPECT_EQ(s.part.by_id(3).positive_counts(), std::vector<std::uint32_t>(20, 0));
+  EXPECT_EQ(to_string(ContactRule::AnyOnPart), "part");
+  EXPECT_EQ(contact_rule_from_string("represented"), ContactRule::Represented);
+  EXPECT_FALSE(contact_rule_from_string("fingers"));
+}
+
 TEST(PartLearner, TwoDimensionalLearningUsesTtc) {
   PartRepresentation part("p", PpsParams::two_dimensional(), {}, {3});
   PartLearner learner(part);

@@ -161,6 +161,17 @@ TEST(Scene, PpsPartsNameTheSkinPartsWithAPeripersonalSpace) {
   EXPECT_FALSE(w.pps().part_active(*w.part_index(SkinPartId::Torso)));
 }
 
+TEST(Scene, PpsContactsSayWhichContactsTeach) {
+  EXPECT_EQ(parse_scene("", "s.toml", robot()).pps_contacts, ContactRule::Represented);
+  const SceneDescription d = parse_scene("[pps]\ncontacts = \"part\"\n", "s.toml", robot());
+  EXPECT_EQ(d.pps_contacts, ContactRule::AnyOnPart);
+  const World w(d);
+  EXPECT_EQ(w.pps().contact_rule(), ContactRule::AnyOnPart);
+  const Error e = parse_error("[pps]\ncontacts = \"fingers\"\n");
+  EXPECT_EQ(e.where().line, 2);
+  EXPECT_EQ(e.where().field, "pps.contacts");
+}
+
 TEST(Scene, ReadsTheLearningAndControlSections) {
   const SceneDescription d = parse_scene(R"(
 [pps]
