@@ -17,7 +17,7 @@
 //  - a sample counts when d is inside the 2015 receptive field with the file's angle
 //    (`angl`, 41.41 degrees from the skin plane) and its cylinder of 2 D bins;
 //  - every recorded sample of the event counts (no 3 s buffer), the filter's first one
-//    included, and out-of-range D or TTC is dropped, bins half-open [lo, hi);
+//    included, and out-of-range D or TTC is dropped (not clamped to the edge bins);
 //  - the sessions are snapshots of one learning: E53 learned all 53 events (the 37
 //    stored with E1 and its own 16), E4 the only run of 4 stored events whose outcomes
 //    give its posEv / negEv (E1's 15th to 18th), E1 the one event of that run with its
