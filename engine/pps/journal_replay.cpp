@@ -78,7 +78,7 @@ std::vector<std::vector<JournalTrajectory>> cell_events(const JsonValue& cell) {
   const std::vector<double> dims = cell.at("_cell_dims").as_numbers();
   if (dims.size() != 2) cell.at("_cell_dims").fail("expected [events, taxels]");
   const int events = integer(cell.at("_cell_dims").as_array()[0], 0, kMaxJournalEvents);
-  const int taxels = integer(cell.at("_cell_dims").as_array()[1], 1, 64);
+  const int taxels = integer(cell.at("_cell_dims").as_array()[1], 1, kMaxJournalTaxels);
   const auto& items = cell.at("items").as_array();
   if (items.size() != static_cast<std::size_t>(events) * taxels)
     cell.at("items").fail("expected " + std::to_string(events * taxels) + " items (" +
@@ -96,6 +96,8 @@ std::vector<std::vector<JournalTrajectory>> cell_events(const JsonValue& cell) {
 
 std::vector<JournalSession> read_journal_sessions(const JsonValue& root) {
   std::vector<JournalSession> sessions;
+  if (root.keys().size() > static_cast<std::size_t>(kMaxJournalSessions))
+    root.fail("more than " + std::to_string(kMaxJournalSessions) + " sessions");
   for (const std::string& name : root.keys()) {
     const JsonValue& s = root.at(name);
     JournalSession js;
@@ -103,6 +105,8 @@ std::vector<JournalSession> read_journal_sessions(const JsonValue& root) {
     (void)integer(s.at("nEvents"), 0, kMaxJournalEvents);  // the session's, not the learned
     const auto& taxels = s.at("taxels").at("items").as_array();
     if (taxels.empty()) s.at("taxels").fail("a session needs at least one taxel");
+    if (taxels.size() > static_cast<std::size_t>(kMaxJournalTaxels))
+      s.at("taxels").fail("more than " + std::to_string(kMaxJournalTaxels) + " taxels");
     const JsonValue& t0 = taxels.front();
     js.layout = PpsParams::two_dimensional();
     const std::vector<double> ext_d = t0.at("extX").as_numbers(), ext_t = t0.at("extY").as_numbers();
@@ -210,13 +214,24 @@ const JournalTrajectory& trajectory_of(const std::vector<JournalSession>& sessio
   throw Error("no session '" + ref.owner + "' stores events");
 }
 
+// Per taxel, how many of pool[0, i) touched it: touched[k][i] (a run's counts in O(1), so
+// that choosing among all runs of a long session stays linear).
+std::vector<std::vector<int>> touched_prefix(const std::vector<JournalSession>& sessions,
+                                             const JournalSession& s,
+                                             const std::vector<JournalEventRef>& pool) {
+  std::vector<std::vector<int>> prefix(s.taxels.size(), std::vector<int>(pool.size() + 1, 0));
+  for (std::size_t k = 0; k < s.taxels.size(); ++k)
+    for (std::size_t e = 0; e < pool.size(); ++e)
+      prefix[k][e + 1] = prefix[k][e] + (trajectory_of(sessions, pool[e], k).touched ? 1 : 0);
+  return prefix;
+}
+
 // The run pool[start, start + n) carries the session's posEv / negEv on every taxel.
-bool outcomes_match(const std::vector<JournalSession>& sessions, const JournalSession& s,
-                    const std::vector<JournalEventRef>& pool, std::size_t start, std::size_t n) {
+bool outcomes_match(const JournalSession& s, const std::vector<std::vector<int>>& prefix,
+                    std::size_t start, std::size_t n) {
   for (std::size_t k = 0; k < s.taxels.size(); ++k) {
-    int pos = 0, neg = 0;
-    for (std::size_t e = start; e < start + n; ++e)
-      (trajectory_of(sessions, pool[e], k).touched ? pos : neg) += 1;
+    const int pos = prefix[k][start + n] - prefix[k][start];
+    const int neg = static_cast<int>(n) - pos;
     if (pos != s.taxels[k].positive_events || neg != s.taxels[k].negative_events) return false;
   }
   return true;
@@ -257,9 +272,10 @@ std::vector<JournalSelection> select_learned_events(const std::vector<JournalSes
           (!enclosing || c.learned < enclosing->learned))
         enclosing = &c;
     if (enclosing) std::tie(lo, hi) = std::pair{enclosing->first, enclosing->last};
+    const auto prefix = touched_prefix(sessions, s, pool);
     std::size_t chosen = lo;
     for (std::size_t start = lo; start + n <= hi; ++start)
-      if (outcomes_match(sessions, s, pool, start, n)) {
+      if (outcomes_match(s, prefix, start, n)) {
         if (sel.candidates == 0) chosen = start;
         ++sel.candidates;
       }

@@ -64,8 +64,11 @@ struct JournalSession {
 
 // Every session of the file (E1, E4, E53, ...). A session whose events are stored with
 // another one ("IDENTICAL_TO_E1") gets that session's events. Throws Error naming the
-// file, line, column and field on anything malformed; at most kMaxJournalEvents events
-// and kMaxJournalSamples samples per trajectory are read.
+// file, line, column and field on anything malformed; at most kMaxJournalSessions
+// sessions of at most kMaxJournalTaxels taxels, kMaxJournalEvents events and
+// kMaxJournalSamples samples per trajectory are read.
+inline constexpr int kMaxJournalSessions = 64;
+inline constexpr int kMaxJournalTaxels = 64;
 inline constexpr int kMaxJournalEvents = 10000;
 inline constexpr int kMaxJournalSamples = 100000;
 std::vector<JournalSession> read_journal_sessions(const JsonValue& root);

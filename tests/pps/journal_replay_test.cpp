@@ -243,6 +243,18 @@ TEST(JournalReplay, MalformedFilesAreLocatedErrors) {
   bad = fixture();
   bad.replace(bad.find("IDENTICAL_TO_A"), 14, "IDENTICAL_TO_Z");
   EXPECT_THROW(read_journal_sessions(parse_json(bad, "bad.json")), Error);
+  // The caps: sessions (each one replays its events) and taxels per session.
+  std::string many = "{";
+  for (int i = 0; i <= kMaxJournalSessions; ++i)
+    many += (i ? ",\"S" : "\"S") + std::to_string(i) + "\":{}";
+  EXPECT_THROW(read_journal_sessions(parse_json(many + "}", "many.json")), Error);
+  std::string taxels;
+  for (int i = 0; i <= kMaxJournalTaxels; ++i) taxels += (i ? "," : "") + taxel_json(1, 1);
+  EXPECT_THROW(read_journal_sessions(parse_json(
+                   "{\"S\":{\"nEvents\":0,\"evnts\":\"none\",\"taxels\":{\"items\":[" +
+                       taxels + "]}}}",
+                   "wide.json")),
+               Error);
 }
 
 // ---- The real data (skipped without ../shared/data) ----
