@@ -28,16 +28,12 @@ std::string run_summary(const World& world, const RunDescription& run) {
        << (it == c.part_contacts.end() ? 0 : it->second) << " |\n";
   }
   if (!world.approach_outcomes().empty()) {
-    int touched = 0, bumped = 0;
-    double closest = std::numeric_limits<double>::infinity();
+    const ApproachTally t = tally(world.approach_outcomes());
     md << "\n## Approaches\n\n| # | target | start [s] | end [s] | pressed the skin | hit the body "
           "| closest [cm] |\n"
        << "|---|---|---|---|---|---|---|\n";
     int i = 0;
     for (const ApproachOutcome& a : world.approach_outcomes()) {
-      touched += a.touched;
-      bumped += a.bumped;
-      if (!a.touched && !a.bumped) closest = std::min(closest, a.min_distance);
       md << "| " << ++i << " | " << skin_part_name(a.part) << ":" << a.slot << " | "
          << std::setprecision(4) << a.start << " | " << a.end << " | "
          << (a.touched ? std::string(skin_part_name(*a.touched_part)) : std::string("no")) << " | "
@@ -45,11 +41,11 @@ std::string run_summary(const World& world, const RunDescription& run) {
          << 100 * a.min_distance << " |\n";
     }
     md << "\n"
-       << touched << " of " << i << " approaches pressed the skin, " << bumped
+       << t.touched << " of " << t.approaches << " approaches pressed the skin, " << t.bumped
        << " hit the body elsewhere";
-    if (std::isfinite(closest))
-      md << "; the smallest distance kept by the others: " << std::setprecision(3) << 100 * closest
-         << " cm";
+    if (std::isfinite(t.closest))
+      md << "; the smallest distance kept by the others: " << std::setprecision(3)
+         << 100 * t.closest << " cm";
     md << ".\n";
   }
   md << run.perception;

@@ -16,6 +16,20 @@
 namespace periskin {
 
 // ---- [SECTION] Names and throws ----------------------------------------------------------------
+ApproachTally tally(std::span<const ApproachOutcome> outcomes) {
+  ApproachTally t;
+  for (const ApproachOutcome& a : outcomes) {
+    ++t.approaches;
+    t.touched += a.touched;
+    t.bumped += a.bumped;
+    if (!a.touched && !a.bumped) {
+      ++t.no_contact;
+      t.closest = std::min(t.closest, a.min_distance);
+    }
+  }
+  return t;
+}
+
 std::string_view to_string(ApproachPhase p) {
   switch (p) {
     case ApproachPhase::Approaching:

@@ -15,6 +15,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <span>
 #include <string>
@@ -101,6 +102,18 @@ struct ApproachOutcome {
   double min_distance = 0;  // m, closest the object's surface came to the target part's taxels
   bool from_shower = false;
 };
+
+// How a set of approaches ended, counted: those that pressed the skin, those that hit the
+// body where it has no skin (an approach can do both), those that did neither, and the
+// smallest distance the last kept (infinity when none).
+struct ApproachTally {
+  int approaches = 0;
+  int touched = 0;
+  int bumped = 0;
+  int no_contact = 0;
+  double closest = std::numeric_limits<double>::infinity();  // m
+};
+ApproachTally tally(std::span<const ApproachOutcome> outcomes);
 
 // Phase of one approach.
 enum class ApproachPhase { Approaching, Pressing, Withdrawing };

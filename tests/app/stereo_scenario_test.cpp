@@ -288,13 +288,8 @@ int seed_count() {
   return n >= 1 && n <= 100 ? n : 1;
 }
 
-struct AvoidanceSession {
-  int approaches = 0;
-  int touched = 0;        // pressed the skin
-  int bumped = 0;         // hit the body where there is no skin
-  int no_contact = 0;     // neither
-  double closest = 1e9;   // m, kept by those that made no contact
-  int unseen = 0;         // approaches during which the eyes never reported the object
+struct AvoidanceSession : ApproachTally {
+  int unseen = 0;  // approaches during which the eyes never reported the object
 };
 
 // One session through the eyes; prints a line for scripts/eyes-scenario-seeds.
@@ -313,15 +308,7 @@ AvoidanceSession avoid(SceneDescription d, std::optional<ControlMode> mode) {
   }
   EXPECT_FALSE(w.shower().active) << "the session did not finish";
   AvoidanceSession r;
-  for (const ApproachOutcome& a : w.approach_outcomes()) {
-    ++r.approaches;
-    r.touched += a.touched;
-    r.bumped += a.bumped;
-    if (!a.touched && !a.bumped) {
-      ++r.no_contact;
-      r.closest = std::min(r.closest, a.min_distance);
-    }
-  }
+  static_cast<ApproachTally&>(r) = tally(w.approach_outcomes());
   for (bool s : seen) r.unseen += !s;
   const StereoCounters& c =
       dynamic_cast<const StereoPerception&>(w.perception()).pipeline().counters();
