@@ -84,6 +84,7 @@ struct ConnectControls {
   char record_directory[512] = "robot-log";
   std::string name_server_found_in;  // "--name-server", the conf file, ...
   std::string last_error;            // of the last connect / record
+  RobotSessionOptions session;       // what a new session serves, and its name-server timeout
 };
 
 struct UiState {

@@ -704,8 +704,7 @@ void connect_robot(AppState& state, double now) {
       state.robot->connect(std::move(o));
     } else {
       state.robot.reset();
-      RobotSessionOptions options;
-      state.robot = RobotSession::connect(*state.world, std::move(o), options);
+      state.robot = RobotSession::connect(*state.world, std::move(o), c.session);
     }
     c.last_error.clear();
     // A robot's frames are not the simulation's: a session replay cannot repeat them.

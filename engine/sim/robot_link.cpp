@@ -121,7 +121,8 @@ RobotSample RobotLink::take(JointVector& q) {
 std::vector<RobotLink::PortRow> RobotLink::ports() const {
   std::vector<PortRow> out;
   for (const auto& l : links_) {
-    out.push_back(PortRow{l.reader->options().source, kind_name(static_cast<int>(l.kind)), l.reader->status()});
+    out.push_back(PortRow{l.reader->options().source, kind_name(static_cast<int>(l.kind)), l.reader->status(),
+                          l.reader->messages().size()});
   }
   return out;
 }

@@ -57,6 +57,7 @@ class RobotLink {
     std::string port;
     std::string kind;  // "joints", "skin", "events", "point"
     net::ReaderStatus status;
+    std::size_t waiting = 0;  // messages received and not yet taken: the next take() gets them
   };
   std::vector<PortRow> ports() const;
   // True when every port is connected.

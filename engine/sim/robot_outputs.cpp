@@ -10,6 +10,7 @@ net::PortOptions port_options(const RobotOutputsOptions& o, const std::string& n
   p.name = name;
   p.host = o.host;
   p.name_server = o.name_server;
+  p.timeout = o.timeout;
   return p;
 }
 }  // namespace

@@ -22,6 +22,8 @@ struct RobotOutputsOptions {
   std::string prefix = "/periskin";
   std::string host = "127.0.0.1";
   std::vector<SkinPartId> skin_gui_parts{std::begin(kAllSkinParts), std::end(kAllSkinParts)};
+  // Each blocking step with the name server and the readers (registering, connecting, writing).
+  net::Duration timeout = net::PortOptions{}.timeout;
 };
 
 class RobotOutputs {

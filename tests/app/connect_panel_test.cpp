@@ -113,7 +113,8 @@ TEST(ConnectPanel, LosingTheRobotShowsWhileTheAppTicksAndItsReturnResumesTheFram
 
 // A name server on the network that is there but never answers (a hung host, a full link): it
 // accepts every connection and holds it open without a byte, so every request to it runs into
-// its timeout rather than being refused.
+// its timeout rather than being refused. Between hang_up() and hold() it drops every connection
+// (those held and every new one), so the requests fail at once.
 class SilentNameServer {
  public:
   SilentNameServer() : listener_(net::Listener::listen()), thread_([this] { run(); }) {}
@@ -125,7 +126,17 @@ class SilentNameServer {
   net::Endpoint endpoint() const { return {"127.0.0.1", listener_.port()}; }
   std::size_t accepted() {
     std::lock_guard lock(mutex_);
-    return held_.size();
+    return held_.size() + hung_up_;
+  }
+  void hang_up() {
+    std::lock_guard lock(mutex_);
+    hanging_up_ = true;
+    hung_up_ += held_.size();
+    held_.clear();
+  }
+  void hold() {
+    std::lock_guard lock(mutex_);
+    hanging_up_ = false;
   }
 
  private:
@@ -133,7 +144,11 @@ class SilentNameServer {
     while (!stop_) {
       if (auto socket = listener_.accept(net::Duration(100))) {
         std::lock_guard lock(mutex_);
-        held_.push_back(std::move(*socket));
+        if (hanging_up_) {
+          ++hung_up_;  // the socket closes here
+        } else {
+          held_.push_back(std::move(*socket));
+        }
       }
     }
   }
@@ -141,6 +156,8 @@ class SilentNameServer {
   std::atomic<bool> stop_{false};
   std::mutex mutex_;
   std::vector<net::Socket> held_;
+  std::size_t hung_up_ = 0;
+  bool hanging_up_ = false;
   std::thread thread_;
 };
 
@@ -154,9 +171,10 @@ TEST(ConnectPanel, ANameServerThatNeverAnswersStallsNeitherConnectNorDisconnectN
   AppState s = testing::app_state(kScene);
   std::snprintf(s.ui.connect.name_server, sizeof s.ui.connect.name_server, "%s",
                 names.endpoint().to_string().c_str());
-  // Every request to it waits this long before it fails.
-  const double timeout = std::chrono::duration<double>(net::PortOptions{}.timeout).count();
-  ASSERT_EQ(timeout, 2.0);
+  // Every request to it waits this long before it fails: far longer than any frame, connect or
+  // disconnect takes on a loaded machine, so one that waited on it cannot pass for slow.
+  s.ui.connect.session.outputs.timeout = net::Duration(30000);
+  const double timeout = std::chrono::duration<double>(s.ui.connect.session.outputs.timeout).count();
 
   auto t0 = net::Clock::now();
   connect_robot(s, 0.0);
@@ -167,7 +185,7 @@ TEST(ConnectPanel, ANameServerThatNeverAnswersStallsNeitherConnectNorDisconnectN
   EXPECT_EQ(s.robot->outputs(), nullptr);
 
   // The app ticks and draws while the registration waits on the silent server, which did take
-  // the connection (it is not a refusal), and the panel shows how it ended.
+  // the connection (it is not a refusal): frames go on with the request in flight.
   double longest_frame = 0;
   auto frame = [&] {
     const auto f0 = net::Clock::now();
@@ -177,11 +195,23 @@ TEST(ConnectPanel, ANameServerThatNeverAnswersStallsNeitherConnectNorDisconnectN
     longest_frame = std::max(longest_frame, seconds_since(f0));
   };
   const auto until = net::Clock::now() + std::chrono::seconds(20);
+  while (names.accepted() == 0 && net::Clock::now() < until) frame();
+  ASSERT_GT(names.accepted(), 0u);
+  int frames_in_flight = 0;
+  for (int i = 0; i < 10 && s.robot->outputs_state() == OutputsState::Registering; ++i) {
+    frame();
+    frames_in_flight += s.robot->outputs_state() == OutputsState::Registering;
+  }
+  EXPECT_EQ(frames_in_flight, 10);
+  EXPECT_LT(longest_frame, 0.25 * timeout);
+
+  // The server drops the connection: the panel shows how the registration ended.
+  names.hang_up();
   while (s.robot->outputs_state() == OutputsState::Registering && net::Clock::now() < until) frame();
-  EXPECT_GT(names.accepted(), 0u);
   EXPECT_EQ(s.robot->outputs_state(), OutputsState::Failed);
   EXPECT_NE(s.robot->outputs_error().find("outputs not served"), std::string::npos) << s.robot->outputs_error();
   EXPECT_LT(longest_frame, 0.25 * timeout);
+  names.hold();
 
   t0 = net::Clock::now();
   disconnect_robot(s, 0.0);
@@ -210,9 +240,10 @@ TEST(ConnectPanel, ANameServerThatNeverAnswersStallsNeitherConnectNorDisconnectN
   const double close_s = seconds_since(t0);
   const double exit_wait = std::chrono::duration<double>(RobotSession::kExitWait).count();
   EXPECT_LT(close_s, exit_wait + 0.25 * timeout);
-  std::printf("silent name server (timeout %.1f s): connect %.4f s, longest frame %.4f s, disconnect %.4f s, "
-              "reconnect %.4f s, disconnect while registering %.4f s, close %.3f s\n",
-              timeout, connect_s, longest_frame, disconnect_s, reconnect_s, disconnect_pending_s, close_s);
+  std::printf("silent name server (timeout %.1f s): connect %.4f s, longest frame %.4f s (%d with the request in "
+              "flight), disconnect %.4f s, reconnect %.4f s, disconnect while registering %.4f s, close %.3f s\n",
+              timeout, connect_s, longest_frame, frames_in_flight, disconnect_s, reconnect_s, disconnect_pending_s,
+              close_s);
 }
 
 }  // namespace

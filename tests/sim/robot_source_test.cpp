@@ -6,9 +6,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <condition_variable>
 #include <mutex>
 #include <set>
+#include <thread>
 
 #include "fake_icub.h"
 #include "net/dumper_log.h"
@@ -145,22 +147,35 @@ struct GatedRobot {
   }
 };
 
-// Ticks until the feed holds frame k of every port (joints, skin, point), bounded in wall time.
-bool tick_until_frame(World& world, const RobotFeed& feed, std::uint64_t k, std::uint64_t joint_ports = 4) {
+// Waits (bounded in wall time, without ticking) until every port's frame k has arrived, then
+// takes them all in one tick: however long the frames take to come, each is seen by exactly one
+// tick, all ports together, and World time does not run on while the test waits for them.
+bool tick_when_frame_arrived(World& world, const RobotFeed& feed, std::uint64_t k) {
   const auto until = net::Clock::now() + std::chrono::seconds(20);
-  while (feed.joint_frames() < joint_ports * (k + 1) || feed.skin_frames() < k + 1 || feed.object_messages() < k + 1) {
+  const RobotLink* link = feed.link();
+  if (!link) return false;
+  auto arrived = [&] {
+    const auto rows = link->ports();
+    return std::all_of(rows.begin(), rows.end(), [](const RobotLink::PortRow& r) { return r.waiting >= 1; });
+  };
+  while (!arrived()) {
     if (net::Clock::now() > until) return false;
-    world.step();
+    std::this_thread::yield();
   }
-  return true;
+  world.step();
+  return feed.joint_frames() == 4 * (k + 1) && feed.skin_frames() == k + 1 && feed.object_messages() == k + 1;
 }
 
 // Streams frames [from, to) one at a time, 10 ms of ticks each (100 Hz).
 void stream(World& world, const RobotFeed& feed, GatedRobot& robot, int from, int to) {
   for (int k = from; k < to; ++k) {
     robot.gate.allow(k);
-    ASSERT_TRUE(tick_until_frame(world, feed, static_cast<std::uint64_t>(k))) << "frame " << k;
+    const double t0 = world.time();
+    ASSERT_TRUE(tick_when_frame_arrived(world, feed, static_cast<std::uint64_t>(k)))
+        << "frame " << k << ": " << feed.joint_frames() << " joint frames, " << feed.skin_frames() << " skin, "
+        << feed.object_messages() << " points";
     world.step_for(0.009);
+    ASSERT_NEAR(world.time() - t0, 0.010, 1e-9) << "frame " << k;
   }
 }
 
