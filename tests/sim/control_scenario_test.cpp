@@ -21,17 +21,13 @@
 
 #include "core/resources.h"
 #include "sim/control_trace.h"
+#include "sim/object_movers.h"
 #include "sim/world.h"
 
 namespace periskin {
 namespace {
 
-struct SessionResult {
-  int approaches = 0;
-  int touched = 0;       // pressed the skin
-  int bumped = 0;        // hit the body where there is no skin
-  int no_contact = 0;    // neither
-  double closest = 1e9;  // smallest distance kept by the approaches that did not touch, m
+struct SessionResult : ApproachTally {
   std::vector<ApproachActivation> activations;  // per approach (Figs. 10/11)
   double threshold = 0;
 };
@@ -57,15 +53,7 @@ SessionResult run_session(SceneDescription d, const std::string& label) {
     trace.record(w);
   }
   SessionResult r;
-  for (const ApproachOutcome& a : w.approach_outcomes()) {
-    ++r.approaches;
-    r.touched += a.touched;
-    r.bumped += a.bumped;
-    if (!a.touched && !a.bumped) {
-      ++r.no_contact;
-      r.closest = std::min(r.closest, a.min_distance);
-    }
-  }
+  static_cast<ApproachTally&>(r) = tally(w.approach_outcomes());
   r.threshold = w.pps().params().threshold;
   r.activations = trace.approach_activations(w.approach_outcomes(), r.threshold);
   const std::string closest =
