@@ -19,6 +19,20 @@ std::size_t index_of(SkinPartId id) {
   return 0;
 }
 
+// Brings an object from 20 cm to the skin along the normal of part p's first virtual taxel,
+// then touches that taxel with it: what the contact taught.
+LearningReport teach_first_centre(SkinPps& pps, std::size_t p) {
+  const TaxelPose pose = pps.virtual_poses(p)[0];
+  std::vector<PerceivedObject> objects{{1, pose.position, -0.1 * pose.normal, 0.01}};
+  double t = 0;
+  for (int i = 0; i < 40; ++i, t += 0.01) {
+    objects[0].position = pose.position + (0.2 - 0.005 * i) * pose.normal;
+    pps.observe(t, objects);
+  }
+  const std::vector<int> slots{pps.virtual_ids(p)[0]};
+  return pps.on_contact(t, p, 1, slots);
+}
+
 TEST(SkinPps, OneRepresentationPerVirtualTaxel) {
   SkinPps pps(skin(), PpsParams{});
   ASSERT_EQ(pps.part_count(), skin().parts().size());
@@ -37,20 +51,13 @@ TEST(SkinPps, ActivatesTheTaxelAnObjectApproaches) {
   std::vector<Iso3> poses(skin().parts().size(), Iso3::Identity());
   pps.update_poses(poses);
   // Teach the first virtual taxel of the torso that 5 cm means contact.
-  const TaxelPose pose = pps.virtual_poses(p)[0];
-  PerceivedObject o{1, pose.position + 0.05 * pose.normal, -0.1 * pose.normal, 0.01};
-  std::vector<PerceivedObject> objects{o};
-  double t = 0;
-  for (int i = 0; i < 40; ++i, t += 0.01) {
-    objects[0].position = pose.position + (0.2 - 0.005 * i) * pose.normal;
-    pps.observe(t, objects);
-  }
-  const int slot = pps.virtual_ids(p)[0];
-  const std::vector<int> slots{slot};
-  const LearningReport r = pps.on_contact(t, p, 1, slots);
+  const LearningReport r = teach_first_centre(pps, p);
   EXPECT_TRUE(r.learned);
   EXPECT_GT(r.positive_examples, 0);
-  objects[0].position = pose.position + 0.05 * pose.normal;
+  const int slot = pps.virtual_ids(p)[0];
+  const TaxelPose pose = pps.virtual_poses(p)[0];
+  const std::vector<PerceivedObject> objects{
+      {1, pose.position + 0.05 * pose.normal, -0.1 * pose.normal, 0.01}};
   pps.evaluate(objects);
   EXPECT_GT(pps.virtual_activations(p)[0], 0.5f);
   EXPECT_EQ(pps.best_objects(p)[0], 0);
@@ -76,30 +83,20 @@ TEST(SkinPps, AQuietPartNeitherLearnsNorActivates) {
   const std::size_t forearm = index_of(SkinPartId::LeftForearm);
   std::vector<Iso3> poses(skin().parts().size(), Iso3::Identity());
   pps.update_poses(poses);
-  const auto teach = [&](std::size_t p) {
-    const TaxelPose pose = pps.virtual_poses(p)[0];
-    std::vector<PerceivedObject> objects{{1, pose.position, -0.1 * pose.normal, 0.01}};
-    double t = 0;
-    for (int i = 0; i < 40; ++i, t += 0.01) {
-      objects[0].position = pose.position + (0.2 - 0.005 * i) * pose.normal;
-      pps.observe(t, objects);
-    }
-    const std::vector<int> slots{pps.virtual_ids(p)[0]};
-    return pps.on_contact(t, p, 1, slots);
-  };
-  EXPECT_TRUE(teach(torso).learned);  // every part is active by default
+  EXPECT_TRUE(teach_first_centre(pps, torso).learned);  // every part is active by default
   const std::uint64_t torso_samples = pps.part(torso).total_samples();
   ASSERT_GT(torso_samples, 0u);
 
   pps.set_active_parts({"l_forearm"});
   EXPECT_FALSE(pps.part_active(torso));
   EXPECT_TRUE(pps.part_active(forearm));
-  EXPECT_FALSE(teach(torso).learned);
+  EXPECT_FALSE(teach_first_centre(pps, torso).learned);
   EXPECT_EQ(pps.part(torso).total_samples(), torso_samples);  // kept, not learned further
-  EXPECT_TRUE(teach(forearm).learned);
+  EXPECT_TRUE(teach_first_centre(pps, forearm).learned);
   // What the torso learned would activate it; quiet, it does not.
   const TaxelPose pose = pps.virtual_poses(torso)[0];
-  const std::vector<PerceivedObject> near{{1, pose.position + 0.05 * pose.normal, Vec3::Zero(), 0.01}};
+  const std::vector<PerceivedObject> near{
+      {1, pose.position + 0.05 * pose.normal, Vec3::Zero(), 0.01}};
   pps.evaluate(near);
   pps.evaluate_taxels(poses, near);
   for (float a : pps.virtual_activations(torso)) EXPECT_EQ(a, 0.0f);
@@ -162,16 +159,10 @@ TEST(SkinPps, VirtualFieldsGiveEveryTaxelItsCentresActivation) {
   const std::size_t p = index_of(SkinPartId::Torso);
   std::vector<Iso3> poses(skin().parts().size(), Iso3::Identity());
   pps.update_poses(poses);
+  ASSERT_TRUE(teach_first_centre(pps, p).learned);
   const TaxelPose pose = pps.virtual_poses(p)[0];
-  std::vector<PerceivedObject> objects{{1, pose.position, -0.1 * pose.normal, 0.01}};
-  double t = 0;
-  for (int i = 0; i < 40; ++i, t += 0.01) {
-    objects[0].position = pose.position + (0.2 - 0.005 * i) * pose.normal;
-    pps.observe(t, objects);
-  }
-  const std::vector<int> slots{pps.virtual_ids(p)[0]};
-  ASSERT_TRUE(pps.on_contact(t, p, 1, slots).learned);
-  objects[0].position = pose.position + 0.05 * pose.normal;
+  const std::vector<PerceivedObject> objects{
+      {1, pose.position + 0.05 * pose.normal, -0.1 * pose.normal, 0.01}};
   pps.evaluate(objects);
   pps.evaluate_taxels(poses, objects);
   const float centre = pps.virtual_activations(p)[0];
