@@ -701,6 +701,7 @@ struct JournalComparison {
   std::vector<JournalTaxel> stored;
   std::vector<JournalReplayTaxel> replayed;        // the journal's convention
   std::vector<JournalReplayTaxel> replayed_taxel;  // D and TTC from the taxel (Periskin's)
+  std::vector<JournalTrackStarts> starts;          // uncounted track starts per D row
   PpsParams params;
 };
 
@@ -811,25 +812,43 @@ const char* kJournalFindings =
     "stored events whose outcomes give its posEv / negEv on every taxel. E1 learned the one "
     "event of that run that touched taxels 1 and 4, the 18th.\n\n"
     "## What is left\n\n"
-    "Every remaining difference but one bin per taxel of E53 is a sample the journal counted "
-    "that the stored trajectories do not give: in those bins the stored count exceeds the "
-    "replay's (the \"missing\" column). E1 is a single event, E1's 18th; the journal holds "
-    "two samples more on taxels 1 to 3 (D 5 to 8.75 cm with TTC 0.6 to 0.9 s, D 12.5 to "
-    "16.25 cm with TTC 0.9 to 1.2 s) and one on taxel 4. No stored row of that event "
-    "gives them under any position (Pos, PosClocked, PosRaw), velocity (Vel, differences) "
-    "or contact point tried: the journal's track of that event held samples the stored "
-    "10 Hz dump does not (this event's dump misses 0.31 s of rows before the contact). "
-    "E4's three other events add one sample each on taxels 3 and 4, at D 5 to 8.75 cm, TTC "
-    "0.3 to 0.6 s and D 1.25 to 5 cm, TTC 0.6 to 0.9 s; the only stored rows at those "
-    "distances that the replay leaves out are the tracks' first samples (E1's 15th event on "
-    "taxel 3, D 5.6 cm; its 17th on taxel 4, D 4.8 cm), whose stored velocities give TTCs "
-    "of 13 and 5.7 s: most likely the journal's tracker started those tracks with another "
-    "velocity. "
-    "The one bin where Periskin counts more (E53, D 12.5 to 16.25 cm, TTC 0.3 to 0.6 s) is "
-    "the fourth sample of E1's 8th event, whose dump misses 0.3 s of rows in its first "
-    "second: the journal's filtered start of that track differs from the stored one. "
-    "Neither can be reproduced from the stored rows; both are conventions of the journal's "
-    "tracking and dump, not of its learning.\n";
+    "Every remaining difference is a sample the replay lacks (the journal's count is the "
+    "larger), but one bin per taxel of E53 where the replay has one more. No rule on the "
+    "stored rows removes them: every other candidate convention tested scores worse than "
+    "the replay's (`scripts/journal-candidates` prints them all, the README lists them: "
+    "resampling the tracks at 8 to 20 Hz, filling the dump's gaps by interpolation or at "
+    "constant velocity, raw or clocked positions, differenced velocities, other contact "
+    "points, the last row counted twice...). They fall in two classes, both of the journal's "
+    "tracking, upstream of its learning rule; the table's \"at track starts / between the "
+    "rows\" column counts them per taxel (a missing sample counts as a track start when a "
+    "track start the replay leaves out lies in its D row, so that column is an upper "
+    "bound).\n\n"
+    "1. **Track starts: the journal's tracks started their filter with other detections.** "
+    "Every stored track begins where its filter starts from zero: the first filtered "
+    "position is 0.362% of the first detection (the object at the taxel) and its velocity "
+    "25 times that position, on every track of the file; the next three or four rows are "
+    "the filter's transient. At that first row d = -p_contact, so its D row is set by the "
+    "contact point alone, whatever the velocity, while its TTC comes from the start-up "
+    "velocity and is out of range on most tracks, so the replay leaves it out. The journal "
+    "counted some of them with another TTC: E4's two samples beyond E1's are E1's 15th track "
+    "on taxel 3 (D 5.6 cm; stored TTC 13.3 s, the journal's 0.3 to 0.6 s) and its 17th on "
+    "taxel 4 (D 4.8 cm; 5.7 s against 0.6 to 0.9 s), and most of E53's lie behind the skin "
+    "at small TTC, where d = -p_contact falls when the contact is above the taxel. The one "
+    "bin where the replay counts more is of this class too: the 4th row of E1's 8th track "
+    "(D 12.6 cm, TTC 0.57 s), inside its filter's transient and before a 0.3 s gap in the "
+    "dump, a sample the journal does not hold.\n"
+    "2. **Samples between the dump's rows: the journal's learner saw the tracks at times "
+    "the 10 Hz dump does not hold.** E1 is one event, E1's 18th, and the journal holds two "
+    "samples more: D 5 to 8.75 cm with TTC 0.6 to 0.9 s (all four taxels) and D 12.5 to "
+    "16.25 cm with TTC 0.9 to 1.2 s (taxels 1 to 3). The second is at a D that only the rows "
+    "taxel 4's field leaves out reach, rows 41 to 48 of 70 (2.9 to 2.2 s before the "
+    "contact), whose stored TTCs are 2.3 to 26 s; the first lies among rows 59 to 64. "
+    "Neither is at the event's gap in the dump (0.31 s before the contact, at D 3 to 4 cm): "
+    "filling the gap at 10 Hz adds samples under 5 cm and raises the sum (119 by "
+    "interpolation, 79 at constant velocity).\n\n"
+    "Given the stored rows, the replay counts each one the way the journal counted the rest: "
+    "what is left is data the journal's learner received and the stored dump does not "
+    "hold.\n";
 
 int run_journal(const std::vector<std::string>& argv) {
   const Args args(argv, {{"data", true, ""}, {"out", true, ""}}, /*allow_positional=*/false);
@@ -856,6 +875,7 @@ int run_journal(const std::vector<std::string>& argv) {
     JournalConvention from_taxel;
     from_taxel.origin = JournalOrigin::Taxel;
     c.replayed_taxel = replay_journal(events, c.params, from_taxel);
+    c.starts = journal_track_starts(events, c.params, journal_convention(s));
     runs.push_back(std::move(c));
   }
 
@@ -902,9 +922,9 @@ int run_journal(const std::vector<std::string>& argv) {
   md += "![Fig. 9](fig9.png)\n\n";
   md += "| session | events learned (stored #) | taxel | samples: journal | Periskin | equal | "
         "positive / negative events: journal | Periskin | sum of abs. bin differences | bins "
-        "where the journal has more (samples missing) / fewer | D from the taxel: sum of abs. "
-        "differences |\n"
-        "|---|---|---|---|---|---|---|---|---|---|---|\n";
+        "where the journal has more (samples missing) / fewer | samples missing: at track "
+        "starts / between the rows | D from the taxel: sum of abs. differences |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   bool all_equal = true;
   std::uint64_t total_diff = 0, total_taxel_diff = 0;
   for (const auto& r : runs)
@@ -913,6 +933,7 @@ int run_journal(const std::vector<std::string>& argv) {
       const auto& rp = r.replayed[k];
       const CountDifference diff = difference(st, rp);
       const CountDifference from_taxel = difference(st, r.replayed_taxel[k]);
+      const JournalMissing split = split_missing(st, rp, r.starts[k], r.params);
       const bool equal = diff.sum == 0 && st.positive_events == rp.positive_events &&
                          st.negative_events == rp.negative_events;
       all_equal &= equal;
@@ -926,7 +947,8 @@ int run_journal(const std::vector<std::string>& argv) {
             std::to_string(st.negative_events) + " | " + std::to_string(rp.positive_events) +
             " / " + std::to_string(rp.negative_events) + " | " + std::to_string(diff.sum) +
             " | " + std::to_string(diff.more) + " (" + std::to_string(diff.missing) + ") / " +
-            std::to_string(diff.fewer) + " | " + std::to_string(from_taxel.sum) + " |\n";
+            std::to_string(diff.fewer) + " | " + std::to_string(split.track_starts) + " / " +
+            std::to_string(split.between_rows) + " | " + std::to_string(from_taxel.sum) + " |\n";
     }
   md += "\nCounts equal for every taxel: " + std::string(all_equal ? "yes" : "**no**") +
         ". Sum of absolute differences over every bin: " + std::to_string(total_diff) +

@@ -9,6 +9,8 @@
 #include "core/validation.h"
 #include "pps/event_learner.h"
 #include "pps/part_representation.h"
+#include "pps/receptive_field.h"
+#include "pps/representation.h"
 
 namespace periskin {
 
@@ -307,11 +309,8 @@ JournalConvention journal_convention(const JournalSession& session) {
 }
 
 bool inside_journal_field(const Vec3& d, double angle_from_plane, double cylinder_height) {
-  const double r2 = d.x() * d.x() + d.y() * d.y();
-  const double slope = 1.0 / std::tan(angle_from_plane);
-  const double cyl_r = cylinder_height * slope;
-  return r2 < d.z() * d.z() * slope * slope ||
-         (std::abs(d.z()) <= cylinder_height && r2 < cyl_r * cyl_r);
+  return ConeOrCylinder::from_angle(angle_from_plane, cylinder_height)
+      .contains(d.x() * d.x() + d.y() * d.y(), d.z());
 }
 
 PpsParams journal_params(const JournalSession& session,
@@ -339,7 +338,9 @@ std::vector<JournalReplayTaxel> replay_journal(
   const std::size_t taxels = events.empty() ? 0 : events.front().size();
   std::vector<JournalReplayTaxel> out(taxels);
   const bool from_contact = convention.origin == JournalOrigin::ContactPoint;
-  const double cylinder = 2.0 * params.d_bin_width();  // the 2015 field's 2 bins
+  // The journal's field: the 2015 shape with the file's angle and 2 bins of cylinder.
+  const ConeOrCylinder field =
+      ConeOrCylinder::from_angle(convention.field_angle_from_plane, 2.0 * params.d_bin_width());
   // Each taxel alone (its trajectory is in its own frame), with a second taxel far away
   // that stands for "the rest of the part": touched when this one is not.
   const std::vector<int> mapping{0, 1};
@@ -362,7 +363,7 @@ std::vector<JournalReplayTaxel> replay_journal(
         if (from_contact) {
           const Vec3 d = t.position[i] - origin;
           if (d.isZero(0.0)) continue;  // the contact sample: TTC 0/0, not counted
-          if (!inside_journal_field(d, convention.field_angle_from_plane, cylinder)) continue;
+          if (!field.contains(d.x() * d.x() + d.y() * d.y(), d.z())) continue;
         }
         const PerceivedObject o(object, t.position[i], t.velocity[i], -1.0);
         learner.observe(start + t.time[i], poses, std::span(&o, 1));
@@ -377,6 +378,56 @@ std::vector<JournalReplayTaxel> replay_journal(
     out[k].negative = part.representation(0).negative_counts();
   }
   return out;
+}
+
+// ---- [SECTION] What is left -------------------------------------------------------------------
+std::vector<JournalTrackStarts> journal_track_starts(
+    const std::vector<std::vector<JournalTrajectory>>& events, const PpsParams& params,
+    const JournalConvention& convention) {
+  const std::size_t taxels = events.empty() ? 0 : events.front().size();
+  const ConeOrCylinder field =
+      ConeOrCylinder::from_angle(convention.field_angle_from_plane, 2.0 * params.d_bin_width());
+  const BinAxis d_axis{params.d_min, params.d_max, params.d_bins};
+  const BinAxis ttc_axis{params.ttc_min, params.ttc_max, params.ttc_bins};
+  std::vector<JournalTrackStarts> out(taxels);
+  for (std::size_t k = 0; k < taxels; ++k) {
+    out[k].positive.assign(static_cast<std::size_t>(params.d_bins), 0);
+    out[k].negative.assign(static_cast<std::size_t>(params.d_bins), 0);
+    for (const auto& event : events) {
+      if (event.size() != taxels) throw Error("an event holds another number of taxels");
+      const JournalTrajectory& t = event[k];
+      if (t.position.size() < 2) continue;
+      const Vec3 d = t.position.front() - t.position.back();
+      if (d.isZero(0.0) || !field.contains(d.x() * d.x() + d.y() * d.y(), d.z())) continue;
+      const int i = d_axis.index_of(signed_distance(d));
+      if (i < 0 || ttc_axis.index_of(time_to_contact(d, t.velocity.front())) >= 0) continue;
+      ++(t.touched ? out[k].positive : out[k].negative)[static_cast<std::size_t>(i)];
+    }
+  }
+  return out;
+}
+
+JournalMissing split_missing(const JournalTaxel& stored, const JournalReplayTaxel& replayed,
+                             const JournalTrackStarts& starts, const PpsParams& params) {
+  JournalMissing m;
+  const auto add = [&](const std::vector<std::uint32_t>& st, const std::vector<std::uint32_t>& rp,
+                       const std::vector<int>& start) {
+    for (int i = 0; i < params.d_bins; ++i) {
+      std::uint64_t missing = 0;
+      for (int j = 0; j < params.ttc_bins; ++j) {
+        const std::size_t b = static_cast<std::size_t>(i * params.ttc_bins + j);
+        if (b < st.size() && b < rp.size() && st[b] > rp[b]) missing += st[b] - rp[b];
+      }
+      const std::size_t row = static_cast<std::size_t>(i);
+      const std::uint64_t can =
+          static_cast<std::uint64_t>(std::max(0, row < start.size() ? start[row] : 0));
+      m.track_starts += std::min(missing, can);
+      m.between_rows += missing - std::min(missing, can);
+    }
+  };
+  add(stored.positive, replayed.positive, starts.positive);
+  add(stored.negative, replayed.negative, starts.negative);
+  return m;
 }
 
 }  // namespace periskin

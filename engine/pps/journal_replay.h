@@ -27,7 +27,7 @@
 // placed at the contact point, so that Periskin's own D, TTC, field and binning apply;
 // the journal's narrower field and the 0/0 sample are applied as the events are fed.
 //
-// [SECTION] Data   [SECTION] Learned events   [SECTION] Replay
+// [SECTION] Data   [SECTION] Learned events   [SECTION] Replay   [SECTION] What is left
 #pragma once
 
 #include <cstdint>
@@ -123,7 +123,8 @@ struct JournalConvention {
 // The journal's convention with the session's field angle.
 JournalConvention journal_convention(const JournalSession& session);
 
-// The journal's receptive field (above) on the displacement d from the contact point.
+// The journal's receptive field (above) on the displacement d from the contact point: the
+// 2015 shape (ConeOrCylinder, pps/receptive_field.h) with the file's angle.
 bool inside_journal_field(const Vec3& d, double angle_from_plane, double cylinder_height);
 
 // Feeds `events` (in order) through PartLearner with `params` (its bins should be the
@@ -131,6 +132,33 @@ bool inside_journal_field(const Vec3& d, double angle_from_plane, double cylinde
 std::vector<JournalReplayTaxel> replay_journal(
     const std::vector<std::vector<JournalTrajectory>>& events, const PpsParams& params,
     const JournalConvention& convention = {});
+
+// ---- [SECTION] What is left -------------------------------------------------------------------
+// Where the journal may have counted a track's start with another velocity. A stored track
+// begins where the tracker's filter starts from zero: its first filtered position is a
+// fraction of the first detection (the object at the taxel), its velocity 25 times that
+// position, and the next rows are the filter's transient. At the first row d ~ -p_contact,
+// so D is set by the contact point alone and does not depend on the velocity; TTC does.
+// Per taxel and D bin (positive and negative events apart): how many of `events`' tracks
+// start with a row inside the journal's field, with D in range, that the replay does not
+// count (its stored TTC is out of range), i.e. how many samples of that D row a track
+// start can account for.
+struct JournalTrackStarts {
+  std::vector<int> positive, negative;  // per D bin
+};
+std::vector<JournalTrackStarts> journal_track_starts(
+    const std::vector<std::vector<JournalTrajectory>>& events, const PpsParams& params,
+    const JournalConvention& convention = {});
+
+// The samples `replayed` lacks against `stored` (summed over the bins where the stored count
+// is the larger), by class: those a track start can account for (per outcome and D row, at
+// most as many as `starts` holds there; an upper bound, as the D row is all it matches on)
+// and the others, samples between the dump's rows.
+struct JournalMissing {
+  std::uint64_t track_starts = 0, between_rows = 0;
+};
+JournalMissing split_missing(const JournalTaxel& stored, const JournalReplayTaxel& replayed,
+                             const JournalTrackStarts& starts, const PpsParams& params);
 
 // The journal's setting for PartLearner: 2D over the session's bins, the 2015 field,
 // every recorded sample (a step below the data's period), and a buffer and idle time as

@@ -84,10 +84,8 @@ double time_to_contact(const Vec3& d, const Vec3& v) {
 RfGeometry::RfGeometry(const PpsParams& p) : preset(p.rf.preset), custom(p.rf) {
   reach_above = std::max(p.d_max, 0.0);
   reach_below = std::max(-p.d_min, 0.0);
-  const double slope = 1.0 / std::tan(kOriginalAngleFromPlane);
-  cone_slope2 = slope * slope;
-  cyl_height = kOriginalCylinderBins * p.d_bin_width();
-  cyl_r2 = (cyl_height * slope) * (cyl_height * slope);
+  original = ConeOrCylinder::from_angle(kOriginalAngleFromPlane,
+                                        kOriginalCylinderBins * p.d_bin_width());
   tan_half = std::tan(kLaterHalfAngle);
   apex_offset = kLaterHalfWidthAtSkin / tan_half;
   sphere_above2 = (reach_above + apex_offset) * (reach_above + apex_offset);
@@ -113,8 +111,8 @@ double ReceptiveField::radius_at(double z) const {
     case RfPreset::Original: {
       const double reach = z >= 0.0 ? g_.reach_above : g_.reach_below;
       if (h > reach) return 0.0;
-      double r = h * std::sqrt(g_.cone_slope2);
-      if (h <= g_.cyl_height) r = std::max(r, std::sqrt(g_.cyl_r2));
+      double r = h * std::sqrt(g_.original.cone_slope2);
+      if (h <= g_.original.cyl_height) r = std::max(r, std::sqrt(g_.original.cyl_r2));
       return std::min(r, std::sqrt(std::max(0.0, reach * reach - h * h)));
     }
     case RfPreset::Later: {

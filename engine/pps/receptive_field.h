@@ -96,14 +96,32 @@ double signed_distance(const Vec3& d);
 double time_to_contact(const Vec3& d, const Vec3& v);
 
 // ---- [SECTION] Receptive field -----------------------------------------------------------------
+// The 2015 code's field shape: a cone whose side makes the angle a with the skin plane,
+// mirrored below the skin, or a cylinder of height h on both sides of the skin with the
+// cone's radius at h. Strict, as the 2015 test was written: r^2 < z^2 / tan^2 a, or
+// |z| <= h and r^2 < (h / tan a)^2. The Original preset's shape (a = 40 degrees, h = 2 D
+// bins) and the journal's field (the file's `angl`, pps/journal_replay.h).
+struct ConeOrCylinder {
+  double cone_slope2 = 0;  // (1 / tan a)^2: r^2 < z^2 cone_slope2
+  double cyl_height = 0;   // h
+  double cyl_r2 = 0;       // (h / tan a)^2
+
+  static ConeOrCylinder from_angle(double angle_from_plane, double cylinder_height) {
+    const double slope = 1.0 / std::tan(angle_from_plane);
+    return {slope * slope, cylinder_height, (cylinder_height * slope) * (cylinder_height * slope)};
+  }
+  // radial2 = x^2 + y^2 in the taxel frame, z along the normal.
+  bool contains(double radial2, double z) const {
+    return radial2 < z * z * cone_slope2 || (std::abs(z) <= cyl_height && radial2 < cyl_r2);
+  }
+};
+
 // The resolved geometry of one RfPreset (with the D range and bin width it needs),
 // shared by ReceptiveField and the batch evaluator's hot loop.
 struct RfGeometry {
   RfPreset preset = RfPreset::Custom;
-  // Original
-  double cone_slope2 = 0;  // (1 / tan 40 deg)^2: r^2 < z^2 cone_slope2
-  double cyl_height = 0;   // 2 bin widths
-  double cyl_r2 = 0;       // (2 bin widths / tan 40 deg)^2
+  // Original: 40 degrees from the skin plane, a cylinder of 2 bin widths
+  ConeOrCylinder original;
   double reach_above = 0;  // the D range: |p| <= d_max in front, <= -d_min behind
   double reach_below = 0;
   // Later (also uses reach_above / reach_below)
@@ -130,9 +148,7 @@ inline bool rf_contains_as(const RfGeometry& g, double x, double y, double radia
                            double extent = 0.0) {
   if constexpr (P == RfPreset::Original) {
     // The 2015 test (strict, as it was written), then the reach bounded by the D range.
-    const bool cone = radial2 < z * z * g.cone_slope2;
-    const bool cyl = std::abs(z) <= g.cyl_height && radial2 < g.cyl_r2;
-    if (!(cone || cyl)) return false;
+    if (!g.original.contains(radial2, z)) return false;
     const double reach = (z >= 0.0 ? g.reach_above : g.reach_below) + extent;
     return radial2 + z * z <= reach * reach;
   } else if constexpr (P == RfPreset::Later) {

@@ -43,7 +43,7 @@ std::vector<ViewCone> receptive_field_cones(const ReceptiveField& field, const V
       cone(g.apex_offset, std::atan(g.tan_half), 0.0, top);
       break;
     case RfPreset::Original: {
-      const double h = std::min(g.cyl_height, top), r = std::sqrt(g.cyl_r2);
+      const double h = std::min(g.original.cyl_height, top), r = std::sqrt(g.original.cyl_r2);
       // The cylinder from its top down to the skin, so that its flat end lies on the skin.
       ViewCone c;
       c.apex = (position + normal * (h + kFarApex)).cast<float>();
@@ -52,7 +52,7 @@ std::vector<ViewCone> receptive_field_cones(const ReceptiveField& field, const V
       c.length = static_cast<float>(kFarApex + h);
       c.half_angle = static_cast<float>(std::atan(r / (kFarApex + h)));
       cones.push_back(c);
-      cone(0.0, std::atan(std::sqrt(g.cone_slope2)), h, top);  // 50 degrees from the normal
+      cone(0.0, std::atan(std::sqrt(g.original.cone_slope2)), h, top);  // 50 degrees from the normal
       break;
     }
   }

@@ -104,6 +104,17 @@ periskin_add_test(app_experiment_test
 target_compile_definitions(app_experiment_test PRIVATE PERISKIN_BIN="$<TARGET_FILE:periskin>")
 add_dependencies(app_experiment_test periskin)
 
+# scripts/journal-candidates: every candidate convention's score against the journal's real
+# counts; its baseline must be `periskin experiment journal`'s replay, bin for bin, and no
+# candidate may score better (skipped without ../shared/data).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME journal_candidates
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/journal-candidates
+                   --periskin $<TARGET_FILE:periskin>)
+  set_tests_properties(journal_candidates PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
+endif()
+
 # ---- GUI: layout, gestures, actions, shortcuts, panels, files, autosave (no GL)
 periskin_add_test(app_gui_test
   SOURCES panel_layout_test.cpp object_gestures_test.cpp user_actions_test.cpp interaction_test.cpp

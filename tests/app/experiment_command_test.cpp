@@ -101,6 +101,10 @@ TEST(ExperimentCommand, JournalComparesTheCountsAndDrawsFigNine) {
   // sample itself is not counted), 2 samples against the stored 0.
   EXPECT_NE(report.find("| S | 1 (S #1) | 1 | 0 | 2 | no |"), std::string::npos) << report;
   EXPECT_NE(report.find("## What the journal counted"), std::string::npos);
+  // What is left, by class: the fixture's track starts are counted (TTC 0.2 s), so both
+  // missing counts are 0 (the stored zeros miss nothing).
+  EXPECT_NE(report.find("samples missing: at track starts / between the rows"), std::string::npos);
+  EXPECT_NE(report.find("| 0 (0) / 2 | 0 / 0 |"), std::string::npos) << report;
   const std::string csv = read_text_file(dir / "o" / "counts.csv");
   EXPECT_EQ(csv.substr(0, 7), "session");
   EXPECT_GT(read_png(dir / "o" / "fig9.png").width, 1000);

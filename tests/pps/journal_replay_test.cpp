@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "pps/receptive_field.h"
 #include "support/test_support.h"
 
 namespace periskin {
@@ -190,6 +191,72 @@ TEST(JournalReplay, TheFieldIsThe2015TestWithTheFilesAngle) {
   EXPECT_FALSE(inside_journal_field(Vec3(0.09, 0, 0.078), a, h));  // above it, the cone only
 }
 
+TEST(JournalReplay, TheFieldIsTheOriginalPresetsShapeWithTheFilesAngle) {
+  // One predicate for both: with the 2015 code's 40 degrees and 2 bins of cylinder, the
+  // journal's field is the Original preset's, wherever the preset's reach (the D range)
+  // does not end it first.
+  PpsParams p = PpsParams::two_dimensional();
+  p.d_min = -0.1, p.d_max = 0.2, p.d_bins = 8;
+  p.rf.preset = RfPreset::Original;
+  const ReceptiveField rf(p);
+  int in = 0, out = 0;
+  for (double x = -0.15; x <= 0.15; x += 0.0125)
+    for (double z = -0.095; z <= 0.19; z += 0.0125) {
+      const Vec3 q(x, 0.3 * x, z);
+      if (q.norm() > (z >= 0 ? p.d_max : -p.d_min)) continue;
+      const bool journal = inside_journal_field(q, deg2rad(40.0), 2 * p.d_bin_width());
+      EXPECT_EQ(journal, rf.contains(q)) << q.transpose();
+      ++(journal ? in : out);
+    }
+  EXPECT_GT(in, 50);
+  EXPECT_GT(out, 50);
+}
+
+// Events whose first row is the filter's start (the object at the taxel) with the contact
+// 4 cm above the taxel: d = -p_contact there, D = -4 cm (D bin 1, [-6.25, -2.5) cm).
+std::string start_json(const Vec3& first, const Vec3& first_velocity, int outcome) {
+  std::vector<Vec3> p{first}, v{first_velocity};
+  for (int k = 0; k < 5; ++k) p.emplace_back(0, 0, 0.5), v.emplace_back(0, 0, 0);
+  p.emplace_back(0, 0, 0.1), v.emplace_back(0, 0, -0.6);
+  p.emplace_back(0, 0, 0.04), v.emplace_back(0, 0, -0.6);
+  return rows_json(p, v, outcome);
+}
+
+TEST(JournalReplay, TrackStartsAreTheFirstRowsTheReplayLeavesOut) {
+  // 1: first row at the taxel moving sideways (TTC infinite): a start the replay leaves out.
+  // 2: the same approaching (TTC 0.1 s): counted, so no start is left. 3: the first row
+  // 20 cm aside, outside the field. 4: as 1, a negative event.
+  const std::vector<std::string> items{
+      start_json(Vec3::Zero(), Vec3(0.01, 0, 0), 1), start_json(Vec3::Zero(), Vec3(0, 0, 0.4), 1),
+      start_json(Vec3(0.2, 0, 0.04), Vec3(0.01, 0, 0), 1),
+      start_json(Vec3::Zero(), Vec3(0.01, 0, 0), -1)};
+  const auto sessions = read_journal_sessions(parse_json(
+      "{\"S\":" + session_json(4, items, {{3, 1}}, ",\"angl\":41.4096") + "}", "starts.json"));
+  const auto events = learned_events(sessions, select_learned_events(sessions)[0]);
+  const PpsParams params = journal_params(sessions[0], events);
+  const auto starts = journal_track_starts(events, params, journal_convention(sessions[0]));
+  ASSERT_EQ(starts.size(), 1u);
+  EXPECT_EQ(starts[0].positive, (std::vector<int>{0, 1, 0, 0, 0, 0, 0, 0}));
+  EXPECT_EQ(starts[0].negative, (std::vector<int>{0, 1, 0, 0, 0, 0, 0, 0}));
+  const auto replayed = replay_journal(events, params, journal_convention(sessions[0]));
+  EXPECT_EQ(replayed[0].positive[1 * 4 + 0], 1u);  // event 2's first row, TTC 0.1 s
+
+  // The split: stored counts 2 more in D row 1 (positives; one start there) and 1 more in
+  // row 5 (no start): 1 at a track start, 2 between the rows; a bin where the replay has
+  // more is no missing sample.
+  JournalTaxel stored;
+  stored.positive = replayed[0].positive;
+  stored.negative = replayed[0].negative;
+  stored.positive[1 * 4 + 2] += 2;
+  stored.positive[5 * 4 + 1] += 1;
+  stored.negative[3 * 4 + 0] = 0;
+  JournalReplayTaxel more = replayed[0];
+  more.negative[3 * 4 + 0] += 1;
+  const JournalMissing m = split_missing(stored, more, starts[0], params);
+  EXPECT_EQ(m.track_starts, 1u);
+  EXPECT_EQ(m.between_rows, 2u);
+}
+
 TEST(JournalReplay, SessionsLearnTheRunsWhoseOutcomesGiveTheirEventCounts) {
   // A stores 5 events on 2 taxels, touched (1), (2), (1), (1, 2), (2). B learned 2 events
   // that touched taxel 1 twice and taxel 2 once: only A's 3rd and 4th. C learned one that
@@ -296,15 +363,25 @@ TEST(JournalReplay, TheRealSessionsLearnedTheseStoredEvents) {
 }
 
 TEST(JournalReplay, TheRealCountsDifferOnlyBySamplesTheStoredTracksLack) {
-  // Not equal (report.md explains what is left): per taxel the replay misses at most 3
-  // samples of E1 and E4 and 16 of E53, it never counts a sample the journal lacks but in
-  // one bin of E53 (E1's 8th event), and D measured from the taxel is over ten times worse.
+  // Not equal (report.md explains what is left). Per taxel, the sum of differences, the
+  // samples the replay misses at track starts and between the rows (split_missing), and
+  // the bins where it counts more (E53: the 4th row of E1's 8th track); D measured from the
+  // taxel is over twenty times worse.
   PERISKIN_REQUIRE_SHARED(path, "margin-of-safety/learning_process.json");
   const RealReplay r = replay_real(path);
-  const std::uint64_t bound[3] = {3, 3, 16};
-  const int extra_bins[3] = {0, 0, 1};
+  struct Expected {
+    std::uint64_t sum, starts, between;
+    int replay_more;
+  };
+  const Expected expected[3][4] = {
+      {{2, 0, 2, 0}, {2, 0, 2, 0}, {2, 0, 2, 0}, {1, 0, 1, 0}},          // E1: E1's 18th event
+      {{2, 0, 2, 0}, {2, 1, 1, 0}, {3, 1, 2, 0}, {2, 1, 1, 0}},          // E4
+      {{14, 8, 5, 1}, {15, 9, 5, 1}, {14, 8, 5, 1}, {16, 11, 4, 1}}};  // E53
   std::uint64_t journal_sum = 0, taxel_sum = 0;
-  for (std::size_t i = 0; i < 3; ++i)
+  for (std::size_t i = 0; i < 3; ++i) {
+    const auto events = learned_events(r.sessions, r.selections[i]);
+    const PpsParams p = journal_params(r.sessions[i], events);
+    const auto starts = journal_track_starts(events, p, journal_convention(r.sessions[i]));
     for (std::size_t k = 0; k < 4; ++k) {
       const JournalTaxel& st = r.sessions[i].taxels[k];
       std::uint64_t diff = 0;
@@ -323,11 +400,17 @@ TEST(JournalReplay, TheRealCountsDifferOnlyBySamplesTheStoredTracksLack) {
       taxel_sum += add(st.positive, r.from_taxel[i][k].positive, false) +
                    add(st.negative, r.from_taxel[i][k].negative, false);
       journal_sum += diff;
-      EXPECT_LE(diff, bound[i]) << r.sessions[i].name << " taxel " << k + 1;
-      EXPECT_GE(diff, 1u) << r.sessions[i].name << " taxel " << k + 1 << ": now equal";
-      EXPECT_LE(replay_more, extra_bins[i]) << r.sessions[i].name << " taxel " << k + 1;
+      const JournalMissing m = split_missing(st, r.journal[i][k], starts[k], p);
+      const Expected& e = expected[i][k];
+      const std::string where = r.sessions[i].name + " taxel " + std::to_string(k + 1);
+      EXPECT_EQ(diff, e.sum) << where;
+      EXPECT_EQ(m.track_starts, e.starts) << where;
+      EXPECT_EQ(m.between_rows, e.between) << where;
+      EXPECT_EQ(replay_more, e.replay_more) << where;
     }
-  EXPECT_GT(taxel_sum, 10 * journal_sum);
+  }
+  EXPECT_EQ(journal_sum, 75u);
+  EXPECT_GT(taxel_sum, 20 * journal_sum);
 }
 
 }  // namespace
