@@ -10,6 +10,8 @@
 #include <cfloat>
 #include <chrono>
 #include <filesystem>
+#include <optional>
+#include <set>
 
 #include "app/ui/autosave.h"
 #include "app/ui/imgui_setup.h"
@@ -105,6 +107,49 @@ TEST(PanelsTest, TheRealLearnedFilesRenderInTheInspector) {
       }
     EXPECT_GT(learned, 0) << name;
   }
+}
+
+// Distinct vertex colours the inspector drew (its window and its plots' child windows).
+std::size_t inspector_colours() {
+  std::set<ImU32> colours;
+  for (ImGuiWindow* w : ImGui::GetCurrentContext()->Windows) {
+    if (!w->WasActive || std::string(w->Name).rfind("Taxel inspector", 0) != 0) continue;
+    for (const ImDrawVert& v : w->DrawList->VtxBuffer) colours.insert(v.col);
+  }
+  return colours.size();
+}
+
+// The real robot's learned 2D file in the inspector: every learned taxel, selected, draws
+// its D x TTC heat map, many shades where an unlearned taxel's map is of one.
+TEST(PanelsTest, TheRealLearned2DFileRendersItsHeatMapsInTheInspector) {
+  PERISKIN_REQUIRE_SHARED(file, "pps-learned/taxels2D_learned_rightHandLeftForearm.ini");
+  testing::ImGuiFrames frames;
+  AppState s = testing::app_state("[scene]\nname = \"real\"\n[pps]\nmodality = \"2D\"\n"
+                                  "[view]\npanels = [\"inspector\"]\n");
+  import_ini_representation(*s.world, file);
+  const SkinPps& pps = s.world->pps();
+  // A taxel that learned nothing (the torso's): the baseline of the panel's own colours.
+  const std::size_t torso = *s.world->part_index(SkinPartId::Torso);
+  ASSERT_EQ(pps.part(torso).total_samples(), 0u);
+  select_taxel(s, {SkinPartId::Torso, pps.taxel_slots(torso).front()}, false, 0.0);
+  draw_some_frames(s, frames, 2);
+  const std::size_t baseline = inspector_colours();
+  int learned = 0;
+  for (std::size_t p = 0; p < pps.part_count(); ++p)
+    for (int k = 0; k < pps.part(p).size(); ++k) {
+      if (pps.part(p).representation(k).total_samples() == 0) continue;
+      ASSERT_EQ(pps.part(p).representation(k).modality(), Modality::D2);
+      std::optional<int> slot;
+      for (int sl : pps.taxel_slots(p))
+        if (pps.part(p).representation_of_slot(sl) == k) slot = sl;
+      if (!slot) continue;
+      ++learned;
+      select_taxel(s, {s.world->skin().parts()[p].id, *slot}, false, 0.0);
+      draw_some_frames(s, frames, 2);
+      EXPECT_GT(inspector_colours(), baseline + 100)  // measured: 363-417 against 44
+          << pps.part(p).name() << ":" << pps.part(p).ids()[static_cast<std::size_t>(k)];
+    }
+  EXPECT_EQ(learned, 13);  // the file's learned taxels (IniFormat counts them too)
 }
 
 // The inspector's header row, from its window's draw list: the Pin button's frame (the

@@ -110,6 +110,32 @@ TEST(UserActionsTest, LiveParametersApplyAtOnceAndKeepTheCounts) {
   EXPECT_EQ(s.world->pps().representation().total_samples(), 2u);
 }
 
+// The Parameters panel's receptive-field preset and normalisation (issue 9) are live: the
+// World's parts take them, the counts stay, and the curve is the other normalisation's.
+TEST(UserActionsTest, TheFieldPresetAndTheNormalisationApplyLive) {
+  AppState s = testing::app_state(kScene);
+  const auto part = *s.world->part_index(SkinPartId::LeftForearm);
+  // One sample in four at 5 cm touched: a probability of 0.25 there, the peak all the same.
+  BodyRepresentation body = s.world->pps().representation();
+  Representation& taught = body.find(s.world->pps().part(part).name())->representation(0);
+  for (int k = 0; k < 4; ++k) taught.add_sample(0.05, 0.0, k == 0);
+  s.world->set_representation(body);
+  PpsParams p = s.world->pps().params();
+  ASSERT_EQ(p.rf.preset, RfPreset::Original);
+  ASSERT_EQ(p.normalisation, Normalisation::PeakOne);
+  const double peak_one = s.world->pps().part(part).representation(0).activation(0.05);
+  EXPECT_NEAR(peak_one, 1.0, 0.01);  // its only positive bin, divided by its own peak
+  p.rf.preset = RfPreset::Later;
+  p.normalisation = Normalisation::Probability;
+  apply_live_parameters(s, p, 0);
+  EXPECT_EQ(s.world->pps().params().rf.preset, RfPreset::Later);
+  EXPECT_EQ(s.world->pps().params().normalisation, Normalisation::Probability);
+  const Representation& r = s.world->pps().part(part).representation(0);
+  EXPECT_EQ(r.params().rf.preset, RfPreset::Later);
+  EXPECT_NEAR(r.activation(0.05), 0.25, 0.02);  // a probability: one sample in four
+  EXPECT_EQ(s.world->pps().representation().total_samples(), 4u);
+}
+
 TEST(UserActionsTest, AnInvalidLiveValueIsReportedAndTheWorldKeepsItsParameters) {
   AppState s = testing::app_state(kScene);
   PpsParams p = s.world->pps().params();

@@ -30,6 +30,9 @@ namespace {
 struct SessionResult : ApproachTally {
   std::vector<ApproachActivation> activations;  // per approach (Figs. 10/11)
   double threshold = 0;
+  // Approaches that made contact with their own target part: pressed its taxels first, or
+  // hit its link's cover where it has no taxel (the toy's balls straddle them).
+  int on_target_part = 0;
 };
 
 // How many seeds each check runs on: PERISKIN_SCENARIO_SEEDS, else 1.
@@ -56,14 +59,17 @@ SessionResult run_session(SceneDescription d, const std::string& label) {
   static_cast<ApproachTally&>(r) = tally(w.approach_outcomes());
   r.threshold = w.pps().params().threshold;
   r.activations = trace.approach_activations(w.approach_outcomes(), r.threshold);
+  for (const ApproachOutcome& o : w.approach_outcomes())
+    r.on_target_part += (o.touched_part && *o.touched_part == o.part) ||
+                        (o.bumped && o.bumped_link == skin_part_link(o.part));
   const std::string closest =
       r.no_contact > 0 ? std::to_string(100 * r.closest).substr(0, 4) + " cm" : "-";
   std::printf(
       "[ %s seed %llu, controller %s ] %d approaches: %d pressed the skin, %d hit the body, %d "
-      "no contact; closest kept %s\n",
+      "no contact, %d on the target part; closest kept %s\n",
       label.c_str(), static_cast<unsigned long long>(d.seed),
       std::string(to_string(w.controller().mode())).c_str(), r.approaches, r.touched, r.bumped,
-      r.no_contact, closest.c_str());
+      r.no_contact, r.on_target_part, closest.c_str());
   return r;
 }
 
@@ -80,8 +86,8 @@ void on_each_seed(const std::string& scene_name, std::optional<ControlMode> mode
   }
 }
 
-// Reaching succeeds when the part makes contact with the object: on its taxels or,
-// for the toy (a dumbbell), on the cover between them.
+// Approaches that made contact anywhere on the body: pressed taxels or, for the toy (a
+// dumbbell), hit a cover between them (SessionResult::on_target_part: on the part itself).
 int contacts(const SessionResult& r) {
   return r.approaches - r.no_contact;
 }
@@ -130,6 +136,9 @@ TEST(PaperSettingScenario, ReachingTouchesWithTheLeftForearm) {
   on_each_seed("reaching-left-forearm.toml", std::nullopt, [](const SessionResult& r) {
     ASSERT_EQ(r.approaches, 20);
     EXPECT_GE(contacts(r), 18);
+    // Not all with the forearm itself: on seed 44 four approaches touch only the hand
+    // (measured on the target part: 19, 19, 20, 16, 18 on seeds 41-45), so the count is
+    // printed, not held to 18 as the palm's is.
   });
 }
 
@@ -137,6 +146,7 @@ TEST(PaperSettingScenario, ReachingTouchesWithTheRightPalm) {
   on_each_seed("reaching-right-palm.toml", std::nullopt, [](const SessionResult& r) {
     ASSERT_EQ(r.approaches, 20);
     EXPECT_GE(contacts(r), 18);
+    EXPECT_GE(r.on_target_part, 18);  // with the hand itself (20 of 20 on seeds 42-46)
   });
 }
 

@@ -320,7 +320,18 @@ TEST(SceneCheck, TheRealPalmFilesLoadAsCalibrations) {
   testing::TempDir dir;
   const SceneDescription d = load(dir, "[skin.calibration]\nl_hand = \"" + left.string() +
                                            "\"\nr_hand = \"" + right.string() + "\"\n");
-  EXPECT_EQ(d.warnings.size(), 2u);  // the fingertips, located at each line
+  ASSERT_EQ(d.warnings.size(), 2u);  // the fingertips, located at each line
+  // Each at its own calibration key, naming its file (issue 9: the old error named none).
+  for (const Warning& w : d.warnings) {
+    const bool is_left = w.where.field == "skin.calibration.l_hand";
+    EXPECT_TRUE(is_left || w.where.field == "skin.calibration.r_hand") << w.text();
+    EXPECT_EQ(w.where.line, is_left ? 2 : 3) << w.text();
+    const std::string file = (is_left ? left : right).filename().string();
+    EXPECT_NE(w.text().find(file), std::string::npos) << w.text();
+    EXPECT_NE(w.text().find("report to representatives without a taxel"), std::string::npos)
+        << w.text();
+  }
+  EXPECT_NE(d.warnings[0].where.field, d.warnings[1].where.field);
   EXPECT_NO_THROW(World{d});
 }
 

@@ -161,6 +161,25 @@ TEST(Scene, PpsPartsNameTheSkinPartsWithAPeripersonalSpace) {
   EXPECT_FALSE(w.pps().part_active(*w.part_index(SkinPartId::Torso)));
 }
 
+// A scene that says nothing runs the paper's setting (issue 9): 1D, the 2015 field on the
+// triangle centres, the curve divided by its peak and compared with 0.4, the original's
+// contacts, the arm alone moving at 10 cm/s; the World takes it as it is.
+TEST(Scene, AnEmptySceneRunsThePapersSetting) {
+  const SceneDescription d = parse_scene("", "s.toml", robot());
+  const World w(d);
+  const PpsParams& p = w.pps().params();
+  EXPECT_EQ(p.modality, Modality::D1);
+  EXPECT_EQ(p.rf.preset, RfPreset::Original);
+  EXPECT_EQ(p.fields, TaxelFields::Virtual);
+  EXPECT_EQ(p.normalisation, Normalisation::PeakOne);
+  EXPECT_DOUBLE_EQ(p.threshold, 0.4);
+  EXPECT_EQ(p.d_bins, 20);
+  EXPECT_EQ(w.pps().contact_rule(), ContactRule::Represented);
+  EXPECT_FALSE(d.control.use_torso);
+  EXPECT_DOUBLE_EQ(d.control.speed, 0.10);
+  EXPECT_EQ(d.control.weighting, VoteWeighting::WeightedMean);  // README's table: a fix
+}
+
 TEST(Scene, PpsContactsSayWhichContactsTeach) {
   EXPECT_EQ(parse_scene("", "s.toml", robot()).pps_contacts, ContactRule::Represented);
   const SceneDescription d = parse_scene("[pps]\ncontacts = \"part\"\n", "s.toml", robot());
