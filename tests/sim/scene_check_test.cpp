@@ -335,5 +335,33 @@ TEST(SceneCheck, TheRealPalmFilesLoadAsCalibrations) {
   EXPECT_NO_THROW(World{d});
 }
 
+// A real 45 cm file (the later demos' range) loaded by a scene: the World's field reaches
+// 45 cm. An object 35 cm out along a learned virtual taxel's normal is in its field and
+// activates it; at 46 cm it is out.
+TEST(SceneCheck, TheReal45cmFileGivesA45cmField) {
+  PERISKIN_REQUIRE_SHARED(path, "pps-learned/taxels1D_45cmRF_skinV2_perfect_all.ini");
+  testing::TempDir dir;
+  const World w(load(dir, "[pps]\nload = \"" + path.string() + "\"\n"));
+  EXPECT_DOUBLE_EQ(w.pps().params().d_max, 0.45);
+  int checked = 0;
+  for (std::size_t p = 0; p < w.pps().part_count(); ++p) {
+    const PartRepresentation& part = w.pps().part(p);
+    for (int k = 0; k < part.size() && checked < 8; ++k) {
+      if (part.representation(k).total_samples() == 0) continue;
+      EXPECT_DOUBLE_EQ(part.params().d_max, 0.45) << part.name();
+      const TaxelPose& t = w.pps().virtual_poses(p)[static_cast<std::size_t>(k)];
+      PerceivedObject o{1, t.position + 0.35 * t.normal, Vec3::Zero(), -1};
+      const TaxelObservation in = w.pps().observe_virtual(p, static_cast<std::size_t>(k), o);
+      EXPECT_TRUE(in.inside) << part.name() << ":" << part.ids()[static_cast<std::size_t>(k)];
+      EXPECT_NEAR(in.distance, 0.35, 1e-9);
+      EXPECT_GT(part.representation(k).activation(in.distance), 0.0) << part.name();
+      o.position = t.position + 0.46 * t.normal;
+      EXPECT_FALSE(w.pps().observe_virtual(p, static_cast<std::size_t>(k), o).inside);
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 8);
+}
+
 }  // namespace
 }  // namespace periskin
