@@ -110,7 +110,7 @@ TEST(UserActionsTest, LiveParametersApplyAtOnceAndKeepTheCounts) {
   EXPECT_EQ(s.world->pps().representation().total_samples(), 2u);
 }
 
-// The Parameters panel's receptive-field preset and normalisation (issue 9) are live: the
+// The Parameters panel's receptive-field preset and normalisation are live: the
 // World's parts take them, the counts stay, and the curve is the other normalisation's.
 TEST(UserActionsTest, TheFieldPresetAndTheNormalisationApplyLive) {
   AppState s = testing::app_state(kScene);

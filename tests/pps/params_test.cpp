@@ -23,7 +23,7 @@ TEST(PpsParams, DefaultsArePapersAndValidate) {
   EXPECT_DOUBLE_EQ(p.sample_step, 0.05);
   EXPECT_DOUBLE_EQ(p.threshold, 0.4);
   EXPECT_EQ(p.bin_count(), 20);  // 1D ignores the TTC bins
-  // The 2015 code's setting (issue 9): its field on the triangle centres, the curve
+  // The 2015 code's setting: its field on the triangle centres, the curve
   // divided by its own peak, smoothed with one bin width, no bin left out.
   EXPECT_EQ(p.rf.preset, RfPreset::Original);
   EXPECT_EQ(p.fields, TaxelFields::Virtual);

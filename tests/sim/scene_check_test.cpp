@@ -321,7 +321,7 @@ TEST(SceneCheck, TheRealPalmFilesLoadAsCalibrations) {
   const SceneDescription d = load(dir, "[skin.calibration]\nl_hand = \"" + left.string() +
                                            "\"\nr_hand = \"" + right.string() + "\"\n");
   ASSERT_EQ(d.warnings.size(), 2u);  // the fingertips, located at each line
-  // Each at its own calibration key, naming its file (issue 9: the old error named none).
+  // Each at its own calibration key, naming its file (an error once stopped here, naming none).
   for (const Warning& w : d.warnings) {
     const bool is_left = w.where.field == "skin.calibration.l_hand";
     EXPECT_TRUE(is_left || w.where.field == "skin.calibration.r_hand") << w.text();

@@ -161,7 +161,7 @@ TEST(Scene, PpsPartsNameTheSkinPartsWithAPeripersonalSpace) {
   EXPECT_FALSE(w.pps().part_active(*w.part_index(SkinPartId::Torso)));
 }
 
-// A scene that says nothing runs the paper's setting (issue 9): 1D, the 2015 field on the
+// A scene that says nothing runs the paper's setting: 1D, the 2015 field on the
 // triangle centres, the curve divided by its peak and compared with 0.4, the original's
 // contacts, the arm alone moving at 10 cm/s; the World takes it as it is.
 TEST(Scene, AnEmptySceneRunsThePapersSetting) {
