@@ -6,10 +6,10 @@
 // The paper's setting (1D, the 2015 field on the triangle centres, peak one, 0.4,
 // arm-only control) is the acceptance: avoidance keeps at least 19 of 20 approaches
 // off the skin of the left forearm and of the right palm, and with the controller
-// off the same approaches touch; reaching makes contact in at least 18 of 20. Each
-// scene runs on its own seed here (CTest label `scenario`); PERISKIN_SCENARIO_SEEDS=N
-// runs every check on the scene's seed and the N - 1 after it (scripts/scenario-seeds
-// runs 5 and prints the table).
+// off the same approaches touch; reaching makes contact with the part itself in at least
+// 18 of 20. Each scene runs on its own seed here (CTest label `scenario`);
+// PERISKIN_SCENARIO_SEEDS=N runs every check on the scene's seed and the N - 1 after it
+// (scripts/scenario-seeds runs 5 and prints the table).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -136,9 +136,9 @@ TEST(PaperSettingScenario, ReachingTouchesWithTheLeftForearm) {
   on_each_seed("reaching-left-forearm.toml", std::nullopt, [](const SessionResult& r) {
     ASSERT_EQ(r.approaches, 20);
     EXPECT_GE(contacts(r), 18);
-    // Not all with the forearm itself: on seed 44 four approaches touch only the hand
-    // (measured on the target part: 19, 19, 20, 16, 18 on seeds 41-45), so the count is
-    // printed, not held to 18 as the palm's is.
+    // With the forearm itself (20 of 20 on seeds 41-45): the scene aims at the forearm's
+    // modules away from the wrist, whose objects the hand reaches first (the scene's notes).
+    EXPECT_GE(r.on_target_part, 18);
   });
 }
 
