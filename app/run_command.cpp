@@ -36,6 +36,7 @@
 #include "app/cli/args.h"
 #include "app/cli/control_figure.h"
 #include "app/cli/eye_figure.h"
+#include "app/cli/eyes_summary.h"
 #include "app/cli/progress.h"
 #include "app/cli/run_summary.h"
 #include "app/cli/scene_messages.h"
@@ -178,13 +179,8 @@ int run_main(const std::vector<std::string>& argv) {
     eyes = std::make_unique<RenderedEyes>(renderer->renderer());
     world.set_eye_image_source(eyes.get());
   }
-  // The perception error at every pair: the distance of each simulated object to the
-  // nearest perceived one (none perceived: the object is counted as not tracked).
-  struct PerceptionError {
-    double time = 0, error = 0;
-  };
-  std::vector<PerceptionError> errors;
-  std::uint64_t untracked = 0, pairs_seen = 0;
+  // What the eyes saw, pair by pair, for summary.md (app/cli/eyes_summary.h).
+  EyesTally eyes_tally;
 
   const bool controlled = scene.control_mode != ControlMode::Off;
   ControlTrace trace(scene.run.log_period);
@@ -251,18 +247,7 @@ int run_main(const std::vector<std::string>& argv) {
     if (player) player->apply_due(state);
     world.step();
     if (controlled) trace.record(world);
-    if (eyes && eyes->pairs() != pairs_seen) {
-      pairs_seen = eyes->pairs();
-      for (const ObjectState& o : world.objects()) {
-        double best = std::numeric_limits<double>::infinity();
-        for (const TrackedObject& t : world.perceived_objects())
-          best = std::min(best, (t.position - o.pose.translation()).norm());
-        if (std::isfinite(best))
-          errors.push_back({world.time(), best});
-        else
-          ++untracked;
-      }
-    }
+    if (eyes) eyes_tally.after_tick(world, eyes->pairs());
     if (tick % 500 == 499) {
       flush_logs();
       progress.update(world.time());
@@ -296,58 +281,10 @@ int run_main(const std::vector<std::string>& argv) {
   }
   export_ini_file(out / "representation.ini", world.pps().representation());
 
-  // The eyes' section of summary.md: what the stereo perception saw and how far it was off.
-  std::ostringstream eyes_md;
-  if (const auto* looking = stereo_now()) {
-    const StereoCounters& k = looking->pipeline().counters();
-    eyes_md << "\n## Perception: the robot's eyes\n\n"
-            << "- eye pairs: " << eyes->pairs() << " rendered, " << looking->missed_pairs()
-            << " missed; measurements: " << k.measurements << " (" << k.partial_measurements
-            << " of a partly hidden object's outline); tracks: " << k.tracks_started
-            << " started, " << k.tracks_lost << " lost\n"
-            << "- rejected: " << k.rejected() << " (not finite " << k.rejected_non_finite
-            << ", out of view " << k.rejected_out_of_view << ", behind " << k.rejected_behind
-            << ", disparity too small " << k.rejected_small_disparity << ", reprojection "
-            << k.rejected_reprojection << ", out of range " << k.rejected_out_of_range
-            << ", partly hidden " << k.rejected_occluded << ", gate " << k.rejected_gate << ")\n";
-    double sum = 0, worst = 0;
-    for (const PerceptionError& e : errors) {
-      sum += e.error;
-      worst = std::max(worst, e.error);
-    }
-    eyes_md << "- perception error (each object to the nearest perceived one, every pair): ";
-    if (errors.empty())
-      eyes_md << "nothing perceived";
-    else
-      eyes_md << "mean " << std::setprecision(3) << 100 * sum / static_cast<double>(errors.size())
-              << " cm, max " << 100 * worst << " cm over " << errors.size() << " samples";
-    eyes_md << "; " << untracked << " samples without a perceived object\n";
-    if (!world.approach_outcomes().empty()) {
-      eyes_md << "\n| # | target | perception error, mean [cm] | max [cm] | samples |\n"
-              << "|---|---|---|---|---|\n";
-      int i = 0;
-      for (const ApproachOutcome& a : world.approach_outcomes()) {
-        double s = 0, m = 0;
-        int n = 0;
-        for (const PerceptionError& e : errors)
-          if (e.time >= a.start && e.time <= a.end) {
-            s += e.error;
-            m = std::max(m, e.error);
-            ++n;
-          }
-        eyes_md << "| " << ++i << " | " << skin_part_name(a.part) << ":" << a.slot << " | ";
-        if (n > 0)
-          eyes_md << std::setprecision(3) << 100 * s / n << " | " << 100 * m << " | " << n
-                  << " |\n";
-        else
-          eyes_md << "- | - | 0 |\n";
-      }
-    }
-  }
   // After the approaches: how the controller's modules reacted per approach, then the eyes.
   const std::string control_md = controlled ? approach_activation_section(world, trace) : "";
   const RunDescription description{scene.name, scene_file, scene.seed,
-                                   wall,       controlled, control_md + eyes_md.str()};
+                                   wall,       controlled, control_md + eyes_tally.section(world)};
   write_file_atomic(out / "summary.md", run_summary(world, description));
   std::fprintf(stderr,
                "periskin run: %.1f s simulated in %.1f s (%.1fx real time), %llu learned events\n",

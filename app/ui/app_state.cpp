@@ -65,8 +65,31 @@ std::string panel_names() {
   return known;
 }
 
+namespace {
+// The sections of the panels that fold, by the names [view] collapsed gives them.
+constexpr const char* kSectionNames[] = {"skin.parts",       "skin.taxel",
+                                         "skin.model_error", "skin.calibration",
+                                         "parameters.files"};
+}  // namespace
+
+std::string section_names() {
+  std::string known;
+  for (const char* n : kSectionNames) known += (known.empty() ? "" : ", ") + std::string(n);
+  return known;
+}
+
 void open_scene_panels(const SceneDescription& scene, UiState& ui) {
   for (const PanelName& p : kPanelNames) ui.*p.open = false;
+  ui.collapsed_sections.clear();
+  ui.sections_placed.clear();
+  for (std::size_t i = 0; i < scene.view.collapsed.size(); ++i) {
+    const std::string& name = scene.view.collapsed[i];
+    if (std::find_if(std::begin(kSectionNames), std::end(kSectionNames),
+                     [&](const char* n) { return name == n; }) == std::end(kSectionNames))
+      throw Error("unknown section '" + name + "' (known: " + section_names() + ")",
+                  scene.location_of("view.collapsed[" + std::to_string(i) + "]"));
+    ui.collapsed_sections.insert(name);
+  }
   for (std::size_t i = 0; i < scene.view.panels.size(); ++i) {
     const std::string& name = scene.view.panels[i];
     const auto open = panel_switch(name);

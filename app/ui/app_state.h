@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <string_view>
 
@@ -138,6 +139,11 @@ struct UiState {
   // Where each open panel was drawn last frame (what window-layout.txt keeps), and the
   // rectangles a restored layout gives the panels once, on a display of `restore_display`.
   PanelRects drawn_rects;
+  // In a lesson the panels take the height of their content (panel_layout.h): what each
+  // asked for when last drawn, and the layout last frame made and the heights it used.
+  PanelHeights content_heights{};
+  PanelHeights laid_heights{};
+  PanelRects laid_rects;
   PanelRects restore_rects;
   ImVec2 restore_display{0, 0};
   ObjectControls objects;
@@ -146,6 +152,9 @@ struct UiState {
   ControllerControls controller;
   ConnectControls connect;
   std::optional<ObjectDrag> drag;
+  // The scene's [view] collapsed sections, and those whose first state was given since the
+  // scene opened (next_section_open: later the user opens and closes them).
+  std::set<std::string> collapsed_sections, sections_placed;
 };
 
 // The switch of the panel called `name` in a scene's [view] panels, a lesson step's panels
@@ -156,8 +165,11 @@ std::string panel_names();
 // switch that opens it.
 const char* panel_name(PanelId id);
 bool UiState::*panel_open_flag(PanelId id);
-// Opens the panels a scene's [view] panels names (and closes the others). An unknown
-// name is an Error at its place in the scene file.
+// The collapsible sections a scene's [view] collapsed may name: "skin.parts, skin.taxel, ...".
+std::string section_names();
+// Opens the panels a scene's [view] panels names (and closes the others), and keeps the
+// sections its [view] collapsed names closed. An unknown name is an Error at its place in
+// the scene file.
 void open_scene_panels(const SceneDescription& scene, UiState& ui);
 
 class SessionRecorder;

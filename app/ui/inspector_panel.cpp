@@ -252,7 +252,9 @@ void draw_inspector_panel(AppState& state, double now) {
                         (views.empty() ? ImGui::GetTextLineHeightWithSpacing()
                                        : ImGui::GetFrameHeightWithSpacing() *
                                              (1 + std::min<std::size_t>(views.size(), 4)));
-  const float plots_h = std::max(200.0f, avail - table_h - 8);
+  // The plots take what the rows below them leave, so that the last row (the receptive
+  // field, Export) shows in a short panel too; below 150 px the panel scrolls instead.
+  const float plots_h = std::max(150.0f, avail - table_h - 8);
   std::string exported;  // a plot's right-click export, this frame
   if (r.modality() == Modality::D2) {
     exported = heatmap_plot_2d(world, r, views, plots_h * 0.60f, exports);

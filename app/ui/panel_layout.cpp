@@ -26,7 +26,7 @@ bool is_open(const OpenPanels& open, PanelId id) {
 
 // Stacks the open panels of a column from the top; returns true when any is open.
 bool stack(const std::vector<ColumnEntry>& column, const OpenPanels& open, float x, float width,
-           float top, float avail, PanelRects& out) {
+           float top, float avail, const PanelHeights* fit, PanelRects& out) {
   std::vector<ColumnEntry> shown;
   float total = 0;
   for (const ColumnEntry& e : column)
@@ -36,7 +36,8 @@ bool stack(const std::vector<ColumnEntry>& column, const OpenPanels& open, float
     }
   // Each panel's slot: its share of the column (scaled down when the shares ask for more),
   // of which the next ones give a margin to the gap above them. A panel never gets less
-  // than kMinPanelHeight: the ones that would are held there and the others share the rest.
+  // than kMinPanelHeight: the ones that would are held there and the others share the rest;
+  // with `fit`, so are the ones whose content needs less than their slot, at that height.
   constexpr float kMinPanelHeight = 40.0f;
   const float column_h = (total > 1.0f ? 1.0f : total) * avail;
   std::vector<float> slot(shown.size());
@@ -56,6 +57,10 @@ bool stack(const std::vector<ColumnEntry>& column, const OpenPanels& open, float
       if (slot[i] - gap < kMinPanelHeight) {
         slot[i] = kMinPanelHeight + gap;
         held[i] = changed = true;
+      } else if (const float want = fit ? (*fit)[static_cast<std::size_t>(shown[i].id)] : 0.0f;
+                 want > 0 && slot[i] - gap > std::max(want, kMinPanelHeight)) {
+        slot[i] = std::max(want, kMinPanelHeight) + gap;
+        held[i] = changed = true;
       }
     }
   }
@@ -70,7 +75,7 @@ bool stack(const std::vector<ColumnEntry>& column, const OpenPanels& open, float
 }  // namespace
 
 PanelRects layout_panels(ImVec2 display, float status_bar, const OpenPanels& open, float menu_bar,
-                         float scale) {
+                         float scale, const PanelHeights* fit) {
   PanelRects out;
   const float avail = std::max(display.y - status_bar - menu_bar - 2 * kPanelMargin, 100.0f);
   const float left_width = kLeftColumnWidth * scale, right_width = kRightColumnWidth * scale;
@@ -95,12 +100,12 @@ PanelRects layout_panels(ImVec2 display, float status_bar, const OpenPanels& ope
   const bool between = x1 - x0 >= 320.0f;
   const bool plots_between = is_open(open, PanelId::Plots) && between;
   const bool eyes_between = is_open(open, PanelId::Eyes) && between;
-  stack(left, open, kPanelMargin, left_width, menu_bar, avail, out);
+  stack(left, open, kPanelMargin, left_width, menu_bar, avail, fit, out);
   if (!between) {
     right.push_back({PanelId::Eyes, kEyesShare});
     right.push_back({PanelId::Plots, kPlotsShare});
   }
-  stack(right, open, right_x, right_width, menu_bar, avail, out);
+  stack(right, open, right_x, right_width, menu_bar, avail, fit, out);
   const float plots_h = kPlotsShare * avail;
   if (plots_between)
     out[static_cast<std::size_t>(PanelId::Plots)] = PanelRect{

@@ -10,6 +10,9 @@
 //
 // Each panel has a share of its column's height; when the open panels of a
 // column ask for more than the column, their shares are scaled down (they scroll).
+// Given the heights their contents ask for (`fit`, the window does so in a lesson), a
+// panel that needs less than its share takes only that, and the others of its column
+// share the rest.
 // Panels keep where the user moves them until the display size or the set of open
 // panels changes, when they go back to their places.
 #pragma once
@@ -43,6 +46,9 @@ struct PanelRect {
 };
 using PanelRects = std::array<std::optional<PanelRect>, kPanelCount>;
 using OpenPanels = std::array<bool, kPanelCount>;
+// The height (px) each panel's content asks for, its title bar and padding included; 0
+// where it is not known, or where the panel fills what it gets (the inspector's plots).
+using PanelHeights = std::array<float, kPanelCount>;
 
 inline constexpr float kPanelMargin = 10.0f;
 inline constexpr float kLeftColumnWidth = 340.0f;
@@ -56,7 +62,8 @@ inline constexpr float kEyesChromeWidth = 28.0f, kEyesChromeHeight = 140.0f;
 // `status_bar` pixels are the status bar and whose top `menu_bar` pixels the menu.
 // `scale` (projector mode) widens the columns.
 PanelRects layout_panels(ImVec2 display, float status_bar, const OpenPanels& open,
-                         float menu_bar = 0.0f, float scale = 1.0f);
+                         float menu_bar = 0.0f, float scale = 1.0f,
+                         const PanelHeights* fit = nullptr);
 
 // Before ImGui::Begin of a panel: its place from the layout of this frame, forced
 // when `relayout` (see above), only the first time otherwise.

@@ -6,9 +6,12 @@
 #include "app/ui/panels.h"
 
 #include <imgui.h>
+#include <imgui_internal.h>  // the content height of a panel (ImGuiWindow::ContentSize)
 
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include "app/ui/imgui_setup.h"
 #include "app/ui/interaction.h"
@@ -27,6 +30,7 @@ namespace {
 constexpr float kLeftWidth = kLeftColumnWidth;
 PanelRects g_rects;
 bool g_relayout = true;
+std::array<ImGuiWindow*, kPanelCount> g_measured{};  // this frame's panels of fixed content
 
 std::string fmt_vec(const Vec3& v, const char* unit_fmt = "%+.3f") {
   char buf[96];
@@ -40,6 +44,37 @@ OpenPanels open_panels(const UiState& ui) {
   for (std::size_t i = 0; i < kPanelCount; ++i)
     o[i] = ui.*panel_open_flag(static_cast<PanelId>(i)) && ui.panels_visible;
   return o;
+}
+
+// The panels whose content has a height of its own (no plot or list that fills the panel,
+// no text that changes from step to step, as the lesson's).
+bool fits_its_content(PanelId id) {
+  switch (id) {
+    case PanelId::Skin:
+    case PanelId::Parameters:
+    case PanelId::View:
+    case PanelId::Objects:
+    case PanelId::Controller:
+    case PanelId::Connect:
+    case PanelId::Robot:
+      return true;
+    default:
+      return false;
+  }
+}
+
+// The layout is untouched while every open panel stands where the last one put it.
+bool layout_untouched(const UiState& ui, const OpenPanels& open) {
+  for (std::size_t i = 0; i < kPanelCount; ++i) {
+    if (!open[i] || !ui.laid_rects[i] || !ui.drawn_rects[i]) continue;
+    const PanelRect& a = *ui.laid_rects[i];
+    const PanelRect& b = *ui.drawn_rects[i];
+    // ImGui keeps whole pixels of what it was given.
+    if (std::abs(a.pos.x - b.pos.x) >= 1 || std::abs(a.pos.y - b.pos.y) >= 1 ||
+        std::abs(a.size.x - b.size.x) >= 1 || std::abs(a.size.y - b.size.y) >= 1)
+      return false;
+  }
+  return true;
 }
 
 unsigned mask_of(const OpenPanels& o) {
@@ -77,9 +112,16 @@ bool begin_panel(PanelId id, const char* title, bool* open) {
   }
   const bool shown = ImGui::Begin(title, open, ImGuiWindowFlags_NoSavedSettings);
   if (g_ui) g_ui->drawn_rects[i] = PanelRect{ImGui::GetWindowPos(), ImGui::GetWindowSize()};
+  // The panels of fixed content say how tall it is once drawn (draw_panels reads it).
+  if (g_ui) g_measured[i] = shown && fits_its_content(id) ? ImGui::GetCurrentWindow() : nullptr;
   if (shown) return true;
   ImGui::End();
   return false;
+}
+
+void next_section_open(UiState& ui, const char* name, bool open_by_default) {
+  if (!ui.sections_placed.insert(name).second) return;
+  ImGui::SetNextItemOpen(open_by_default && !ui.collapsed_sections.count(name), ImGuiCond_Always);
 }
 
 ImVec4 item_rect() {
@@ -94,12 +136,23 @@ void draw_panels(AppState& state, double now) {
   const unsigned mask = mask_of(open) | (state.ui.projector ? 1u << 31 : 0u);
   g_relayout = d.x != state.ui.layout_width || d.y != state.ui.layout_height ||
                mask != state.ui.open_panels_mask;
+  // In a lesson the panels take the height of their content, so that what a step asks
+  // about shows whole: the layout follows their contents while the user leaves it alone.
+  const bool fit = open[static_cast<std::size_t>(PanelId::Lesson)];
+  PanelHeights wanted{};
+  if (fit)
+    for (std::size_t i = 0; i < kPanelCount; ++i)
+      if (open[i]) wanted[i] = state.ui.content_heights[i];
+  if (fit && wanted != state.ui.laid_heights && layout_untouched(state.ui, open)) g_relayout = true;
+  state.ui.laid_heights = wanted;
   state.ui.layout_width = d.x;
   state.ui.layout_height = d.y;
   state.ui.open_panels_mask = mask;
   g_rects = layout_panels(d, status_bar_height(), open, menu_bar_height(),
-                          state.ui.projector ? kProjectorScale : 1.0f);
+                          state.ui.projector ? kProjectorScale : 1.0f, fit ? &wanted : nullptr);
+  state.ui.laid_rects = g_rects;
   g_ui = &state.ui;
+  g_measured = {};
   state.ui.drawn_rects = {};
   draw_menu_bar(state, now);
   update_lesson(state);
@@ -117,6 +170,12 @@ void draw_panels(AppState& state, double now) {
     if (state.ui.plots_panel) draw_plots_panel(state, now);
     if (state.ui.eyes_panel) draw_eyes_panel(state, now);
   }
+  // The height each panel of fixed content asked for this frame (its content, title bar and
+  // padding), for the next frame's layout in a lesson.
+  for (std::size_t i = 0; i < kPanelCount; ++i)
+    if (const ImGuiWindow* w = std::exchange(g_measured[i], nullptr))
+      state.ui.content_heights[i] = std::ceil(w->DC.CursorMaxPos.y - w->DC.CursorStartPos.y +
+                                              2 * w->WindowPadding.y + w->TitleBarHeight());
   draw_status_bar(state, now);
   if (state.ui.help) draw_help(state);
   draw_parameter_modals(state, now);
@@ -214,9 +273,14 @@ void draw_skin_panel(AppState& state, double now) {
   ImGui::SameLine();
   if (ImGui::SmallButton("none")) view.visible_parts.clear();
   ImGui::SameLine();
-  ImGui::TextDisabled("%d taxels in %zu parts", world.skin().total_taxels(),
-                      world.skin().parts().size());
-  if (ImGui::BeginTable("parts", 3, ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_RowBg)) {
+  // The parts' table and the selected taxel's details fold (a lesson that does not use
+  // them keeps them closed: [view] collapsed).
+  constexpr ImGuiTreeNodeFlags kFold = ImGuiTreeNodeFlags_NoTreePushOnOpen;
+  next_section_open(state.ui, "skin.parts", true);
+  const bool parts_open = ImGui::TreeNodeEx("parts", kFold, "%d taxels in %zu parts",
+                                            world.skin().total_taxels(), world.skin().parts().size());
+  if (parts_open &&
+      ImGui::BeginTable("parts", 3, ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_RowBg)) {
     for (const SkinPart& part : world.skin().parts()) {
       ImGui::TableNextRow();
       ImGui::TableNextColumn();
@@ -244,15 +308,17 @@ void draw_skin_panel(AppState& state, double now) {
   if (view.selected.empty()) {
     ImGui::TextDisabled("Click a taxel to select it.");
   } else {
-    ImGui::Text("Selected: %zu taxel%s", view.selected.size(), view.selected.size() > 1 ? "s" : "");
+    next_section_open(state.ui, "skin.taxel", true);
+    const bool details = ImGui::TreeNodeEx("taxel", kFold, "Selected: %zu taxel%s",
+                                           view.selected.size(), view.selected.size() > 1 ? "s" : "");
     ImGui::SameLine();
     if (ImGui::SmallButton("clear")) view.selected.clear();
-    if (!view.selected.empty()) selected_taxel_details(state, view.selected.back());
+    if (details && !view.selected.empty()) selected_taxel_details(state, view.selected.back());
   }
 
   ImGui::Separator();
-  if (ImGui::CollapsingHeader("Model error (what the robot believes)",
-                              state.lesson ? ImGuiTreeNodeFlags_DefaultOpen : 0)) {
+  next_section_open(state.ui, "skin.model_error", state.lesson != nullptr);
+  if (ImGui::CollapsingHeader("Model error (what the robot believes)")) {
     if (view.selected.empty()) {
       ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
       ImGui::TextWrapped("Select a taxel: its part's skin moves along its normal.");
@@ -267,6 +333,7 @@ void draw_skin_panel(AppState& state, double now) {
       if (ImGui::IsItemHovered()) ImGui::SetTooltip("the true calibration: no model error");
     }
   }
+  next_section_open(state.ui, "skin.calibration", false);
   if (ImGui::CollapsingHeader("Calibration (skinGui position files)")) {
     const auto& ids = kAllSkinParts;
     ImGui::SetNextItemWidth(120);

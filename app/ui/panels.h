@@ -43,6 +43,11 @@ void place(PanelId id);
 // place(id), then ImGui::Begin. False when the panel is collapsed: nothing to draw, and
 // ImGui::End was called; true: draw the panel, then call ImGui::End.
 bool begin_panel(PanelId id, const char* title, bool* open);
+// Before the header of a collapsible section (a CollapsingHeader or TreeNode): the first
+// time it is drawn since the scene opened, opens it as `open_by_default` says, or closes
+// it when the scene's [view] collapsed names it (`name`: "skin.taxel"). Afterwards the
+// user's clicks decide.
+void next_section_open(UiState& ui, const char* name, bool open_by_default);
 // The last item's rectangle (min x, min y, max x, max y; screen px).
 ImVec4 item_rect();
 

@@ -264,7 +264,9 @@ void draw_parameters_panel(AppState& state, double now) {
   ImGui::Separator();
   bin_parameters(state, now);
   ImGui::Separator();
-  if (ImGui::CollapsingHeader("Files", ImGuiTreeNodeFlags_DefaultOpen)) files(state, now);
+  // In a lesson the files start closed: its steps ask about the parameters above them.
+  next_section_open(state.ui, "parameters.files", !state.lesson);
+  if (ImGui::CollapsingHeader("Files")) files(state, now);
   ImGui::End();
 }
 

@@ -243,7 +243,8 @@ void write_recorded_session(const AppState& state, const std::filesystem::path& 
   const Session s = state.recorder->session(world);
   write_file_atomic(dir / "summary.md",
                     run_summary(world, {state.scene.name, s.scene_file, s.seed, wall,
-                                        state.scene.control_mode != ControlMode::Off, ""}));
+                                        state.scene.control_mode != ControlMode::Off,
+                                        state.recorder->eyes().section(world)}));
 }
 
 // ---- [SECTION] Replay --------------------------------------------------------------------------

@@ -31,6 +31,7 @@
 #include <utility>
 #include <vector>
 
+#include "app/cli/eyes_summary.h"
 #include "sim/scene.h"
 
 namespace periskin {
@@ -80,8 +81,13 @@ class SessionRecorder {
   Session session(const World& world) const;
   std::size_t events() const { return session_.events.size(); }
   bool full() const;  // limits::kMaxSessionEvents reached: later actions are unrecorded
+  // What the robot's eyes saw, tick by tick (the window loop's after_tick), for the eyes'
+  // section of summary.md as `periskin run` writes it.
+  EyesTally& eyes() { return eyes_; }
+  const EyesTally& eyes() const { return eyes_; }
 
  private:
+  EyesTally eyes_;
   Session session_;
 };
 

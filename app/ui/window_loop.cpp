@@ -10,11 +10,13 @@
 
 #include <algorithm>
 #include <chrono>
+#include <functional>
 
 #include "app/ui/autosave.h"
 #include "app/ui/eye_cameras.h"
 #include "app/ui/frame.h"
 #include "app/ui/open_file.h"
+#include "app/ui/session_record.h"
 #include "render/framebuffer.h"
 #include "render/renderer.h"
 
@@ -237,7 +239,11 @@ bool WindowLoop::iterate() {
   // A stereo perception's eye pairs are rendered during the steps (a loaded scene brings a
   // new World, so the source is set every frame).
   state.world->set_eye_image_source(m.eyes.get());
-  state.stepper.advance(*state.world, wall_dt, std::clamp(0.5 * wall_dt, 0.03, 0.2));
+  // A recorded session tallies what the eyes saw after each tick, as `periskin run` does.
+  std::function<void()> tally;
+  if (state.recorder)
+    tally = [&] { state.recorder->eyes().after_tick(*state.world, m.eyes->pairs()); };
+  state.stepper.advance(*state.world, wall_dt, std::clamp(0.5 * wall_dt, 0.03, 0.2), tally);
   // On a robot, Periskin's outputs (pps_events_aggreg, skinGui) after each step.
   if (state.robot) state.robot->publish(*state.world);
   const double t = now();

@@ -33,12 +33,14 @@ void RealtimeStepper::slower() {
     }
 }
 
-int RealtimeStepper::advance(World& world, double wall_dt, double budget) {
+int RealtimeStepper::advance(World& world, double wall_dt, double budget,
+                             const std::function<void()>& after_tick) {
   using clock = std::chrono::steady_clock;
   int ticks = 0;
   const auto start = clock::now();
   while (pending_ticks_ > 0) {
     world.step();
+    if (after_tick) after_tick();
     --pending_ticks_;
     ++ticks;
   }
@@ -55,6 +57,7 @@ int RealtimeStepper::advance(World& world, double wall_dt, double budget) {
   int run = 0;
   while (debt_ >= World::kTimeStep * (1 - 1e-9)) {
     world.step();
+    if (after_tick) after_tick();
     debt_ -= World::kTimeStep;
     ++run;
     if ((run & 15) == 0 && std::chrono::duration<double>(clock::now() - start).count() > budget) {

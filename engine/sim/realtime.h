@@ -3,6 +3,8 @@
 // (MuJoCo simulate's "target / achieved" readout).
 #pragma once
 
+#include <functional>
+
 namespace periskin {
 
 class World;
@@ -23,8 +25,10 @@ class RealtimeStepper {
 
   // Advances `world` for `wall_dt` seconds of wall time at the target speed,
   // spending at most `budget` seconds of wall time on it, whatever the frame rate
-  // (frames up to 1 s apart are caught up in full). Returns the ticks run.
-  int advance(World& world, double wall_dt, double budget = 0.03);
+  // (frames up to 1 s apart are caught up in full). Returns the ticks run. `after_tick`,
+  // when given, runs after each tick (what a host tallies tick by tick, as a headless run).
+  int advance(World& world, double wall_dt, double budget = 0.03,
+              const std::function<void()>& after_tick = {});
   // Smoothed simulated seconds per wall second over the recent frames (0 when paused).
   double achieved_speed() const { return achieved_; }
 

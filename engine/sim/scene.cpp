@@ -148,6 +148,7 @@ void read_view(TomlTable& root, SceneDescription& d) {
     d.view.height = static_cast<int>((*v)[1]);
   }
   if (auto v = t->get_strings("panels")) d.view.panels = *v;
+  if (auto v = t->get_strings("collapsed")) d.view.collapsed = *v;
   t->finish();
 }
 

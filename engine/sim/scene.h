@@ -71,6 +71,10 @@ struct ViewSpec {                   // [view]
   // panels = ["robot", "skin", "view"] open at start. The names are the app's: the app
   // checks them (SceneDescription::location_of("view.panels[i]") says where each stands).
   std::vector<std::string> panels;
+  // collapsed = ["skin.parts", "skin.taxel"]: sections of the panels that start closed
+  // (names the app's too, checked there at "view.collapsed[i]"); a lesson closes what its
+  // steps do not use, so that what they do fits on the screen.
+  std::vector<std::string> collapsed;
 };
 
 struct ShowerSpec {       // [[showers]]

@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+#include <string>
+
 #include "app_test_support.h"
 #include "core/error.h"
 
@@ -32,6 +35,21 @@ TEST(AppStateTest, AnUnknownPanelIsAnErrorAtItsPlaceInTheScene) {
     EXPECT_EQ(e.where().field, "view.panels[1]");
     EXPECT_NE(e.message().find("unknown panel 'robots'"), std::string::npos) << e.what();
     EXPECT_NE(e.message().find("parameters"), std::string::npos);  // lists the known ones
+  }
+}
+
+TEST(AppStateTest, AnUnknownSectionIsAnErrorAtItsPlaceInTheScene) {
+  const AppState s = testing::app_state("[view]\ncollapsed = [\"skin.taxel\"]\n");
+  EXPECT_EQ(s.ui.collapsed_sections, std::set<std::string>{"skin.taxel"});
+  try {
+    testing::app_state("[view]\ncollapsed = [\"skin.parts\", \"skin.files\"]\n");
+    FAIL() << "accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.where().line, 2);
+    EXPECT_EQ(e.where().column, 28);
+    EXPECT_EQ(e.where().field, "view.collapsed[1]");
+    EXPECT_NE(e.message().find("unknown section 'skin.files'"), std::string::npos) << e.what();
+    EXPECT_NE(e.message().find("parameters.files"), std::string::npos);  // lists the known ones
   }
 }
 

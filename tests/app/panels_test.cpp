@@ -13,6 +13,7 @@
 
 #include "app/ui/autosave.h"
 #include "app/ui/imgui_setup.h"
+#include "app/ui/lesson_runner.h"
 #include "app/ui/representation_files.h"
 #include "app/ui/user_actions.h"
 #include "app_test_support.h"
@@ -193,6 +194,48 @@ TEST(PanelsTest, TheInspectorsPinButtonNeverCoversItsHeader) {
     const ImGuiWindow* w = ImGui::FindWindowByName("Taxel inspector");
     EXPECT_LT(w->Size.x, projector ? 400.0f : 300.0f) << "the panel kept its narrowed width";
   }
+}
+
+// What a class sees first in each lesson on a 1280x720 display: no panel needs its
+// scrollbar, every row shows whole (the lesson goldens show the same frames).
+TEST(PanelsTest, EveryLessonsFirstStepFitsA1280x720Display) {
+  int lessons = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(resource_file("scenes", "lessons"))) {
+    if (entry.path().extension() != ".toml") continue;
+    testing::ImGuiFrames frames;
+    AppState s = AppState::from_scene(SceneDescription{});
+    open_lesson(s, entry.path(), 0);
+    draw_some_frames(s, frames);
+    ++lessons;
+    int panels = 0;
+    for (const ImGuiWindow* w : GImGui->Windows) {
+      // The panels: not their child regions (the event list scrolls), nor the menu and
+      // status bars, which never scroll.
+      if (!w->Active || (w->Flags & (ImGuiWindowFlags_ChildWindow | ImGuiWindowFlags_NoScrollbar)))
+        continue;
+      panels += w->Size.y > 100;
+      EXPECT_LE(w->ScrollMax.y, 0.0f) << entry.path().filename() << ": the panel " << w->Name
+                                      << " scrolls (" << w->ContentSize.y << " px of content in "
+                                      << w->Size.y << ")";
+    }
+    EXPECT_GE(panels, 1) << entry.path().filename();
+  }
+  EXPECT_EQ(lessons, 7);
+}
+
+// A scene's [view] collapsed sections start closed: the Skin panel without its parts' table
+// and the selected taxel's details is shorter by their rows.
+TEST(PanelsTest, ASceneCollapsesTheSectionsItNames) {
+  const auto skin_content = [](const std::string& view) {
+    testing::ImGuiFrames frames;
+    AppState s = testing::app_state("[skin]\nselected = [\"l_forearm:291\"]\n[view]\npanels = [\"skin\"]\n" + view);
+    draw_some_frames(s, frames);
+    const ImGuiWindow* w = ImGui::FindWindowByName("Skin");
+    return w ? w->ContentSize.y / ImGui::GetFontSize() : 0.0f;  // in lines of text
+  };
+  const float open = skin_content("");
+  const float folded = skin_content("collapsed = [\"skin.parts\", \"skin.taxel\"]\n");
+  EXPECT_GT(open - folded, 7 + 8) << "7 parts and 8 rows of details";
 }
 
 TEST(PanelsTest, NoSelectionNoPinsAndAFrozenPlotStillDraw) {

@@ -1,14 +1,16 @@
 // Session record and replay: a scripted user acts through app/ui/user_actions.h while
 // the World advances by uneven frames, as the window advances it; `periskin run
 // --replay` of the recorded session writes the same representation bytes and the same
-// summary.md but for its wall-clock figures. And the session format refuses bad files
-// at their line and column.
+// summary.md but for its wall-clock figures (a stereo session's eyes included). And the
+// session format refuses bad files at their line and column.
 #include <gtest/gtest.h>
 
 #include <regex>
 #include <string>
 
 #include "app/ui/app_state.h"
+#include "app/ui/eye_cameras.h"
+#include "app/ui/headless.h"
 #include "app/ui/session_record.h"
 #include "app/ui/user_actions.h"
 #include "core/error.h"
@@ -101,6 +103,41 @@ TEST(SessionReplay, GivesTheSameRepresentationBytesAndSummary) {
       << out;
   EXPECT_NE(read_text_file(dir / "e" / "representation.pps"),
             read_text_file(dir / "rec" / "representation.pps"));
+}
+
+// A stereo session: the window tallies what the eyes saw after every tick (window_loop.cpp
+// hands the stepper an after_tick), so that its summary.md has the eyes' section that
+// `periskin run --replay` writes, figure for figure.
+TEST(SessionReplay, AStereoSessionWritesTheEyesSectionOfItsReplay) {
+  testing::TempDir dir;
+  const auto scene = resource_file("scenes", "stereo-learn-left-forearm.toml");
+  AppState s = AppState::from_scene(load_scene(scene, RobotModel::icub_v2()));
+  HeadlessRenderer gl(false);
+  RenderedEyes eyes(gl.renderer());
+  s.world->set_eye_image_source(&eyes);
+  s.recorder = std::make_shared<SessionRecorder>(scene.string(), false, s.scene.seed);
+  const auto tally = [&] { s.recorder->eyes().after_tick(*s.world, eyes.pairs()); };
+  for (int k = 0; k < 200; ++k) {  // uneven frames, as a window's
+    s.stepper.request_step(13 + (k * 7) % 11);
+    s.stepper.advance(*s.world, 0.0, 0.03, tally);
+  }
+  ASSERT_GT(eyes.pairs(), 60u);
+  EXPECT_GT(s.recorder->eyes().samples(), 0u) << "the eyes should have seen the shower's ball";
+  write_recorded_session(s, dir / "rec", 1.25);
+  const std::string recorded = read_text_file(dir / "rec" / "summary.md");
+  EXPECT_NE(recorded.find("## Perception: the robot's eyes"), std::string::npos) << recorded;
+  EXPECT_NE(recorded.find("- eye pairs: " + std::to_string(eyes.pairs()) + " rendered"),
+            std::string::npos)
+      << recorded;
+
+  std::string out;
+  ASSERT_EQ(run("--replay " + (dir / "rec" / "session.txt").string() + " --out " +
+                    (dir / "replay").string(),
+                &out),
+            0)
+      << out;
+  EXPECT_EQ(without_wall_clock(read_text_file(dir / "replay" / "summary.md")),
+            without_wall_clock(recorded));
 }
 
 TEST(SessionReplay, AnUnrecordedActionIsNamedByTheReplay) {
