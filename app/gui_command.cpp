@@ -125,6 +125,8 @@ void window_autosave(const Args& args, const WindowRun& run, AppState& state) {
   if (!run.frames && !args.flag("no-autosave")) open_autosave(state, args.flag("restore"));
 }
 
+int lesson_main(const std::vector<std::string>& argv);
+
 int gui_main(const std::vector<std::string>& argv) {
   Args args(argv, window_flags(), /*allow_positional=*/true);
   if (args.help()) {
@@ -139,6 +141,9 @@ int gui_main(const std::vector<std::string>& argv) {
   const std::string scene_file = args.positional().empty()
                                      ? resource_file("scenes", "default.toml").string()
                                      : args.positional().front();
+  // A lesson file opens as its lesson (its progress kept), as `periskin lesson FILE` and a
+  // drop on the window do.
+  if (is_lesson_file(scene_file)) return lesson_main(argv);
   const WindowRun run = window_run(args);
   AppState state = AppState::load(scene_file);
   print_scene_messages("gui", state.scene);

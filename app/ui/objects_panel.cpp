@@ -127,8 +127,10 @@ void approach_controls(AppState& state, double now) {
     if (ImGui::Button("Shower (S)")) toggle_shower(state, now);
     ImGui::SameLine();
     ImGui::SetNextItemWidth(-1);
-    ImGui::DragInt("##count", &c.shower_count, 1.0f, 1, 10000, "%d times",
+    // "Shower (S) of 100": what is left of the row holds "100 times" only in part.
+    ImGui::DragInt("##count", &c.shower_count, 1.0f, 1, 10000, "of %d",
                    ImGuiSliderFlags_AlwaysClamp);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("approaches in a shower");
   }
   if (sh.active || sh.started > 0) {
     char text[96];

@@ -48,9 +48,7 @@ std::string RecentFiles::add(const std::filesystem::path& path) {
   return {};
 }
 
-namespace {
-// A lesson file is a scene file with a [lesson] table.
-bool is_lesson(const std::filesystem::path& path) {
+bool is_lesson_file(const std::filesystem::path& path) {
   std::ifstream in(path);
   std::string line;
   while (std::getline(in, line)) {
@@ -59,14 +57,13 @@ bool is_lesson(const std::filesystem::path& path) {
   }
   return false;
 }
-}  // namespace
 
 bool open_file(AppState& state, const std::filesystem::path& path, double now) {
   const std::string ext = path.extension().string();
   try {
     if (ext == ".toml") {
       check_readable_file(path);
-      if (is_lesson(path)) {
+      if (is_lesson_file(path)) {
         open_lesson(state, path, now);
       } else {
         const RobotModel robot = RobotModel::icub_v2();

@@ -30,6 +30,9 @@ class RecentFiles {
   std::vector<std::string> files_;
 };
 
+// Whether a .toml file is a lesson (a scene file with a [lesson] table).
+bool is_lesson_file(const std::filesystem::path& path);
+
 // Opens `path` by its kind (above); reports in the status bar what it did or why not.
 // A scene replaces the World (the UI's projector mode stays); a lesson opens in the
 // Lesson panel. True when it opened; the file then joins state.recent (when set).

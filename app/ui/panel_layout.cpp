@@ -42,6 +42,26 @@ bool stack(const std::vector<ColumnEntry>& column, const OpenPanels& open, float
   const float column_h = (total > 1.0f ? 1.0f : total) * avail;
   std::vector<float> slot(shown.size());
   std::vector<bool> held(shown.size(), false);
+  const auto want = [&](std::size_t i) {
+    return fit ? (*fit)[static_cast<std::size_t>(shown[i].id)] : 0.0f;
+  };
+  // With `fit`, the panels of known content take its height whenever that leaves the
+  // panels that fill what they get (the inspector's plots) kMinFillHeight each.
+  constexpr float kMinFillHeight = 240.0f;
+  float fixed = 0, fills = 0;
+  for (std::size_t i = 0; i < shown.size(); ++i) {
+    const float gap = i == 0 ? 0.0f : kPanelMargin;
+    if (want(i) > 0)
+      fixed += std::max(want(i), kMinPanelHeight) + gap;
+    else
+      fixed += gap, ++fills;
+  }
+  if (fills > 0 && (column_h - fixed) / fills >= kMinFillHeight)
+    for (std::size_t i = 0; i < shown.size(); ++i)
+      if (want(i) > 0) {
+        slot[i] = std::max(want(i), kMinPanelHeight) + (i == 0 ? 0.0f : kPanelMargin);
+        held[i] = true;
+      }
   for (bool changed = true; changed;) {
     changed = false;
     float free_h = column_h, free_share = 0;
@@ -57,9 +77,8 @@ bool stack(const std::vector<ColumnEntry>& column, const OpenPanels& open, float
       if (slot[i] - gap < kMinPanelHeight) {
         slot[i] = kMinPanelHeight + gap;
         held[i] = changed = true;
-      } else if (const float want = fit ? (*fit)[static_cast<std::size_t>(shown[i].id)] : 0.0f;
-                 want > 0 && slot[i] - gap > std::max(want, kMinPanelHeight)) {
-        slot[i] = std::max(want, kMinPanelHeight) + gap;
+      } else if (want(i) > 0 && slot[i] - gap > std::max(want(i), kMinPanelHeight)) {
+        slot[i] = std::max(want(i), kMinPanelHeight) + gap;
         held[i] = changed = true;
       }
     }

@@ -70,6 +70,17 @@ TEST(GuiCommandTest, RestoreNeedsTheAutosave) {
   EXPECT_EQ(run_in(home.path(), kScene + " --restore --frames 3").exit_code, 2);
 }
 
+// `periskin LESSON.toml` opens the lesson, as `periskin lesson FILE` does: without a display it
+// gets as far as the window (it used to refuse the file's [lesson] table as an unknown key).
+TEST(GuiCommandTest, ALessonFileOpensAsItsLesson) {
+  testing::TempDir home;
+  const RunResult r =
+      run_in(home.path(), resource_file("scenes", "lessons").string() + "/05-model-errors.toml --frames 1");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_EQ(r.output.find("unknown key"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("display"), std::string::npos) << r.output;
+}
+
 TEST(GuiCommandTest, ScriptedRunsNeverWriteAutosaves) {
   testing::TempDir home;
   // Without a display the window cannot open; nothing may have been written on the way.

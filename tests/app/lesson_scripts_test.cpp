@@ -326,11 +326,11 @@ TEST(LessonRunnerTest, UnknownPanelsAreRefusedWhereTheyAreWritten) {
     return std::string();
   };
   const std::string step = error_of("camera = \"left_arm\"", "panels = [\"dock\"]");
-  EXPECT_NE(step.find("01-skin.toml:36:10: steps[0].panels: unknown panel 'dock' (known: robot"),
+  EXPECT_NE(step.find("01-skin.toml:37:10: steps[0].panels: unknown panel 'dock' (known: robot"),
             std::string::npos)
       << step;
   const std::string check = error_of("panel(skin) == 1", "panel(dock) == 1");
-  EXPECT_NE(check.find("01-skin.toml:35:9: steps[0].check: check 'panel(dock) == 1': unknown "
+  EXPECT_NE(check.find("01-skin.toml:36:9: steps[0].check: check 'panel(dock) == 1': unknown "
                        "panel 'dock'"),
             std::string::npos)
       << check;

@@ -196,29 +196,33 @@ TEST(PanelsTest, TheInspectorsPinButtonNeverCoversItsHeader) {
   }
 }
 
-// What a class sees first in each lesson on a 1280x720 display: no panel needs its
-// scrollbar, every row shows whole (the lesson goldens show the same frames).
-TEST(PanelsTest, EveryLessonsFirstStepFitsA1280x720Display) {
+// What a class sees in each step of each lesson on a 1280x720 display (the step's panels
+// opened, as Shift+N reaches it): no panel needs its scrollbar, every row shows whole (the
+// lesson goldens show the first steps).
+TEST(PanelsTest, EveryLessonStepFitsA1280x720Display) {
   int lessons = 0;
   for (const auto& entry : std::filesystem::directory_iterator(resource_file("scenes", "lessons"))) {
     if (entry.path().extension() != ".toml") continue;
     testing::ImGuiFrames frames;
     AppState s = AppState::from_scene(SceneDescription{});
     open_lesson(s, entry.path(), 0);
-    draw_some_frames(s, frames);
     ++lessons;
-    int panels = 0;
-    for (const ImGuiWindow* w : GImGui->Windows) {
-      // The panels: not their child regions (the event list scrolls), nor the menu and
-      // status bars, which never scroll.
-      if (!w->Active || (w->Flags & (ImGuiWindowFlags_ChildWindow | ImGuiWindowFlags_NoScrollbar)))
-        continue;
-      panels += w->Size.y > 100;
-      EXPECT_LE(w->ScrollMax.y, 0.0f) << entry.path().filename() << ": the panel " << w->Name
-                                      << " scrolls (" << w->ContentSize.y << " px of content in "
-                                      << w->Size.y << ")";
+    for (std::size_t step = 1; step <= s.lesson->steps(); ++step) {
+      draw_some_frames(s, frames);
+      int panels = 0;
+      for (const ImGuiWindow* w : GImGui->Windows) {
+        // The panels: not their child regions (the event list scrolls), nor the menu and
+        // status bars, which never scroll.
+        if (!w->Active || (w->Flags & (ImGuiWindowFlags_ChildWindow | ImGuiWindowFlags_NoScrollbar)))
+          continue;
+        panels += w->Size.y > 100;
+        EXPECT_LE(w->ScrollMax.y, 0.0f)
+            << entry.path().filename() << ", step " << step << ": the panel " << w->Name
+            << " scrolls (" << w->ContentSize.y << " px of content in " << w->Size.y << ")";
+      }
+      EXPECT_GE(panels, 1) << entry.path().filename() << ", step " << step;
+      frames.frame([&] { lesson_next(s, 0.0, /*skip=*/true); });
     }
-    EXPECT_GE(panels, 1) << entry.path().filename();
   }
   EXPECT_EQ(lessons, 7);
 }
@@ -407,3 +411,4 @@ TEST(PanelsTest, ExportButtonsWritePngAndCsvOfEveryPlot) {
 
 }  // namespace
 }  // namespace periskin::app
+
