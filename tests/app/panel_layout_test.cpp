@@ -166,5 +166,34 @@ TEST(PanelLayoutTest, OnANarrowDisplayTheEyesJoinTheRightColumn) {
   expect_tidy(r, d);
 }
 
+// Given their contents' heights (a lesson's layout), the panels of fixed content take just
+// that and the inspector, which fills what it gets, the rest of the column; when that would
+// leave the inspector less than 240 px, the shares decide again.
+TEST(PanelLayoutTest, PanelsOfKnownContentTakeItsHeightAndTheInspectorTheRest) {
+  const ImVec2 d(1280, 720);
+  const OpenPanels open = only({PanelId::Skin, PanelId::Inspector});
+  const auto i = [](PanelId id) { return static_cast<std::size_t>(id); };
+  const PanelRects shares = layout_panels(d, kStatus, open);
+  PanelHeights fit{};
+  fit[i(PanelId::Skin)] = 186;
+  fit[i(PanelId::Inspector)] = 0;  // fills
+  const PanelRects fitted = layout_panels(d, kStatus, open, 0.0f, 1.0f, &fit);
+  expect_tidy(fitted, d);
+  EXPECT_FLOAT_EQ(fitted[i(PanelId::Skin)]->size.y, 186);
+  const float column = shares[i(PanelId::Skin)]->size.y + kPanelMargin +
+                       shares[i(PanelId::Inspector)]->size.y;
+  EXPECT_FLOAT_EQ(fitted[i(PanelId::Inspector)]->size.y, column - 186 - kPanelMargin);
+  EXPECT_GT(fitted[i(PanelId::Inspector)]->size.y, shares[i(PanelId::Inspector)]->size.y);
+  // More than its share, as long as the inspector keeps 240 px.
+  fit[i(PanelId::Skin)] = 380;
+  const PanelRects tall = layout_panels(d, kStatus, open, 0.0f, 1.0f, &fit);
+  EXPECT_FLOAT_EQ(tall[i(PanelId::Skin)]->size.y, 380);
+  EXPECT_GE(tall[i(PanelId::Inspector)]->size.y, 240);
+  fit[i(PanelId::Skin)] = 600;
+  const PanelRects shared = layout_panels(d, kStatus, open, 0.0f, 1.0f, &fit);
+  EXPECT_FLOAT_EQ(shared[i(PanelId::Skin)]->size.y, shares[i(PanelId::Skin)]->size.y);
+  EXPECT_FLOAT_EQ(shared[i(PanelId::Inspector)]->size.y, shares[i(PanelId::Inspector)]->size.y);
+}
+
 }  // namespace
 }  // namespace periskin::app
