@@ -242,7 +242,10 @@ void as_the_ui_does(F&& call) {
 
 void toggle_pause(AppState& state, double now) {
   state.stepper.toggle_pause();
-  state.message(state.stepper.paused() ? "paused" : "running", now);
+  // The status bar shows "paused" already: the message says what to do next.
+  char text[64];
+  std::snprintf(text, sizeof text, "running at %.2gx", state.stepper.speed());
+  state.message(state.stepper.paused() ? "Space runs, Right arrow steps 1 ms" : text, now);
 }
 
 void step_ticks(AppState& state, int ticks) {

@@ -52,8 +52,11 @@ TEST_F(InteractionTest, SpacePausesAndRunsAgain) {
   ASSERT_FALSE(state_.stepper.paused());
   press(GLFW_KEY_SPACE);
   EXPECT_TRUE(state_.stepper.paused());
+  // The status bar says "paused" itself: the message says how to go on, not "paused" again.
+  EXPECT_EQ(state_.ui.status, "Space runs, Right arrow steps 1 ms");
   press(GLFW_KEY_SPACE);
   EXPECT_FALSE(state_.stepper.paused());
+  EXPECT_EQ(state_.ui.status, "running at 1x");
 }
 
 TEST_F(InteractionTest, RightArrowStepsOneTickAndShiftFifty) {
