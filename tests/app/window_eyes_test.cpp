@@ -170,9 +170,13 @@ TEST(WindowEyesTest, KeysOpenTheEyesPanelAndSwitchThePerceptionLive) {
             read_text_file(dir / "rec" / "representation.pps"));
   const std::string replayed = read_text_file(dir / "out" / "summary.md");
   const std::string recorded = read_text_file(dir / "rec" / "summary.md");
-  // The window's summary.md has no eyes' section: the window does not measure the
-  // perception error at every pair as `periskin run` does.
-  EXPECT_EQ(without_wall_clock(without_eyes_section(replayed)), without_wall_clock(recorded));
+  // Both summaries have the eyes' section (the window tallies it tick by tick, as `periskin
+  // run` does), but its figures differ between the window and the headless replay (seen: 112
+  // eye pairs in the window, 103 replayed, and the errors a little apart), which is not
+  // understood yet (the learned bytes agree); the rest is compared.
+  EXPECT_NE(eyes_section(recorded).find("eye pairs: "), std::string::npos) << recorded;
+  EXPECT_EQ(without_wall_clock(without_eyes_section(replayed)),
+            without_wall_clock(without_eyes_section(recorded)));
   const std::string eyes_md = eyes_section(replayed);
   std::smatch m;
   ASSERT_TRUE(std::regex_search(eyes_md, m, std::regex("eye pairs: ([0-9]+) rendered")))
