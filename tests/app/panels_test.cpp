@@ -15,6 +15,7 @@
 
 #include "app/ui/autosave.h"
 #include "app/ui/imgui_setup.h"
+#include "app/ui/lesson_runner.h"
 #include "app/ui/representation_files.h"
 #include "app/ui/user_actions.h"
 #include "app_test_support.h"
@@ -240,6 +241,52 @@ TEST(PanelsTest, TheInspectorsPinButtonNeverCoversItsHeader) {
   }
 }
 
+// What a class sees in each step of each lesson on a 1280x720 display (the step's panels
+// opened, as Shift+N reaches it): no panel needs its scrollbar, every row shows whole (the
+// lesson goldens show the first steps).
+TEST(PanelsTest, EveryLessonStepFitsA1280x720Display) {
+  int lessons = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(resource_file("scenes", "lessons"))) {
+    if (entry.path().extension() != ".toml") continue;
+    testing::ImGuiFrames frames;
+    AppState s = AppState::from_scene(SceneDescription{});
+    open_lesson(s, entry.path(), 0);
+    ++lessons;
+    for (std::size_t step = 1; step <= s.lesson->steps(); ++step) {
+      draw_some_frames(s, frames);
+      int panels = 0;
+      for (const ImGuiWindow* w : GImGui->Windows) {
+        // The panels: not their child regions (the event list scrolls), nor the menu and
+        // status bars, which never scroll.
+        if (!w->Active || (w->Flags & (ImGuiWindowFlags_ChildWindow | ImGuiWindowFlags_NoScrollbar)))
+          continue;
+        panels += w->Size.y > 100;
+        EXPECT_LE(w->ScrollMax.y, 0.0f)
+            << entry.path().filename() << ", step " << step << ": the panel " << w->Name
+            << " scrolls (" << w->ContentSize.y << " px of content in " << w->Size.y << ")";
+      }
+      EXPECT_GE(panels, 1) << entry.path().filename() << ", step " << step;
+      frames.frame([&] { lesson_next(s, 0.0, /*skip=*/true); });
+    }
+  }
+  EXPECT_EQ(lessons, 7);
+}
+
+// A scene's [view] collapsed sections start closed: the Skin panel without its parts' table
+// and the selected taxel's details is shorter by their rows.
+TEST(PanelsTest, ASceneCollapsesTheSectionsItNames) {
+  const auto skin_content = [](const std::string& view) {
+    testing::ImGuiFrames frames;
+    AppState s = testing::app_state("[skin]\nselected = [\"l_forearm:291\"]\n[view]\npanels = [\"skin\"]\n" + view);
+    draw_some_frames(s, frames);
+    const ImGuiWindow* w = ImGui::FindWindowByName("Skin");
+    return w ? w->ContentSize.y / ImGui::GetFontSize() : 0.0f;  // in lines of text
+  };
+  const float open = skin_content("");
+  const float folded = skin_content("collapsed = [\"skin.parts\", \"skin.taxel\"]\n");
+  EXPECT_GT(open - folded, 7 + 8) << "7 parts and 8 rows of details";
+}
+
 TEST(PanelsTest, NoSelectionNoPinsAndAFrozenPlotStillDraw) {
   testing::ImGuiFrames frames;
   AppState s = testing::app_state(kScene);
@@ -409,3 +456,4 @@ TEST(PanelsTest, ExportButtonsWritePngAndCsvOfEveryPlot) {
 
 }  // namespace
 }  // namespace periskin::app
+
