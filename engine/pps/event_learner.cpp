@@ -124,14 +124,16 @@ LearningReport PartLearner::learn_contact(double time, int object_id,
     const int k = part.index_of(id);
     if (k < 0) {
       ++report.unknown_touched_ids;
+      if (part.maps_to(id)) ++report.unrepresented_modules;
       continue;
     }
     if (!touched[k]) ++report.touched;
     touched[k] = 1;
   }
   Buffer* b = find(object_id);
-  if (!b || b->consumed || (report.touched == 0 && rule == ContactRule::Represented))
-    return report;
+  const bool teaches = report.touched > 0 || report.unrepresented_modules > 0 ||
+                       rule == ContactRule::AnyOnPart;
+  if (!b || b->consumed || !teaches) return report;
   if (std::isfinite(time)) drop_old(*b, time);
   if (b->samples.empty()) return report;
 

@@ -32,9 +32,13 @@
 namespace periskin {
 
 // Which contacts of the part teach (paper II-B.1):
-//  Represented: only those that press a taxel with a representation, as the original code
-//               did ("the fingers will not be considered"): with the 2015 template's four
-//               palm modules a touch on a fingertip teaches nothing;
+//  Represented: only those that press a represented taxel, one the part's mapping assigns
+//               to a virtual taxel (taxel2Repr >= 0), as the original code did ("the
+//               fingers will not be considered"): the virtual taxels pressed learn
+//               positives, the others negatives. The mapped id need not have a
+//               representation: the 2015 right-hand template maps module 124 but
+//               represents only 101, 103, 118 and 137, so a touch on 124 teaches the four
+//               negatives, and a touch on a fingertip (unmapped) teaches nothing;
 //  AnyOnPart:   every contact on the part's skin, as the paper words it ("for all the other
 //               taxels on the same body part ... negative examples"): the represented
 //               taxels a contact did not press learn its samples as negatives, so the palm
@@ -50,6 +54,7 @@ struct LearningReport {
   int negative_examples = 0;    // counts added over the other taxels
   int touched = 0;              // touched virtual taxels that have a representation
   int unknown_touched_ids = 0;  // touched ids that have no representation in this part
+  int unrepresented_modules = 0;  // of those, ids the part's mapping names (module 124)
 };
 
 class PartLearner {
@@ -66,11 +71,12 @@ class PartLearner {
                std::span<const Vec3> taxel_velocities = {});
 
   // Object `object_id` touched the part on the virtual taxels `touched_ids` (ids as in
-  // part.ids(), e.g. from part.touched_virtual_ids(contacted slots)). Learns into
+  // part.ids(), e.g. from part.touched_module_ids(contacted slots)). Learns into
   // `part`, which must be the part this learner was made for (same number of
   // representations; throws Error otherwise), refreshing each representation's table once.
-  // With no known id among `touched_ids` (the contact pressed only taxels without a
-  // representation) it learns under ContactRule::AnyOnPart only: negatives for every taxel.
+  // With no id of a representation among `touched_ids` it learns negatives for every
+  // taxel when one of the ids is mapped (part.maps_to: a module without a representation,
+  // as the original), or under ContactRule::AnyOnPart; otherwise nothing.
   LearningReport learn_contact(double time, int object_id, std::span<const int> touched_ids,
                                PartRepresentation& part,
                                ContactRule rule = ContactRule::Represented);

@@ -69,6 +69,21 @@ std::vector<int> PartRepresentation::touched_virtual_ids(std::span<const int> sl
   return out;
 }
 
+std::vector<int> PartRepresentation::touched_module_ids(std::span<const int> slots) const {
+  std::vector<int> out;
+  for (int s : slots) {
+    if (s < 0 || s >= slot_count()) continue;
+    const int id = mapping_[static_cast<std::size_t>(s)];
+    if (id >= 0 && std::find(out.begin(), out.end(), id) == out.end()) out.push_back(id);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+bool PartRepresentation::maps_to(int id) const {
+  return id >= 0 && std::find(mapping_.begin(), mapping_.end(), id) != mapping_.end();
+}
+
 void PartRepresentation::spread_to_slots(std::span<const float> per_representation,
                                          std::span<float> per_slot) const {
   for (std::size_t s = 0; s < per_slot.size(); ++s) {

@@ -52,8 +52,15 @@ class PartRepresentation {
   // Index of the representation that slot `slot` reports to (through the mapping), or -1.
   int representation_of_slot(int slot) const;
   // The distinct virtual taxel ids (with a representation) that the given contacted
-  // slots report to: what a skin contact "touches" for learning.
+  // slots report to.
   std::vector<int> touched_virtual_ids(std::span<const int> slots) const;
+  // The distinct ids the mapping gives the contacted slots (taxel2Repr >= 0), with or
+  // without a representation, ascending: what a skin contact "touches" for learning, as
+  // the 2015 code's getRepresentativeTaxels mapped a contact's taxel list (its right-hand
+  // template maps module 124's taxels to 124, which has no representation).
+  std::vector<int> touched_module_ids(std::span<const int> slots) const;
+  // Whether some slot's mapping names virtual taxel `id`.
+  bool maps_to(int id) const;
   // Copies per-representation values (activations) to every slot of its module, as
   // the iCub skinGui shows them; slots without a representation get 0.
   void spread_to_slots(std::span<const float> per_representation, std::span<float> per_slot) const;

@@ -271,7 +271,7 @@ LearningReport SkinPps::on_contact(double time, std::size_t p, int object_id,
                                    std::span<const int> slots) {
   if (!parts_[p].active) return {};
   PartRepresentation& rep = body_.parts()[parts_[p].body_index];
-  const std::vector<int> ids = rep.touched_virtual_ids(slots);
+  const std::vector<int> ids = rep.touched_module_ids(slots);
   if (ids.empty() && (contact_rule_ == ContactRule::Represented || slots.empty())) return {};
   return learners_[p].learn_contact(time, object_id, ids, rep, contact_rule_);
 }

@@ -77,8 +77,11 @@ class SkinPps {
   // Activations of every virtual taxel against `objects`.
   void evaluate(std::span<const PerceivedObject> objects);
   void observe(double time, std::span<const PerceivedObject> objects);
-  // A contact of `object_id` on part p at `slots`: learns (positives for the
-  // touched virtual taxels, negatives for the others of the part).
+  // A contact of `object_id` on part p at `slots`: learns (positives for the touched
+  // virtual taxels, negatives for the others of the part). What it touches is every id
+  // the mapping gives its slots (PartRepresentation::touched_module_ids), as the 2015
+  // code mapped a contact's whole taxel list: a mapped module without a representation
+  // (the palm's 124) makes it a contact whose represented taxels all learn negatives.
   LearningReport on_contact(double time, std::size_t part, int object_id,
                             std::span<const int> slots);
 

@@ -132,7 +132,11 @@ void sense_touch(const WorldModel& model, WorldState& state, const BodySource& b
       if (r.learned) {
         ++state.counters.learned_events;
         text += ": learned " + std::to_string(r.positive_examples) + " positive, " +
-                std::to_string(r.negative_examples) + " negative examples";
+                std::to_string(r.negative_examples) + " negative examples; modules";
+        // The virtual taxels the contact pressed, as the 2015 code mapped its taxel list
+        // (a module without a representation, the palm's 124, teaches only negatives).
+        for (int id : state.pps.part(*p).touched_module_ids(c.slots))
+          text += " " + std::to_string(id);
       }
     }
     state.log_event(std::move(text));

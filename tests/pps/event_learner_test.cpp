@@ -249,6 +249,30 @@ TEST(PartLearner, AContactOffTheRepresentedTaxelsTeachesNegativesUnderThePartRul
   EXPECT_FALSE(contact_rule_from_string("fingers"));
 }
 
+// The 2015 right-hand template maps module 124's taxels to 124 but gives it no
+// representation: a contact there is an event (its representative is touched), so the
+// represented taxels that saw the object learn it as a negative, under the default rule.
+TEST(PartLearner, AContactOnAMappedModuleWithoutARepresentationTeachesNegatives) {
+  Scene s;
+  s.part = PartRepresentation("r_hand", PpsParams{}, {3, 3, 15, 15, 27, 124, 124}, {3, 15, 27});
+  PartLearner learner(s.part);
+  const double contact = run_fall(learner, s, 0.15, 0.1, 0.01);
+  const int slots[] = {5, 6};
+  const std::vector<int> ids = s.part.touched_module_ids(slots);
+  ASSERT_EQ(ids, (std::vector<int>{124}));
+  const LearningReport r = learner.learn_contact(contact, 1, ids, s.part);
+  ASSERT_TRUE(r.learned);
+  EXPECT_EQ(r.touched, 0);
+  EXPECT_EQ(r.unknown_touched_ids, 1);
+  EXPECT_EQ(r.unrepresented_modules, 1);
+  EXPECT_EQ(r.positive_examples, 0);
+  EXPECT_GT(r.negative_examples, 0);
+  EXPECT_GT(s.part.by_id(3).negative_counts()[static_cast<std::size_t>(
+                BinAxis{-0.1, 0.2, 20}.index_of(0.1))],
+            0u);
+  EXPECT_EQ(s.part.by_id(27).total_samples(), 0u);  // a metre away: never in its field
+}
+
 TEST(PartLearner, TwoDimensionalLearningUsesTtc) {
   PartRepresentation part("p", PpsParams::two_dimensional(), {}, {3});
   PartLearner learner(part);

@@ -38,6 +38,13 @@ TEST(PartRepresentation, ByIdAndTouchedIds) {
   EXPECT_THROW(part.by_id(999), Error);  // in the mapping, but without a representation
   const int slots[] = {0, 1, 4, 3, 5, 77};
   EXPECT_EQ(part.touched_virtual_ids(slots), (std::vector<int>{101, 103}));
+  // What the 2015 code's getRepresentativeTaxels gave: every mapped id, 999 included.
+  EXPECT_EQ(part.touched_module_ids(slots), (std::vector<int>{101, 103, 999}));
+  const int only_unmapped[] = {3, 77, -4};
+  EXPECT_TRUE(part.touched_module_ids(only_unmapped).empty());
+  EXPECT_TRUE(part.maps_to(999));
+  EXPECT_FALSE(part.maps_to(102));
+  EXPECT_FALSE(part.maps_to(-1));
   EXPECT_EQ(part.total_samples(), 1u);
   part.clear_counts();
   EXPECT_EQ(part.total_samples(), 0u);

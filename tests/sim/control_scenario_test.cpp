@@ -192,6 +192,46 @@ TEST(PaperSettingScenario, TheActivationRisesAsTheObjectComesCloser) {
   });
 }
 
+// The right palm is not held to the rise above: its four modules lie inside one another's
+// fields (7 cm wide at the skin), so the module that reacts first (101, touched in 32 of
+// the 57 learned events, 61% of its samples positive) has a curve whose plateau is 0.65 of
+// its peak, and 0.4 of the peak is crossed at the field's edge, as on the real robot's
+// learned file (README "Two meanings of 0.4"). This pins that figure: a change that makes
+// the palm's curve rise fails here and has the README rewritten.
+TEST(PaperSettingScenario, TheRightPalmCrossesTheThresholdAtTheEdgeOfItsField) {
+  on_each_seed("avoidance-right-palm.toml", std::nullopt, [](const SessionResult& r) {
+    const Rise k = rise_of(r);
+    EXPECT_GE(k.crossed, 18);
+    EXPECT_LE(k.rose, 2);
+    EXPECT_LT(k.median_travel, 0.015);
+  });
+}
+
+// The palm's template is the 2015 code's: four represented modules, and module 124 (the
+// thumb side) named by the mapping but without a representation, so a touch there is a
+// learned event whose four modules all learn negatives; the fingertips are unmapped.
+TEST(PaperSettingScenario, ThePalmTemplateMapsModule124WithoutARepresentation) {
+  const World w(demo("train-right-palm.toml"));
+  const auto p = w.part_index(SkinPartId::RightHand);
+  ASSERT_TRUE(p);
+  const PartRepresentation& part = w.pps().part(*p);
+  EXPECT_EQ(part.ids(), (std::vector<int>{101, 103, 118, 137}));
+  EXPECT_TRUE(part.maps_to(124));
+  int palm = 0, on_124 = 0;
+  for (const Taxel& t : w.skin().parts()[*p].taxels) {
+    const int id = part.mapping()[static_cast<std::size_t>(t.slot)];
+    if (t.slot < 96) {
+      EXPECT_EQ(id, -1) << "fingertip slot " << t.slot;
+      continue;
+    }
+    ++palm;
+    EXPECT_GE(id, 0) << "palm slot " << t.slot;
+    on_124 += id == 124;
+  }
+  EXPECT_EQ(palm, 44);  // 48 slots, four thermal pads
+  EXPECT_EQ(on_124, 8);
+}
+
 // The 2D demos stay as options (their files carry the 2D setting they were learned in).
 TEST(TwoDimensionalScenario, AvoidanceKeepsTheLeftForearmUntouched) {
   const SessionResult r =
