@@ -10,9 +10,12 @@
 #include <cfloat>
 #include <chrono>
 #include <filesystem>
+#include <optional>
+#include <set>
 
 #include "app/ui/autosave.h"
 #include "app/ui/imgui_setup.h"
+#include "app/ui/lesson_runner.h"
 #include "app/ui/representation_files.h"
 #include "app/ui/user_actions.h"
 #include "app_test_support.h"
@@ -107,6 +110,49 @@ TEST(PanelsTest, TheRealLearnedFilesRenderInTheInspector) {
   }
 }
 
+// Distinct vertex colours the inspector drew (its window and its plots' child windows).
+std::size_t inspector_colours() {
+  std::set<ImU32> colours;
+  for (ImGuiWindow* w : ImGui::GetCurrentContext()->Windows) {
+    if (!w->WasActive || std::string(w->Name).rfind("Taxel inspector", 0) != 0) continue;
+    for (const ImDrawVert& v : w->DrawList->VtxBuffer) colours.insert(v.col);
+  }
+  return colours.size();
+}
+
+// The real robot's learned 2D file in the inspector: every learned taxel, selected, draws
+// its D x TTC heat map, many shades where an unlearned taxel's map is of one.
+TEST(PanelsTest, TheRealLearned2DFileRendersItsHeatMapsInTheInspector) {
+  PERISKIN_REQUIRE_SHARED(file, "pps-learned/taxels2D_learned_rightHandLeftForearm.ini");
+  testing::ImGuiFrames frames;
+  AppState s = testing::app_state("[scene]\nname = \"real\"\n[pps]\nmodality = \"2D\"\n"
+                                  "[view]\npanels = [\"inspector\"]\n");
+  import_ini_representation(*s.world, file);
+  const SkinPps& pps = s.world->pps();
+  // A taxel that learned nothing (the torso's): the baseline of the panel's own colours.
+  const std::size_t torso = *s.world->part_index(SkinPartId::Torso);
+  ASSERT_EQ(pps.part(torso).total_samples(), 0u);
+  select_taxel(s, {SkinPartId::Torso, pps.taxel_slots(torso).front()}, false, 0.0);
+  draw_some_frames(s, frames, 2);
+  const std::size_t baseline = inspector_colours();
+  int learned = 0;
+  for (std::size_t p = 0; p < pps.part_count(); ++p)
+    for (int k = 0; k < pps.part(p).size(); ++k) {
+      if (pps.part(p).representation(k).total_samples() == 0) continue;
+      ASSERT_EQ(pps.part(p).representation(k).modality(), Modality::D2);
+      std::optional<int> slot;
+      for (int sl : pps.taxel_slots(p))
+        if (pps.part(p).representation_of_slot(sl) == k) slot = sl;
+      if (!slot) continue;
+      ++learned;
+      select_taxel(s, {s.world->skin().parts()[p].id, *slot}, false, 0.0);
+      draw_some_frames(s, frames, 2);
+      EXPECT_GT(inspector_colours(), baseline + 100)  // measured: 363-417 against 44
+          << pps.part(p).name() << ":" << pps.part(p).ids()[static_cast<std::size_t>(k)];
+    }
+  EXPECT_EQ(learned, 13);  // the file's learned taxels (IniFormat counts them too)
+}
+
 // The inspector's header row, from its window's draw list: the Pin button's frame (the
 // topmost of the button colour) and the disabled text ("virtual 207 (1D)") beside it. No
 // glyph of that text lies under the button, and the button stays inside the panel.
@@ -193,6 +239,52 @@ TEST(PanelsTest, TheInspectorsPinButtonNeverCoversItsHeader) {
     const ImGuiWindow* w = ImGui::FindWindowByName("Taxel inspector");
     EXPECT_LT(w->Size.x, projector ? 400.0f : 300.0f) << "the panel kept its narrowed width";
   }
+}
+
+// What a class sees in each step of each lesson on a 1280x720 display (the step's panels
+// opened, as Shift+N reaches it): no panel needs its scrollbar, every row shows whole (the
+// lesson goldens show the first steps).
+TEST(PanelsTest, EveryLessonStepFitsA1280x720Display) {
+  int lessons = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(resource_file("scenes", "lessons"))) {
+    if (entry.path().extension() != ".toml") continue;
+    testing::ImGuiFrames frames;
+    AppState s = AppState::from_scene(SceneDescription{});
+    open_lesson(s, entry.path(), 0);
+    ++lessons;
+    for (std::size_t step = 1; step <= s.lesson->steps(); ++step) {
+      draw_some_frames(s, frames);
+      int panels = 0;
+      for (const ImGuiWindow* w : GImGui->Windows) {
+        // The panels: not their child regions (the event list scrolls), nor the menu and
+        // status bars, which never scroll.
+        if (!w->Active || (w->Flags & (ImGuiWindowFlags_ChildWindow | ImGuiWindowFlags_NoScrollbar)))
+          continue;
+        panels += w->Size.y > 100;
+        EXPECT_LE(w->ScrollMax.y, 0.0f)
+            << entry.path().filename() << ", step " << step << ": the panel " << w->Name
+            << " scrolls (" << w->ContentSize.y << " px of content in " << w->Size.y << ")";
+      }
+      EXPECT_GE(panels, 1) << entry.path().filename() << ", step " << step;
+      frames.frame([&] { lesson_next(s, 0.0, /*skip=*/true); });
+    }
+  }
+  EXPECT_EQ(lessons, 7);
+}
+
+// A scene's [view] collapsed sections start closed: the Skin panel without its parts' table
+// and the selected taxel's details is shorter by their rows.
+TEST(PanelsTest, ASceneCollapsesTheSectionsItNames) {
+  const auto skin_content = [](const std::string& view) {
+    testing::ImGuiFrames frames;
+    AppState s = testing::app_state("[skin]\nselected = [\"l_forearm:291\"]\n[view]\npanels = [\"skin\"]\n" + view);
+    draw_some_frames(s, frames);
+    const ImGuiWindow* w = ImGui::FindWindowByName("Skin");
+    return w ? w->ContentSize.y / ImGui::GetFontSize() : 0.0f;  // in lines of text
+  };
+  const float open = skin_content("");
+  const float folded = skin_content("collapsed = [\"skin.parts\", \"skin.taxel\"]\n");
+  EXPECT_GT(open - folded, 7 + 8) << "7 parts and 8 rows of details";
 }
 
 TEST(PanelsTest, NoSelectionNoPinsAndAFrozenPlotStillDraw) {
@@ -364,3 +456,4 @@ TEST(PanelsTest, ExportButtonsWritePngAndCsvOfEveryPlot) {
 
 }  // namespace
 }  // namespace periskin::app
+

@@ -320,8 +320,47 @@ TEST(SceneCheck, TheRealPalmFilesLoadAsCalibrations) {
   testing::TempDir dir;
   const SceneDescription d = load(dir, "[skin.calibration]\nl_hand = \"" + left.string() +
                                            "\"\nr_hand = \"" + right.string() + "\"\n");
-  EXPECT_EQ(d.warnings.size(), 2u);  // the fingertips, located at each line
+  ASSERT_EQ(d.warnings.size(), 2u);  // the fingertips, located at each line
+  // Each at its own calibration key, naming its file (an error once stopped here, naming none).
+  for (const Warning& w : d.warnings) {
+    const bool is_left = w.where.field == "skin.calibration.l_hand";
+    EXPECT_TRUE(is_left || w.where.field == "skin.calibration.r_hand") << w.text();
+    EXPECT_EQ(w.where.line, is_left ? 2 : 3) << w.text();
+    const std::string file = (is_left ? left : right).filename().string();
+    EXPECT_NE(w.text().find(file), std::string::npos) << w.text();
+    EXPECT_NE(w.text().find("report to representatives without a taxel"), std::string::npos)
+        << w.text();
+  }
+  EXPECT_NE(d.warnings[0].where.field, d.warnings[1].where.field);
   EXPECT_NO_THROW(World{d});
+}
+
+// A real 45 cm file (the later demos' range) loaded by a scene: the World's field reaches
+// 45 cm. An object 35 cm out along a learned virtual taxel's normal is in its field and
+// activates it; at 46 cm it is out.
+TEST(SceneCheck, TheReal45cmFileGivesA45cmField) {
+  PERISKIN_REQUIRE_SHARED(path, "pps-learned/taxels1D_45cmRF_skinV2_perfect_all.ini");
+  testing::TempDir dir;
+  const World w(load(dir, "[pps]\nload = \"" + path.string() + "\"\n"));
+  EXPECT_DOUBLE_EQ(w.pps().params().d_max, 0.45);
+  int checked = 0;
+  for (std::size_t p = 0; p < w.pps().part_count(); ++p) {
+    const PartRepresentation& part = w.pps().part(p);
+    for (int k = 0; k < part.size() && checked < 8; ++k) {
+      if (part.representation(k).total_samples() == 0) continue;
+      EXPECT_DOUBLE_EQ(part.params().d_max, 0.45) << part.name();
+      const TaxelPose& t = w.pps().virtual_poses(p)[static_cast<std::size_t>(k)];
+      PerceivedObject o{1, t.position + 0.35 * t.normal, Vec3::Zero(), -1};
+      const TaxelObservation in = w.pps().observe_virtual(p, static_cast<std::size_t>(k), o);
+      EXPECT_TRUE(in.inside) << part.name() << ":" << part.ids()[static_cast<std::size_t>(k)];
+      EXPECT_NEAR(in.distance, 0.35, 1e-9);
+      EXPECT_GT(part.representation(k).activation(in.distance), 0.0) << part.name();
+      o.position = t.position + 0.46 * t.normal;
+      EXPECT_FALSE(w.pps().observe_virtual(p, static_cast<std::size_t>(k), o).inside);
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 8);
 }
 
 }  // namespace
