@@ -69,7 +69,7 @@ namespace {
 // The sections of the panels that fold, by the names [view] collapsed gives them.
 constexpr const char* kSectionNames[] = {"skin.parts",       "skin.taxel",
                                          "skin.model_error", "skin.calibration",
-                                         "parameters.files"};
+                                         "parameters.rules", "parameters.files"};
 }  // namespace
 
 std::string section_names() {

@@ -1,8 +1,8 @@
-// The Parameters panel, all live: threshold, sigma, receptive field, buffers,
-// sampling, normalisation; the bins (modality, ranges, counts) ask first when the
-// change would reset learned counts (SkinPps::changes_layout). Then the files:
-// save, load and reset of representations (own format) and import/export of the
-// original .ini files, and the autosave.
+// The Parameters panel, all live: threshold, sigma, normalisation, receptive field,
+// which taxels have one, which contacts teach, buffers, sampling; the bins (modality,
+// ranges, counts) ask first when the change would reset learned counts
+// (SkinPps::changes_layout). Then the files: save, load and reset of representations
+// (own format) and import/export of the original .ini files, and the autosave.
 //
 // [SECTION] Live parameters
 // [SECTION] Bins (confirmed)
@@ -27,7 +27,36 @@ void label(const char* text) {
   row_label(text, kLabels);
 }
 
+// What the control above does, and which choice the paper/2015 code made.
+void tooltip(const char* text) {
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", text);
+}
+
 // ---- [SECTION] Live parameters -----------------------------------------------------------------
+// Which taxels have a field and which contacts teach ([pps] fields, contacts).
+void learning_rules(AppState& state, PpsParams& p, bool& changed, double now) {
+  int fields = p.fields == TaxelFields::Virtual ? 0 : 1;
+  label("fields");
+  if (ImGui::Combo("##fields", &fields, "virtual taxels (paper)\0every taxel\0")) {
+    p.fields = fields == 0 ? TaxelFields::Virtual : TaxelFields::EveryTaxel;
+    changed = true;
+  }
+  tooltip(
+      "Which taxels have a receptive field ([pps] fields). Virtual, the paper's and\n"
+      "the 2015 code's (the default): the triangle centres only, a module's taxels\n"
+      "show its centre's activation. Every taxel: each at its own pose, reading its\n"
+      "virtual taxel's representation (closes the gaps between narrow fields).");
+  int contacts = state.world->pps().contact_rule() == ContactRule::Represented ? 0 : 1;
+  label("contacts");
+  if (ImGui::Combo("##contacts", &contacts, "represented (2015)\0whole part (paper)\0"))
+    set_contact_rule(state, contacts == 0 ? ContactRule::Represented : ContactRule::AnyOnPart, now);
+  tooltip(
+      "Which contacts teach ([pps] contacts). Represented, the 2015 code's (the\n"
+      "default): those that press a taxel mapped to a module (\"the fingers will not\n"
+      "be considered\"). Whole part, as the paper words it: every contact\n"
+      "on the part, the represented taxels it did not press learn negatives.");
+}
+
 void live_parameters(AppState& state, double now) {
   PpsParams& p = state.ui.parameters.edited;
   bool changed = false;
@@ -45,13 +74,19 @@ void live_parameters(AppState& state, double now) {
     p.normalisation = norm == 0 ? Normalisation::Probability : Normalisation::PeakOne;
     changed = true;
   }
+  tooltip(
+      "The 2015 code (the default): each curve divided by its own peak, so the\n"
+      "threshold is a fraction of it. Probability: the smoothed frequency of contact.");
   int preset = static_cast<int>(p.rf.preset);
   label("receptive field");
-  if (ImGui::Combo("##rf", &preset,
-                   "original (2015, 50 deg)\0later (square, 14 cm)\0custom\0")) {
+  if (ImGui::Combo("##rf", &preset, "original (2015, 50 deg)\0later (square, 14 cm)\0custom\0")) {
     p.rf.preset = static_cast<RfPreset>(preset);
     changed = true;
   }
+  tooltip(
+      "Original, the 2015 code's (the default): a 50 deg cone, 7 cm wide at the skin.\n"
+      "Later: the later code's square sector, 14 cm wide. Both reach as far as the\n"
+      "D range. Custom: the cone of the sliders below.");
   if (p.rf.preset == RfPreset::Custom) {
     v = static_cast<float>(rad2deg(p.rf.half_angle));
     label("RF half angle");
@@ -63,6 +98,11 @@ void live_parameters(AppState& state, double now) {
       p.rf.extent = v / 100.0, changed = true;
   } else {
     ImGui::TextDisabled("reaches %.0f cm, as the D range", p.d_max * 100);
+  }
+  // Not in a lesson: its steps teach the paper's rules, and its panels fit a 1280 x 720 display.
+  if (!state.lesson) {
+    next_section_open(state.ui, "parameters.rules", true);
+    if (ImGui::CollapsingHeader("Learning rules")) learning_rules(state, p, changed, now);
   }
   v = static_cast<float>(p.buffer_length);
   label("buffer length");
@@ -197,11 +237,10 @@ void files(AppState& state, double now) {
                 [&] { return save_representation_file(world, pc.representation_file); });
   ImGui::SameLine();
   if (ImGui::Button("Load"))
-    file_action(state, now,
-                [&] {
-                  note_unrecorded(state, "a representation file");
-                  return load_representation_file(world, pc.representation_file);
-                });
+    file_action(state, now, [&] {
+      note_unrecorded(state, "a representation file");
+      return load_representation_file(world, pc.representation_file);
+    });
   ImGui::SameLine();
   if (ImGui::Button("Reset the counts...")) pc.ask_reset = true;
   ImGui::SetNextItemWidth(-1);

@@ -61,6 +61,8 @@ Fields approach_fields(const ApproachRequest& r) {
 // The PPS parameters, every member (a key the session lacks keeps the World's value).
 Fields pps_fields(const PpsParams& p) {
   return {{"modality", std::string(to_string(p.modality))},
+          {"rf_preset", std::string(to_string(p.rf.preset))},
+          {"fields", std::string(to_string(p.fields))},
           {"rf_shape", std::string(to_string(p.rf.shape))},
           {"rf_half_angle", num(p.rf.half_angle)},
           {"rf_apex_offset", num(p.rf.apex_offset)},
@@ -185,6 +187,9 @@ PpsParams read_pps(const FieldReader& r, PpsParams p) {
       member = r.number(key);
   };
   if (r.find("modality")) p.modality = named<Modality>(r, "modality", modality_from_string);
+  // rf_preset and fields are optional: sessions recorded before they were live lack them.
+  if (r.find("rf_preset")) p.rf.preset = named<RfPreset>(r, "rf_preset", rf_preset_from_string);
+  if (r.find("fields")) p.fields = named<TaxelFields>(r, "fields", taxel_fields_from_string);
   if (r.find("rf_shape")) p.rf.shape = named<RfShape>(r, "rf_shape", rf_shape_from_string);
   if (r.find("rf_below_skin"))
     p.rf.below_skin = named<BelowSkin>(r, "rf_below_skin", below_skin_from_string);
@@ -515,6 +520,14 @@ void set_belief(AppState& state, const BodyErrors& belief, double now) {
   }
 }
 
+void set_contact_rule(AppState& state, ContactRule rule, double now) {
+  record(state, "contacts", {{"rule", std::string(to_string(rule))}});
+  state.world->set_contact_rule(rule);
+  state.message(rule == ContactRule::Represented ? "contacts: the represented taxels teach"
+                                                 : "contacts: any taxel of the part teaches",
+                now);
+}
+
 void reset_counts(AppState& state, double now) {
   record(state, "reset_counts");
   state.world->reset_counts();
@@ -613,6 +626,8 @@ void replay_action(AppState& state, const SessionEvent& e, const SourceLocation&
     JointVector j;
     for (int i = 0; i < kNumJoints; ++i) j[i] = q[static_cast<std::size_t>(i)];
     world.set_joints(j);
+  } else if (v == "contacts") {
+    world.set_contact_rule(named<ContactRule>(r, "rule", contact_rule_from_string));
   } else if (v == "reset_counts") {
     world.reset_counts();
   } else {

@@ -72,6 +72,8 @@ void replay_action(AppState& state, const SessionEvent& event, const SourceLocat
 void set_posture(AppState& state, const std::string& name, double now);
 void set_belief(AppState& state, const BodyErrors& belief, double now);
 void reset_counts(AppState& state, double now);
+// The Parameters panel's contacts rule ([pps] contacts): which contacts teach, live.
+void set_contact_rule(AppState& state, ContactRule rule, double now);
 // The Skin panel's model error: the robot believes the skin of the inspected taxel's part
 // `offset` m out along that taxel's normal (negative: into the body), as a miscalibration
 // would (paper Figs. 7 and 9). False when no taxel is inspected.

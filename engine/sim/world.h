@@ -182,6 +182,8 @@ class World {
   // Sets the PPS parameters (SkinPps::set_params) once the controller accepts the
   // threshold (validate_vote_threshold); on error nothing changes.
   void set_pps_params(const PpsParams& params);
+  // Which contacts teach (EventLearner::learn_contact): the scene's [pps] contacts at first.
+  void set_contact_rule(ContactRule rule) { state_.pps.set_contact_rule(rule); }
   // The control parts as the controller sees them: every taxel of each part with its
   // believed pose and activation (ControlTaxel::id = slot), refreshed every kTaxelPeriod.
   const std::vector<ControlPart>& control_parts() const { return state_.control_parts; }

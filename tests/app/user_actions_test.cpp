@@ -5,7 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include "app/ui/session_record.h"
 #include "app_test_support.h"
+#include "core/error.h"
+#include "sim/view_builder.h"
 
 namespace periskin::app {
 namespace {
@@ -195,6 +198,88 @@ TEST(UserActionsTest, ClearRemovesObjectsAndEndsADrag) {
   EXPECT_TRUE(s.world->objects().empty());
   EXPECT_FALSE(s.ui.drag.has_value());
   EXPECT_FALSE(s.world->dragged_object().has_value());
+}
+
+}  // namespace
+}  // namespace periskin::app
+
+namespace periskin::app {
+namespace {
+
+// The Parameters panel's fields mode is live: with the paper's virtual fields the
+// inspected taxel's field stands on its module's centre, with every_taxel on the taxel
+// itself, and the counts stay.
+TEST(UserActionsTest, TheFieldsModeAppliesLiveAndMovesTheTaxelsField) {
+  AppState s = testing::app_state(std::string(kScene) + "receptive_fields = true\n");
+  learn_something(s);
+  s.world->step_for(0.1);  // the virtual taxels' poses evaluated
+  const SkinPart& part = *s.world->skin().find(SkinPartId::LeftForearm);
+  const auto p_index = *s.world->part_index(SkinPartId::LeftForearm);
+  // A taxel of a represented module that is not the module's centre.
+  const Taxel* t = nullptr;
+  Vec3 own = Vec3::Zero(), centre = Vec3::Zero();
+  for (const Taxel& c : part.taxels) {
+    const int module = s.world->pps().part(p_index).representation_of_slot(c.slot);
+    if (module < 0) continue;
+    own = s.world->taxel_position(part, c);
+    centre = s.world->pps().virtual_poses(p_index)[static_cast<std::size_t>(module)].position;
+    if ((centre - own).norm() > 0.005) {
+      t = &c;
+      break;
+    }
+  }
+  ASSERT_NE(t, nullptr);
+  s.view.selected = {TaxelRef{SkinPartId::LeftForearm, t->slot}};
+  // The cone's apex: the 2015 field's cone starts at the taxel it belongs to.
+  const auto field_at = [&] {
+    const SceneView v = build_scene_view(*s.world, s.view);
+    EXPECT_EQ(v.cones.size(), 2u);  // the original field: its cylinder and its cone
+    return v.cones.empty() ? Vec3(Vec3::Constant(1e9)) : Vec3(v.cones.back().apex.cast<double>());
+  };
+  ASSERT_EQ(s.world->pps().params().fields, TaxelFields::Virtual);
+  EXPECT_LT((field_at() - centre).norm(), 1e-5);
+  PpsParams p = s.world->pps().params();
+  p.fields = TaxelFields::EveryTaxel;
+  apply_live_parameters(s, p, 0);
+  EXPECT_EQ(s.world->pps().params().fields, TaxelFields::EveryTaxel);
+  EXPECT_LT((field_at() - own).norm(), 1e-5);
+  EXPECT_EQ(s.world->pps().representation().total_samples(), 2u);
+  p.fields = TaxelFields::Virtual;
+  apply_live_parameters(s, p, 0);
+  s.world->step_for(0.1);  // a change of parameters places the virtual taxels again
+  EXPECT_LT((field_at() - centre).norm(), 1e-5);
+}
+
+// The contacts rule is the World's at once, and a recorded session repeats it (with the
+// fields mode and the field preset, which its "pps" action carries now).
+TEST(UserActionsTest, TheContactsRuleAppliesLiveAndASessionRepeatsIt) {
+  AppState s = testing::app_state(kScene);
+  s.recorder = std::make_shared<SessionRecorder>("", false, 1);
+  ASSERT_EQ(s.world->pps().contact_rule(), ContactRule::Represented);
+  set_contact_rule(s, ContactRule::AnyOnPart, 0);
+  EXPECT_EQ(s.world->pps().contact_rule(), ContactRule::AnyOnPart);
+  PpsParams p = s.world->pps().params();
+  p.fields = TaxelFields::EveryTaxel;
+  p.rf.preset = RfPreset::Later;
+  apply_live_parameters(s, p, 0);
+  const Session session = s.recorder->session(*s.world);
+  ASSERT_EQ(session.events.size(), 2u);
+
+  AppState replayed = testing::app_state(kScene);
+  for (const SessionEvent& e : session.events)
+    replay_action(replayed, e, {"s.txt", e.line, 1, e.verb});
+  EXPECT_EQ(replayed.world->pps().contact_rule(), ContactRule::AnyOnPart);
+  EXPECT_EQ(replayed.world->pps().params().fields, TaxelFields::EveryTaxel);
+  EXPECT_EQ(replayed.world->pps().params().rf.preset, RfPreset::Later);
+
+  SessionEvent bad{0, "contacts", {{"rule", "fingers"}}, 7};
+  try {
+    replay_action(replayed, bad, {"s.txt", 7, 1, "contacts"});
+    ADD_FAILURE() << "an unknown rule was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("s.txt:7"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(replayed.world->pps().contact_rule(), ContactRule::AnyOnPart);
 }
 
 }  // namespace
