@@ -247,7 +247,7 @@ int run_main(const std::vector<std::string>& argv) {
     if (player) player->apply_due(state);
     world.step();
     if (controlled) trace.record(world);
-    if (eyes) eyes_tally.after_tick(world, eyes->pairs());
+    if (eyes) eyes_tally.after_tick(world);
     if (tick % 500 == 499) {
       flush_logs();
       progress.update(world.time());

@@ -10,7 +10,8 @@
 
 namespace periskin::app {
 
-void EyesTally::after_tick(const World& world, std::uint64_t pairs) {
+void EyesTally::after_tick(const World& world) {
+  const std::uint64_t pairs = world.counters().eye_pairs;
   if (pairs == pairs_) return;
   pairs_ = pairs;
   for (const ObjectState& o : world.objects()) {

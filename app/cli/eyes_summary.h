@@ -13,10 +13,11 @@ namespace periskin::app {
 
 class EyesTally {
  public:
-  // After every tick of the World. `pairs`: the eye pairs the World asked for so far
-  // (RenderedEyes::pairs()). At a new pair, the distance of each simulated object to the
-  // nearest perceived one is a sample (none perceived: the object counts as not tracked).
-  void after_tick(const World& world, std::uint64_t pairs);
+  // After every tick of the World. At a new eye pair (the World's own count of the pairs its
+  // perception took, World::counters().eye_pairs, not a host's renderer's), the distance of
+  // each simulated object to the nearest perceived one is a sample (none perceived: the
+  // object counts as not tracked).
+  void after_tick(const World& world);
 
   // The section ("\n## Perception: the robot's eyes\n..."), with the approaches' table;
   // empty unless the World perceives through its eyes now.

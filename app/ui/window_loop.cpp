@@ -242,7 +242,7 @@ bool WindowLoop::iterate() {
   // A recorded session tallies what the eyes saw after each tick, as `periskin run` does.
   std::function<void()> tally;
   if (state.recorder)
-    tally = [&] { state.recorder->eyes().after_tick(*state.world, m.eyes->pairs()); };
+    tally = [&] { state.recorder->eyes().after_tick(*state.world); };
   state.stepper.advance(*state.world, wall_dt, std::clamp(0.5 * wall_dt, 0.03, 0.2), tally);
   // On a robot, Periskin's outputs (pps_events_aggreg, skinGui) after each step.
   if (state.robot) state.robot->publish(*state.world);

@@ -116,7 +116,7 @@ TEST(SessionReplay, AStereoSessionWritesTheEyesSectionOfItsReplay) {
   RenderedEyes eyes(gl.renderer());
   s.world->set_eye_image_source(&eyes);
   s.recorder = std::make_shared<SessionRecorder>(scene.string(), false, s.scene.seed);
-  const auto tally = [&] { s.recorder->eyes().after_tick(*s.world, eyes.pairs()); };
+  const auto tally = [&] { s.recorder->eyes().after_tick(*s.world); };
   for (int k = 0; k < 200; ++k) {  // uneven frames, as a window's
     s.stepper.request_step(13 + (k * 7) % 11);
     s.stepper.advance(*s.world, 0.0, 0.03, tally);

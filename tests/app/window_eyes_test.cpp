@@ -171,12 +171,12 @@ TEST(WindowEyesTest, KeysOpenTheEyesPanelAndSwitchThePerceptionLive) {
   const std::string replayed = read_text_file(dir / "out" / "summary.md");
   const std::string recorded = read_text_file(dir / "rec" / "summary.md");
   // Both summaries have the eyes' section (the window tallies it tick by tick, as `periskin
-  // run` does), but its figures differ between the window and the headless replay (seen: 112
-  // eye pairs in the window, 103 replayed, and the errors a little apart), which is not
-  // understood yet (the learned bytes agree); the rest is compared.
+  // run` does, from the World's own count of the pairs its perception took), and the same
+  // one: the window's figures are the replay's (the pairs, the errors, the approaches').
   EXPECT_NE(eyes_section(recorded).find("eye pairs: "), std::string::npos) << recorded;
   EXPECT_EQ(without_wall_clock(without_eyes_section(replayed)),
             without_wall_clock(without_eyes_section(recorded)));
+  EXPECT_EQ(eyes_section(replayed), eyes_section(recorded)) << session;
   const std::string eyes_md = eyes_section(replayed);
   std::smatch m;
   ASSERT_TRUE(std::regex_search(eyes_md, m, std::regex("eye pairs: ([0-9]+) rendered")))
