@@ -268,6 +268,9 @@ void World::set_control_params(const AvoidReachParams& params) {
 void World::set_pps_params(const PpsParams& params) {
   validate_vote_threshold(params.threshold);  // the controller must accept it first
   state_.pps.set_params(params);
+  // The new parts start from their link-local poses: place them again now, so that a
+  // paused app shows (and queries) the fields where the believed body has them.
+  state_.pps.update_poses(state_.believed.part_poses());
 }
 
 // ---- [SECTION] Time ----------------------------------------------------------------------------

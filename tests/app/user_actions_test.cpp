@@ -246,7 +246,8 @@ TEST(UserActionsTest, TheFieldsModeAppliesLiveAndMovesTheTaxelsField) {
   EXPECT_EQ(s.world->pps().representation().total_samples(), 2u);
   p.fields = TaxelFields::Virtual;
   apply_live_parameters(s, p, 0);
-  s.world->step_for(0.1);  // a change of parameters places the virtual taxels again
+  // No step: a change of parameters places the virtual taxels again at once (a paused
+  // app draws the field on the module's centre, not at its link-local pose).
   EXPECT_LT((field_at() - centre).norm(), 1e-5);
 }
 
