@@ -65,6 +65,14 @@ TEST(PanelsTest, EveryPanelDrawsDuringAShowerIn1DAnd2D) {
   EXPECT_NO_FATAL_FAILURE(draw_some_frames(s, frames));
 }
 
+// A taxel of the skin part `p` that reads its representation `k` (the last in slot order).
+std::optional<int> slot_reading(const SkinPps& pps, std::size_t p, int k) {
+  std::optional<int> slot;
+  for (int sl : pps.taxel_slots(p))
+    if (pps.part(p).representation_of_slot(sl) == k) slot = sl;
+  return slot;
+}
+
 // Vertices of this colour drawn by the inspector (its window and its plots' child windows).
 int inspector_vertices(ImU32 colour) {
   int n = 0;
@@ -94,10 +102,7 @@ TEST(PanelsTest, TheRealLearnedFilesRenderInTheInspector) {
     for (std::size_t p = 0; p < pps.part_count(); ++p)
       for (int k = 0; k < pps.part(p).size(); ++k) {
         if (pps.part(p).representation(k).total_samples() == 0) continue;
-        // A taxel of the skin that reads this representation.
-        std::optional<int> slot;
-        for (int sl : pps.taxel_slots(p))
-          if (pps.part(p).representation_of_slot(sl) == k) slot = sl;
+        const std::optional<int> slot = slot_reading(pps, p, k);
         if (!slot) continue;
         ++learned;
         select_taxel(s, {s.world->skin().parts()[p].id, *slot}, false, 0.0);
@@ -140,9 +145,7 @@ TEST(PanelsTest, TheRealLearned2DFileRendersItsHeatMapsInTheInspector) {
     for (int k = 0; k < pps.part(p).size(); ++k) {
       if (pps.part(p).representation(k).total_samples() == 0) continue;
       ASSERT_EQ(pps.part(p).representation(k).modality(), Modality::D2);
-      std::optional<int> slot;
-      for (int sl : pps.taxel_slots(p))
-        if (pps.part(p).representation_of_slot(sl) == k) slot = sl;
+      const std::optional<int> slot = slot_reading(pps, p, k);
       if (!slot) continue;
       ++learned;
       select_taxel(s, {s.world->skin().parts()[p].id, *slot}, false, 0.0);
