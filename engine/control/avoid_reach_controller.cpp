@@ -59,6 +59,16 @@ std::optional<ControlMode> control_mode_from(std::string_view name) {
   return std::nullopt;
 }
 
+std::string_view to_string(ControlOrientation o) {
+  return o == ControlOrientation::Free ? "free" : "hold";
+}
+
+std::optional<ControlOrientation> control_orientation_from(std::string_view name) {
+  if (name == "hold") return ControlOrientation::Hold;
+  if (name == "free") return ControlOrientation::Free;
+  return std::nullopt;
+}
+
 void validate_vote_threshold(double threshold) {
   kControl.in_range("threshold", threshold, Interval::closed(0, 0.999));
 }
@@ -67,6 +77,9 @@ void AvoidReachParams::validate() const {
   kControl.in_range("speed", speed, Interval::closed(1e-4, 1.0), "m/s");
   kControl.require(weighting == VoteWeighting::WeightedMean || weighting == VoteWeighting::Paper,
                    "weighting", "unknown weighting");
+  kControl.require(
+      orientation == ControlOrientation::Hold || orientation == ControlOrientation::Free,
+      "orientation", "unknown orientation");
   kControl.in_range("hold_time", hold_time, Interval::closed(0, 10), "s");
   kControl.in_range("return_delay", return_delay, Interval::closed(0, 60), "s");
   kControl.in_range("return_time", return_time, Interval::closed(0.01, 60), "s");
@@ -229,7 +242,8 @@ void AvoidReachController::tick_moving(const RobotModel& robot, const JointVecto
   }
   s.cartesian_velocity = v;
   if (v.squaredNorm() == 0) return;
-  PointVelocityTask task{chain_, frame_, p, v, params_.use_torso};
+  PointVelocityTask task{
+      chain_, frame_, p, v, params_.use_torso, params_.orientation == ControlOrientation::Hold};
   const PointVelocitySolution sol = solve_point_velocity(robot, q, task, params_.dls, dt);
   command_ = sol.qdot;
   s.predicted_velocity = sol.predicted_velocity;

@@ -11,7 +11,8 @@
 // Behaviour over time (the phases):
 //   Idle       nothing to do; zero command.
 //   Moving     a part voted this tick (status.triggered), or did so less than hold_time
-//              ago: P moves at `speed` along -N (Avoid) / +N (Reach). Between triggers
+//              ago: P moves at `speed` along -N (Avoid) / +N (Reach), the part keeping
+//              its orientation unless `orientation` frees it. Between triggers
 //              the last motion persists (P fixed on its part, direction fixed in the
 //              root frame), as the authors' demo did, so that an activation flickering
 //              around the threshold does not make the arm stutter. The motion stops
@@ -77,6 +78,14 @@ std::string_view to_string(ControlMode m);   // "off", "avoid", "reach"
 std::string_view to_string(ControlPhase p);  // "idle", "moving", "holding", "returning"
 std::optional<ControlMode> control_mode_from(std::string_view name);
 
+// What the moving part's frame does while P moves along N (point_velocity_ik.h):
+// Hold keeps its orientation as the joints left over allow (the iCub Cartesian
+// controller given a zero angular velocity, as the 2015 group's demo commanded it);
+// Free controls P only and lets the part turn as the minimum-norm motion does.
+enum class ControlOrientation { Hold, Free };
+std::string_view to_string(ControlOrientation o);  // "hold", "free"
+std::optional<ControlOrientation> control_orientation_from(std::string_view name);
+
 // ---- [SECTION] Parameters ----------------------------------------------------------------------
 // The threshold is not here: taxels whose activation is above the peripersonal
 // space's threshold vote (PpsParams::threshold; paper: 0.4, "a 40% chance of
@@ -85,7 +94,9 @@ std::optional<ControlMode> control_mode_from(std::string_view name);
 struct AvoidReachParams {
   double speed = 0.10;  // m/s of P (paper: the Cartesian controller's reference speed)
   VoteWeighting weighting = VoteWeighting::WeightedMean;  // see taxel_vote.h for why
-  bool use_torso = false;     // arm parts: the torso joints help (the demo moved the arm only)
+  bool use_torso = false;  // arm parts: the torso joints help (the demo moved the arm only)
+  // The part's orientation while it moves (the Cartesian controller's: held).
+  ControlOrientation orientation = ControlOrientation::Hold;
   double hold_time = 0.3;     // s the motion persists after the last trigger (demo)
   double return_delay = 1.0;  // s still before going home (demo's timeout)
   double return_time = 1.0;   // s for the return, at least (demo: 0.9 s trajectory time)

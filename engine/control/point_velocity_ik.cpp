@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -19,6 +20,9 @@ using Jacobian6 = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMax>;
 using Jacobian3 = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMax>;
 
 const FieldCheck kControl("control");
+// Damping of the orientation task (rad/s per rad/s): near a configuration where the
+// joints left over cannot turn the frame about some axis, that axis is given up.
+constexpr double kOrientationDamping = 0.05;
 
 void check_chain(const RobotModel& robot, ChainId chain, int frame) {
   kControl.require(
@@ -36,6 +40,28 @@ void compute_frames(const RobotModel& robot, const JointVector& q, ChainId chain
   std::array<double, kMax> angles{};
   for (std::size_t i = 0; i < map.size(); ++i) angles[i] = q[map[i]];
   robot.chain(chain).frames(angles.data(), frames);
+}
+
+// Adds to x (the position task's joint velocities) the motion in the position task's null
+// space that brings the frame's angular velocity Jw x closest to `target` (the header's
+// formula). J N = 0 to rounding, so P's velocity does not change.
+void hold_orientation(const Jacobian3& jp, const Jacobian3& jw, const Vec3& target,
+                      Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMax, 1>& x) {
+  using MatX = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMax, kMax>;
+  const int f = static_cast<int>(jp.cols());
+  // N = I - V V^T over the right singular vectors of the position Jacobian's range.
+  const Eigen::JacobiSVD<Jacobian3> svd(jp, Eigen::ComputeFullV);
+  const auto& v = svd.matrixV();
+  MatX n = MatX::Identity(f, f);
+  for (int k = 0; k < std::min(3, f); ++k)
+    if (svd.singularValues()[k] > 1e-9) n -= v.col(k) * v.col(k).transpose();
+  const Jacobian3 a = jw * n;
+  const Mat3 aat = a * a.transpose() + kOrientationDamping * kOrientationDamping * Mat3::Identity();
+  const Vec3 error = target - jw * x;
+  const Vec3 w = aat.ldlt().solve(error);
+  const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMax, 1> z = a.transpose() * w;
+  const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMax, 1> dq = n * z;
+  x += dq;
 }
 
 }  // namespace
@@ -78,7 +104,7 @@ PointVelocitySolution solve_point_velocity(const RobotModel& robot, const JointV
   const bool torso_moves = task.use_torso || task.chain == ChainId::Torso;
   std::array<int, kMax> joint{};  // flat joint of each column
   std::array<double, kMax> lo{}, hi{}, vmax{};
-  Jacobian3 j(3, 0);
+  Jacobian3 j(3, 0), jw(3, 0);  // position and angular Jacobians of the moving columns
   int m = 0;
   for (int i = 0; i <= task.frame; ++i) {
     const int flat = map[static_cast<std::size_t>(i)];
@@ -86,6 +112,8 @@ PointVelocitySolution solve_point_velocity(const RobotModel& robot, const JointV
     const JointInfo& info = robot.joints()[static_cast<std::size_t>(flat)];
     j.conservativeResize(3, m + 1);
     j.col(m) = j6.block<3, 1>(0, i);
+    jw.conservativeResize(3, m + 1);
+    jw.col(m) = j6.block<3, 1>(3, i);
     joint[static_cast<std::size_t>(m)] = flat;
     // The velocity bounds that keep q + qdot dt inside [min + margin, max - margin];
     // a joint already in the margin may only move inward.
@@ -101,7 +129,8 @@ PointVelocitySolution solve_point_velocity(const RobotModel& robot, const JointV
   std::array<bool, kMax> frozen{};
   std::array<double, kMax> qd{};
   Vec3 remaining = task.velocity;
-  Jacobian3 jf(3, m);
+  Vec3 remaining_w = Vec3::Zero();  // the angular velocity the free joints should give
+  Jacobian3 jf(3, m), jwf(3, m);
   std::array<int, kMax> free_cols{};
   for (int pass = 0; pass <= m; ++pass) {
     int f = 0;
@@ -134,7 +163,12 @@ PointVelocitySolution solve_point_velocity(const RobotModel& robot, const JointV
     }
     const Mat3& u = eig.eigenvectors();
     const Vec3 y = u * inverse_gain.cwiseProduct(u.transpose() * remaining);
-    const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMax, 1> x = jf.transpose() * y;
+    Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMax, 1> x = jf.transpose() * y;
+    if (task.hold_orientation) {
+      jwf.resize(3, f);
+      for (int k = 0; k < f; ++k) jwf.col(k) = jw.col(free_cols[static_cast<std::size_t>(k)]);
+      hold_orientation(jf, jwf, remaining_w, x);
+    }
 
     // The worst bound violation among the free joints, if any.
     int worst = -1;
@@ -156,6 +190,7 @@ PointVelocitySolution solve_point_velocity(const RobotModel& robot, const JointV
     const auto cs = static_cast<std::size_t>(c);
     qd[cs] = std::clamp(x[worst], lo[cs], hi[cs]);
     remaining -= j.col(c) * qd[cs];
+    remaining_w -= jw.col(c) * qd[cs];
     frozen[cs] = true;
     ++out.frozen_joints;
   }
@@ -177,6 +212,8 @@ PointVelocitySolution solve_point_velocity(const RobotModel& robot, const JointV
     out.qdot[joint[cs]] = std::clamp(qd[cs] * scale, lo[cs], hi[cs]);
   }
   out.predicted_velocity = predicted * scale;
+  for (int c = 0; c < m; ++c)
+    out.predicted_angular_velocity += jw.col(c) * out.qdot[joint[static_cast<std::size_t>(c)]];
   return out;
 }
 

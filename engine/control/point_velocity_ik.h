@@ -25,6 +25,20 @@
 // per joint). So no joint is ever driven past its limit, and the others make up
 // for the frozen one as far as they can.
 //
+// Orientation (PointVelocityTask::hold_orientation): the frame P is attached to keeps its
+// orientation as far as the joints left over by P's motion allow: with N = I - J^+ J the
+// null space of the position task and Jw the 3 x m angular Jacobian of the frame,
+//
+//   qdot = qdot_P + N Jw_N^T (Jw_N Jw_N^T + mu^2 I)^-1 (0 - Jw qdot_P),   Jw_N = Jw N,
+//
+// so P's velocity is untouched (J N = 0) and the frame's angular velocity is the smallest
+// the remaining joints reach (zero with the 7 arm joints on the hand, away from
+// singularities). This is what a velocity command to the iCub's Cartesian controller does
+// with a zero angular velocity (setTaskVelocities(v, 0): the 2015 group's demo), where the
+// position is the constraint and the orientation the cost. Without it only P is
+// controlled and the minimum-norm solution lets the part turn (the palm tilts 10-16
+// degrees over a 10 cm reach of the demo).
+//
 // Joint speed limits (JointInfo::max_velocity): when a joint would exceed its
 // limit the WHOLE qdot is scaled down by one factor, so the direction of P's
 // motion is kept and only its speed drops (reported in speed_scale).
@@ -45,6 +59,7 @@ struct PointVelocityTask {
   Vec3 point = Vec3::Zero();         // P, root frame, m
   Vec3 velocity = Vec3::Zero();      // desired velocity of P, root frame, m/s
   bool use_torso = false;            // arm chains: let the 3 torso joints help
+  bool hold_orientation = false;     // the frame keeps its orientation (see above)
 };
 
 struct DlsParams {
@@ -57,8 +72,9 @@ struct DlsParams {
 };
 
 struct PointVelocitySolution {
-  JointVector qdot = JointVector::Zero();  // rad/s; zero outside the task's joints
-  Vec3 predicted_velocity = Vec3::Zero();  // J qdot: the velocity P gets, m/s
+  JointVector qdot = JointVector::Zero();          // rad/s; zero outside the task's joints
+  Vec3 predicted_velocity = Vec3::Zero();          // J qdot: the velocity P gets, m/s
+  Vec3 predicted_angular_velocity = Vec3::Zero();  // Jw qdot: the frame's, rad/s
   double speed_scale = 1;  // < 1 when the joint speed limits slowed the whole motion
   // The fastest P could move in the solved direction with all joints within their
   // speed limits (m/s): how much headroom the command has.

@@ -456,6 +456,11 @@ void read_control(TomlTable& root, SceneDescription& d) {
       c.weighting = *w;
     }
     if (auto v = t->get_bool("torso")) c.use_torso = *v;
+    if (auto v = t->get_string("orientation")) {
+      const auto o = control_orientation_from(*v);
+      if (!o) throw t->error("orientation", "expected \"hold\" or \"free\"");
+      c.orientation = *o;
+    }
     if (auto v = t->get_number("hold", 0, 10)) c.hold_time = *v;
     if (auto v = t->get_number("return_delay", 0, 30)) c.return_delay = *v;
     if (auto v = t->get_number("return_time", 0.05, 30)) c.return_time = *v;

@@ -419,6 +419,8 @@ TEST(AvoidReachController, AbsurdParametersAreRejectedNamingTheField) {
   EXPECT_EQ(rejected_field([&](auto& p) { p.dls.damping = nan; }), "control.damping");
   EXPECT_EQ(rejected_field([](auto& p) { p.weighting = static_cast<VoteWeighting>(7); }),
             "control.weighting");
+  EXPECT_EQ(rejected_field([](auto& p) { p.orientation = static_cast<ControlOrientation>(7); }),
+            "control.orientation");
   EXPECT_EQ(rejected_field([](auto& p) { p.speed = 0.2; }), "(accepted)");
   auto rejected_threshold = [](double t) {
     try {
@@ -472,6 +474,10 @@ TEST(AvoidReachController, ModeAndPhaseNames) {
   for (ControlMode m : {ControlMode::Off, ControlMode::Avoid, ControlMode::Reach})
     EXPECT_EQ(control_mode_from(to_string(m)), m);
   EXPECT_FALSE(control_mode_from("catch").has_value());
+  for (ControlOrientation o : {ControlOrientation::Hold, ControlOrientation::Free})
+    EXPECT_EQ(control_orientation_from(to_string(o)), o);
+  EXPECT_FALSE(control_orientation_from("fixed").has_value());
+  EXPECT_EQ(AvoidReachParams{}.orientation, ControlOrientation::Hold);
   EXPECT_EQ(to_string(ControlPhase::Returning), "returning");
   EXPECT_EQ(to_string(ControlPhase::Holding), "holding");
 }

@@ -78,6 +78,55 @@ TEST(PointVelocityIk, StepMovesThePointAlongTheCommand) {
   EXPECT_GT(exact, total / 3) << "too few well-conditioned cases for the test to mean much";
 }
 
+// Holding the orientation (the Cartesian controller given a zero angular velocity): the
+// hand translates. P's motion is the same as without the hold (the orientation task lives
+// in the position task's null space), the hand's angular velocity drops from what the
+// minimum-norm motion gives (the palm turns) to about zero with the 7 arm joints, and the
+// forearm (5 joints up to frame 7: 2 left over) turns less than without the hold.
+TEST(PointVelocityIk, HoldingTheOrientationTranslatesThePart) {
+  const RobotModel& robot = icub();
+  Rng rng(11);
+  const double dt = 1e-3, speed = 0.10;
+  int hands = 0;
+  for (const Mount& m : kMounts) {
+    if (m.chain == ChainId::Torso || m.frame == 5) continue;  // the chest, the upper arm
+    for (const char* posture : {"home", "arms_forward", "look_at_hand"}) {
+      const JointVector q = robot.posture(posture);
+      const Vec3 p = chain_point(robot, q, m.chain, m.frame, m.local);
+      for (int trial = 0; trial < 8; ++trial) {
+        const Vec3 dir = Vec3(rng.gaussian(), rng.gaussian(), rng.gaussian()).normalized();
+        PointVelocityTask task{m.chain, m.frame, p, speed * dir, false};
+        const PointVelocitySolution free = solve_point_velocity(robot, q, task, DlsParams{}, dt);
+        task.hold_orientation = true;
+        const PointVelocitySolution held = solve_point_velocity(robot, q, task, DlsParams{}, dt);
+        const std::string what =
+            std::string(m.name) + " " + posture + " trial " + std::to_string(trial);
+        if (free.frozen_joints > 0 || held.frozen_joints > 0 || free.speed_scale < 1 ||
+            held.speed_scale < 1 || free.smallest_singular_value < DlsParams{}.damping_region)
+          continue;
+        // P: the same velocity, checked by forward kinematics.
+        const JointVector q1 = q + held.qdot * dt;
+        const Vec3 moved = chain_point(robot, q1, m.chain, m.frame, m.local) - p;
+        EXPECT_LT((moved - free.predicted_velocity * dt).norm(), 0.01 * speed * dt) << what;
+        // The frame's rotation over the step, by forward kinematics.
+        const Eigen::AngleAxisd turn(chain_frame(robot, q, m.chain, m.frame).linear().transpose() *
+                                     chain_frame(robot, q1, m.chain, m.frame).linear());
+        EXPECT_NEAR(turn.angle() / dt, held.predicted_angular_velocity.norm(), 0.01) << what;
+        const double w_free = free.predicted_angular_velocity.norm();
+        const double w_held = held.predicted_angular_velocity.norm();
+        if (m.frame == 9) {
+          ++hands;
+          EXPECT_GT(w_free, 0.1) << what;  // rad/s: the palm turns without the hold
+          EXPECT_LT(w_held, 0.02) << what;
+        } else {
+          EXPECT_LT(w_held, w_free + 1e-9) << what;
+        }
+      }
+    }
+  }
+  EXPECT_GT(hands, 10) << "too few well-conditioned hand cases for the test to mean much";
+}
+
 // The three shoulder joints turn about axes through one point (the origin of arm frame
 // 3): an upper-arm point cannot move away from it (rank 2). Selective damping slows only
 // that direction: every motion at right angles to it is exact. (Not at "hands_up": with

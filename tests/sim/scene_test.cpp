@@ -178,6 +178,20 @@ TEST(Scene, AnEmptySceneRunsThePapersSetting) {
   EXPECT_FALSE(d.control.use_torso);
   EXPECT_DOUBLE_EQ(d.control.speed, 0.10);
   EXPECT_EQ(d.control.weighting, VoteWeighting::WeightedMean);  // README's table: a fix
+  // The Cartesian controller's: the moving part keeps its orientation.
+  EXPECT_EQ(d.control.orientation, ControlOrientation::Hold);
+}
+
+TEST(Scene, ControlOrientationHoldsOrFrees) {
+  EXPECT_EQ(
+      parse_scene("[control]\norientation = \"free\"\n", "s.toml", robot()).control.orientation,
+      ControlOrientation::Free);
+  EXPECT_EQ(
+      parse_scene("[control]\norientation = \"hold\"\n", "s.toml", robot()).control.orientation,
+      ControlOrientation::Hold);
+  const Error e = parse_error("[control]\nmode = \"reach\"\norientation = \"fixed\"\n");
+  EXPECT_EQ(e.where().line, 3);
+  EXPECT_EQ(e.where().field, "control.orientation");
 }
 
 TEST(Scene, PpsContactsSayWhichContactsTeach) {
