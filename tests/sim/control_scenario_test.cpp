@@ -33,6 +33,9 @@ struct SessionResult : ApproachTally {
   // Approaches that made contact with their own target part: pressed its taxels first, or
   // hit its link's cover where it has no taxel (the toy's balls straddle them).
   int on_target_part = 0;
+  // Approaches that pressed taxels of their target part (its skin, fingertips included for a
+  // hand), the paper's "skin activation" of Fig. 11.
+  int pressed_target_part = 0;
 };
 
 // How many seeds each check runs on: PERISKIN_SCENARIO_SEEDS, else 1.
@@ -59,17 +62,19 @@ SessionResult run_session(SceneDescription d, const std::string& label) {
   static_cast<ApproachTally&>(r) = tally(w.approach_outcomes());
   r.threshold = w.pps().params().threshold;
   r.activations = trace.approach_activations(w.approach_outcomes(), r.threshold);
-  for (const ApproachOutcome& o : w.approach_outcomes())
+  for (const ApproachOutcome& o : w.approach_outcomes()) {
     r.on_target_part += (o.touched_part && *o.touched_part == o.part) ||
                         (o.bumped && o.bumped_link == skin_part_link(o.part));
+    r.pressed_target_part += o.touched_part && *o.touched_part == o.part;
+  }
   const std::string closest =
       r.no_contact > 0 ? std::to_string(100 * r.closest).substr(0, 4) + " cm" : "-";
   std::printf(
       "[ %s seed %llu, controller %s ] %d approaches: %d pressed the skin, %d hit the body, %d "
-      "no contact, %d on the target part; closest kept %s\n",
+      "no contact, %d on the target part (%d pressed its skin); closest kept %s\n",
       label.c_str(), static_cast<unsigned long long>(d.seed),
       std::string(to_string(w.controller().mode())).c_str(), r.approaches, r.touched, r.bumped,
-      r.no_contact, r.on_target_part, closest.c_str());
+      r.no_contact, r.on_target_part, r.pressed_target_part, closest.c_str());
   return r;
 }
 
@@ -139,15 +144,36 @@ TEST(PaperSettingScenario, ReachingTouchesWithTheLeftForearm) {
     // With the forearm itself (20 of 20 on seeds 41-45): the scene aims at the forearm's
     // modules away from the wrist, whose objects the hand reaches first (the scene's notes).
     EXPECT_GE(r.on_target_part, 18);
+    // And on its skin, as Fig. 11's skin activation testifies (20 of 20 on seeds 41-45).
+    EXPECT_GE(r.pressed_target_part, 18);
   });
 }
 
+// The hand's skin (taxels pressed, the thumb's fingertip included: it stands in front of
+// the palm's thumb side) in 20, 20, 19, 19 and 20 of 20 on seeds 42-46, as many as with
+// the controller off; with the palm free to turn (`[control] orientation = "free"`) or the
+// toy brought from the avoidance demo's 8 cm square, it strikes the palm cover's
+// little-finger edge instead in up to 9 of 20 (README "On the right palm reaching").
 TEST(PaperSettingScenario, ReachingTouchesWithTheRightPalm) {
   on_each_seed("reaching-right-palm.toml", std::nullopt, [](const SessionResult& r) {
     ASSERT_EQ(r.approaches, 20);
     EXPECT_GE(contacts(r), 18);
-    EXPECT_GE(r.on_target_part, 18);  // with the hand itself (20 of 20 on seeds 42-46)
+    EXPECT_GE(r.on_target_part, 18);       // with the hand itself
+    EXPECT_GE(r.pressed_target_part, 18);  // on its skin
   });
+}
+
+// The palm's reach is a translation: the hand keeps its orientation while P moves along +N
+// (the Cartesian controller given a zero angular velocity). With the orientation free the
+// same session presses the skin in fewer approaches: the palm tilts 10-16 degrees on its
+// way and its little-finger edge leads.
+TEST(PaperSettingScenario, ThePalmReachesWithoutTurning) {
+  SceneDescription d = demo("reaching-right-palm.toml");
+  ASSERT_EQ(d.control.orientation, ControlOrientation::Hold);
+  const SessionResult held = run_session(d, "reaching-right-palm.toml");
+  d.control.orientation = ControlOrientation::Free;
+  const SessionResult free = run_session(d, "reaching-right-palm.toml, orientation free");
+  EXPECT_LT(free.pressed_target_part, held.pressed_target_part);
 }
 
 // The paper's Figs. 10/11, read per approach: how far the object came into the field of
