@@ -64,6 +64,10 @@ void hold_orientation(const Jacobian3& jp, const Jacobian3& jw, const Vec3& targ
   x += dq;
 }
 
+bool is_torso(int flat) {
+  return flat == kTorsoPitch || flat == kTorsoRoll || flat == kTorsoYaw;
+}
+
 }  // namespace
 
 void DlsParams::validate() const {
@@ -130,7 +134,7 @@ PointVelocitySolution solve_point_velocity(const RobotModel& robot, const JointV
   std::array<double, kMax> qd{};
   Vec3 remaining = task.velocity;
   Vec3 remaining_w = Vec3::Zero();  // the angular velocity the free joints should give
-  Jacobian3 jf(3, m), jwf(3, m);
+  Jacobian3 jf(3, m);
   std::array<int, kMax> free_cols{};
   for (int pass = 0; pass <= m; ++pass) {
     int f = 0;
@@ -165,9 +169,34 @@ PointVelocitySolution solve_point_velocity(const RobotModel& robot, const JointV
     const Vec3 y = u * inverse_gain.cwiseProduct(u.transpose() * remaining);
     Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMax, 1> x = jf.transpose() * y;
     if (task.hold_orientation) {
-      jwf.resize(3, f);
-      for (int k = 0; k < f; ++k) jwf.col(k) = jw.col(free_cols[static_cast<std::size_t>(k)]);
-      hold_orientation(jf, jwf, remaining_w, x);
+      // With the arm's free joints only: the torso helps P's motion but does not turn the
+      // part back (bending the torso for it swings the head into the object's path).
+      Jacobian3 jpa(3, 0), jwa(3, 0);
+      std::array<int, kMax> arm{};
+      int a = 0;
+      for (int k = 0; k < f; ++k) {
+        const auto c = static_cast<std::size_t>(free_cols[static_cast<std::size_t>(k)]);
+        if (is_torso(joint[c]) && task.chain != ChainId::Torso) continue;
+        jpa.conservativeResize(3, a + 1);
+        jwa.conservativeResize(3, a + 1);
+        jpa.col(a) = jf.col(k);
+        jwa.col(a) = jw.col(static_cast<Eigen::Index>(c));
+        arm[static_cast<std::size_t>(a)] = k;
+        ++a;
+      }
+      if (a > 0) {
+        Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMax, 1> xa(a);
+        for (int k = 0; k < a; ++k) xa[k] = x[arm[static_cast<std::size_t>(k)]];
+        // The angular velocity the torso's share already gives counts against the target.
+        Vec3 target = remaining_w;
+        for (int k = 0; k < f; ++k) {
+          const auto c = static_cast<std::size_t>(free_cols[static_cast<std::size_t>(k)]);
+          if (is_torso(joint[c]) && task.chain != ChainId::Torso)
+            target -= jw.col(static_cast<Eigen::Index>(c)) * x[k];
+        }
+        hold_orientation(jpa, jwa, target, xa);
+        for (int k = 0; k < a; ++k) x[arm[static_cast<std::size_t>(k)]] = xa[k];
+      }
     }
 
     // The worst bound violation among the free joints, if any.

@@ -37,7 +37,10 @@
 // with a zero angular velocity (setTaskVelocities(v, 0): the 2015 group's demo), where the
 // position is the constraint and the orientation the cost. Without it only P is
 // controlled and the minimum-norm solution lets the part turn (the palm tilts 10-16
-// degrees over a 10 cm reach of the demo).
+// degrees over a 10 cm reach of the demo). With `use_torso` the torso helps P's motion
+// but not the orientation (N and Jw over the arm's joints): bending the torso to turn a
+// forearm back swings the head into the object's path (2 of 20 approaches of the 2D
+// forearm demo struck the eyes).
 //
 // Joint speed limits (JointInfo::max_velocity): when a joint would exceed its
 // limit the WHOLE qdot is scaled down by one factor, so the direction of P's
