@@ -69,6 +69,9 @@ struct PlotControls {
   // Where the Plots panel's and the inspector's Export buttons were drawn last frame
   // (screen px, min and max corners), so that a test clicks them as a user would.
   ImVec4 plots_export_button{0, 0, 0, 0}, inspector_export_button{0, 0, 0, 0};
+  // The inspector's plot areas last frame (the activation or heat map, the counts), so that
+  // a test measures what a user would read.
+  ImVec4 inspector_areas[2] = {};
   bool inspector_export_pressed = false;  // the inspector exports its plots next frame
 };
 

@@ -13,6 +13,7 @@
 #include <numeric>
 #include <vector>
 
+#include "app/ui/imgui_setup.h"
 #include "app/ui/panels.h"
 #include "app/ui/plot_export.h"
 #include "app/ui/plot_widget.h"
@@ -67,17 +68,37 @@ plot::Range d_range_cm(const Representation& r) {
   return {r.d_axis().min * kCm, r.d_axis().max * kCm};
 }
 
-// The D axis every inspector plot shares.
-plot::Panel d_axis(const Representation& r) {
+plot::Panel activation_frame_1d() {
   plot::Panel p;
   p.x_label = "D (cm)";
-  p.x_range = d_range_cm(r);
+  p.y_label = "probability";
+  p.y_range = plot::Range{0, 1.05};
+  p.add(plot::centred_bars({}, {}, 1, plot_colour(kFreqBars), "f(D)"));
+  p.add(plot::Line{{}, {}, plot_colour(kSmoothed), 2.2, false, "smoothed"});
+  p.add(plot::HLine{0.4, plot_colour(kThreshold), 1.5, true, "threshold"});
   return p;
 }
 
-std::string activation_plot_1d(const World& world, const Representation& r,
-                        const std::vector<World::TaxelView>& views, const DBins& bins,
-                        float height, PanelExport& exports) {
+plot::Panel counts_frame() {
+  plot::Panel p;
+  p.x_label = "D (cm)";
+  p.y_label = "samples";
+  p.y_ticks = 3;
+  p.y_integer = true;  // counts: no ticks between whole numbers
+  p.add(plot::centred_bars({}, {}, 1, plot_colour(kPositive), "positive"));
+  p.add(plot::centred_bars({}, {}, 1, plot_colour(kNegative), "negative"));
+  return p;
+}
+
+plot::Panel heatmap_frame_2d() {
+  plot::Panel p;
+  p.x_label = "D (cm)";
+  p.y_label = "TTC (s)";
+  return p;
+}
+
+plot::Panel activation_plot_1d(const World& world, const Representation& r,
+                               const std::vector<World::TaxelView>& views, const DBins& bins) {
   std::vector<double> xs, ys;
   constexpr int kPoints = 161;
   for (int i = 0; i < kPoints; ++i) {
@@ -87,9 +108,9 @@ std::string activation_plot_1d(const World& world, const Representation& r,
   }
   // f as the representation counts it (min_bin_samples applies).
   const std::vector<double> f = r.frequencies();
-  plot::Panel p = d_axis(r);
-  p.y_label = "probability";
-  p.y_range = plot::Range{0, 1.05};
+  plot::Panel p = activation_frame_1d();
+  p.x_range = d_range_cm(r);
+  p.series.clear();
   p.add(plot::centred_bars(bins.centres_cm, f, bins.width_cm, plot_colour(kFreqBars), "f(D)"));
   p.add(plot::Line{xs, ys, plot_colour(kSmoothed), 2.2, false, "smoothed"});
   p.add(plot::HLine{r.params().threshold, plot_colour(kThreshold), 1.5, true, "threshold"});
@@ -99,30 +120,25 @@ std::string activation_plot_1d(const World& world, const Representation& r,
     if (d < d_range_cm(r).min || d > d_range_cm(r).max) continue;
     p.add(plot::XMarker{d, object_colour(world, v.object), "#" + std::to_string(v.object)});
   }
-  exports.add("activation", p);
-  return draw_plot("##activation", ImVec2(-1, height), p, {1, 2}).exported;
+  return p;
 }
 
-std::string counts_plot(const Representation& r, const DBins& bins, float height,
-                        PanelExport& exports) {
+plot::Panel counts_plot(const Representation& r, const DBins& bins) {
   const double top = std::max({1.0, *std::max_element(bins.positive.begin(), bins.positive.end()),
                                *std::max_element(bins.negative.begin(), bins.negative.end())});
-  plot::Panel p = d_axis(r);
-  p.y_label = "samples";
+  plot::Panel p = counts_frame();
+  p.x_range = d_range_cm(r);
   p.y_range = plot::snapped_range({0, top}, 3);
-  p.y_ticks = 3;
-  p.y_integer = true;  // counts: no ticks between whole numbers
+  p.series.clear();
   p.add(plot::centred_bars(bins.centres_cm, bins.positive, bins.width_cm / 2,
                            plot_colour(kPositive), "positive", -bins.width_cm / 4));
   p.add(plot::centred_bars(bins.centres_cm, bins.negative, bins.width_cm / 2,
                            plot_colour(kNegative), "negative", bins.width_cm / 4));
-  exports.add("counts", p);
-  return draw_plot("##counts", ImVec2(-1, height), p, {1, 0}).exported;
+  return p;
 }
 
-std::string heatmap_plot_2d(const World& world, const Representation& r,
-                     const std::vector<World::TaxelView>& views, float height,
-                     PanelExport& exports) {
+plot::Panel heatmap_plot_2d(const World& world, const Representation& r,
+                            const std::vector<World::TaxelView>& views) {
   constexpr int kCols = 60, kRows = 24;
   const BinAxis& d = r.d_axis();
   const BinAxis& t = r.ttc_axis();
@@ -134,8 +150,8 @@ std::string heatmap_plot_2d(const World& world, const Representation& r,
       values[static_cast<std::size_t>(row * kCols + col)] =
           static_cast<float>(r.activation(dd, tt));
     }
-  plot::Panel p = d_axis(r);
-  p.y_label = "TTC (s)";
+  plot::Panel p = heatmap_frame_2d();
+  p.x_range = d_range_cm(r);
   p.y_range = plot::Range{t.min, t.max};
   p.add(
       plot::Heatmap{d_range_cm(r), {t.min, t.max}, kCols, kRows, std::move(values), "activation"});
@@ -147,8 +163,29 @@ std::string heatmap_plot_2d(const World& world, const Representation& r,
     p.add(plot::PointMarker{dd * kCm, tt, object_colour(world, v.object),
                             "#" + std::to_string(v.object)});
   }
-  exports.add("activation", p);
-  return draw_plot("##heatmap", ImVec2(-1, height), p, {1, 2}).exported;
+  return p;
+}
+
+// The least heights of the plots' areas (px at the UI's font size, in proportion to the
+// font in projector mode): five ticks of probability or of TTC stand apart, and the counts'
+// bars on three ticks can be compared. The layout gives the panel room for them
+// (inspector_least_height) unless a lesson's step needs the column for panels it asks about;
+// then the plots shrink, down to kFloorShare of these heights, below which the panel
+// scrolls. With more room the plots share what the panel leaves them, 60% and 40%.
+constexpr float kLeastActivationArea = 80.0f, kLeastCountsArea = 48.0f, kFloorShare = 0.25f;
+float font_scale() { return ImGui::GetFontSize() / kUiFontSize; }
+
+// The height of the rows under the plots: the objects' table (its header and a row per
+// object, at most four, then "and N more"; or the line that says none is in sight), then
+// the receptive-field checkbox and Export.
+float rows_below_plots(std::size_t objects) {
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const float row = ImGui::GetTextLineHeight() + 2 * style.CellPadding.y;
+  float h = ImGui::GetFrameHeight();  // the checkbox, the last item
+  if (objects == 0) return h + ImGui::GetTextLineHeightWithSpacing();
+  h += row * static_cast<float>(1 + std::min<std::size_t>(objects, 4)) + style.ItemSpacing.y;
+  if (objects > 4) h += ImGui::GetTextLineHeightWithSpacing();
+  return h;
 }
 
 void objects_table(const World& world, const std::vector<World::TaxelView>& views) {
@@ -247,24 +284,32 @@ void draw_inspector_panel(AppState& state, double now) {
   state.ui.plots.inspector_export_pressed = false;
 
   const std::vector<World::TaxelView> views = world.observe_taxel(*ref);
-  const float avail = ImGui::GetContentRegionAvail().y;
-  const float table_h = ImGui::GetFrameHeightWithSpacing() +  // the receptive-field checkbox
-                        (views.empty() ? ImGui::GetTextLineHeightWithSpacing()
-                                       : ImGui::GetFrameHeightWithSpacing() *
-                                             (1 + std::min<std::size_t>(views.size(), 4)));
+  const bool two_d = r.modality() == Modality::D2;
+  const plot::Panel activation =
+      two_d ? heatmap_plot_2d(world, r, views) : activation_plot_1d(world, r, views, bins);
+  const plot::Panel counts = counts_plot(r, bins);
+  exports.add("activation", activation);
+  exports.add("counts", counts);
   // The plots take what the rows below them leave, so that the last row (the receptive
-  // field, Export) shows in a short panel too; below 150 px the panel scrolls instead.
-  const float plots_h = std::max(150.0f, avail - table_h - 8);
-  std::string exported;  // a plot's right-click export, this frame
-  if (r.modality() == Modality::D2) {
-    exported = heatmap_plot_2d(world, r, views, plots_h * 0.60f, exports);
-  } else {
-    exported = activation_plot_1d(world, r, views, bins, plots_h * 0.60f, exports);
-  }
-  if (std::string e =
-          counts_plot(r, bins, plots_h * 0.40f - ImGui::GetStyle().ItemSpacing.y, exports);
-      !e.empty())
-    exported = e;
+  // field, Export) shows whole; each area keeps its floor, below which the panel scrolls.
+  const float spacing = ImGui::GetStyle().ItemSpacing.y;
+  const float chrome_a = plot_chrome_height(activation), chrome_c = plot_chrome_height(counts);
+  const float free_h = ImGui::GetContentRegionAvail().y - rows_below_plots(views.size()) -
+                       chrome_a - chrome_c - 2 * spacing;
+  const float floor_a = kFloorShare * kLeastActivationArea * font_scale();
+  const float floor_c = kFloorShare * kLeastCountsArea * font_scale();
+  const float area_a = std::floor(std::max(floor_a, 0.60f * free_h));
+  const float area_c = std::floor(std::max(floor_c, free_h - area_a));
+  const auto area = [](const PlotResult& drawn) {
+    const PlotTransform& t = drawn.transform;
+    return ImVec4(t.min.x, t.min.y, t.max.x, t.max.y);
+  };
+  const PlotResult a = draw_plot(two_d ? "##heatmap" : "##activation",
+                                 ImVec2(-1, chrome_a + area_a), activation, {1, 2});
+  const PlotResult c = draw_plot("##counts", ImVec2(-1, chrome_c + area_c), counts, {1, 0});
+  state.ui.plots.inspector_areas[0] = area(a);
+  state.ui.plots.inspector_areas[1] = area(c);
+  std::string exported = c.exported.empty() ? a.exported : c.exported;  // a right-click export
   if (!exports.message().empty()) exported = exports.message();
   if (!exported.empty()) state.message(exported, now, 6.0);
   objects_table(world, views);
@@ -275,6 +320,19 @@ void draw_inspector_panel(AppState& state, double now) {
   state.ui.plots.inspector_export_button = item_rect();
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("both plots as PNG and CSV (or right-click one)");
   ImGui::End();
+}
+
+float inspector_least_height(float width) {
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const float spacing = style.ItemSpacing.y;
+  width -= 2 * style.WindowPadding.x;
+  const float title = ImGui::GetFontSize() + 2 * style.FramePadding.y;
+  const float lines = 2 * ImGui::GetTextLineHeightWithSpacing();  // the taxel, its samples
+  const float chrome_a = std::max(plot_chrome_height(activation_frame_1d(), width),
+                                  plot_chrome_height(heatmap_frame_2d(), width));
+  const float plots = chrome_a + plot_chrome_height(counts_frame(), width) + 2 * spacing +
+                      (kLeastActivationArea + kLeastCountsArea) * font_scale();
+  return std::ceil(title + 2 * style.WindowPadding.y + lines + plots + rows_below_plots(1));
 }
 
 }  // namespace periskin::app

@@ -26,7 +26,8 @@ bool is_open(const OpenPanels& open, PanelId id) {
 
 // Stacks the open panels of a column from the top; returns true when any is open.
 bool stack(const std::vector<ColumnEntry>& column, const OpenPanels& open, float x, float width,
-           float top, float avail, const PanelHeights* fit, PanelRects& out) {
+           float top, float avail, const PanelHeights* fit, const PanelHeights* least,
+           PanelRects& out) {
   std::vector<ColumnEntry> shown;
   float total = 0;
   for (const ColumnEntry& e : column)
@@ -36,32 +37,59 @@ bool stack(const std::vector<ColumnEntry>& column, const OpenPanels& open, float
     }
   // Each panel's slot: its share of the column (scaled down when the shares ask for more),
   // of which the next ones give a margin to the gap above them. A panel never gets less
-  // than kMinPanelHeight: the ones that would are held there and the others share the rest;
-  // with `fit`, so are the ones whose content needs less than their slot, at that height.
+  // than its least height (kMinPanelHeight, or more where `least` says so, scaled down
+  // to what the column can give): the ones that would are held there and the others share
+  // the rest. With `fit`, the panels of known content whose slot is more than it needs are
+  // held at that height, and go first (below).
   constexpr float kMinPanelHeight = 40.0f;
-  const float column_h = (total > 1.0f ? 1.0f : total) * avail;
-  std::vector<float> slot(shown.size());
-  std::vector<bool> held(shown.size(), false);
   const auto want = [&](std::size_t i) {
     return fit ? (*fit)[static_cast<std::size_t>(shown[i].id)] : 0.0f;
   };
+  const auto gap = [](std::size_t i) { return i == 0 ? 0.0f : kPanelMargin; };
+  std::vector<float> lo(shown.size(), kMinPanelHeight);
+  float lows = 0;
+  for (std::size_t i = 0; i < shown.size(); ++i) {
+    if (least) lo[i] = std::max(lo[i], (*least)[static_cast<std::size_t>(shown[i].id)]);
+    lows += lo[i] + gap(i);
+  }
+  // A column whose shares ask for less than the display still holds its least heights.
+  float column_h = (total > 1.0f ? 1.0f : total) * avail;
+  column_h = std::min(avail, std::max(column_h, lows));
+  std::vector<float> slot(shown.size());
+  std::vector<bool> held(shown.size(), false);
   // With `fit`, the panels of known content take its height whenever that leaves the
-  // panels that fill what they get (the inspector's plots) kMinFillHeight each.
+  // panels that fill what they get (the Lesson, the inspector's plots) kMinFillHeight
+  // each: in a lesson what a step asks about shows whole, before a least height.
   constexpr float kMinFillHeight = 240.0f;
   float fixed = 0, fills = 0;
   for (std::size_t i = 0; i < shown.size(); ++i) {
-    const float gap = i == 0 ? 0.0f : kPanelMargin;
     if (want(i) > 0)
-      fixed += std::max(want(i), kMinPanelHeight) + gap;
+      fixed += std::max(want(i), kMinPanelHeight) + gap(i);
     else
-      fixed += gap, ++fills;
+      fixed += gap(i), ++fills;
   }
   if (fills > 0 && (column_h - fixed) / fills >= kMinFillHeight)
     for (std::size_t i = 0; i < shown.size(); ++i)
       if (want(i) > 0) {
-        slot[i] = std::max(want(i), kMinPanelHeight) + (i == 0 ? 0.0f : kPanelMargin);
+        slot[i] = std::max(want(i), kMinPanelHeight) + gap(i);
         held[i] = true;
       }
+  // The least heights of the others, what they ask for above kMinPanelHeight scaled down
+  // to what is left when they ask for more.
+  float left_h = column_h, above = 0, mins = 0;
+  for (std::size_t i = 0; i < shown.size(); ++i)
+    if (held[i]) {
+      left_h -= slot[i];
+    } else {
+      left_h -= gap(i);
+      above += lo[i] - kMinPanelHeight;
+      mins += kMinPanelHeight;
+    }
+  if (mins + above > left_h && above > 0) {
+    const float k = std::max(left_h - mins, 0.0f) / above;
+    for (std::size_t i = 0; i < shown.size(); ++i)
+      if (!held[i]) lo[i] = kMinPanelHeight + (lo[i] - kMinPanelHeight) * k;
+  }
   for (bool changed = true; changed;) {
     changed = false;
     float free_h = column_h, free_share = 0;
@@ -72,13 +100,12 @@ bool stack(const std::vector<ColumnEntry>& column, const OpenPanels& open, float
         free_share += shown[i].share;
     for (std::size_t i = 0; i < shown.size(); ++i) {
       if (held[i]) continue;
-      const float gap = i == 0 ? 0.0f : kPanelMargin;
       slot[i] = free_share > 0 ? shown[i].share / free_share * std::max(free_h, 0.0f) : 0.0f;
-      if (slot[i] - gap < kMinPanelHeight) {
-        slot[i] = kMinPanelHeight + gap;
+      if (slot[i] - gap(i) < lo[i]) {
+        slot[i] = lo[i] + gap(i);
         held[i] = changed = true;
-      } else if (want(i) > 0 && slot[i] - gap > std::max(want(i), kMinPanelHeight)) {
-        slot[i] = std::max(want(i), kMinPanelHeight) + gap;
+      } else if (want(i) > 0 && slot[i] - gap(i) > std::max(want(i), lo[i])) {
+        slot[i] = std::max(want(i), lo[i]) + gap(i);
         held[i] = changed = true;
       }
     }
@@ -94,7 +121,7 @@ bool stack(const std::vector<ColumnEntry>& column, const OpenPanels& open, float
 }  // namespace
 
 PanelRects layout_panels(ImVec2 display, float status_bar, const OpenPanels& open, float menu_bar,
-                         float scale, const PanelHeights* fit) {
+                         float scale, const PanelHeights* fit, const PanelHeights* least) {
   PanelRects out;
   const float avail = std::max(display.y - status_bar - menu_bar - 2 * kPanelMargin, 100.0f);
   const float left_width = kLeftColumnWidth * scale, right_width = kRightColumnWidth * scale;
@@ -119,12 +146,12 @@ PanelRects layout_panels(ImVec2 display, float status_bar, const OpenPanels& ope
   const bool between = x1 - x0 >= 320.0f;
   const bool plots_between = is_open(open, PanelId::Plots) && between;
   const bool eyes_between = is_open(open, PanelId::Eyes) && between;
-  stack(left, open, kPanelMargin, left_width, menu_bar, avail, fit, out);
+  stack(left, open, kPanelMargin, left_width, menu_bar, avail, fit, least, out);
   if (!between) {
     right.push_back({PanelId::Eyes, kEyesShare});
     right.push_back({PanelId::Plots, kPlotsShare});
   }
-  stack(right, open, right_x, right_width, menu_bar, avail, fit, out);
+  stack(right, open, right_x, right_width, menu_bar, avail, fit, least, out);
   const float plots_h = kPlotsShare * avail;
   if (plots_between)
     out[static_cast<std::size_t>(PanelId::Plots)] = PanelRect{

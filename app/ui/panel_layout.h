@@ -12,7 +12,8 @@
 // column ask for more than the column, their shares are scaled down (they scroll).
 // Given the heights their contents ask for (`fit`, the window does so in a lesson), a
 // panel that needs less than its share takes only that, and the others of its column
-// share the rest.
+// share the rest. A panel that needs a least height to be legible (the inspector's plots)
+// is held at it, in a lesson or not.
 // Panels keep where the user moves them until the display size or the set of open
 // panels changes, when they go back to their places.
 #pragma once
@@ -60,10 +61,12 @@ inline constexpr float kEyesChromeWidth = 28.0f, kEyesChromeHeight = 140.0f;
 
 // The rectangles of the open panels on a display of `display` pixels whose bottom
 // `status_bar` pixels are the status bar and whose top `menu_bar` pixels the menu.
-// `scale` (projector mode) widens the columns.
+// `scale` (projector mode) widens the columns. `least`: the height below which a panel's
+// content is not legible (the inspector's plots, inspector_least_height), in a lesson or
+// not; its column holds it there while the column can, as it holds every panel at 40 px.
 PanelRects layout_panels(ImVec2 display, float status_bar, const OpenPanels& open,
                          float menu_bar = 0.0f, float scale = 1.0f,
-                         const PanelHeights* fit = nullptr);
+                         const PanelHeights* fit = nullptr, const PanelHeights* least = nullptr);
 
 // Before ImGui::Begin of a panel: its place from the layout of this frame, forced
 // when `relayout` (see above), only the first time otherwise.

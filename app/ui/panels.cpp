@@ -148,8 +148,13 @@ void draw_panels(AppState& state, double now) {
   state.ui.layout_width = d.x;
   state.ui.layout_height = d.y;
   state.ui.open_panels_mask = mask;
-  g_rects = layout_panels(d, status_bar_height(), open, menu_bar_height(),
-                          state.ui.projector ? kProjectorScale : 1.0f, fit ? &wanted : nullptr);
+  // In a lesson or not, the inspector keeps the height at which its plots are legible.
+  const float scale = state.ui.projector ? kProjectorScale : 1.0f;
+  PanelHeights least{};
+  least[static_cast<std::size_t>(PanelId::Inspector)] =
+      inspector_least_height(kRightColumnWidth * scale);
+  g_rects = layout_panels(d, status_bar_height(), open, menu_bar_height(), scale,
+                          fit ? &wanted : nullptr, &least);
   state.ui.laid_rects = g_rects;
   g_ui = &state.ui;
   g_measured = {};

@@ -19,6 +19,10 @@ void draw_controller_panel(AppState& state, double now);  // controller_panel.cp
 void draw_robot_panel(AppState& state, double now);
 void draw_skin_panel(AppState& state, double now);
 void draw_inspector_panel(AppState& state, double now);   // inspector_panel.cpp
+// The inspector's least height (px, title bar and padding included) on a panel `width` px
+// wide, at the current font: what it shows of a taxel with its plots at their least
+// heights and one object in the table. The layout holds it there (panel_layout.h).
+float inspector_least_height(float width);
 void draw_parameters_panel(AppState& state, double now);  // parameters_panel.cpp
 void draw_view_panel(AppState& state, double now);
 void draw_plots_panel(AppState& state, double now);  // plots_panel.cpp

@@ -220,6 +220,32 @@ void draw_legend_entry(ImDrawList* dl, const LegendEntry& x, float sx, float y) 
 
 enum class LegendRow { Above, Below, Inside };
 
+// The rows around a plot's area on a width of `width` px: the y label (and maybe the legend)
+// on top; the x ticks, the x label and maybe the legend under the area.
+struct PlotRows {
+  float top = 0, bottom = 0;
+  LegendRow legend = LegendRow::Inside;
+  std::vector<LegendEntry> entries;
+};
+
+PlotRows plot_rows(const plot::Panel& panel, float width) {
+  PlotRows rows;
+  const float fh = ImGui::GetTextLineHeight();
+  rows.top = panel.y_label.empty() ? 4.0f : fh + 3.0f;
+  rows.bottom = kTick + fh + (panel.x_label.empty() ? 2.0f : fh + 2.0f);
+  if (panel.legend != plot::LegendPlace::None) rows.entries = legend_entries(panel);
+  const float legend_w = legend_row_width(rows.entries);
+  const float y_label_w =
+      panel.y_label.empty() ? 0.0f : ImGui::CalcTextSize(panel.y_label.c_str()).x + 16.0f;
+  if (!rows.entries.empty() && !panel.y_label.empty() && y_label_w + legend_w <= width - 8.0f) {
+    rows.legend = LegendRow::Above;
+  } else if (!rows.entries.empty() && legend_w <= width - 8.0f) {
+    rows.legend = LegendRow::Below;
+    rows.bottom += fh + 2.0f;
+  }
+  return rows;
+}
+
 void draw_legend(ImDrawList* dl, const PlotTransform& t, const std::vector<LegendEntry>& e,
                  LegendRow place, float row_y, bool left) {
   if (e.empty()) return;
@@ -292,6 +318,12 @@ bool has(const plot::Panel& p) {
 }
 }  // namespace
 
+float plot_chrome_height(const plot::Panel& panel, float width) {
+  if (width <= 0) width = std::max(ImGui::GetContentRegionAvail().x, 60.0f);
+  const PlotRows rows = plot_rows(panel, width);
+  return rows.top + rows.bottom;
+}
+
 // ---- [SECTION] Widget: drawing -----------------------------------------------------------------
 PlotResult draw_plot(const char* id, ImVec2 size, const plot::Panel& panel,
                      const PlotReadout& readout) {
@@ -306,23 +338,12 @@ PlotResult draw_plot(const char* id, ImVec2 size, const plot::Panel& panel,
   const int y_target = panel.y_ticks > 0 ? panel.y_ticks : kDefaultYTicks;
   const bool heatmap = has<plot::Heatmap>(panel);
 
-  // The rows: the y label (and maybe the legend) on top, the x ticks, the x label and
-  // maybe the legend under the area.
-  const float top = panel.y_label.empty() ? 4.0f : fh + 3.0f;
-  float bottom = kTick + fh + (panel.x_label.empty() ? 2.0f : fh + 2.0f);
-  const std::vector<LegendEntry> legend =
-      panel.legend == plot::LegendPlace::None ? std::vector<LegendEntry>{} : legend_entries(panel);
+  // The rows around the area (plot_rows).
+  const PlotRows rows = plot_rows(panel, size.x);
+  const float top = rows.top, bottom = rows.bottom;
+  const std::vector<LegendEntry>& legend = rows.entries;
   result.legend_entries = static_cast<int>(legend.size());
-  const float legend_w = legend_row_width(legend);
-  const float y_label_w =
-      panel.y_label.empty() ? 0.0f : ImGui::CalcTextSize(panel.y_label.c_str()).x + 16.0f;
-  LegendRow legend_place = LegendRow::Inside;
-  if (!legend.empty() && !panel.y_label.empty() && y_label_w + legend_w <= size.x - 8.0f) {
-    legend_place = LegendRow::Above;
-  } else if (!legend.empty() && legend_w <= size.x - 8.0f) {
-    legend_place = LegendRow::Below;
-    bottom += fh + 2.0f;
-  }
+  const LegendRow legend_place = rows.legend;
   const float area_top = std::floor(origin.y + top);
   const float area_bottom = std::max(std::floor(origin.y + size.y - bottom), area_top + 10);
 

@@ -93,4 +93,9 @@ struct PlotReadout {
 PlotResult draw_plot(const char* id, ImVec2 size, const plot::Panel& panel,
                      const PlotReadout& readout = {});
 
+// The height of the rows draw_plot lays around the plot area on `width` px (<= 0: the
+// available width): the y label, the x ticks and label, the legend where it takes a row.
+// A plot drawn `chrome + h` px high has an area h px high (at least 10 px whatever the size).
+float plot_chrome_height(const plot::Panel& panel, float width = -1);
+
 }  // namespace periskin::app

@@ -66,6 +66,49 @@ TEST(PanelLayoutTest, TheFoundationsPanelsKeepTheirPlaces) {
   EXPECT_FLOAT_EQ(view.size.y, avail * 0.30f - kPanelMargin);
 }
 
+// A least height (the inspector's plots) holds against the shares, in a lesson or not; in
+// a lesson the panels of known content go first, and the least height takes what they leave.
+TEST(PanelLayoutTest, ALeastHeightHoldsUnlessALessonsPanelsNeedTheRoom) {
+  const ImVec2 d(1280, 720);
+  const float avail = d.y - kStatus - 2 * kPanelMargin;
+  const auto inspector = static_cast<std::size_t>(PanelId::Inspector);
+  const auto skin = static_cast<std::size_t>(PanelId::Skin);
+  const auto parameters = static_cast<std::size_t>(PanelId::Parameters);
+  PanelHeights least{};
+  least[inspector] = 420;
+  const OpenPanels open = only({PanelId::Skin, PanelId::Inspector});
+  const PanelRects plain = layout_panels(d, kStatus, open);
+  ASSERT_LT(plain[inspector]->size.y, 420.0f);  // its share
+  PanelRects r = layout_panels(d, kStatus, open, 0, 1, nullptr, &least);
+  EXPECT_FLOAT_EQ(r[inspector]->size.y, 420.0f);
+  EXPECT_FLOAT_EQ(r[skin]->size.y, avail - 420.0f - kPanelMargin);
+  expect_tidy(r, d);
+  // Alone, a column shorter than the display by its shares grows to hold it.
+  least[inspector] = 500;
+  r = layout_panels(d, kStatus, only({PanelId::Inspector}), 0, 1, nullptr, &least);
+  EXPECT_FLOAT_EQ(r[inspector]->size.y, 500.0f);
+  // More than the column: scaled down to it.
+  least[inspector] = 2000;
+  r = layout_panels(d, kStatus, open, 0, 1, nullptr, &least);
+  EXPECT_FLOAT_EQ(r[skin]->size.y, 40.0f);
+  expect_tidy(r, d);
+  // A lesson: the Parameters' content (300 px) shows whole, the inspector takes the rest.
+  least[inspector] = 420;
+  PanelHeights fit{};
+  fit[parameters] = 300;
+  r = layout_panels(d, kStatus, only({PanelId::Inspector, PanelId::Parameters}), 0, 1, &fit,
+                    &least);
+  EXPECT_FLOAT_EQ(r[parameters]->size.y, 300.0f);
+  EXPECT_FLOAT_EQ(r[inspector]->size.y, avail - 300.0f - kPanelMargin);
+  // With room for both, the least height holds there too.
+  fit[parameters] = 150;
+  r = layout_panels(d, kStatus, only({PanelId::Inspector, PanelId::Parameters}), 0, 1, &fit,
+                    &least);
+  EXPECT_FLOAT_EQ(r[parameters]->size.y, 150.0f);
+  EXPECT_GE(r[inspector]->size.y, 420.0f);
+  expect_tidy(r, d);
+}
+
 TEST(PanelLayoutTest, PlotsGoBetweenTheColumnsAtTheBottom) {
   const ImVec2 d(1280, 720);
   const PanelRects r =

@@ -275,6 +275,41 @@ TEST(PanelsTest, EveryLessonStepFitsA1280x720Display) {
   EXPECT_EQ(lessons, 7);
 }
 
+// Outside a lesson the inspector shares the right column with the Skin panel (as in
+// learn-left-forearm and the stereo scenes: skin, inspector, plots), whose content is taller
+// than its share: the inspector still gets the height at which its plots are legible, at
+// the default window size and on a larger display (where the plots grow), and shows whole:
+// no scrolling, the plots inside it above its last row. The Skin panel scrolls instead.
+TEST(PanelsTest, OutsideALessonTheInspectorsPlotsStayLegible) {
+  std::vector<float> activation_h;
+  for (const ImVec2 display : {ImVec2(1280, 720), ImVec2(1920, 1080)}) {
+    testing::ImGuiFrames frames(display);
+    AppState s = testing::app_state(
+        "[skin]\nselected = [\"l_forearm:207\"]\n[view]\npanels = [\"skin\", \"inspector\", "
+        "\"plots\"]\n");
+    ASSERT_FALSE(s.lesson);
+    draw_some_frames(s, frames);
+    const ImGuiWindow* w = ImGui::FindWindowByName("Taxel inspector");
+    const ImGuiWindow* skin = ImGui::FindWindowByName("Skin");
+    ASSERT_TRUE(w && skin);
+    EXPECT_LE(w->ScrollMax.y, 0.0f) << display.x << ": " << w->ContentSize.y << " px of content in "
+                                    << w->Size.y;
+    const ImVec4 a = s.ui.plots.inspector_areas[0], c = s.ui.plots.inspector_areas[1];
+    const ImVec4 exp = s.ui.plots.inspector_export_button;
+    EXPECT_GE(a.w - a.y, 80.0f) << display.x;
+    EXPECT_GE(c.w - c.y, 48.0f) << display.x;
+    EXPECT_GT(a.y, w->Pos.y);
+    EXPECT_LT(a.w, c.y);
+    EXPECT_LT(c.w, exp.y);
+    EXPECT_LE(exp.w, w->Pos.y + w->Size.y);
+    if (display.x == 1280) {
+      EXPECT_GT(skin->ScrollMax.y, 0.0f) << "precondition: the Skin panel wants more than its share";
+    }
+    activation_h.push_back(a.w - a.y);
+  }
+  EXPECT_GT(activation_h[1], activation_h[0] + 20) << "a larger display gives the plots more";
+}
+
 // A scene's [view] collapsed sections start closed: the Skin panel without its parts' table
 // and the selected taxel's details is shorter by their rows.
 TEST(PanelsTest, ASceneCollapsesTheSectionsItNames) {
