@@ -2,6 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <numeric>
+#include <set>
+
+#include "core/resources.h"
+
 #include "sim/scripted_sources.h"
 #include "skin/position_file.h"
 #include "skin/procedural_skin.h"
@@ -13,6 +18,79 @@ namespace {
 const RobotModel& robot() {
   static const RobotModel r = RobotModel::icub_v2();
   return r;
+}
+
+// The contacts rule switched live, through a real World (Bullet physics, the procedural
+// skin, the 2015 code's palm template of scenes/train-right-palm.toml, where the fingertips
+// have no representation): three approaches at the index fingertip's centre (slot 9), each
+// pressing only fingertip taxels after passing through the palm modules' fields. Under
+// "represented" (the scene's, the 2015 code's) such a touch teaches nothing; switched to
+// "part" it teaches the four palm modules negatives; switched back, nothing again.
+TEST(World, AFingertipTouchTeachesThePalmOnlyUnderThePartContactsRule) {
+  SceneDescription d = load_scene(resource_file("scenes", "train-right-palm.toml"), robot());
+  ASSERT_EQ(d.pps_contacts, ContactRule::Represented);
+  d.showers.resize(1);
+  ShowerSpec& shower = d.showers[0];
+  shower.start = 0.1;
+  shower.request.count = 3;
+  ApproachRequest& a = shower.request.approach;
+  a.part = SkinPartId::RightHand;
+  a.slot = 9;
+  a.slots.clear();
+  a.landing_sigma = 0;
+  a.start_spread = 0;
+  a.speed_min = a.speed_max = 0.1;
+  World w(d);
+  const std::size_t p = *w.part_index(SkinPartId::RightHand);
+  const PartRepresentation& palm = w.pps().part(p);
+  ASSERT_EQ(palm.ids(), (std::vector<int>{101, 103, 118, 137}));
+  const auto counts = [&](bool positive) {
+    std::vector<double> out;
+    for (int k = 0; k < palm.size(); ++k) {
+      const auto& c = positive ? palm.representation(k).positive_counts()
+                               : palm.representation(k).negative_counts();
+      out.push_back(std::accumulate(c.begin(), c.end(), 0.0));
+    }
+    return out;
+  };
+  // Runs the next approach to its end; the r_hand slots it pressed.
+  const auto next_approach = [&] {
+    std::set<int> pressed;
+    const std::size_t ended = w.approach_outcomes().size();
+    for (int i = 0; i < 3000 && w.approach_outcomes().size() == ended; ++i) {
+      w.step_for(0.01);
+      const std::vector<double>& pressure = w.skin_state()[p].pressure;
+      for (std::size_t k = 0; k < pressure.size(); ++k)
+        if (pressure[k] > 0) pressed.insert(static_cast<int>(k));
+    }
+    EXPECT_EQ(w.approach_outcomes().size(), ended + 1) << "the approach did not end";
+    return pressed;
+  };
+  const auto only_fingertips = [](const std::set<int>& pressed) {
+    return !pressed.empty() && *pressed.rbegin() < 96;  // the palm's slots are 96-143
+  };
+  const std::vector<double> none(4, 0.0);
+
+  const std::set<int> first = next_approach();  // under "represented"
+  ASSERT_TRUE(only_fingertips(first)) << first.size() << " slots pressed";
+  EXPECT_EQ(w.counters().part_contacts.at(SkinPartId::RightHand), 1u);
+  EXPECT_EQ(w.counters().learned_events, 0u);
+  EXPECT_EQ(counts(false), none);
+
+  w.set_contact_rule(ContactRule::AnyOnPart);
+  EXPECT_EQ(next_approach(), first);  // the same touch
+  EXPECT_EQ(w.counters().learned_events, 1u);
+  const std::vector<double> taught = counts(false);
+  for (std::size_t k = 0; k < taught.size(); ++k)
+    EXPECT_GT(taught[k], 0.0) << "palm module " << palm.ids()[k] << " learned no negative";
+  EXPECT_EQ(counts(true), none);  // no palm module was touched
+
+  w.set_contact_rule(ContactRule::Represented);
+  EXPECT_EQ(next_approach(), first);
+  EXPECT_EQ(w.counters().part_contacts.at(SkinPartId::RightHand), 3u);
+  EXPECT_EQ(w.counters().learned_events, 1u);
+  EXPECT_EQ(counts(false), taught);
+  EXPECT_EQ(counts(true), none);
 }
 
 TEST(World, StartsInTheScenePostureWithOverrides) {
