@@ -171,6 +171,12 @@ void LessonRunner::run_action(AppState& state, const LessonAction& a, double now
     set_control_mode(state, *control_mode_from(a.args[0]), now);
   } else if (v == "learning") {
     if (state.world->learning() != (a.args[0] == "on")) toggle_learning(state, now);
+  } else if (v == "contacts") {
+    set_contact_rule(state, *contact_rule_from_string(a.args[0]), now);
+  } else if (v == "fields") {
+    PpsParams p = state.world->pps().params();
+    p.fields = *taxel_fields_from_string(a.args[0]);
+    if (p.fields != state.world->pps().params().fields) apply_live_parameters(state, p, now);
   } else if (v == "receptive_fields") {
     state.view.show_receptive_fields = a.args[0] == "on";
   } else if (v == "shower") {

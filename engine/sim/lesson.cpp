@@ -7,6 +7,8 @@
 #include <sstream>
 
 #include "core/file_io.h"
+#include "pps/event_learner.h"
+#include "pps/params.h"
 #include "sim/scene_check.h"
 #include "sim/toml_reader.h"
 
@@ -17,7 +19,7 @@ const std::vector<std::string>& lesson_action_verbs() {
   static const std::vector<std::string> verbs = {
       "select", "clear_selection", "pin",    "clear_objects", "pause",
       "run",    "speed",           "posture", "mode",         "learning",
-      "receptive_fields", "shower", "reset_counts", "reset_belief"};
+      "receptive_fields", "shower", "reset_counts", "reset_belief", "contacts", "fields"};
   return verbs;
 }
 
@@ -78,6 +80,14 @@ LessonAction parse_action(const std::string& text, const SourceLocation& where,
     if (!control_mode_from(a.args[0])) throw fail("expected off, avoid or reach");
   } else if (a.verb == "learning" || a.verb == "receptive_fields") {
     on_off();
+  } else if (a.verb == "contacts") {
+    need(1);
+    if (!contact_rule_from_string(a.args[0]))
+      throw fail("expected represented or part, got '" + a.args[0] + "'");
+  } else if (a.verb == "fields") {
+    need(1);
+    if (!taxel_fields_from_string(a.args[0]))
+      throw fail("expected virtual or every_taxel, got '" + a.args[0] + "'");
   } else if (a.verb == "shower") {
     need(2);
     a.part = skin_part_from_name(a.args[0]);
@@ -131,7 +141,8 @@ LessonStep read_step(TomlTable& t, const RobotModel& robot) {
   if (auto v = t.get_strings("actions")) {
     if (v->size() > Lesson::kMaxActions)
       throw t.error("actions", "at most " + std::to_string(Lesson::kMaxActions) + " actions");
-    for (const auto& a : *v) s.actions.push_back(parse_action(a, t.location("actions"), robot));
+    for (std::size_t i = 0; i < v->size(); ++i)
+      s.actions.push_back(parse_action((*v)[i], t.location("actions", i), robot));
   }
   t.finish();
   return s;

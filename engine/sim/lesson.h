@@ -46,6 +46,8 @@ namespace periskin {
 //   learning on|off                                     receptive_fields on|off
 //   shower PART N      N approaches at PART (at the inspected taxel when it is on PART)
 //   reset_counts       forget what was learned          reset_belief   the true calibration
+//   contacts represented|part   which contacts teach ([pps] contacts), live
+//   fields virtual|every_taxel  which taxels have a field ([pps] fields), live
 struct LessonAction {
   std::string verb;
   std::vector<std::string> args;

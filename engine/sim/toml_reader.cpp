@@ -90,6 +90,15 @@ SourceLocation TomlTable::location(const std::string& key) const {
           key.empty() ? path_ : join(path_, key)};
 }
 
+SourceLocation TomlTable::location(const std::string& key, std::size_t index) const {
+  const toml::node* n = node(key);
+  const toml::array* a = n ? n->as_array() : nullptr;
+  if (!a || index >= a->size()) return location(key);
+  const auto& b = a->get(index)->source().begin;
+  return {*file_, static_cast<int>(b.line), static_cast<int>(b.column),
+          join(path_, key) + "[" + std::to_string(index) + "]"};
+}
+
 Error TomlTable::error(const std::string& key, const std::string& message) const {
   return Error(message, location(key));
 }

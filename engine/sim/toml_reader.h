@@ -56,6 +56,9 @@ class TomlTable {
 
   // Location of a key's value (or of the table itself when `key` is empty).
   SourceLocation location(const std::string& key = {}) const;
+  // Location of the element `index` of an array's value ("key[index]"); the array's when
+  // it has no such element.
+  SourceLocation location(const std::string& key, std::size_t index) const;
   // An Error located at `key`, with the dotted field name.
   Error error(const std::string& key, const std::string& message) const;
 

@@ -6,6 +6,7 @@
 // approaches) so that the suite stays fast.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <functional>
 #include <ostream>
 
@@ -305,6 +306,35 @@ TEST(LessonRunnerTest, BackRestartAndSkip) {
   EXPECT_EQ(s.lesson->done_count(), 0u);
   EXPECT_DOUBLE_EQ(s.world->time(), 0.0);
   EXPECT_FALSE(s.ui.skin_panel);  // the lesson's scene afresh
+}
+
+// A step's `contacts` and `fields` actions switch the World's [pps] contacts rule and fields
+// live when the step starts (the scene's are the defaults, represented and virtual); the
+// next step's switch them back, and Back runs the first step's again.
+TEST(LessonRunnerTest, ContactsAndFieldsActionsSwitchTheRulesLive) {
+  const auto dir = std::filesystem::temp_directory_path() / "periskin-lesson-rules-test";
+  std::filesystem::create_directories(dir);
+  const std::string step = "[[steps]]\ntitle = \"S\"\ntext = \"One. Two.\"\ntask = \"t\"\n"
+                           "check = \"paused == 1\"\n";
+  write_file_atomic(dir / "rules.toml",
+                    "[lesson]\ntitle = \"Rules\"\n" + step +
+                        "actions = [\"contacts part\", \"fields every_taxel\"]\n" + step +
+                        "actions = [\"contacts represented\", \"fields virtual\"]\n");
+  AppState s = AppState::from_scene(SceneDescription{});
+  open_lesson(s, dir / "rules.toml", 0);
+  std::filesystem::remove_all(dir);
+  const auto rules = [&] {
+    return std::make_pair(s.world->pps().contact_rule(), s.world->pps().params().fields);
+  };
+  ASSERT_EQ(s.lesson->step(), 0u);
+  EXPECT_EQ(rules(), std::make_pair(ContactRule::AnyOnPart, TaxelFields::EveryTaxel));
+  ASSERT_TRUE(s.lesson->next(s, 0, /*skip=*/true));
+  EXPECT_EQ(rules(), std::make_pair(ContactRule::Represented, TaxelFields::Virtual));
+  ASSERT_TRUE(s.lesson->back(s, 0));
+  EXPECT_EQ(rules(), std::make_pair(ContactRule::AnyOnPart, TaxelFields::EveryTaxel));
+  // Restart loads the lesson's scene afresh (its rules), then runs the first step's actions.
+  s.lesson->restart(s, 0);
+  EXPECT_EQ(rules(), std::make_pair(ContactRule::AnyOnPart, TaxelFields::EveryTaxel));
 }
 
 // The engine reads a lesson's panel names as words; the app, which has the panels, refuses

@@ -73,6 +73,41 @@ TEST(LessonTest, MalformedFilesNameTheLineColumnAndField) {
   EXPECT_NE(error_of(text).find("not a number"), std::string::npos);
 }
 
+// The contacts rule and the fields as actions, checked when the file loads: a bad value is
+// an error at the action's own place in the list (line 9, column 3 of its element).
+TEST(LessonTest, ContactsAndFieldsActionsTakeTheirValuesAndRefuseOthers) {
+  const Lesson l = parse_lesson(std::string(kMinimal) +
+                                    "actions = [\"contacts part\", \"fields every_taxel\", "
+                                    "\"contacts represented\", \"fields virtual\"]\n",
+                                "min.toml", robot());
+  ASSERT_EQ(l.steps[0].actions.size(), 4u);
+  EXPECT_EQ(l.steps[0].actions[0].verb, "contacts");
+  EXPECT_EQ(l.steps[0].actions[0].args, std::vector<std::string>{"part"});
+  EXPECT_EQ(l.steps[0].actions[1].verb, "fields");
+  EXPECT_EQ(l.steps[0].actions[1].args, std::vector<std::string>{"every_taxel"});
+  const auto bad = [](const std::string& second) {
+    return error_of(std::string(kMinimal) + "actions = [\n  \"pause\",\n  \"" + second + "\",\n]\n");
+  };
+  std::string e = bad("contacts everything");
+  EXPECT_NE(e.find("bad.toml:10:3: steps[0].actions[1]: action 'contacts everything': expected "
+                   "represented or part, got 'everything'"),
+            std::string::npos)
+      << e;
+  e = bad("fields all");
+  EXPECT_NE(e.find("bad.toml:10:3: steps[0].actions[1]: action 'fields all': expected virtual "
+                   "or every_taxel, got 'all'"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(bad("contacts").find("takes 1 argument"), std::string::npos);
+  EXPECT_NE(bad("fields virtual every_taxel").find("takes 1 argument"), std::string::npos);
+  // An unknown action is located at its element too, and the known ones listed.
+  e = bad("contact part");
+  EXPECT_NE(e.find("bad.toml:10:3: steps[0].actions[1]: action 'contact part': unknown action"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find("contacts, fields"), std::string::npos) << e;
+}
+
 TEST(LessonTest, TheNumberOfStepsAndClausesIsCapped) {
   std::string text = "[lesson]\ntitle = \"T\"\n";
   for (std::size_t i = 0; i <= Lesson::kMaxSteps; ++i)
