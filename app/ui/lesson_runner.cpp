@@ -113,6 +113,8 @@ void fill_world(const AppState& state, LessonContext& c) {
   c.rf_angle = rad2deg(pps.rf.half_angle);
   c.modality = std::string(to_string(pps.modality));
   c.normalisation = std::string(to_string(pps.normalisation));
+  c.contact_rule = std::string(to_string(world.pps().contact_rule()));
+  c.fields = std::string(to_string(pps.fields));
   const AvoidReachController& ctl = world.controller();
   c.mode = std::string(to_string(ctl.mode()));
   c.leading_part = ctl.status().active_part < 0 ? "" : ctl.status().active_part_name;

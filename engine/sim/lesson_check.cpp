@@ -39,6 +39,8 @@ const std::vector<LessonQuantity>& lesson_quantities() {
       {"rf_angle", A::None, false, "deg", "the receptive field's half-angle"},
       {"modality", A::None, false, "", "1D or 2D"},
       {"normalisation", A::None, false, "", "probability or peak_one"},
+      {"contact_rule", A::None, false, "", "which contacts teach ([pps] contacts): represented or part"},
+      {"fields", A::None, false, "", "which taxels have a field ([pps] fields): virtual or every_taxel"},
       {"mode", A::None, false, "", "the controller: off, avoid or reach"},
       {"leading_part", A::None, false, "", "the controller's most activated part now"},
       {"voters", A::None, false, "", "taxels voting in the controller now"},
@@ -143,6 +145,8 @@ Value read(const LessonContext& c, const CheckClause& k) {
   if (q == "rf_angle") return num(c.rf_angle);
   if (q == "modality") return word(c.modality);
   if (q == "normalisation") return word(c.normalisation);
+  if (q == "contact_rule") return word(c.contact_rule);
+  if (q == "fields") return word(c.fields);
   if (q == "mode") return word(c.mode);
   if (q == "leading_part") return word(c.leading_part);
   if (q == "voters") return num(c.voters);
@@ -176,6 +180,8 @@ std::optional<std::vector<std::string>> word_values(const std::string& quantity)
   if (quantity == "mode") return std::vector<std::string>{"off", "avoid", "reach"};
   if (quantity == "modality") return std::vector<std::string>{"1D", "2D"};
   if (quantity == "normalisation") return std::vector<std::string>{"probability", "peak_one"};
+  if (quantity == "contact_rule") return std::vector<std::string>{"represented", "part"};
+  if (quantity == "fields") return std::vector<std::string>{"virtual", "every_taxel"};
   if (quantity == "leading_part") {
     std::vector<std::string> parts = {"none"};
     for (SkinPartId id : kAllSkinParts) parts.emplace_back(skin_part_name(id));

@@ -67,6 +67,8 @@ struct LessonContext {
   double rf_angle = 40;  // degrees
   std::string modality = "1D";
   std::string normalisation = "probability";
+  std::string contact_rule = "represented";  // [pps] contacts
+  std::string fields = "virtual";            // [pps] fields
   // The controller.
   std::string mode = "off";
   std::string leading_part;  // the controller's most activated part now ("" when none)

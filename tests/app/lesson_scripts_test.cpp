@@ -309,16 +309,18 @@ TEST(LessonRunnerTest, BackRestartAndSkip) {
 }
 
 // A step's `contacts` and `fields` actions switch the World's [pps] contacts rule and fields
-// live when the step starts (the scene's are the defaults, represented and virtual); the
-// next step's switch them back, and Back runs the first step's again.
+// live when the step starts (the scene's are the defaults, represented and virtual), as the
+// checks `contact_rule` and `fields` read them; the next step's switch them back, and Back
+// runs the first step's again.
 TEST(LessonRunnerTest, ContactsAndFieldsActionsSwitchTheRulesLive) {
   const auto dir = std::filesystem::temp_directory_path() / "periskin-lesson-rules-test";
   std::filesystem::create_directories(dir);
-  const std::string step = "[[steps]]\ntitle = \"S\"\ntext = \"One. Two.\"\ntask = \"t\"\n"
-                           "check = \"paused == 1\"\n";
+  const std::string step = "[[steps]]\ntitle = \"S\"\ntext = \"One. Two.\"\ntask = \"t\"\n";
   write_file_atomic(dir / "rules.toml",
                     "[lesson]\ntitle = \"Rules\"\n" + step +
-                        "actions = [\"contacts part\", \"fields every_taxel\"]\n" + step +
+                        "check = \"contact_rule == part and fields == every_taxel\"\n"
+                        "actions = [\"contacts part\", \"fields every_taxel\"]\n" +
+                        step + "check = \"contact_rule == represented and fields == virtual\"\n"
                         "actions = [\"contacts represented\", \"fields virtual\"]\n");
   AppState s = AppState::from_scene(SceneDescription{});
   open_lesson(s, dir / "rules.toml", 0);
@@ -328,8 +330,10 @@ TEST(LessonRunnerTest, ContactsAndFieldsActionsSwitchTheRulesLive) {
   };
   ASSERT_EQ(s.lesson->step(), 0u);
   EXPECT_EQ(rules(), std::make_pair(ContactRule::AnyOnPart, TaxelFields::EveryTaxel));
-  ASSERT_TRUE(s.lesson->next(s, 0, /*skip=*/true));
+  EXPECT_EQ(s.lesson->done_count(), 1u) << "the first step's check reads the rules it set";
+  ASSERT_TRUE(s.lesson->next(s, 0));
   EXPECT_EQ(rules(), std::make_pair(ContactRule::Represented, TaxelFields::Virtual));
+  EXPECT_EQ(s.lesson->done_count(), 2u);
   ASSERT_TRUE(s.lesson->back(s, 0));
   EXPECT_EQ(rules(), std::make_pair(ContactRule::AnyOnPart, TaxelFields::EveryTaxel));
   // Restart loads the lesson's scene afresh (its rules), then runs the first step's actions.

@@ -106,6 +106,18 @@ TEST(LessonTest, ContactsAndFieldsActionsTakeTheirValuesAndRefuseOthers) {
             std::string::npos)
       << e;
   EXPECT_NE(e.find("contacts, fields"), std::string::npos) << e;
+  // The checks read them as names.
+  std::string text = kMinimal;
+  text.replace(text.find("selected >= 1"), 13, "contact_rule == part and fields == every_taxel");
+  const Lesson checked = parse_lesson(text, "min.toml", robot());
+  LessonContext now;
+  EXPECT_FALSE(checked.steps[0].check.holds(now, now));  // the defaults: represented, virtual
+  now.contact_rule = "part";
+  now.fields = "every_taxel";
+  EXPECT_TRUE(checked.steps[0].check.holds(now, now));
+  text = kMinimal;
+  text.replace(text.find("selected >= 1"), 13, "fields == all");
+  EXPECT_NE(error_of(text).find("every_taxel"), std::string::npos) << error_of(text);
 }
 
 TEST(LessonTest, TheNumberOfStepsAndClausesIsCapped) {
