@@ -113,6 +113,8 @@ void fill_world(const AppState& state, LessonContext& c) {
   c.rf_angle = rad2deg(pps.rf.half_angle);
   c.modality = std::string(to_string(pps.modality));
   c.normalisation = std::string(to_string(pps.normalisation));
+  c.contact_rule = std::string(to_string(world.pps().contact_rule()));
+  c.fields = std::string(to_string(pps.fields));
   const AvoidReachController& ctl = world.controller();
   c.mode = std::string(to_string(ctl.mode()));
   c.leading_part = ctl.status().active_part < 0 ? "" : ctl.status().active_part_name;
@@ -171,6 +173,12 @@ void LessonRunner::run_action(AppState& state, const LessonAction& a, double now
     set_control_mode(state, *control_mode_from(a.args[0]), now);
   } else if (v == "learning") {
     if (state.world->learning() != (a.args[0] == "on")) toggle_learning(state, now);
+  } else if (v == "contacts") {
+    set_contact_rule(state, *contact_rule_from_string(a.args[0]), now);
+  } else if (v == "fields") {
+    PpsParams p = state.world->pps().params();
+    p.fields = *taxel_fields_from_string(a.args[0]);
+    if (p.fields != state.world->pps().params().fields) apply_live_parameters(state, p, now);
   } else if (v == "receptive_fields") {
     state.view.show_receptive_fields = a.args[0] == "on";
   } else if (v == "shower") {
