@@ -250,5 +250,22 @@ TEST(TwoDimensionalScenario, AvoidanceKeepsTheLeftForearmUntouched) {
   EXPECT_GE(r.no_contact, 19);
 }
 
+// The palm's rising trace is the 2D variant's: the time to contact falls as the object
+// comes on, so the activation of the module that reacts is 0 on entry and crosses the
+// threshold well inside the field (20 of 20 rose on each of seeds 32-36, crossing at a
+// median 8.2-9.5 cm; README "Two meanings of 0.4"), while the 1D palm steps up at the
+// field's edge (TheRightPalmCrossesTheThresholdAtTheEdgeOfItsField).
+TEST(TwoDimensionalScenario, OnTheRightPalmTheActivationRisesAndKeepsItUntouched) {
+  const SessionResult r =
+      run_session(demo("avoidance-right-palm-2d.toml"), "avoidance-right-palm-2d.toml");
+  ASSERT_EQ(r.approaches, 20);
+  EXPECT_GE(r.no_contact, 19);
+  const Rise k = rise_of(r);
+  EXPECT_GE(k.crossed, 18);
+  EXPECT_GE(k.rose, 18);
+  EXPECT_GE(k.median_travel, 0.05);
+  EXPECT_LT(k.mean_entry_activation, 0.5 * r.threshold);
+}
+
 }  // namespace
 }  // namespace periskin
