@@ -279,7 +279,7 @@ TEST(TwoDimensionalScenario, AvoidanceKeepsTheLeftForearmUntouched) {
 // The palm's rising trace is the 2D variant's: the time to contact falls as the object
 // comes on, so the activation of the module that reacts is 0 on entry and crosses the
 // threshold well inside the field (20 of 20 rose on each of seeds 32-36, crossing at a
-// median 8.2-9.5 cm; README "Two meanings of 0.4"), while the 1D palm steps up at the
+// median 8.2-9.3 cm; README "Two meanings of 0.4"), while the 1D palm steps up at the
 // field's edge (TheRightPalmCrossesTheThresholdAtTheEdgeOfItsField).
 TEST(TwoDimensionalScenario, OnTheRightPalmTheActivationRisesAndKeepsItUntouched) {
   const SessionResult r =
