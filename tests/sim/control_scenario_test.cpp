@@ -36,6 +36,7 @@ struct SessionResult : ApproachTally {
   // Approaches that pressed taxels of their target part (its skin, fingertips included for a
   // hand), the paper's "skin activation" of Fig. 11.
   int pressed_target_part = 0;
+  std::vector<ApproachOutcome> outcomes;  // per approach, in the shower's order
 };
 
 // How many seeds each check runs on: PERISKIN_SCENARIO_SEEDS, else 1.
@@ -62,6 +63,7 @@ SessionResult run_session(SceneDescription d, const std::string& label) {
   static_cast<ApproachTally&>(r) = tally(w.approach_outcomes());
   r.threshold = w.pps().params().threshold;
   r.activations = trace.approach_activations(w.approach_outcomes(), r.threshold);
+  r.outcomes.assign(w.approach_outcomes().begin(), w.approach_outcomes().end());
   for (const ApproachOutcome& o : w.approach_outcomes()) {
     r.on_target_part += (o.touched_part && *o.touched_part == o.part) ||
                         (o.bumped && o.bumped_link == skin_part_link(o.part));
@@ -167,6 +169,48 @@ TEST(PaperSettingScenario, ReachingTouchesWithTheRightPalm) {
 // (the Cartesian controller given a zero angular velocity). With the orientation free the
 // same session presses the skin in fewer approaches: the palm tilts 10-16 degrees on its
 // way and its little-finger edge leads.
+// Reaching moves the part to the object, not only lets the object arrive: with the
+// controller off the same approaches (the shower draws the same targets and speeds in the
+// same order) also end on the skin, but later. Each reaching approach is over sooner than
+// its counterpart with the controller off in at least 18 of 20, so the contact was the
+// part's doing: 20 of 20 on each of the five seeds of scripts/scenario-seeds, on the palm
+// by a median 0.75-1.22 s (0.42-2.55 s), on the forearm by a median 0.21-0.53 s (0.11-1.82 s).
+void expect_reaching_meets_the_object_sooner(const std::string& scene_name) {
+  const SceneDescription base = demo(scene_name);
+  for (int k = 0; k < seed_count(); ++k) {
+    SceneDescription d = base;
+    d.seed = base.seed + static_cast<std::uint64_t>(k);
+    SCOPED_TRACE(scene_name + " seed " + std::to_string(d.seed));
+    const SessionResult reach = run_session(d, scene_name);
+    d.control_mode = ControlMode::Off;
+    const SessionResult off = run_session(d, scene_name + ", controller off");
+    ASSERT_EQ(reach.outcomes.size(), 20u);
+    ASSERT_EQ(off.outcomes.size(), 20u);
+    int sooner = 0;
+    std::vector<double> gain;  // s, how much sooner
+    for (std::size_t i = 0; i < reach.outcomes.size(); ++i) {
+      const ApproachOutcome& a = reach.outcomes[i];
+      const ApproachOutcome& b = off.outcomes[i];
+      ASSERT_EQ(a.slot, b.slot) << "approach " << i << ": the shower drew another target";
+      gain.push_back((b.end - b.start) - (a.end - a.start));
+      sooner += gain.back() > 0.1;
+    }
+    std::sort(gain.begin(), gain.end());
+    std::printf("  %d of 20 reaching approaches over sooner than with the controller off "
+                "(by %.2f to %.2f s, median %.2f)\n",
+                sooner, gain.front(), gain.back(), gain[gain.size() / 2]);
+    EXPECT_GE(sooner, 18);
+  }
+}
+
+TEST(PaperSettingScenario, ReachingMeetsTheObjectSoonerThanItComesOnTheRightPalm) {
+  expect_reaching_meets_the_object_sooner("reaching-right-palm.toml");
+}
+
+TEST(PaperSettingScenario, ReachingMeetsTheObjectSoonerThanItComesOnTheLeftForearm) {
+  expect_reaching_meets_the_object_sooner("reaching-left-forearm.toml");
+}
+
 TEST(PaperSettingScenario, ThePalmReachesWithoutTurning) {
   SceneDescription d = demo("reaching-right-palm.toml");
   ASSERT_EQ(d.control.orientation, ControlOrientation::Hold);
