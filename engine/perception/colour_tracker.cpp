@@ -6,6 +6,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "core/error.h"
 #include "core/validation.h"
 
 namespace periskin {
@@ -112,14 +113,50 @@ std::optional<ColourRegion> ColourTracker::colour_region(const cv::Mat& bins,
   return out;
 }
 
-double ColourTracker::similarity(const cv::Mat& a, const cv::Mat& b) {
-  // OpenCV's Bhattacharyya "distance" is sqrt(1 - coefficient).
+namespace {
+// Bhattacharyya coefficient of two histograms of the same size (0..1). OpenCV's
+// Bhattacharyya "distance" is sqrt(1 - coefficient); it normalises both itself.
+double bhattacharyya(const cv::Mat& a, const cv::Mat& b) {
   const double d = cv::compareHist(a, b, cv::HISTCMP_BHATTACHARYYA);
-  return std::clamp(1.0 - d * d, 0.0, 1.0);
+  return std::isfinite(d) ? std::clamp(1.0 - d * d, 0.0, 1.0) : 0.0;
+}
+
+// The hue profile of per-bin counts (hue-major, saturation-minor, the grey bin last) into
+// `out` (hue_bins + 1).
+void hue_profile(const float* counts, int hue_bins, int saturation_bins, float* out) {
+  float summed[32];  // hue_bins is at most 30 (ColourTrackerParams::validate)
+  for (int h = 0; h < hue_bins; ++h) {
+    float s = 0;
+    for (int k = 0; k < saturation_bins; ++k) s += counts[h * saturation_bins + k];
+    summed[h] = s;
+  }
+  for (int h = 0; h < hue_bins; ++h)
+    out[h] = 0.5f * summed[h] + 0.25f * (summed[(h + hue_bins - 1) % hue_bins] +
+                                         summed[(h + 1) % hue_bins]);
+  out[hue_bins] = counts[hue_bins * saturation_bins];
+}
+}  // namespace
+
+cv::Mat ColourTracker::profile(const cv::Mat& histogram) const {
+  if (!params_.shading_tolerant) return histogram;
+  cv::Mat h;
+  histogram.convertTo(h, CV_32F);
+  h = h.reshape(1, 1);
+  if (h.cols != params_.bins())
+    throw Error("a colour histogram has " + std::to_string(h.cols) + " bins, the tracker " +
+                std::to_string(params_.bins()));
+  cv::Mat out(1, params_.hue_bins + 1, CV_32F);
+  hue_profile(h.ptr<float>(0), params_.hue_bins, params_.saturation_bins, out.ptr<float>(0));
+  return out;
+}
+
+double ColourTracker::similarity(const cv::Mat& a, const cv::Mat& b) const {
+  return bhattacharyya(profile(a), profile(b));
 }
 
 void ColourTracker::start(const cv::Mat& reference, const Vec2& centre, double radius) {
   reference_ = reference.clone();
+  reference_profile_ = profile(reference_).clone();
   // The object's colours: its bins and their neighbours in hue and saturation (shading
   // moves a pixel's saturation, the hue of a small blob spreads a little).
   const int hb = params_.hue_bins, sb = params_.saturation_bins;
@@ -170,8 +207,14 @@ double ColourTracker::window_similarity(const cv::Mat& bins, float x, float y, f
     const std::uint8_t* row = bins.ptr<std::uint8_t>(yy);
     for (int xx = x0; xx <= x1; xx += step) counts[row[xx]] += 1.0f;
   }
-  const cv::Mat hist(1, int(counts.size()), CV_32F, counts.data());
-  return similarity(hist, reference_);
+  if (!params_.shading_tolerant) {
+    const cv::Mat hist(1, int(counts.size()), CV_32F, counts.data());
+    return bhattacharyya(hist, reference_);
+  }
+  float folded[33];
+  hue_profile(counts.data(), params_.hue_bins, params_.saturation_bins, folded);
+  const cv::Mat hist(1, params_.hue_bins + 1, CV_32F, folded);
+  return bhattacharyya(hist, reference_profile_);
 }
 
 std::optional<ColourMeasurement> ColourTracker::segment(const cv::Mat& bins,

@@ -5,6 +5,10 @@
 // the object's colours around the estimate that measures the blob's centroid
 // (sub-pixel) and size (cv::connectedComponentsWithStats).
 //
+// Shading changes a face's saturation and moves a dark red face's hue across 0/180 (the
+// bluish ambient): the likelihood compares a shading-tolerant profile of the histograms
+// (ColourTracker::profile), so a cube that turns a face into shade is still found.
+//
 // Pixels too grey or too dark to have a reliable hue (the robot's body, the
 // background, deep shade) fall in one "grey" bin. The object is lost while no
 // window resembles it (an occlusion): the particles keep their velocities and
@@ -65,8 +69,14 @@ class ColourTracker {
   // The largest connected region of non-grey pixels inside `box` (clipped to the image);
   // nullopt when there is none of at least min_radius.
   std::optional<ColourRegion> colour_region(const cv::Mat& bins, const cv::Rect& box) const;
-  // Similarity (Bhattacharyya coefficient, 0..1) of two histograms.
-  static double similarity(const cv::Mat& a, const cv::Mat& b);
+  // Similarity (Bhattacharyya coefficient, 0..1) of two histograms (1 x bins(), CV_32F), as
+  // the likelihood compares them: of their profiles.
+  double similarity(const cv::Mat& a, const cv::Mat& b) const;
+  // What the likelihood compares of a histogram (1 x bins(), CV_32F): with shading_tolerant,
+  // its hue profile (1 x hue_bins + 1: saturation summed out, each hue bin smoothed with
+  // its two neighbours by 1/4, 1/2, 1/4 round the hue circle, the grey bin last); else
+  // the histogram itself.
+  cv::Mat profile(const cv::Mat& histogram) const;
 
   // A new track from a reference histogram at a position.
   void start(const cv::Mat& reference, const Vec2& centre, double radius);
@@ -93,6 +103,7 @@ class ColourTracker {
   cv::RNG rng_;
   bool tracking_ = false;
   cv::Mat reference_;
+  cv::Mat reference_profile_;  // profile(reference_)
   std::vector<float> object_bins_;  // per bin: 1 when the bin is part of the object's colours
   std::vector<Particle> particles_;
   Vec2 estimate_ = Vec2::Zero();

@@ -43,6 +43,13 @@ struct ColourTrackerParams {
   double max_radius = 100.0;     // px
   int max_unseen = 60;           // images without the object before the track is dropped
   double min_colourful = 0.5;    // share of non-grey pixels a reference region needs
+  // The likelihood compares the windows' colours with the object's in a shading-tolerant
+  // profile: saturation summed out (a face in shade is more saturated, a lit one less, the
+  // renderer's shoulder and the bluish ambient move it by bins) and the hue smoothed over
+  // its neighbouring bins, round the circle (a shaded red face's hue drifts across 0/180).
+  // False compares the raw hue-saturation histograms, as before 2026-12-25: the tracker
+  // lost a cube whose visible face turned into shade (ColourTracker::profile).
+  bool shading_tolerant = true;
   // A blob is partly hidden when its centroid lies farther than this share of its
   // enclosing circle's radius from the circle's centre.
   double partial_shift = 0.06;
@@ -68,7 +75,10 @@ struct StereoCheckParams {
   double partial_size_tolerance = 0.2;
   // A partly hidden blob must fill this share of its enclosing circle (a half disc fills
   // 0.5, a whole one about 0.8 as its shaded rim is lost: below, about half of it is hidden).
-  double min_partial_fill = 0.5;
+  // 0.5 until the shading-tolerant likelihood (tracker.shading_tolerant) measured blobs that
+  // fill 0.51 of their circle, whose outline centre was 2.3 cm off (StereoGLTest's ball behind
+  // the arm): the raw histograms had lost them before.
+  double min_partial_fill = 0.55;
 
   void validate() const;
 };

@@ -156,7 +156,7 @@ void StereoPipeline::process(double time, const EyeFrame& left, const EyeFrame& 
       const auto sr = seed(im.eyes[1], br.front());
       if (!sl || !sr) {
         ++counters_.seeds_grey;
-      } else if (ColourTracker::similarity(sl->histogram, sr->histogram) <
+      } else if (im.eyes[0].tracker.similarity(sl->histogram, sr->histogram) <
                  params_.seed_similarity) {
         ++counters_.seeds_mismatched;
       } else {

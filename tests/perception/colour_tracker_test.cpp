@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
@@ -168,6 +170,51 @@ TEST_F(Tracker, APartlyHiddenDiscKeepsItsOutlineCentre) {
   ASSERT_TRUE(whole);
   EXPECT_FALSE(whole->partial);
   EXPECT_GT(whole->fill, 0.85);
+}
+
+// A histogram (1 x bins(), CV_32F) with `share` of its pixels in (hue bin, saturation bin)
+// and the rest grey.
+cv::Mat histogram_at(const ColourTrackerParams& p, int hue, int saturation, float share = 1) {
+  cv::Mat h = cv::Mat::zeros(1, p.bins(), CV_32F);
+  h.at<float>(0, hue * p.saturation_bins + saturation) = share;
+  h.at<float>(0, p.bins() - 1) = 1 - share;
+  return h;
+}
+
+// A lit red face (hue bin 0, saturation bin 5) and the same face in shade (hue bin 15 across
+// 0/180, saturation bin 6) share no bin of the raw histogram; their profiles are alike, a grey
+// window is not, nor another hue.
+TEST(ColourTrackerProfile, ShadeMovesNoColourOutOfTheProfile) {
+  ColourTrackerParams p;
+  const ColourTracker tolerant(p, 1);
+  p.shading_tolerant = false;
+  const ColourTracker raw(p, 1);
+  const cv::Mat lit = histogram_at(p, 0, 5), shaded = histogram_at(p, 15, 6, 0.7f);
+  EXPECT_LT(raw.similarity(lit, shaded), 0.1);
+  EXPECT_GT(tolerant.similarity(lit, shaded), 0.55);  // min_similarity
+  EXPECT_NEAR(tolerant.similarity(lit, lit), 1.0, 1e-6);
+  EXPECT_LT(tolerant.similarity(lit, histogram_at(p, 0, 0, 0)), 0.1);  // all grey
+  EXPECT_LT(tolerant.similarity(lit, histogram_at(p, 8, 5)), 0.1);     // cyan, not red
+  const cv::Mat profile = tolerant.profile(lit);
+  ASSERT_EQ(profile.cols, p.hue_bins + 1);
+  EXPECT_FLOAT_EQ(profile.at<float>(0, 0), 0.5f);
+  EXPECT_FLOAT_EQ(profile.at<float>(0, 1), 0.25f);
+  EXPECT_FLOAT_EQ(profile.at<float>(0, p.hue_bins - 1), 0.25f);  // round the circle
+  EXPECT_EQ(raw.profile(lit).cols, p.bins());
+}
+
+// Empty and NaN histograms resemble nothing; a histogram of another size is an error.
+TEST(ColourTrackerProfile, EmptyOrNotFiniteHistogramsResembleNothing) {
+  const ColourTrackerParams p;
+  const ColourTracker t(p, 1);
+  const cv::Mat lit = histogram_at(p, 0, 5);
+  const cv::Mat empty = cv::Mat::zeros(1, p.bins(), CV_32F);
+  EXPECT_EQ(t.similarity(lit, empty), 0.0);
+  EXPECT_EQ(t.similarity(empty, empty), 0.0);
+  cv::Mat nan = lit.clone();
+  nan.at<float>(0, 3) = std::nanf("");
+  EXPECT_EQ(t.similarity(lit, nan), 0.0);
+  EXPECT_THROW(t.similarity(lit, cv::Mat::zeros(1, 5, CV_32F)), Error);
 }
 
 TEST(ColourTrackerParams, ValidateNamesTheField) {

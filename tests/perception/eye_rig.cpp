@@ -41,6 +41,14 @@ SceneView EyeRig::scene() const {
     v.color = s.colour;
     view.shapes.push_back(v);
   }
+  for (const RigCube& c : cubes) {
+    ViewShape v;
+    v.kind = ViewShape::Kind::Box;
+    v.pose = c.pose;
+    v.size = Vec3(c.side, c.side, c.side);
+    v.color = c.colour;
+    view.shapes.push_back(v);
+  }
   return view;
 }
 

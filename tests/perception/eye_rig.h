@@ -1,5 +1,5 @@
 // For the GL tests and benchmarks of the stereo pipeline: the iCub's body and a
-// few coloured spheres, seen by its two eye cameras (EyeRenderer) from the TRUE
+// few coloured spheres and cubes, seen by its two eye cameras (EyeRenderer) from the TRUE
 // eye poses of RobotModel's eye chains, with a stereo pipeline fed by the
 // believed ones (exact unless a test perturbs them).
 #pragma once
@@ -21,6 +21,13 @@ struct RigSphere {
   Vec4f colour = Vec4f(0.95f, 0.55f, 0.1f, 1.0f);  // the scenes' orange ball
 };
 
+// A cube (the scenes' cube: a box with equal sides), turned by `pose`'s rotation.
+struct RigCube {
+  Iso3 pose = Iso3::Identity();  // root frame, m: the centre and the faces' orientation
+  double side = 0.035;
+  Vec4f colour = Vec4f(0.85f, 0.2f, 0.2f, 1.0f);  // the demos' red cube
+};
+
 class EyeRig {
  public:
   EyeRig();  // home posture, head and eyes straight ahead; the process's headless GL context
@@ -28,13 +35,15 @@ class EyeRig {
   RobotModel robot = RobotModel::icub_v2();
   JointVector q;
   std::vector<RigSphere> spheres;
+  std::vector<RigCube> cubes;
   CameraIntrinsics intrinsics;
 
   // Head and eyes (tilt, version, vergence) fixating `target` (solve_fixation).
   void fixate(const Vec3& target);
   // The true eye pose (camera frame in the root frame) at q.
   Iso3 eye_pose(Side side) const;
-  // The body without its own head (the cameras sit inside it), the spheres, the floor.
+  // The body without its own head (the cameras sit inside it), the spheres, the cubes, the
+  // floor.
   SceneView scene() const;
   struct Pair {
     Image left, right;

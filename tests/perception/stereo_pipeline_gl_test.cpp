@@ -239,5 +239,79 @@ TEST(StereoGLTest, SameSeedSameTrack) {
   EXPECT_NE(a, run(4));  // the particles follow the seed
 }
 
+// ---- A cube that turns a face into shade -------------------------------------------------
+// The demos' red cube (3.5 cm) 35 cm from the eyes, drifting sideways at 5 cm/s while it
+// rolls: its lit top face turns away and faces in shade come to face the eyes, lit by the
+// bluish ambient only (their hue across 0/180 from the lit faces', their saturation bins
+// higher). Compared as raw hue-saturation histograms (tracker.shading_tolerant = false, the
+// tracker before 2026-12-25) no window resembled the reference and each eye lost the cube
+// in a third of the pairs; the shading-tolerant profile keeps it in every pair.
+struct CubeRun {
+  int pairs = 0;         // pairs since both trackers started
+  int seen[2] = {0, 0};  // of them, where each eye's tracker saw the cube
+  double worst_px = 0;   // a blob's centroid against the projection of the cube's centre
+  int measured = 0;      // pairs triangulated
+  double worst_m = 0;    // a measurement against the cube's centre
+};
+
+CubeRun roll_a_cube(bool shading_tolerant, const Vec3& axis) {
+  EyeRig rig;
+  const Vec3 eyes = 0.5 * (rig.eye_pose(Side::Left).translation() +
+                           rig.eye_pose(Side::Right).translation());
+  const Vec3 centre = eyes + 0.35 * Vec3(-std::cos(deg2rad(35)), 0, -std::sin(deg2rad(35)));
+  rig.fixate(centre);
+  StereoParams params;
+  params.tracker.shading_tolerant = shading_tolerant;
+  StereoPipeline pipeline(params, 1);
+  rig.cubes.push_back({});
+  CubeRun r;
+  for (int i = 0; i < 90; ++i) {  // 3 s, 180 degrees of roll
+    const double t = i * kFrame;
+    const Vec3 c = centre + Vec3(0, -0.06 + 0.05 * t, 0);
+    rig.cubes[0].pose = Iso3(Eigen::Translation3d(c)) *
+                        Eigen::AngleAxisd(deg2rad(60 * t), axis.normalized());
+    rig.observe(pipeline, t);
+    const EyeOverlay* o[2] = {&pipeline.overlay(Eye::Left), &pipeline.overlay(Eye::Right)};
+    if (r.pairs == 0 && !(o[0]->tracking && o[1]->tracking)) continue;
+    ++r.pairs;
+    for (int e = 0; e < 2; ++e) {
+      const Side side = e == 0 ? Side::Left : Side::Right;
+      const auto px = rig.intrinsics.project(rig.eye_pose(side).inverse() * c);
+      if (!o[e]->seen || !px) continue;
+      ++r.seen[e];
+      r.worst_px = std::max(r.worst_px, (o[e]->blob - *px).norm());
+    }
+    if (pipeline.last_measurement_time() == t && pipeline.last_measurement()) {
+      ++r.measured;
+      r.worst_m = std::max(r.worst_m, (*pipeline.last_measurement() - c).norm());
+    }
+  }
+  std::printf("cube rolling about (%.0f, %.0f, %.0f), %s: %d pairs tracked, seen left %d, right "
+              "%d, worst centroid %.2f px; %d measured, worst %.1f mm\n",
+              axis.x(), axis.y(), axis.z(), shading_tolerant ? "shading-tolerant" : "raw histograms",
+              r.pairs, r.seen[0], r.seen[1], r.worst_px, r.measured, 1000 * r.worst_m);
+  return r;
+}
+
+TEST(StereoGLTest, ACubeThatTurnsAFaceIntoShadeStaysTracked) {
+  // Across the view (its top face turns toward the eyes, then its bottom face), and about a
+  // diagonal (three faces change their shade at once).
+  for (const Vec3& axis : {Vec3(0, 1, 0), Vec3(1, 1, 0)}) {
+    SCOPED_TRACE("axis " + std::to_string(axis.x()) + " " + std::to_string(axis.y()));
+    const CubeRun r = roll_a_cube(true, axis);
+    ASSERT_GE(r.pairs, 80);  // seeded within a third of a second
+    EXPECT_EQ(r.seen[0], r.pairs);
+    EXPECT_EQ(r.seen[1], r.pairs);
+    // The centroid of a cube's outline is not quite its centre's projection.
+    EXPECT_LE(r.worst_px, 2.0);
+    EXPECT_GE(r.measured, r.pairs - 2);
+    EXPECT_LE(r.worst_m, 0.015);
+    // The raw histograms lose it (the check above could fail): 58 and 56 of 86 pairs seen
+    // about the first axis, 57 and 50 of 85 about the second, when measured.
+    const CubeRun raw = roll_a_cube(false, axis);
+    EXPECT_LT(std::min(raw.seen[0], raw.seen[1]), 0.8 * raw.pairs);
+  }
+}
+
 }  // namespace
 }  // namespace periskin
