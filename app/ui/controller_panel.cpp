@@ -1,7 +1,8 @@
 // The Controller panel (paper II-D): the margin of safety (avoid) and the "magnet"
 // (reach). The mode, the threshold (the peripersonal space's: one slider for both),
-// speed, chain, vote weighting, hold and return timing, maximum distance, and the
-// gaze; then what the controller does this tick and how the approaches ended.
+// speed, chain, turn (the part's orientation held or free), vote weighting, hold and
+// return timing, maximum distance, and the gaze; then what the controller does this
+// tick and how the approaches ended.
 // In 3D (view_builder.cpp) P and the commanded direction are an arrow, and the
 // voting taxels are outlined in cyan.
 //
@@ -93,6 +94,21 @@ void settings(AppState& state, double now) {
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("the torso joints help the arm parts (torso skin always uses the torso)");
   p.use_torso = torso == 1;
+
+  label("turn");
+  int orientation = p.orientation == ControlOrientation::Hold ? 0 : 1;
+  changed |= ImGui::RadioButton("hold", &orientation, 0);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "the moving part keeps its orientation while P moves along N, as the iCub\n"
+        "Cartesian controller given a zero angular velocity (the 2015 group's demo; default)");
+  ImGui::SameLine();
+  changed |= ImGui::RadioButton("free", &orientation, 1);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "only P's motion is commanded: the part turns as the least joint motion lets it\n"
+        "(a palm tilts 10-16 degrees over a reach and leads with its edge)");
+  p.orientation = orientation == 0 ? ControlOrientation::Hold : ControlOrientation::Free;
 
   label("vote");
   int weighting = p.weighting == VoteWeighting::WeightedMean ? 0 : 1;

@@ -58,6 +58,8 @@ TEST(GuiControllerTest, ParametersApplyLiveAndTheThresholdStaysThePeripersonalSp
   p.speed = 0.05;
   p.use_torso = !p.use_torso;
   p.weighting = VoteWeighting::Paper;
+  ASSERT_EQ(p.orientation, ControlOrientation::Hold);  // the default, the Cartesian controller's
+  p.orientation = ControlOrientation::Free;
   p.hold_time = 0.7;
   p.return_delay = 0.2;
   p.return_time = 2.5;
@@ -67,6 +69,7 @@ TEST(GuiControllerTest, ParametersApplyLiveAndTheThresholdStaysThePeripersonalSp
   EXPECT_DOUBLE_EQ(got.speed, 0.05);
   EXPECT_EQ(got.use_torso, p.use_torso);
   EXPECT_EQ(got.weighting, VoteWeighting::Paper);
+  EXPECT_EQ(got.orientation, ControlOrientation::Free);
   EXPECT_DOUBLE_EQ(got.hold_time, 0.7);
   EXPECT_DOUBLE_EQ(got.return_delay, 0.2);
   EXPECT_DOUBLE_EQ(got.return_time, 2.5);
