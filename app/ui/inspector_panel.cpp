@@ -68,33 +68,43 @@ plot::Range d_range_cm(const Representation& r) {
   return {r.d_axis().min * kCm, r.d_axis().max * kCm};
 }
 
-plot::Panel activation_frame_1d() {
+// An inspector plot's axes: D (cm) across, `y_label` up.
+plot::Panel d_frame(std::string y_label) {
   plot::Panel p;
   p.x_label = "D (cm)";
-  p.y_label = "probability";
-  p.y_range = plot::Range{0, 1.05};
-  p.add(plot::centred_bars({}, {}, 1, plot_colour(kFreqBars), "f(D)"));
-  p.add(plot::Line{{}, {}, plot_colour(kSmoothed), 2.2, false, "smoothed"});
-  p.add(plot::HLine{0.4, plot_colour(kThreshold), 1.5, true, "threshold"});
+  p.y_label = std::move(y_label);
   return p;
 }
 
-plot::Panel counts_frame() {
-  plot::Panel p;
-  p.x_label = "D (cm)";
-  p.y_label = "samples";
+// The 1D activation plot without the objects' markers: f(D) by bin, the smoothed curve and
+// the threshold. Without data (the defaults) it has the same rows and legend, which
+// inspector_least_height measures.
+plot::Panel activation_frame_1d(const DBins& bins = {}, const std::vector<double>& f = {},
+                                const std::vector<double>& xs = {},
+                                const std::vector<double>& ys = {}, double threshold = 0.4) {
+  plot::Panel p = d_frame("probability");
+  p.y_range = plot::Range{0, 1.05};
+  p.add(plot::centred_bars(bins.centres_cm, f, bins.width_cm, plot_colour(kFreqBars), "f(D)"));
+  p.add(plot::Line{xs, ys, plot_colour(kSmoothed), 2.2, false, "smoothed"});
+  p.add(plot::HLine{threshold, plot_colour(kThreshold), 1.5, true, "threshold"});
+  return p;
+}
+
+// The counts plot's positive and negative bars side by side in each bin (the y range is
+// the caller's); without data, as above, its rows and legend.
+plot::Panel counts_frame(const DBins& bins = {}) {
+  plot::Panel p = d_frame("samples");
   p.y_ticks = 3;
   p.y_integer = true;  // counts: no ticks between whole numbers
-  p.add(plot::centred_bars({}, {}, 1, plot_colour(kPositive), "positive"));
-  p.add(plot::centred_bars({}, {}, 1, plot_colour(kNegative), "negative"));
+  p.add(plot::centred_bars(bins.centres_cm, bins.positive, bins.width_cm / 2,
+                           plot_colour(kPositive), "positive", -bins.width_cm / 4));
+  p.add(plot::centred_bars(bins.centres_cm, bins.negative, bins.width_cm / 2,
+                           plot_colour(kNegative), "negative", bins.width_cm / 4));
   return p;
 }
 
 plot::Panel heatmap_frame_2d() {
-  plot::Panel p;
-  p.x_label = "D (cm)";
-  p.y_label = "TTC (s)";
-  return p;
+  return d_frame("TTC (s)");
 }
 
 plot::Panel activation_plot_1d(const World& world, const Representation& r,
@@ -107,13 +117,8 @@ plot::Panel activation_plot_1d(const World& world, const Representation& r,
     ys.push_back(r.activation(d));
   }
   // f as the representation counts it (min_bin_samples applies).
-  const std::vector<double> f = r.frequencies();
-  plot::Panel p = activation_frame_1d();
+  plot::Panel p = activation_frame_1d(bins, r.frequencies(), xs, ys, r.params().threshold);
   p.x_range = d_range_cm(r);
-  p.series.clear();
-  p.add(plot::centred_bars(bins.centres_cm, f, bins.width_cm, plot_colour(kFreqBars), "f(D)"));
-  p.add(plot::Line{xs, ys, plot_colour(kSmoothed), 2.2, false, "smoothed"});
-  p.add(plot::HLine{r.params().threshold, plot_colour(kThreshold), 1.5, true, "threshold"});
   for (const World::TaxelView& v : views) {
     if (!std::isfinite(v.observation.distance)) continue;
     const double d = v.observation.distance * kCm;
@@ -126,14 +131,9 @@ plot::Panel activation_plot_1d(const World& world, const Representation& r,
 plot::Panel counts_plot(const Representation& r, const DBins& bins) {
   const double top = std::max({1.0, *std::max_element(bins.positive.begin(), bins.positive.end()),
                                *std::max_element(bins.negative.begin(), bins.negative.end())});
-  plot::Panel p = counts_frame();
+  plot::Panel p = counts_frame(bins);
   p.x_range = d_range_cm(r);
   p.y_range = plot::snapped_range({0, top}, 3);
-  p.series.clear();
-  p.add(plot::centred_bars(bins.centres_cm, bins.positive, bins.width_cm / 2,
-                           plot_colour(kPositive), "positive", -bins.width_cm / 4));
-  p.add(plot::centred_bars(bins.centres_cm, bins.negative, bins.width_cm / 2,
-                           plot_colour(kNegative), "negative", bins.width_cm / 4));
   return p;
 }
 

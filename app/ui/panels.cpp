@@ -151,8 +151,9 @@ void draw_panels(AppState& state, double now) {
   // In a lesson or not, the inspector keeps the height at which its plots are legible.
   const float scale = state.ui.projector ? kProjectorScale : 1.0f;
   PanelHeights least{};
-  least[static_cast<std::size_t>(PanelId::Inspector)] =
-      inspector_least_height(kRightColumnWidth * scale);
+  if (open[static_cast<std::size_t>(PanelId::Inspector)])
+    least[static_cast<std::size_t>(PanelId::Inspector)] =
+        inspector_least_height(kRightColumnWidth * scale);
   g_rects = layout_panels(d, status_bar_height(), open, menu_bar_height(), scale,
                           fit ? &wanted : nullptr, &least);
   state.ui.laid_rects = g_rects;

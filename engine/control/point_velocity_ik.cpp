@@ -171,12 +171,17 @@ PointVelocitySolution solve_point_velocity(const RobotModel& robot, const JointV
     if (task.hold_orientation) {
       // With the arm's free joints only: the torso helps P's motion but does not turn the
       // part back (bending the torso for it swings the head into the object's path).
+      // The angular velocity the torso's share already gives counts against the target.
       Jacobian3 jpa(3, 0), jwa(3, 0);
       std::array<int, kMax> arm{};
+      Vec3 target = remaining_w;
       int a = 0;
       for (int k = 0; k < f; ++k) {
         const auto c = static_cast<std::size_t>(free_cols[static_cast<std::size_t>(k)]);
-        if (is_torso(joint[c]) && task.chain != ChainId::Torso) continue;
+        if (is_torso(joint[c]) && task.chain != ChainId::Torso) {
+          target -= jw.col(static_cast<Eigen::Index>(c)) * x[k];
+          continue;
+        }
         jpa.conservativeResize(3, a + 1);
         jwa.conservativeResize(3, a + 1);
         jpa.col(a) = jf.col(k);
@@ -187,13 +192,6 @@ PointVelocitySolution solve_point_velocity(const RobotModel& robot, const JointV
       if (a > 0) {
         Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMax, 1> xa(a);
         for (int k = 0; k < a; ++k) xa[k] = x[arm[static_cast<std::size_t>(k)]];
-        // The angular velocity the torso's share already gives counts against the target.
-        Vec3 target = remaining_w;
-        for (int k = 0; k < f; ++k) {
-          const auto c = static_cast<std::size_t>(free_cols[static_cast<std::size_t>(k)]);
-          if (is_torso(joint[c]) && task.chain != ChainId::Torso)
-            target -= jw.col(static_cast<Eigen::Index>(c)) * x[k];
-        }
         hold_orientation(jpa, jwa, target, xa);
         for (int k = 0; k < a; ++k) x[arm[static_cast<std::size_t>(k)]] = xa[k];
       }
